@@ -1,0 +1,7 @@
+add_subdirectory(Cxx/Core)
+add_subdirectory(Cxx/Filters)
+foreach(dir Python ParaView Install)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
