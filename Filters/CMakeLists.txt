@@ -1,9 +1,17 @@
 # The MetricFields VTK module: one thin vtkAlgorithm per pipeline stage, wrapping the mf kernel.
 set(classes
   vtkMFMeditReader
+  vtkMFTetrahedralize
   )
 
-vtk_module_add_module(MetricFields::Filters CLASSES ${classes})
-vtk_module_link(MetricFields::Filters PRIVATE "$<BUILD_INTERFACE:MetricFieldsCore>"
-  "$<BUILD_INTERFACE:TetGen::TetGen>")
+# Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).
+set(private_sources vtkMFTetMeshConversion.cxx)
+set(private_headers vtkMFTetMeshConversion.h)
+
+vtk_module_add_module(MetricFields::Filters
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(MetricFields::Filters
+  PRIVATE "$<BUILD_INTERFACE:MetricFieldsCore>" "$<BUILD_INTERFACE:TetGen::TetGen>")
 vtk_module_compile_options(MetricFields::Filters PRIVATE ${METRICFIELDS_WARNING_FLAGS})

@@ -6,15 +6,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace mf
-{
+namespace mf {
 class InputError : public std::runtime_error
 {
 public:
-  explicit InputError(const std::string& message)
-    : std::runtime_error(message)
-  {
-  }
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 } // namespace mf
 

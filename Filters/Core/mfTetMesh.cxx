@@ -8,14 +8,11 @@
 #include <cmath>
 #include <sstream>
 
-namespace mf
-{
+namespace mf {
 TetMesh TetMesh::create(std::vector<Eigen::Vector3d> points, std::vector<std::array<int, 4>> tets)
 {
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    if (!points[i].allFinite())
-    {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
       std::ostringstream msg;
       msg << "point " << i << " has a non-finite coordinate (" << points[i].x() << ", "
           << points[i].y() << ", " << points[i].z() << ")";
@@ -25,28 +22,23 @@ TetMesh TetMesh::create(std::vector<Eigen::Vector3d> points, std::vector<std::ar
   TetMesh mesh;
   mesh.inputOrientation.resize(tets.size());
   const int n = static_cast<int>(points.size());
-  for (std::size_t c = 0; c < tets.size(); ++c)
-  {
+  for (std::size_t c = 0; c < tets.size(); ++c) {
     auto& t = tets[c];
-    for (int k = 0; k < 4; ++k)
-    {
-      if (t[k] < 0 || t[k] >= n)
-      {
+    for (int k = 0; k < 4; ++k) {
+      if (t[k] < 0 || t[k] >= n) {
         std::ostringstream msg;
         msg << "cell " << c << " refers to point " << t[k] << ", outside [0, " << n << ")";
         throw InputError(msg.str());
       }
     }
     const int sign = orient3dSign(points[t[0]], points[t[1]], points[t[2]], points[t[3]]);
-    if (sign == 0)
-    {
+    if (sign == 0) {
       std::ostringstream msg;
       msg << "cell " << c << " (points " << t[0] << " " << t[1] << " " << t[2] << " " << t[3]
           << ") is a degenerate tetrahedron: its volume is exactly zero";
       throw InputError(msg.str());
     }
-    if (sign < 0)
-    {
+    if (sign < 0) {
       std::swap(t[2], t[3]);
     }
     mesh.inputOrientation[c] = static_cast<signed char>(sign);
@@ -84,8 +76,7 @@ Eigen::Vector4d TetMesh::barycentric(int tet, const Eigen::Vector3d& x) const
   const Eigen::Matrix<double, 3, 4> grads = barycentricGradients(tet);
   Eigen::Vector4d lambda;
   const Eigen::Vector3d d = x - vertex(tet, 0);
-  for (int k = 1; k < 4; ++k)
-  {
+  for (int k = 1; k < 4; ++k) {
     lambda[k] = grads.col(k).dot(d);
   }
   lambda[0] = 1.0 - lambda[1] - lambda[2] - lambda[3];

@@ -3,14 +3,14 @@
 // The tetrahedral domain as the kernel sees it: double-precision points and tets whose vertex
 // order has been normalised to positive orientation (orient3d(v0, v1, v2, v3) > 0, i.e. the
 // positive VTK_TETRA convention). Input tets of either orientation are accepted; a tet of exactly
-// zero volume (by the exact predicate) is rejected. Cell ids are preserved: tets[i] is input cell i.
+// zero volume (by the exact predicate) is rejected. Cell ids are preserved: tets[i] is input cell
+// i.
 #include <Eigen/Core>
 
 #include <array>
 #include <vector>
 
-namespace mf
-{
+namespace mf {
 struct TetMesh
 {
   std::vector<Eigen::Vector3d> points;

@@ -1,0 +1,242 @@
+#include "mfMedit.h"
+
+#include "mfError.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace mf {
+namespace {
+// Whitespace tokenizer that skips '#' comments and tracks line numbers for error messages.
+class Tokenizer
+{
+public:
+  Tokenizer(std::istream& in, const std::string& path) : In(in), Path(path) {}
+
+  bool next(std::string& token)
+  {
+    token.clear();
+    int c;
+    while ((c = In.get()) != EOF) {
+      if (c == '\n') {
+        ++Line;
+      }
+      if (c == '#') {
+        while ((c = In.get()) != EOF && c != '\n') {
+        }
+        ++Line;
+        continue;
+      }
+      if (!std::isspace(c)) {
+        break;
+      }
+    }
+    if (c == EOF) {
+      return false;
+    }
+    token.push_back(static_cast<char>(c));
+    while ((c = In.peek()) != EOF && !std::isspace(c) && c != '#') {
+      token.push_back(static_cast<char>(In.get()));
+    }
+    return true;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    std::ostringstream msg;
+    msg << Path << ":" << Line << ": " << what;
+    throw InputError(msg.str());
+  }
+
+  std::string expectToken(const char* what)
+  {
+    std::string token;
+    if (!next(token)) {
+      fail(std::string("unexpected end of file, expected ") + what);
+    }
+    return token;
+  }
+
+  long long integer(const char* what)
+  {
+    const std::string token = expectToken(what);
+    char* end = nullptr;
+    const long long value = std::strtoll(token.c_str(), &end, 10);
+    if (end == token.c_str() || *end != '\0') {
+      fail(std::string("expected ") + what + ", found '" + token + "'");
+    }
+    return value;
+  }
+
+  double real(const char* what)
+  {
+    const std::string token = expectToken(what);
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0') {
+      fail(std::string("expected ") + what + ", found '" + token + "'");
+    }
+    if (!std::isfinite(value)) {
+      fail(std::string("non-finite ") + what + " '" + token + "'");
+    }
+    return value;
+  }
+
+  long long count(const char* section)
+  {
+    const long long n = integer("an element count");
+    if (n < 0 || n > (1LL << 31) - 1) {
+      fail(std::string("invalid count ") + std::to_string(n) + " for section " + section);
+    }
+    return n;
+  }
+
+  // 1-based index in [1, limit] -> 0-based.
+  int index(long long limit, const char* what)
+  {
+    const long long i = integer(what);
+    if (i < 1 || i > limit) {
+      fail(std::string(what) + " " + std::to_string(i) + " is outside [1, " +
+           std::to_string(limit) + "]");
+    }
+    return static_cast<int>(i - 1);
+  }
+
+private:
+  std::istream& In;
+  std::string Path;
+  long long Line = 1;
+};
+
+// Number of integers per element (excluding the reference) of sections we skip.
+int skippedSectionWidth(const std::string& keyword)
+{
+  if (keyword == "Edges")
+    return 2;
+  if (keyword == "Corners" || keyword == "RequiredVertices" || keyword == "Ridges")
+    return 1;
+  if (keyword == "Quadrilaterals")
+    return 4;
+  if (keyword == "Hexahedra")
+    return 8;
+  if (keyword == "RequiredEdges")
+    return 1;
+  return -1;
+}
+
+bool sectionHasReference(const std::string& keyword)
+{
+  return keyword == "Edges" || keyword == "Quadrilaterals" || keyword == "Hexahedra";
+}
+} // namespace
+
+MeditMesh readMedit(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in) {
+    throw InputError("cannot open Medit file '" + path + "'");
+  }
+  Tokenizer tok(in, path);
+  MeditMesh mesh;
+  std::string keyword;
+  bool sawVertices = false;
+  while (tok.next(keyword)) {
+    if (keyword == "MeshVersionFormatted") {
+      tok.integer("a version number");
+    } else if (keyword == "Dimension") {
+      const long long dim = tok.integer("a dimension");
+      if (dim != 3) {
+        tok.fail("only 3D meshes are supported (Dimension " + std::to_string(dim) + ")");
+      }
+    } else if (keyword == "Vertices") {
+      const long long n = tok.count("Vertices");
+      mesh.vertices.resize(n);
+      mesh.vertexRefs.resize(n);
+      for (long long i = 0; i < n; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          mesh.vertices[i][k] = tok.real("a vertex coordinate");
+        }
+        mesh.vertexRefs[i] = static_cast<int>(tok.integer("a vertex reference"));
+      }
+      sawVertices = true;
+    } else if (keyword == "Triangles" || keyword == "Tetrahedra") {
+      if (!sawVertices) {
+        tok.fail("section " + keyword + " before Vertices");
+      }
+      const long long n = tok.count(keyword.c_str());
+      const long long nv = static_cast<long long>(mesh.vertices.size());
+      for (long long i = 0; i < n; ++i) {
+        if (keyword == "Triangles") {
+          std::array<int, 3> t;
+          for (int& v : t)
+            v = tok.index(nv, "triangle vertex index");
+          mesh.triangles.push_back(t);
+          mesh.triangleRefs.push_back(static_cast<int>(tok.integer("a triangle reference")));
+        } else {
+          std::array<int, 4> t;
+          for (int& v : t)
+            v = tok.index(nv, "tetrahedron vertex index");
+          mesh.tetrahedra.push_back(t);
+          mesh.tetrahedronRefs.push_back(static_cast<int>(tok.integer("a tetrahedron reference")));
+        }
+      }
+    } else if (keyword == "End") {
+      break;
+    } else {
+      const int width = skippedSectionWidth(keyword);
+      if (width < 0) {
+        tok.fail("unsupported Medit keyword '" + keyword + "'");
+      }
+      const long long n = tok.count(keyword.c_str());
+      const int perElement = width + (sectionHasReference(keyword) ? 1 : 0);
+      for (long long i = 0; i < n * perElement; ++i) {
+        tok.integer("an integer");
+      }
+    }
+  }
+  if (!sawVertices) {
+    throw InputError("Medit file '" + path + "' has no Vertices section");
+  }
+  return mesh;
+}
+
+void writeMedit(const std::string& path, const MeditMesh& mesh)
+{
+  FILE* out = std::fopen(path.c_str(), "w");
+  if (!out) {
+    throw InputError("cannot write Medit file '" + path + "'");
+  }
+  std::fprintf(out, "MeshVersionFormatted 2\nDimension 3\nVertices\n%zu\n", mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const int ref = i < mesh.vertexRefs.size() ? mesh.vertexRefs[i] : 0;
+    std::fprintf(out,
+                 "%.17g %.17g %.17g %d\n",
+                 mesh.vertices[i].x(),
+                 mesh.vertices[i].y(),
+                 mesh.vertices[i].z(),
+                 ref);
+  }
+  if (!mesh.triangles.empty()) {
+    std::fprintf(out, "Triangles\n%zu\n", mesh.triangles.size());
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      const auto& t = mesh.triangles[i];
+      const int ref = i < mesh.triangleRefs.size() ? mesh.triangleRefs[i] : 0;
+      std::fprintf(out, "%d %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1, ref);
+    }
+  }
+  std::fprintf(out, "Tetrahedra\n%zu\n", mesh.tetrahedra.size());
+  for (std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) {
+    const auto& t = mesh.tetrahedra[i];
+    const int ref = i < mesh.tetrahedronRefs.size() ? mesh.tetrahedronRefs[i] : 0;
+    std::fprintf(out, "%d %d %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1, ref);
+  }
+  std::fprintf(out, "End\n");
+  const bool ok = std::ferror(out) == 0;
+  if (std::fclose(out) != 0 || !ok) {
+    throw InputError("error while writing Medit file '" + path + "'");
+  }
+}
+} // namespace mf

@@ -1,0 +1,35 @@
+#ifndef vtkMFTetMeshConversion_h
+#define vtkMFTetMeshConversion_h
+// Internal (not wrapped, not installed): conversions between VTK data and the mf kernel, shared
+// by the filters, the CLI and the tests. Every function validates its input and throws
+// mf::InputError with a message naming the first bad cell, point or array.
+#include "MetricFieldsFiltersModule.h"
+#include "mfTetMesh.h"
+#include "vtkType.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+class vtkDataArray;
+class vtkDataSet;
+class vtkUnstructuredGrid;
+
+namespace mfvtk {
+/// Converts a vtkUnstructuredGrid (or any vtkDataSet) of VTK_TETRA cells into a validated,
+/// positively oriented mf::TetMesh (cell i stays cell i). Rejects: null or empty input, cells of
+/// other types, non-finite coordinates, exactly degenerate tets.
+METRICFIELDSFILTERS_EXPORT mf::TetMesh toTetMesh(vtkDataSet* input);
+
+/// Reads a 9-component row-major 3x3 matrix per tuple. Throws if the array is missing (null),
+/// has the wrong number of components or tuples, or holds a non-finite value.
+METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> toMatrices(vtkDataArray* array,
+                                                                   vtkIdType expectedTuples,
+                                                                   const char* description);
+
+/// Builds a vtkUnstructuredGrid of VTK_TETRA cells (double points) from a kernel mesh; the tets
+/// are written with their normalised (positive) orientation.
+METRICFIELDSFILTERS_EXPORT void fromTetMesh(const mf::TetMesh& mesh, vtkUnstructuredGrid* output);
+} // namespace mfvtk
+
+#endif

@@ -1,0 +1,112 @@
+#ifndef mfcli_h
+#define mfcli_h
+// The `metricfields` command-line tool: a registry of subcommands, a small option parser and the
+// shared I/O helpers. Each subcommand lives in its own file mfcli<Name>.cxx and registers itself:
+//
+//   static mfcli::Registrar reg({"name", "one-line summary", "usage line(s)", {options...}, run});
+//
+// Exit codes: 0 success, 1 the input data or the computation failed (message on stderr),
+// 2 usage error (unknown option, missing or malformed value).
+#include "vtkSmartPointer.h"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataObject;
+class vtkPolyData;
+class vtkUnstructuredGrid;
+
+namespace mfcli {
+constexpr int ExitOk = 0;
+constexpr int ExitFailure = 1;
+constexpr int ExitUsage = 2;
+
+/// A usage error: printed with the subcommand's usage, exit code 2.
+class UsageError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A data or processing error: printed as is, exit code 1.
+class Failure : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Option
+{
+  std::string name;    ///< e.g. "--k"
+  int values;          ///< number of values it takes (0 for a flag)
+  std::string metavar; ///< e.g. "K"
+  std::string help;
+};
+
+class Arguments
+{
+public:
+  std::vector<std::string> positional;
+  std::map<std::string, std::vector<std::string>> values;
+
+  bool has(const std::string& name) const { return values.count(name) > 0; }
+  std::string string(const std::string& name, const std::string& fallback = "") const;
+  double real(const std::string& name, double fallback) const;
+  long long integer(const std::string& name, long long fallback) const;
+  std::vector<double> reals(const std::string& name) const;
+  /// The value of a required option (UsageError if absent).
+  std::string required(const std::string& name) const;
+  /// Exactly n positional arguments (UsageError otherwise).
+  void expectPositional(std::size_t n, const char* what) const;
+};
+
+struct Command
+{
+  std::string name;
+  std::string summary;
+  std::string usage;
+  std::vector<Option> options;
+  std::function<int(const Arguments&)> run;
+};
+
+std::vector<Command>& commands();
+
+struct Registrar
+{
+  explicit Registrar(Command command);
+};
+
+/// Global settings from the common options (--quiet, --threads).
+struct Settings
+{
+  bool quiet = false;
+  int threads = 0; ///< 0 = all cores
+};
+Settings& settings();
+
+// ---- I/O (by file extension) -----------------------------------------------------------------
+/// Tetrahedral mesh: .vtu, .vtk (legacy) or .mesh (Medit).
+vtkSmartPointer<vtkUnstructuredGrid> readMesh(const std::string& path);
+/// Closed triangle surface: .stl, .obj, .ply, .off, .vtp.
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
+/// Any VTK data object as VTK XML (.vtu, .vti, .vtp by type) or legacy .vtk; Failure on error.
+void write(vtkDataObject* data, const std::string& path);
+/// Reads any VTK XML file (.vtu, .vti, .vtp).
+vtkSmartPointer<vtkDataObject> readXML(const std::string& path);
+
+/// Runs algorithm->Update() with a progress bar (unless --quiet) labelled `stage`. Error
+/// messages the algorithm reports are collected; throws Failure with them if it failed.
+void update(vtkAlgorithm* algorithm, const std::string& stage);
+
+/// Prints a line to stdout unless --quiet.
+void info(const std::string& line);
+
+/// Lower-case extension including the dot, e.g. ".vtu".
+std::string extension(const std::string& path);
+} // namespace mfcli
+
+#endif

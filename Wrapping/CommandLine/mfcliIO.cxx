@@ -1,0 +1,331 @@
+// Shared I/O of the CLI: readers and writers chosen by file extension, and Update() with a
+// progress bar and error collection.
+#include "mfcli.h"
+
+#include "mfError.h"
+#include "mfMedit.h"
+#include "vtkMFMeditReader.h"
+#include "vtkMFTetMeshConversion.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkDataSetWriter.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkOutputWindow.h"
+#include "vtkPLYReader.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridReader.h"
+#include "vtkXMLDataObjectWriter.h"
+#include "vtkXMLGenericDataObjectReader.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace mfcli {
+namespace {
+// Collects VTK's error and warning text during one update so that the CLI can print just the
+// message (without VTK's file/line/pointer prefix) and decide the exit status.
+class CollectingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CollectingOutputWindow* New();
+  vtkTypeMacro(CollectingOutputWindow, vtkOutputWindow);
+  void DisplayErrorText(const char* text) override { Errors.push_back(strip(text)); }
+  void DisplayWarningText(const char* text) override { Warnings.push_back(strip(text)); }
+  void DisplayGenericWarningText(const char* text) override { Warnings.push_back(strip(text)); }
+  void DisplayText(const char* text) override { std::cerr << text; }
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+
+private:
+  static std::string strip(const char* text)
+  {
+    std::string s = text ? text : "";
+    const auto newline = s.find('\n');
+    if (s.compare(0, 3, "ERR") == 0 || s.compare(0, 4, "Warn") == 0) {
+      const auto close = s.find("): ", newline == std::string::npos ? 0 : newline);
+      if (close != std::string::npos) {
+        s = s.substr(close + 3);
+      }
+    }
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
+      s.pop_back();
+    }
+    return s;
+  }
+};
+vtkStandardNewMacro(CollectingOutputWindow);
+
+struct ProgressState
+{
+  std::string stage;
+  int lastPercent = -1;
+};
+
+void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* state = static_cast<ProgressState*>(clientData);
+  const double progress = *static_cast<double*>(callData);
+  const int percent = static_cast<int>(progress * 100.0 + 0.5);
+  if (percent == state->lastPercent) {
+    return;
+  }
+  state->lastPercent = percent;
+  const int width = 30;
+  const int filled = percent * width / 100;
+  std::fprintf(stderr,
+               "\r%-16s [%s%s] %3d%%",
+               state->stage.c_str(),
+               std::string(filled, '#').c_str(),
+               std::string(width - filled, ' ').c_str(),
+               percent);
+  std::fflush(stderr);
+}
+
+void requireReadable(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in) {
+    throw Failure("cannot open '" + path + "'");
+  }
+}
+
+vtkSmartPointer<vtkPolyData> readOFF(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string header;
+  in >> header;
+  if (header != "OFF") {
+    throw Failure("'" + path + "' is not an OFF file (first token '" + header + "')");
+  }
+  long long numVertices = -1, numFaces = -1, numEdges = -1;
+  in >> numVertices >> numFaces >> numEdges;
+  if (!in || numVertices < 0 || numFaces < 0) {
+    throw Failure("'" + path + "': malformed OFF header");
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numVertices);
+  for (long long i = 0; i < numVertices; ++i) {
+    double x[3];
+    if (!(in >> x[0] >> x[1] >> x[2])) {
+      throw Failure("'" + path + "': truncated vertex list at vertex " + std::to_string(i));
+    }
+    points->SetPoint(i, x);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (long long f = 0; f < numFaces; ++f) {
+    long long n = 0;
+    if (!(in >> n) || n < 3) {
+      throw Failure("'" + path + "': malformed face " + std::to_string(f));
+    }
+    std::vector<vtkIdType> ids(static_cast<std::size_t>(n));
+    for (auto& id : ids) {
+      long long v;
+      if (!(in >> v) || v < 0 || v >= numVertices) {
+        throw Failure("'" + path + "': face " + std::to_string(f) + " has an invalid vertex index");
+      }
+      id = v;
+    }
+    std::string rest;
+    std::getline(in, rest); // optional colour
+    polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+  }
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(polys);
+  return surface;
+}
+
+template<typename Reader>
+vtkSmartPointer<vtkDataObject> runReader(const std::string& path)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  update(reader, "reading");
+  vtkSmartPointer<vtkDataObject> output = reader->GetOutputDataObject(0);
+  return output;
+}
+} // namespace
+
+std::string extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
+    return "";
+  }
+  std::string ext = path.substr(dot);
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+void info(const std::string& line)
+{
+  if (!settings().quiet) {
+    std::cout << line << "\n";
+  }
+}
+
+void update(vtkAlgorithm* algorithm, const std::string& stage)
+{
+  vtkNew<CollectingOutputWindow> window;
+  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+  vtkOutputWindow::SetInstance(window);
+
+  ProgressState state;
+  state.stage = stage;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(onProgress);
+  progress->SetClientData(&state);
+  const bool showProgress = !settings().quiet && isatty(STDERR_FILENO);
+  unsigned long tag = 0;
+  if (showProgress) {
+    tag = algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  algorithm->Update();
+  if (showProgress) {
+    algorithm->RemoveObserver(tag);
+    if (state.lastPercent >= 0) {
+      std::fprintf(stderr, "\r%s\r", std::string(56, ' ').c_str());
+    }
+  }
+  vtkOutputWindow::SetInstance(previous);
+
+  for (const auto& w : window->Warnings) {
+    std::cerr << "warning: " << w << "\n";
+  }
+  std::vector<std::string> errors;
+  for (const auto& e : window->Errors) {
+    // The executive's follow-up message carries no information beyond the filter's own.
+    if (e.find("returned failure for request") == std::string::npos) {
+      errors.push_back(e);
+    }
+  }
+  if (!errors.empty() || algorithm->GetErrorCode() != 0 || !window->Errors.empty()) {
+    std::ostringstream msg;
+    for (std::size_t i = 0; i < errors.size(); ++i) {
+      msg << (i ? "\n" : "") << errors[i];
+    }
+    if (errors.empty()) {
+      msg << stage << " failed";
+    }
+    throw Failure(msg.str());
+  }
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> readMesh(const std::string& path)
+{
+  requireReadable(path);
+  const std::string ext = extension(path);
+  vtkSmartPointer<vtkDataObject> data;
+  if (ext == ".vtu") {
+    data = runReader<vtkXMLUnstructuredGridReader>(path);
+  } else if (ext == ".vtk") {
+    data = runReader<vtkUnstructuredGridReader>(path);
+  } else if (ext == ".mesh") {
+    data = runReader<vtkMFMeditReader>(path);
+  } else {
+    throw Failure("unsupported mesh format '" + ext + "' for '" + path +
+                  "' (expected .vtu, .vtk or .mesh)");
+  }
+  auto grid = vtkUnstructuredGrid::SafeDownCast(data);
+  if (!grid) {
+    throw Failure("'" + path + "' does not hold an unstructured grid");
+  }
+  return grid;
+}
+
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
+{
+  requireReadable(path);
+  const std::string ext = extension(path);
+  vtkSmartPointer<vtkDataObject> data;
+  if (ext == ".stl")
+    data = runReader<vtkSTLReader>(path);
+  else if (ext == ".obj")
+    data = runReader<vtkOBJReader>(path);
+  else if (ext == ".ply")
+    data = runReader<vtkPLYReader>(path);
+  else if (ext == ".vtp")
+    data = runReader<vtkXMLPolyDataReader>(path);
+  else if (ext == ".off")
+    return readOFF(path);
+  else
+    throw Failure("unsupported surface format '" + ext + "' for '" + path +
+                  "' (expected .stl, .obj, .ply, .off or .vtp)");
+  auto surface = vtkPolyData::SafeDownCast(data);
+  if (!surface) {
+    throw Failure("'" + path + "' does not hold a surface");
+  }
+  return surface;
+}
+
+vtkSmartPointer<vtkDataObject> readXML(const std::string& path)
+{
+  requireReadable(path);
+  return runReader<vtkXMLGenericDataObjectReader>(path);
+}
+
+void write(vtkDataObject* data, const std::string& path)
+{
+  const std::string ext = extension(path);
+  const char* expected = nullptr;
+  if (vtkUnstructuredGrid::SafeDownCast(data))
+    expected = ".vtu";
+  else if (vtkImageData::SafeDownCast(data))
+    expected = ".vti";
+  else if (vtkPolyData::SafeDownCast(data))
+    expected = ".vtp";
+  if (ext == ".vtk") {
+    vtkNew<vtkDataSetWriter> writer;
+    writer->SetInputData(data);
+    writer->SetFileName(path.c_str());
+    writer->SetFileTypeToBinary();
+    if (!writer->Write()) {
+      throw Failure("cannot write '" + path + "'");
+    }
+    return;
+  }
+  if (ext == ".mesh" && vtkUnstructuredGrid::SafeDownCast(data)) {
+    try {
+      const mf::TetMesh mesh = mfvtk::toTetMesh(vtkUnstructuredGrid::SafeDownCast(data));
+      mf::MeditMesh medit;
+      medit.vertices = mesh.points;
+      medit.tetrahedra = mesh.tets;
+      mf::writeMedit(path, medit);
+    } catch (const mf::InputError& e) {
+      throw Failure(e.what());
+    }
+    return;
+  }
+  if (!expected || ext != expected) {
+    throw Failure("output '" + path + "' should have the extension " +
+                  std::string(expected ? expected : "?") + " (VTK XML) or .vtk");
+  }
+  vtkNew<vtkXMLDataObjectWriter> writer;
+  writer->SetInputData(data);
+  writer->SetFileName(path.c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (!writer->Write()) {
+    throw Failure("cannot write '" + path + "'");
+  }
+}
+} // namespace mfcli
