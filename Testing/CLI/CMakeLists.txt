@@ -1,0 +1,35 @@
+# Command-line tests: exit status and messages of `metricfields` subcommands.
+# mf_cli_test(<name> CODE <exit code> [STDOUT <regex>] [STDERR <regex>] [DEPENDS <test>...]
+#             ARGS <arguments...>)   (run in ${MF_CLI_WORK}; the data folder is ${MF_DATA})
+set(MF_CLI_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
+set(MF_DATA "${METRICFIELDS_DATA_DIR}")
+function(mf_cli_test name)
+  cmake_parse_arguments(T "" "CODE;STDOUT;STDERR" "ARGS;DEPENDS" ${ARGN})
+  string(REPLACE ";" "|" arguments "${T_ARGS}")
+  add_test(NAME cli.${name} COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:metricfields>"
+    "-DARGUMENTS=${arguments}" "-DCODE=${T_CODE}"
+    "-DSTDOUT_REGEX=${T_STDOUT}" "-DSTDERR_REGEX=${T_STDERR}" "-DWORKDIR=${MF_CLI_WORK}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+  if(T_DEPENDS)
+    list(TRANSFORM T_DEPENDS PREPEND "cli.")
+    set_tests_properties(cli.${name} PROPERTIES DEPENDS "${T_DEPENDS}")
+  endif()
+endfunction()
+
+mf_cli_test(help CODE 0 STDOUT "Commands:.*mesh" ARGS --help)
+mf_cli_test(unknown-command CODE 2 STDERR "unknown command 'frobnicate'" ARGS frobnicate)
+mf_cli_test(mesh.help CODE 0 STDOUT "--max-volume" ARGS mesh --help)
+mf_cli_test(mesh.box CODE 0 STDOUT "mesh: [0-9]+ points, [0-9]+ tets"
+  ARGS mesh --box 0 0 0 1 1 1 --max-volume 0.001 -o cube.vtu)
+mf_cli_test(mesh.surface CODE 0 STDOUT "tets"
+  ARGS mesh ${MF_DATA}/fandisk.off --max-volume 0.05 -o fandisk.vtu)
+mf_cli_test(mesh.flat-box CODE 1 STDERR "axis 2 has \\[1, 1\\]"
+  ARGS mesh --box 0 0 1 1 1 1 -o flat.vtu)
+mf_cli_test(mesh.missing-value CODE 2 STDERR "--box needs 6 values" ARGS mesh --box 0 0 -o x.vtu)
+mf_cli_test(mesh.missing-output CODE 2 STDERR "missing required option -o"
+  ARGS mesh --box 0 0 0 1 1 1)
+mf_cli_test(mesh.missing-file CODE 1 STDERR "cannot open 'nonexistent.stl'"
+  ARGS mesh nonexistent.stl -o x.vtu)
+mf_cli_test(mesh.wrong-extension CODE 1 STDERR "should have the extension .vtu"
+  ARGS mesh --box 0 0 0 1 1 1 --max-volume 0.1 -o x.vti)

@@ -1,0 +1,260 @@
+// Tetrahedralize and Medit reader: volumes, orientation, round trips and bad input.
+#include "vtkMFMeditReader.h"
+#include "vtkMFTetMeshConversion.h"
+#include "vtkMFTetrahedralize.h"
+
+#include "mfError.h"
+#include "mfFilterTesting.h"
+#include "mfMedit.h"
+#include "mfTetMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+const std::string dataDir = METRICFIELDS_DATA_DIR;
+
+double totalVolume(const mf::TetMesh& mesh)
+{
+  double v = 0.0;
+  for (int t = 0; t < mesh.numberOfTets(); ++t) {
+    v += mesh.volume(t);
+  }
+  return v;
+}
+} // namespace
+
+TEST(Tetrahedralize, BoxVolumeEqualsBoxVolume)
+{
+  vtkNew<vtkMFTetrahedralize> mesher;
+  mesher->SetBounds(-1.0, 2.0, 0.0, 0.5, 1.0, 3.0);
+  mesher->SetMaxVolume(0.01);
+  mesher->Update();
+  vtkUnstructuredGrid* grid = mesher->GetOutput();
+  ASSERT_GT(grid->GetNumberOfCells(), 300);
+  EXPECT_EQ(grid->GetPoints()->GetDataType(), VTK_DOUBLE);
+  const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+  for (int t = 0; t < mesh.numberOfTets(); ++t) {
+    EXPECT_EQ(mesh.inputOrientation[t], 1) << "tet " << t << " is negatively oriented";
+    EXPECT_LE(mesh.volume(t), 0.01 * (1.0 + 1e-12));
+  }
+  EXPECT_NEAR(totalVolume(mesh), 3.0 * 0.5 * 2.0, 1e-12);
+}
+
+TEST(Tetrahedralize, SurfaceOfSphere)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(16);
+  vtkNew<vtkMFTetrahedralize> mesher;
+  mesher->SetInputConnection(sphere->GetOutputPort());
+  mesher->SetMaxVolume(0.01);
+  mesher->Update();
+  const mf::TetMesh mesh = mfvtk::toTetMesh(mesher->GetOutput());
+  // The polyhedron inscribed in the unit sphere: a bit less than 4/3 pi.
+  const double v = totalVolume(mesh);
+  EXPECT_GT(v, 0.95 * 4.0 / 3.0 * M_PI);
+  EXPECT_LT(v, 4.0 / 3.0 * M_PI);
+}
+
+TEST(Tetrahedralize, RejectsBadParameters)
+{
+  vtkNew<vtkMFTetrahedralize> mesher;
+  mesher->SetBounds(0, 0, 0, 1, 0, 1);
+  auto r = mftest::update(mesher);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("axis 0 has [0, 0]")) << r.all();
+  EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
+
+  vtkNew<vtkMFTetrahedralize> absurd;
+  absurd->SetMaxVolume(1e-12);
+  r = mftest::update(absurd);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("refusing")) << r.all();
+
+  vtkNew<vtkMFTetrahedralize> lowQuality;
+  lowQuality->SetRadiusEdgeRatio(1.0);
+  r = mftest::update(lowQuality);
+  EXPECT_TRUE(r.mentions("RadiusEdgeRatio")) << r.all();
+
+  vtkNew<vtkMFTetrahedralize> open;
+  vtkNew<vtkPolyData> triangle;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(0, 1, 0);
+  triangle->SetPoints(pts);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType ids[3] = {0, 1, 2};
+  polys->InsertNextCell(3, ids);
+  triangle->SetPolys(polys);
+  open->SetInputData(triangle);
+  r = mftest::update(open);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("closed surface")) << r.all();
+}
+
+class MeditFiles : public ::testing::TestWithParam<const char*>
+{};
+
+TEST_P(MeditFiles, ReaderMatchesFileAndRoundTrips)
+{
+  const std::string path = dataDir + "/" + GetParam();
+  const mf::MeditMesh medit = mf::readMedit(path);
+  ASSERT_FALSE(medit.tetrahedra.empty());
+
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  ASSERT_EQ(grid->GetNumberOfPoints(), static_cast<vtkIdType>(medit.vertices.size()));
+  ASSERT_EQ(grid->GetNumberOfCells(), static_cast<vtkIdType>(medit.tetrahedra.size()));
+  ASSERT_NE(grid->GetCellData()->GetArray("MeditReference"), nullptr);
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); c += 97) {
+    EXPECT_EQ(grid->GetCellType(c), VTK_TETRA);
+    const vtkIdType* pts;
+    vtkIdType n;
+    grid->GetCellPoints(c, n, pts);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(pts[k], medit.tetrahedra[c][k]);
+    }
+  }
+
+  // Write and read back: identical coordinates (%.17g), connectivity and references.
+  const std::string copy = ::testing::TempDir() + "/roundtrip.mesh";
+  mf::writeMedit(copy, medit);
+  const mf::MeditMesh again = mf::readMedit(copy);
+  EXPECT_EQ(again.vertices, medit.vertices);
+  EXPECT_EQ(again.tetrahedra, medit.tetrahedra);
+  EXPECT_EQ(again.tetrahedronRefs, medit.tetrahedronRefs);
+  EXPECT_EQ(again.triangles, medit.triangles);
+  std::remove(copy.c_str());
+
+  // The kernel accepts every tet (both orientations) and keeps the volume.
+  const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+  EXPECT_GT(totalVolume(mesh), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Data,
+                         MeditFiles,
+                         ::testing::Values("cubeS.mesh",
+                                           "cubeM.mesh",
+                                           "sphere_r0.17.mesh",
+                                           "sphere_r0.12.mesh",
+                                           "octopus-low.mesh",
+                                           "bunny.mesh"));
+
+TEST(MeditReader, CubeVolumeIsOne)
+{
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((dataDir + "/cubeS.mesh").c_str());
+  reader->Update();
+  EXPECT_NEAR(totalVolume(mfvtk::toTetMesh(reader->GetOutput())), 1.0, 1e-12);
+}
+
+TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
+{
+  const std::string path = ::testing::TempDir() + "/bad.mesh";
+  {
+    std::ofstream out(path);
+    out << "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 0 0 0\n"
+           "Tetrahedra\n1\n1 2 3 4 0\nEnd\n";
+  }
+  try {
+    mf::readMedit(path);
+    FAIL() << "expected an error for an out-of-range vertex index";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":9:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside [1, 2]"), std::string::npos) << e.what();
+  }
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName(path.c_str());
+  auto r = mftest::update(reader);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("outside [1, 2]")) << r.all();
+  reader->SetFileName((path + ".missing").c_str());
+  r = mftest::update(reader);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("cannot open")) << r.all();
+  std::remove(path.c_str());
+}
+
+TEST(TetMeshConversion, MixedOrientationsAreNormalised)
+{
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(0, 1, 0);
+  pts->InsertNextPoint(0, 0, 1);
+  pts->InsertNextPoint(0, 0, -1);
+  grid->SetPoints(pts);
+  const vtkIdType positive[4] = {0, 1, 2, 3};
+  const vtkIdType negative[4] = {0, 1, 2, 4}; // below the plane z = 0: negative
+  grid->InsertNextCell(VTK_TETRA, 4, positive);
+  grid->InsertNextCell(VTK_TETRA, 4, negative);
+  const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+  EXPECT_EQ(mesh.inputOrientation[0], 1);
+  EXPECT_EQ(mesh.inputOrientation[1], -1);
+  EXPECT_NEAR(mesh.volume(0), 1.0 / 6.0, 1e-15);
+  EXPECT_NEAR(mesh.volume(1), 1.0 / 6.0, 1e-15);
+}
+
+TEST(TetMeshConversion, BadInputNamesTheCellOrPoint)
+{
+  auto expectError = [](vtkDataSet* data, const std::string& fragment) {
+    try {
+      mfvtk::toTetMesh(data);
+      ADD_FAILURE() << "expected an error containing '" << fragment << "'";
+    } catch (const mf::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  vtkNew<vtkUnstructuredGrid> empty;
+  expectError(empty, "empty");
+
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  pts->InsertNextPoint(0, 1, 0);
+  pts->InsertNextPoint(0, 0, 1);
+  pts->InsertNextPoint(1, 1, 0); // coplanar with 0, 1, 2
+  grid->SetPoints(pts);
+  const vtkIdType tet[4] = {0, 1, 2, 3};
+  const vtkIdType flat[4] = {0, 1, 2, 4};
+  const vtkIdType tri[3] = {0, 1, 2};
+  grid->InsertNextCell(VTK_TETRA, 4, tet);
+  grid->InsertNextCell(VTK_TETRA, 4, flat);
+  expectError(grid, "cell 1");
+  expectError(grid, "volume is exactly zero");
+
+  vtkNew<vtkUnstructuredGrid> mixed;
+  mixed->SetPoints(pts);
+  mixed->InsertNextCell(VTK_TETRA, 4, tet);
+  mixed->InsertNextCell(VTK_TRIANGLE, 3, tri);
+  expectError(mixed, "cell 1 is a vtkTriangle");
+
+  vtkNew<vtkUnstructuredGrid> nan;
+  vtkNew<vtkPoints> nanPts;
+  nanPts->DeepCopy(pts);
+  nanPts->SetPoint(3, 0, 0, std::nan(""));
+  nan->SetPoints(nanPts);
+  nan->InsertNextCell(VTK_TETRA, 4, tet);
+  expectError(nan, "point 3 has a non-finite coordinate");
+}
