@@ -1,0 +1,452 @@
+// Tests of mfTransport: the step rule, the adaptive subdivision and its composition order, checked
+// against exact oracles (flat metrics, where R_qp = Q(p)^T Q(q) for every path, and the thesis's
+// layered metric, whose transports are rotations about y with closed-form angles).
+#include "mfConnection.h"
+#include "mfTransport.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+namespace {
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+double rotationDistance(const Matrix3d& a, const Matrix3d& b)
+{
+  return (a - b).norm();
+}
+
+// ---- Flat metrics: A = sqrt(J^T J) of a smooth map phi, R = Q^T with J = Q S ------------------
+
+/// A map phi with its Jacobian J and the derivatives dJ/dx_m.
+struct MapJet
+{
+  Matrix3d J;
+  std::array<Matrix3d, 3> dJ;
+};
+
+/// The flat metric of a map: S = sqrt(J^T J), its exact derivatives, the polar rotation Q, and W
+/// from the 9x9 connection system with the analytic curl of S.
+struct FlatMetric
+{
+  std::function<MapJet(const Vector3d&)> jet;
+
+  /// S, dS/dx_m (exact: S dS + dS S = d(J^T J), solved in S's eigenbasis) and Q = J S^-1.
+  void evaluate(const Vector3d& x, Matrix3d& S, std::array<Matrix3d, 3>& dS, Matrix3d& Q) const
+  {
+    const MapJet j = jet(x);
+    const Matrix3d M = j.J.transpose() * j.J;
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> es(M);
+    const Vector3d sq = es.eigenvalues().cwiseSqrt();
+    const Matrix3d V = es.eigenvectors();
+    S = V * sq.asDiagonal() * V.transpose();
+    Q = j.J * V * sq.cwiseInverse().asDiagonal() * V.transpose();
+    for (int m = 0; m < 3; ++m) {
+      const Matrix3d dM = j.dJ[m].transpose() * j.J + j.J.transpose() * j.dJ[m];
+      Matrix3d X = V.transpose() * dM * V;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          X(r, c) /= sq[r] + sq[c];
+      dS[m] = V * X * V.transpose();
+    }
+  }
+  Matrix3d W(const Vector3d& x) const
+  {
+    Matrix3d S, Q;
+    std::array<Matrix3d, 3> dS;
+    evaluate(x, S, dS, Q);
+    return mf::solveConnection(S, mf::curlFromDerivatives(dS));
+  }
+  Matrix3d Q(const Vector3d& x) const
+  {
+    Matrix3d S, Q;
+    std::array<Matrix3d, 3> dS;
+    evaluate(x, S, dS, Q);
+    return Q;
+  }
+  Matrix3d S(const Vector3d& x) const
+  {
+    Matrix3d S, Q;
+    std::array<Matrix3d, 3> dS;
+    evaluate(x, S, dS, Q);
+    return S;
+  }
+  /// The exact transport of a flat metric: R_qp = Q(p)^T Q(q).
+  Matrix3d exact(const Vector3d& q, const Vector3d& p) const { return Q(p).transpose() * Q(q); }
+};
+
+/// phi(x) = P (x - c) / |x - c|^2, an inversion composed with the reflection P = diag(-1, 1, 1):
+/// conformal and orientation preserving, S = I / |x - c|^2, Q = P (I - 2 n n^T).
+FlatMetric moebiusMetric()
+{
+  FlatMetric f;
+  f.jet = [](const Vector3d& x) {
+    const Vector3d c(-0.9, -0.6, -0.8);
+    const Matrix3d P = Vector3d(-1.0, 1.0, 1.0).asDiagonal();
+    const Vector3d y = x - c;
+    const double r2 = y.squaredNorm();
+    MapJet j;
+    // d/dx_k (y_i / r2) = delta_ik / r2 - 2 y_i y_k / r2^2
+    j.J = P * (Matrix3d::Identity() / r2 - 2.0 * y * y.transpose() / (r2 * r2));
+    for (int m = 0; m < 3; ++m) {
+      Matrix3d d;
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) {
+          const double dik = i == k ? 1.0 : 0.0, dim = i == m ? 1.0 : 0.0, dkm = k == m ? 1.0 : 0.0;
+          d(i, k) = -2.0 * dik * y[m] / (r2 * r2) - 2.0 * (dim * y[k] + y[i] * dkm) / (r2 * r2) +
+                    8.0 * y[i] * y[k] * y[m] / (r2 * r2 * r2);
+        }
+      j.dJ[m] = P * d;
+    }
+    return j;
+  };
+  return f;
+}
+
+/// A non-conformal map with a genuinely varying polar rotation:
+/// phi = (x + 0.3 sin 2y, y + 0.2 z^2 + 0.1 x, z + 0.25 x y + 0.2 sin x); det J > 0 on [0, 1]^3.
+FlatMetric shearMetric()
+{
+  FlatMetric f;
+  f.jet = [](const Vector3d& p) {
+    const double x = p.x(), y = p.y(), z = p.z();
+    MapJet j;
+    j.J << 1.0, 0.6 * std::cos(2 * y), 0.0, //
+      0.1, 1.0, 0.4 * z,                    //
+      0.25 * y + 0.2 * std::cos(x), 0.25 * x, 1.0;
+    j.dJ[0] << 0, 0, 0, 0, 0, 0, -0.2 * std::sin(x), 0.25, 0;
+    j.dJ[1] << 0, -1.2 * std::sin(2 * y), 0, 0, 0, 0, 0.25, 0, 0;
+    j.dJ[2] << 0, 0, 0, 0, 0, 0.4, 0, 0, 0;
+    return j;
+  };
+  return f;
+}
+
+mf::TransportSettings withEpsilon(double eps)
+{
+  mf::TransportSettings s;
+  s.epsilon = eps;
+  return s;
+}
+
+Vector3d randomPoint(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return Vector3d(u(rng), u(rng), u(rng));
+}
+
+// ---- The step rule ----------------------------------------------------------------------------
+
+TEST(Transport, RotationExpIsRodrigues)
+{
+  std::mt19937 rng(1);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const double scale = std::pow(10.0, -8 + 0.05 * i); // from 1e-8 to 1e2 radians
+    const Vector3d w = scale * Vector3d(n(rng), n(rng), n(rng));
+    const Matrix3d R = mf::rotationExp(w);
+    const Matrix3d ref = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+    EXPECT_LT(rotationDistance(R, ref), 4e-15 * (1.0 + w.norm())) << "w = " << w.transpose();
+    EXPECT_LT((R.transpose() * R - Matrix3d::Identity()).norm(), 1e-14);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
+    // exp(-w) is the transpose, exactly: this is what makes R_pq = R_qp^T hold to round-off.
+    EXPECT_EQ(mf::rotationExp(-w), R.transpose());
+  }
+  EXPECT_EQ(mf::rotationExp(Vector3d::Zero()), Matrix3d::Identity());
+  // Around the series threshold |w| = 1e-3 both branches agree to round-off.
+  const Vector3d axis = Vector3d(1, 2, -2) / 3.0;
+  for (double t : {1e-3 * (1 - 1e-12), 1e-3 * (1 + 1e-12)}) {
+    EXPECT_LT(
+      rotationDistance(mf::rotationExp(t * axis), Eigen::AngleAxisd(t, axis).toRotationMatrix()),
+      3e-16);
+  }
+}
+
+TEST(Transport, QuaternionRoundTrip)
+{
+  std::mt19937 rng(2);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const Vector3d w = 3.0 * Vector3d(n(rng), n(rng), n(rng));
+    const Matrix3d R = mf::rotationExp(w);
+    const Eigen::Vector4d q = mf::quaternionFromRotation(R);
+    EXPECT_NEAR(q.norm(), 1.0, 1e-15);
+    EXPECT_GE(q[0], 0.0);
+    EXPECT_LT(rotationDistance(mf::rotationFromQuaternion(q), R), 2e-15);
+    // (w, x, y, z) = (cos(t/2), sin(t/2) axis): the vector part is along the rotation axis.
+    const double t = w.norm();
+    if (std::abs(std::fmod(t, 2 * M_PI) - M_PI) > 1e-3) {
+      const Vector3d v = q.tail<3>();
+      EXPECT_LT(v.cross(w).norm(), 1e-12 * w.norm());
+    }
+  }
+}
+
+TEST(Transport, ConstantWIsExactInOneStep)
+{
+  // With W constant, every w = W^T d points the same way: the step rule is exact, composites
+  // agree with the single step and the first subdivision is accepted.
+  Matrix3d W;
+  W << 0.3, -1.2, 0.5, 2.0, 0.1, -0.7, -0.4, 0.9, 1.1;
+  const Vector3d a(0.1, 0.2, 0.3), b(0.9, -0.4, 1.3);
+  mf::TransportStats stats;
+  const Matrix3d R =
+    mf::transportStraight([&](const Vector3d&) { return W; }, a, b, withEpsilon(1e-14), &stats);
+  EXPECT_LT(rotationDistance(R, mf::rotationExp(W.transpose() * (b - a))), 1e-14);
+  EXPECT_EQ(stats.evaluations, 3);
+  EXPECT_EQ(stats.steps, 1);
+  EXPECT_EQ(stats.deepest, 1);
+  EXPECT_EQ(stats.depthCapHits, 0);
+  // a == b: identity, no evaluation.
+  mf::TransportStats none;
+  EXPECT_EQ(mf::transportStraight([&](const Vector3d&) { return W; }, a, a, {}, &none),
+            Matrix3d::Identity());
+  EXPECT_EQ(none.evaluations, 0);
+}
+
+TEST(Transport, AnalyticConnectionOfFlatMapsMatchesPolarRotation)
+{
+  // Sanity check of the oracle the later tests rely on: the W the 9x9 system gives for
+  // A = sqrt(J^T J) is the connection of R = Q^T: dR R^T = [W^T dx]_x, i.e. for every direction
+  // u, d_u(Q^T) Q = [W^T u]_x. Checked with a 4th-order central difference of Q.
+  for (const FlatMetric& f : {moebiusMetric(), shearMetric()}) {
+    std::mt19937 rng(3);
+    for (int i = 0; i < 20; ++i) {
+      const Vector3d x = randomPoint(rng);
+      const Matrix3d W = f.W(x);
+      for (int m = 0; m < 3; ++m) {
+        const double h = 1e-3;
+        const Vector3d e = Vector3d::Unit(m);
+        const Matrix3d dQ =
+          (-f.Q(x + 2 * h * e) + 8 * f.Q(x + h * e) - 8 * f.Q(x - h * e) + f.Q(x - 2 * h * e)) /
+          (12 * h);
+        const Matrix3d omega = dQ.transpose() * f.Q(x);
+        EXPECT_LT((omega - mf::crossMatrix(W.row(m).transpose())).norm(), 1e-9);
+      }
+    }
+  }
+}
+
+TEST(Transport, FlatMetricsMatchExactTransportWithinSqrtEps)
+{
+  // Error bound from the acceptance test: a step of length l is accepted when the difference
+  // between one step and two half steps is below sqrt(eps) l; with a third-order local error the
+  // composite's own error is a third of that difference, so the accumulated error over a path of
+  // length L is about sqrt(eps) L / 3. The test allows sqrt(eps) L (threefold slack).
+  for (const FlatMetric& f : {moebiusMetric(), shearMetric()}) {
+    std::mt19937 rng(4);
+    auto W = [&](const Vector3d& x) { return f.W(x); };
+    for (double eps : {1e-4, 1e-6, 1e-8, 1e-10}) {
+      for (int i = 0; i < 30; ++i) {
+        const Vector3d q = randomPoint(rng), p = randomPoint(rng);
+        mf::TransportStats stats;
+        const Matrix3d R = mf::transportStraight(W, q, p, withEpsilon(eps), &stats);
+        const double err = rotationDistance(R, f.exact(q, p));
+        EXPECT_LT(err, std::sqrt(eps) * (p - q).norm()) << "eps " << eps;
+        EXPECT_EQ(stats.depthCapHits, 0);
+        EXPECT_LT((R.transpose() * R - Matrix3d::Identity()).norm(), 1e-13);
+      }
+    }
+  }
+}
+
+TEST(Transport, ErrorScalesLikeSqrtEps)
+{
+  // Mean error over a fixed set of segments against eps over eight decades: the least-squares
+  // slope of log(error) against log(eps) is 1/2 (MATH.md section 3).
+  const FlatMetric f = moebiusMetric();
+  auto W = [&](const Vector3d& x) { return f.W(x); };
+  std::mt19937 rng(5);
+  std::vector<std::pair<Vector3d, Vector3d>> segments;
+  for (int i = 0; i < 40; ++i)
+    segments.emplace_back(randomPoint(rng), randomPoint(rng));
+  std::vector<double> le, lerr;
+  for (int k = 0; k <= 16; ++k) {
+    const double eps = std::pow(10.0, -4.0 - 0.5 * k);
+    double sum = 0.0;
+    for (const auto& s : segments)
+      sum += rotationDistance(mf::transportStraight(W, s.first, s.second, withEpsilon(eps)),
+                              f.exact(s.first, s.second));
+    le.push_back(std::log(eps));
+    lerr.push_back(std::log(sum / segments.size()));
+  }
+  const int n = static_cast<int>(le.size());
+  double mx = 0, my = 0;
+  for (int i = 0; i < n; ++i) {
+    mx += le[i] / n;
+    my += lerr[i] / n;
+  }
+  double sxy = 0, sxx = 0;
+  for (int i = 0; i < n; ++i) {
+    sxy += (le[i] - mx) * (lerr[i] - my);
+    sxx += (le[i] - mx) * (le[i] - mx);
+  }
+  const double slope = sxy / sxx;
+  EXPECT_NEAR(slope, 0.5, 0.1);
+  // and the constant C in error ~ C sqrt(eps) stays within a narrow band (measured 0.107 to 0.130
+  // for these segments; the bound above predicts at most 1/3 times the mean length, about 0.2)
+  for (int i = 0; i < n; ++i) {
+    const double C = std::exp(lerr[i] - 0.5 * le[i]);
+    EXPECT_GT(C, 0.05);
+    EXPECT_LT(C, 0.25);
+  }
+}
+
+TEST(Transport, PathIndependenceAndHolonomyOfFlatMetrics)
+{
+  const double eps = 1e-10;
+  for (const FlatMetric& f : {moebiusMetric(), shearMetric()}) {
+    auto W = [&](const Vector3d& x) { return f.W(x); };
+    std::mt19937 rng(6);
+    for (int i = 0; i < 30; ++i) {
+      const Vector3d q = randomPoint(rng), m = randomPoint(rng), p = randomPoint(rng);
+      const Matrix3d direct = mf::transportStraight(W, q, p, withEpsilon(eps));
+      const Matrix3d viaM =
+        mf::transportPolyline(W, std::vector<Vector3d>{q, m, p}, withEpsilon(eps));
+      const double length = (m - q).norm() + (p - m).norm() + (p - q).norm();
+      EXPECT_LT(rotationDistance(direct, viaM), std::sqrt(eps) * length);
+      // loop q -> m -> p -> q
+      const Matrix3d loop =
+        mf::transportPolyline(W, std::vector<Vector3d>{q, m, p, q}, withEpsilon(eps));
+      EXPECT_LT(rotationDistance(loop, Matrix3d::Identity()), std::sqrt(eps) * length);
+    }
+  }
+}
+
+TEST(Transport, CompositionOrderMatters)
+{
+  // The same points, composed in the thesis's order R_01 R_12 (earlier on the left), do not
+  // give the flat transport: a regression guard for the composition order itself.
+  const FlatMetric f = shearMetric();
+  auto W = [&](const Vector3d& x) { return f.W(x); };
+  const Vector3d q(0.1, 0.1, 0.1), m(0.9, 0.2, 0.5), p(0.3, 0.9, 0.9);
+  const Matrix3d Rqm = mf::transportStraight(W, q, m, withEpsilon(1e-12));
+  const Matrix3d Rmp = mf::transportStraight(W, m, p, withEpsilon(1e-12));
+  const Matrix3d exact = f.exact(q, p);
+  EXPECT_LT(rotationDistance(Rmp * Rqm, exact), 1e-5);
+  EXPECT_GT(rotationDistance(Rqm * Rmp, exact), 1e-2);
+}
+
+TEST(Transport, ReverseIsTranspose)
+{
+  const FlatMetric f = shearMetric();
+  auto W = [&](const Vector3d& x) { return f.W(x); };
+  std::mt19937 rng(7);
+  for (double eps : {1e-4, 1e-8}) {
+    for (int i = 0; i < 50; ++i) {
+      const Vector3d q = randomPoint(rng), p = randomPoint(rng);
+      mf::TransportStats sqp, spq;
+      const Matrix3d Rqp = mf::transportStraight(W, q, p, withEpsilon(eps), &sqp);
+      const Matrix3d Rpq = mf::transportStraight(W, p, q, withEpsilon(eps), &spq);
+      EXPECT_LT(rotationDistance(Rpq, Rqp.transpose()), 1e-14);
+      // the subdivision is mirror-symmetric: the same number of W evaluations either way
+      EXPECT_EQ(sqp.evaluations, spq.evaluations);
+    }
+  }
+}
+
+// ---- The thesis's 2D-analogue metric (MATH.md sections 2, 3, 7) -------------------------------
+
+struct Layers2D
+{
+  double k = 10.0;
+  double h(double z) const
+  {
+    return z <= 1.0 / 3 ? 1.0 : z >= 2.0 / 3 ? k : 3 * z * (k - 1) - k + 2;
+  }
+  double dh(double z) const { return z <= 1.0 / 3 || z >= 2.0 / 3 ? 0.0 : 3 * (k - 1); }
+  /// W from the 9x9 system with the analytic curl of A = diag(h, 1, h).
+  Matrix3d W(const Vector3d& x) const
+  {
+    const Matrix3d A = Vector3d(h(x.z()), 1.0, h(x.z())).asDiagonal();
+    std::array<Matrix3d, 3> dA = {Matrix3d::Zero(),
+                                  Matrix3d::Zero(),
+                                  Matrix3d(Vector3d(dh(x.z()), 0.0, dh(x.z())).asDiagonal())};
+    return mf::solveConnection(A, mf::curlFromDerivatives(dA));
+  }
+};
+
+Matrix3d rotationAboutY(double angle)
+{
+  return Eigen::AngleAxisd(angle, Vector3d::UnitY()).toRotationMatrix();
+}
+
+TEST(Transport, Layers2DRotatesAboutYByMinusHPrimeOverH)
+{
+  const Layers2D m;
+  auto W = [&](const Vector3d& x) { return m.W(x); };
+  const mf::TransportSettings s = withEpsilon(1e-10);
+  for (double z : {0.2, 0.34, 0.5, 0.6, 0.66, 0.8}) {
+    // along x: W^T e_x = (0, -h'/h, 0), constant along the line, so the step rule is exact
+    const Vector3d a(0.1, 0.3, z), b(0.85, 0.3, z);
+    const Matrix3d R = mf::transportStraight(W, a, b, s);
+    const double angle = -m.dh(z) / m.h(z) * (b.x() - a.x());
+    EXPECT_LT(rotationDistance(R, rotationAboutY(angle)), 1e-13) << "z " << z;
+    // along y and along z (inside one layer or across all three): the identity
+    EXPECT_LT(
+      rotationDistance(mf::transportStraight(W, a, Vector3d(0.1, 0.9, z), s), Matrix3d::Identity()),
+      1e-14);
+  }
+  EXPECT_LT(rotationDistance(
+              mf::transportStraight(W, Vector3d(0.4, 0.5, 0.05), Vector3d(0.4, 0.5, 0.95), s),
+              Matrix3d::Identity()),
+            1e-14);
+  // A 45-degree segment in the middle layer (x and z both advance): the rotation is still about y
+  // (every w = W^T d is), with angle -int h'/h dx = -(dx/dz) ln(h(z1)/h(z0)).
+  for (double eps : {1e-6, 1e-8, 1e-10}) {
+    const Vector3d a(0.2, 0.5, 0.35), b(0.45, 0.7, 0.62);
+    const Matrix3d R = mf::transportStraight(W, a, b, withEpsilon(eps));
+    const double angle = -(b.x() - a.x()) / (b.z() - a.z()) * std::log(m.h(b.z()) / m.h(a.z()));
+    EXPECT_LT(rotationDistance(R, rotationAboutY(angle)), std::sqrt(eps) * (b - a).norm());
+    EXPECT_LT(std::abs(R(0, 1)) + std::abs(R(1, 0)) + std::abs(R(1, 2)) + std::abs(R(2, 1)), 1e-15);
+  }
+}
+
+// ---- Robustness: discontinuous and non-finite W ----------------------------------------------
+
+TEST(Transport, DiscontinuousWHitsTheDepthCapAndReportsIt)
+{
+  // Across z = 1/3 the analytic W of the layers jumps by 27: a step containing the jump has an
+  // error proportional to its length, so the relative test never passes and subdivision stops
+  // at the cap. That is why the mesh transport integrates each tet's piece separately (W is
+  // smooth inside a tet). The result is still accurate: only the sub-step holding the jump
+  // (length 2^-maxDepth of the segment) is off.
+  const Layers2D m;
+  auto W = [&](const Vector3d& x) { return m.W(x); };
+  mf::TransportSettings s = withEpsilon(1e-8);
+  s.maxDepth = 12;
+  const Vector3d a(0.2, 0.5, 0.1), b(0.5, 0.5, 0.5);
+  mf::TransportStats stats;
+  const Matrix3d R = mf::transportStraight(W, a, b, s, &stats);
+  EXPECT_GT(stats.depthCapHits, 0);
+  EXPECT_EQ(stats.deepest, 12);
+  EXPECT_EQ(stats.nonFinite, 0);
+  const double angle = -(b.x() - a.x()) / (b.z() - a.z()) * std::log(m.h(b.z()) / m.h(1.0 / 3));
+  EXPECT_LT(rotationDistance(R, rotationAboutY(angle)), 27.0 * (b - a).norm() / 4096);
+}
+
+TEST(Transport, NonFiniteWStopsImmediately)
+{
+  mf::TransportStats stats;
+  const Matrix3d R = mf::transportStraight(
+    [](const Vector3d& x) {
+      return x.x() > 0.5 ? Matrix3d::Constant(std::nan("")) : Matrix3d::Zero();
+    },
+    Vector3d(0, 0, 0),
+    Vector3d(1, 0, 0),
+    {},
+    &stats);
+  EXPECT_FALSE(R.allFinite());
+  EXPECT_EQ(stats.nonFinite, 1);
+  EXPECT_LE(stats.evaluations, 3); // no refinement of NaN
+}
+} // namespace
