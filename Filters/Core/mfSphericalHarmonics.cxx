@@ -1,0 +1,830 @@
+#include "mfSphericalHarmonics.h"
+
+#include "mfError.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace mf {
+namespace {
+constexpr double Pi = 3.14159265358979323846;
+
+void requireFinite(const SH9& q, const char* what)
+{
+  if (!q.allFinite()) {
+    std::ostringstream msg;
+    msg << what << ": the 9-vector has a non-finite component (" << q.transpose() << ")";
+    throw InputError(msg.str());
+  }
+}
+
+// ---- Euler phases ----------------------------------------------------------------------------
+// cos/sin(m a) for m = 1..4 from e^{ia} = (c, s) by complex multiplication (no trigonometry).
+inline void powers(double c, double s, double* C, double* S)
+{
+  C[0] = c;
+  S[0] = s;
+  C[1] = c * c - s * s;
+  S[1] = 2 * c * s;
+  C[2] = C[1] * c - S[1] * s;
+  S[2] = C[1] * s + S[1] * c;
+  C[3] = C[1] * C[1] - S[1] * S[1];
+  S[3] = 2 * C[1] * S[1];
+}
+
+// ZYZ angles of R(q) = R_z(alpha) R_y(beta) R_z(gamma) as unit complex numbers, trig-free
+// (SH-FACTS s3): rho1 = |w + iz| = cos(beta/2), rho2 = |y - ix| = sin(beta/2),
+// u = e^{i(alpha+gamma)/2}, v = e^{i(alpha-gamma)/2}. When rho1 or rho2 vanishes (beta = pi or 0)
+// only alpha - gamma or alpha + gamma is determined and the missing phase is set to 1, which is
+// exactly the gimbal-lock freedom, so D stays exact there.
+inline void eulerPhases(const Eigen::Quaterniond& q, double C[3][4], double S[3][4])
+{
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double r1sq = w * w + z * z;
+  const double r2sq = x * x + y * y;
+  const double nsq = r1sq + r2sq;
+  if (!(nsq > 0 && nsq < std::numeric_limits<double>::infinity())) {
+    std::ostringstream msg;
+    msg << "Wigner matrix: the quaternion (" << w << ", " << x << ", " << y << ", " << z
+        << ") is zero or not finite";
+    throw InputError(msg.str());
+  }
+  const double r1 = std::sqrt(r1sq);
+  const double r2 = std::sqrt(r2sq);
+  double ur = 1, ui = 0, vr = 1, vi = 0;
+  if (r1 > 0) {
+    const double inv = 1 / r1;
+    ur = w * inv;
+    ui = z * inv;
+  }
+  if (r2 > 0) {
+    const double inv = 1 / r2;
+    vr = y * inv;
+    vi = -x * inv;
+  }
+  // e^{i alpha} = u v, e^{i gamma} = u conj(v), e^{i beta} = (rho1 + i rho2)^2 / |.|^2.
+  const double inv = 1 / nsq;
+  powers(ur * vr - ui * vi, ur * vi + ui * vr, C[0], S[0]);
+  powers((r1sq - r2sq) * inv, 2 * r1 * r2 * inv, C[1], S[1]);
+  powers(ur * vr + ui * vi, ui * vr - ur * vi, C[2], S[2]);
+}
+
+// ---- the sparse factors ------------------------------------------------------------------------
+// Dz(a): e_0 fixed, (Dz v)_{+m} = cos(ma) v_{+m} - sin(ma) v_{-m}, (Dz v)_{-m} = sin(ma) v_{+m} +
+// cos(ma) v_{-m} (= expm(a L_z) with (L_z)_{-m,+m} = m).
+inline void dz(const double* C, const double* S, const double* in, double* out)
+{
+  out[4] = in[4];
+  for (int m = 1; m <= 4; ++m) {
+    const double p = in[4 + m], n = in[4 - m];
+    out[4 + m] = C[m - 1] * p - S[m - 1] * n;
+    out[4 - m] = S[m - 1] * p + C[m - 1] * n;
+  }
+}
+
+// Dz(-a) = Dz(a)^T.
+inline void dzT(const double* C, const double* S, const double* in, double* out)
+{
+  out[4] = in[4];
+  for (int m = 1; m <= 4; ++m) {
+    const double p = in[4 + m], n = in[4 - m];
+    out[4 + m] = C[m - 1] * p + S[m - 1] * n;
+    out[4 - m] = -S[m - 1] * p + C[m - 1] * n;
+  }
+}
+
+// X = D(R_x(+pi/2)), the 21 entries of SH-FACTS s3 (row m, col m') at [m + 4][m' + 4]. It
+// decouples into blocks {0,2}<-{5,7}, {5,7}<-{0,2}, {1,3}<-{1,3}, {4,6,8}<-{4,6,8}. Literal
+// constants (not std::sqrt) so that they are constant-initialised before any static table.
+constexpr double S2_4 = 0.353553390593273762200422181052;  // sqrt(2)/4
+constexpr double S14_4 = 0.93541434669348534639593718308;  // sqrt(14)/4
+constexpr double S7_4 = 0.66143782776614764762540393841;   // sqrt(7)/4
+constexpr double S5_4 = 0.559016994374947424102293417182;  // sqrt(5)/4
+constexpr double S35_8 = 0.739509972887452005320916036445; // sqrt(35)/8
+
+inline void xMul(const double* v, double* o)
+{
+  o[0] = S14_4 * v[5] - S2_4 * v[7];
+  o[2] = S2_4 * v[5] + S14_4 * v[7];
+  o[5] = -S14_4 * v[0] - S2_4 * v[2];
+  o[7] = S2_4 * v[0] - S14_4 * v[2];
+  o[1] = -0.75 * v[1] + S7_4 * v[3];
+  o[3] = S7_4 * v[1] + 0.75 * v[3];
+  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
+  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
+  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
+}
+
+inline void xTMul(const double* v, double* o)
+{
+  o[5] = S14_4 * v[0] + S2_4 * v[2];
+  o[7] = -S2_4 * v[0] + S14_4 * v[2];
+  o[0] = -S14_4 * v[5] + S2_4 * v[7];
+  o[2] = -S2_4 * v[5] - S14_4 * v[7];
+  // The {1,3} and {4,6,8} blocks are symmetric.
+  o[1] = -0.75 * v[1] + S7_4 * v[3];
+  o[3] = S7_4 * v[1] + 0.75 * v[3];
+  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
+  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
+  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
+}
+
+constexpr double XrefA = 0.763762615825973334431341198954; // sqrt(7/12), coefficient of e_0
+constexpr double XrefB = 0.645497224367902814196544233297; // sqrt(5/12), coefficient of e_+4
+
+// D(R) x_ref from phases: Dz(gamma) x_ref = a e_0 + b (cos 4g e_+4 + sin 4g e_-4).
+inline void frameFromPhases(const double C[3][4], const double S[3][4], double* out)
+{
+  double a[9] = {XrefB * S[2][3], 0, 0, 0, XrefA, 0, 0, 0, XrefB * C[2][3]};
+  double b[9];
+  xMul(a, b);
+  dz(C[1], S[1], b, a);
+  xTMul(a, b);
+  dz(C[0], S[0], b, out);
+}
+
+// ---- generators ------------------------------------------------------------------------------
+struct Pair
+{
+  int r, c;
+  double v; // L[r][c] = v, L[c][r] = -v
+};
+constexpr double R2 = 1.41421356237309504880168872421;   // sqrt(2)
+constexpr double R72 = 1.87082869338697069279187436616;  // sqrt(7/2)
+constexpr double R3_2 = 2.12132034355964257320253308631; // 3/sqrt(2)
+constexpr double R10 = 3.16227766016837933199889354443;  // sqrt(10)
+constexpr Pair LxPairs[7] = {{0, 7, -R2},
+                             {1, 6, -R72},
+                             {1, 8, -R2},
+                             {2, 5, -R3_2},
+                             {2, 7, -R72},
+                             {3, 4, -R10},
+                             {3, 6, -R3_2}};
+constexpr Pair LyPairs[7] =
+  {{0, 1, R2}, {1, 2, R72}, {2, 3, R3_2}, {4, 5, -R10}, {5, 6, -R3_2}, {6, 7, -R72}, {7, 8, -R2}};
+constexpr Pair LzPairs[4] = {{0, 8, 4}, {1, 7, 3}, {2, 6, 2}, {3, 5, 1}};
+
+template<int N>
+inline SH9 applyPairs(const Pair (&pairs)[N], const SH9& v)
+{
+  SH9 out = SH9::Zero();
+  for (int k = 0; k < N; ++k) {
+    out[pairs[k].r] += pairs[k].v * v[pairs[k].c];
+    out[pairs[k].c] -= pairs[k].v * v[pairs[k].r];
+  }
+  return out;
+}
+
+// ---- quaternion update -----------------------------------------------------------------------
+inline Eigen::Quaterniond normalized(const Eigen::Quaterniond& q)
+{
+  const double n = std::sqrt(q.coeffs().squaredNorm());
+  return Eigen::Quaterniond(q.coeffs() / n);
+}
+
+// ---- seeds -----------------------------------------------------------------------------------
+struct SeedTable
+{
+  std::array<Eigen::Quaterniond, 93> rotations;
+  Eigen::Matrix<double, 9, 93> sh; // column k = D(seed k) x_ref
+  SeedTable()
+  {
+    const double t = std::sqrt(2.0) - 1; // tan(pi/8): the O fundamental zone |r|_inf <= t ...
+    int k = 0;
+    for (int i = -2; i <= 2; ++i)
+      for (int j = -2; j <= 2; ++j)
+        for (int l = -2; l <= 2; ++l) {
+          if (std::abs(i) + std::abs(j) + std::abs(l) > 4) // ... cut by |r|_1 <= 1
+            continue;
+          const Eigen::Vector3d r(i * t / 2, j * t / 2, l * t / 2);
+          const double n = std::sqrt(1 + r.squaredNorm());
+          rotations[k] = Eigen::Quaterniond(1 / n, r.x() / n, r.y() / n, r.z() / n);
+          sh.col(k) = mf::frameSH(rotations[k]);
+          ++k;
+        }
+  }
+};
+
+const SeedTable& seedTable()
+{
+  static const SeedTable table;
+  return table;
+}
+
+// ---- Newton ----------------------------------------------------------------------------------
+// Per-input constants. g_k = q.(L_k y) = -(L_k q).y and
+// H_kl = -1/2[(L_k q).(L_l y) + (L_l q).(L_k y)] = 1/2 (L_l L_k q + L_k L_l q).y,
+// so one 9x9 product J y gives g (rows 0-2) and H (rows 3-8: 00, 11, 22, 01, 02, 12) at any R.
+struct ProjectionProblem
+{
+  SH9 q;
+  double qnorm;
+  Eigen::Matrix<double, 9, 9, Eigen::RowMajor> J;
+
+  explicit ProjectionProblem(const SH9& input) : q(input), qnorm(input.norm())
+  {
+    SH9 Lq[3];
+    for (int k = 0; k < 3; ++k)
+      Lq[k] = applyGenerator(k, q);
+    SH9 LLq[3][3]; // LLq[l][k] = L_l L_k q
+    for (int l = 0; l < 3; ++l)
+      for (int k = 0; k < 3; ++k)
+        LLq[l][k] = applyGenerator(l, Lq[k]);
+    for (int k = 0; k < 3; ++k)
+      J.row(k) = -Lq[k].transpose();
+    const int kk[6] = {0, 1, 2, 0, 0, 1};
+    const int ll[6] = {0, 1, 2, 1, 2, 2};
+    for (int r = 0; r < 6; ++r)
+      J.row(3 + r) = 0.5 * (LLq[ll[r]][kk[r]] + LLq[kk[r]][ll[r]]).transpose();
+  }
+};
+
+struct NewtonResult
+{
+  Eigen::Quaterniond rotation;
+  SH9 y;
+  double F;
+  double gnorm;
+  int iterations;
+  bool startConcave; // the first Hessian was negative definite with margin
+};
+
+// LDL^T of a symmetric 3x3 matrix; false unless every pivot is positive (i.e. A is positive
+// definite). Solves A x = b when it succeeds.
+inline bool ldltSolve(const Eigen::Matrix3d& A, const Eigen::Vector3d& b, Eigen::Vector3d* x)
+{
+  const double d0 = A(0, 0);
+  if (!(d0 > 0))
+    return false;
+  const double l10 = A(1, 0) / d0, l20 = A(2, 0) / d0;
+  const double d1 = A(1, 1) - l10 * l10 * d0;
+  if (!(d1 > 0))
+    return false;
+  const double l21 = (A(2, 1) - l20 * l10 * d0) / d1;
+  const double d2 = A(2, 2) - l20 * l20 * d0 - l21 * l21 * d1;
+  if (!(d2 > 0))
+    return false;
+  if (x) {
+    const double z0 = b[0], z1 = b[1] - l10 * z0, z2 = b[2] - l20 * z0 - l21 * z1;
+    const double y2 = z2 / d2, y1 = z1 / d1 - l21 * y2, y0 = z0 / d0 - l10 * y1 - l20 * y2;
+    *x = Eigen::Vector3d(y0, y1, y2);
+  }
+  return true;
+}
+
+NewtonResult newton(const ProjectionProblem& P,
+                    const Eigen::Quaterniond& start,
+                    int maxIterations,
+                    double gradientTolerance)
+{
+  NewtonResult r;
+  r.rotation = normalized(start);
+  r.y = frameSH(r.rotation);
+  r.F = P.q.dot(r.y);
+  r.iterations = 0;
+  r.startConcave = false;
+  const double delta = 0.01 * P.qnorm;  // eigenvalue floor of SH-FACTS s4
+  const double slack = 1e-14 * P.qnorm; // round-off slack of the Armijo test (pitfall 4)
+  for (int it = 0;; ++it) {
+    const SH9 Jy = P.J * r.y;
+    const Eigen::Vector3d g = Jy.head<3>();
+    r.gnorm = g.norm();
+    r.iterations = it;
+    if (r.gnorm < gradientTolerance * P.qnorm || it >= maxIterations)
+      break;
+    Eigen::Matrix3d H;
+    H << Jy[3], Jy[6], Jy[7], Jy[6], Jy[4], Jy[8], Jy[7], Jy[8], Jy[5];
+    // Ascent direction w = V diag(1 / max(|lambda|, delta)) V^T g. Near a maximum -H is positive
+    // definite with every eigenvalue above delta; then the formula is exactly (-H)^-1 g, which a
+    // 3x3 LDL^T gives without an eigen-decomposition.
+    Eigen::Vector3d w;
+    const Eigen::Matrix3d A = -H;
+    const bool concave =
+      ldltSolve(A - delta * Eigen::Matrix3d::Identity(), g, nullptr) && ldltSolve(A, g, &w);
+    if (it == 0)
+      r.startConcave = concave;
+    if (!concave) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H);
+      const Eigen::Vector3d lambda = eig.eigenvalues();
+      Eigen::Vector3d c = eig.eigenvectors().transpose() * g;
+      for (int k = 0; k < 3; ++k)
+        c[k] /= std::max(std::abs(lambda[k]), delta);
+      w = eig.eigenvectors() * c;
+    }
+    const double wn = w.norm();
+    if (wn > 0.5)
+      w *= 0.5 / wn;
+    const double slope = g.dot(w);
+    // Armijo backtracking on F(exp[t w] R).
+    double t = 1;
+    bool accepted = false;
+    for (int ls = 0; ls < 40; ++ls) {
+      const Eigen::Quaterniond trial = normalized(quaternionExp(t * w) * r.rotation);
+      const SH9 yt = frameSH(trial);
+      const double Ft = P.q.dot(yt);
+      if (Ft >= r.F + 1e-4 * t * slope - slack) {
+        r.rotation = trial;
+        r.y = yt;
+        r.F = Ft;
+        accepted = true;
+        break;
+      }
+      t *= 0.5;
+    }
+    if (!accepted) {
+      r.iterations = it + 1;
+      break; // no ascent left at round-off level: r is as good as it gets
+    }
+  }
+  return r;
+}
+
+OctahedralProjection toProjection(const NewtonResult& r, int iterations)
+{
+  OctahedralProjection p;
+  p.rotation = canonicalQuaternion(r.rotation);
+  p.sh = r.y;
+  p.value = r.F;
+  p.gradientNorm = r.gnorm;
+  p.iterations = iterations;
+  return p;
+}
+
+OctahedralProjection identityProjection()
+{
+  OctahedralProjection p;
+  p.sh = referenceSH();
+  return p;
+}
+
+// Newton from the best `seeds` seeds and optionally one extra start; returns the best.
+OctahedralProjection coldProjection(const ProjectionProblem& P,
+                                    int seeds,
+                                    const NewtonOptions& options,
+                                    const Eigen::Quaterniond* extraStart,
+                                    int extraIterations)
+{
+  const SeedTable& table = seedTable();
+  const Eigen::Matrix<double, 93, 1> scores = table.sh.transpose() * P.q;
+  // Indices of the `seeds` largest scores (insertion into a short sorted list).
+  int best[93];
+  int count = 0;
+  for (int k = 0; k < 93; ++k) {
+    int pos = count < seeds ? count++ : seeds;
+    while (pos > 0 && scores[best[pos - 1]] < scores[k]) {
+      if (pos < seeds)
+        best[pos] = best[pos - 1];
+      --pos;
+    }
+    if (pos < seeds)
+      best[pos] = k;
+  }
+  NewtonResult bestResult;
+  bestResult.F = -std::numeric_limits<double>::infinity();
+  int total = 0;
+  for (int s = 0; s < seeds; ++s) {
+    const NewtonResult r =
+      newton(P, table.rotations[best[s]], options.maxIterations, options.gradientTolerance);
+    total += r.iterations;
+    if (r.F > bestResult.F)
+      bestResult = r;
+  }
+  if (extraStart) {
+    const NewtonResult r = newton(P, *extraStart, extraIterations, options.gradientTolerance);
+    total += r.iterations;
+    if (r.F > bestResult.F)
+      bestResult = r;
+  }
+  return toProjection(bestResult, total);
+}
+
+void checkNewtonOptions(const NewtonOptions& options)
+{
+  if (options.maxIterations < 0 || !(options.gradientTolerance >= 0)) {
+    std::ostringstream msg;
+    msg << "octahedral projection: maxIterations (" << options.maxIterations
+        << ") and gradientTolerance (" << options.gradientTolerance << ") must be >= 0";
+    throw InputError(msg.str());
+  }
+}
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+Eigen::Matrix3d rotationMatrix(const Eigen::Quaterniond& q)
+{
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double s = 2 / (w * w + x * x + y * y + z * z);
+  Eigen::Matrix3d R;
+  R(0, 0) = 1 - s * (y * y + z * z);
+  R(0, 1) = s * (x * y - w * z);
+  R(0, 2) = s * (x * z + w * y);
+  R(1, 0) = s * (x * y + w * z);
+  R(1, 1) = 1 - s * (x * x + z * z);
+  R(1, 2) = s * (y * z - w * x);
+  R(2, 0) = s * (x * z - w * y);
+  R(2, 1) = s * (y * z + w * x);
+  R(2, 2) = 1 - s * (x * x + y * y);
+  return R;
+}
+
+Eigen::Quaterniond quaternionFromMatrix(const Eigen::Matrix3d& R)
+{
+  // Shepperd (1978): of 4w^2 = 1 + tr, 4x^2 = 1 + R00 - R11 - R22, ... take the largest, so the
+  // divisor is at least 1/2 and no cancellation loses digits.
+  const double tr = R(0, 0) + R(1, 1) + R(2, 2);
+  double w, x, y, z;
+  if (tr >= R(0, 0) && tr >= R(1, 1) && tr >= R(2, 2)) {
+    w = 0.5 * std::sqrt(1 + tr);
+    const double f = 0.25 / w;
+    x = (R(2, 1) - R(1, 2)) * f;
+    y = (R(0, 2) - R(2, 0)) * f;
+    z = (R(1, 0) - R(0, 1)) * f;
+  } else if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
+    x = 0.5 * std::sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2));
+    const double f = 0.25 / x;
+    w = (R(2, 1) - R(1, 2)) * f;
+    y = (R(0, 1) + R(1, 0)) * f;
+    z = (R(0, 2) + R(2, 0)) * f;
+  } else if (R(1, 1) >= R(2, 2)) {
+    y = 0.5 * std::sqrt(1 - R(0, 0) + R(1, 1) - R(2, 2));
+    const double f = 0.25 / y;
+    w = (R(0, 2) - R(2, 0)) * f;
+    x = (R(0, 1) + R(1, 0)) * f;
+    z = (R(1, 2) + R(2, 1)) * f;
+  } else {
+    z = 0.5 * std::sqrt(1 - R(0, 0) - R(1, 1) + R(2, 2));
+    const double f = 0.25 / z;
+    w = (R(1, 0) - R(0, 1)) * f;
+    x = (R(0, 2) + R(2, 0)) * f;
+    y = (R(1, 2) + R(2, 1)) * f;
+  }
+  return canonicalQuaternion(normalized(Eigen::Quaterniond(w, x, y, z)));
+}
+
+Eigen::Quaterniond quaternionExp(const Eigen::Vector3d& w)
+{
+  const double theta2 = w.squaredNorm();
+  double c, k; // q = (cos(theta/2), k w) with k = sin(theta/2)/theta
+  if (theta2 < 1e-8) {
+    // Taylor: the truncation error (theta^6) is below double round-off for theta < 1e-4.
+    c = 1 - theta2 / 8 + theta2 * theta2 / 384;
+    k = 0.5 - theta2 / 48 + theta2 * theta2 / 3840;
+  } else {
+    const double theta = std::sqrt(theta2);
+    c = std::cos(0.5 * theta);
+    k = std::sin(0.5 * theta) / theta;
+  }
+  return Eigen::Quaterniond(c, k * w.x(), k * w.y(), k * w.z());
+}
+
+double rotationAngle(const Eigen::Quaterniond& q)
+{
+  // atan2 of |vector| and |w| instead of acos(w): accurate near 0 and pi.
+  return 2 * std::atan2(q.vec().norm(), std::abs(q.w()));
+}
+
+Eigen::Quaterniond canonicalQuaternion(const Eigen::Quaterniond& q)
+{
+  return q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q;
+}
+
+// ---------------------------------------------------------------------------------------------
+SH9 shBasis(const Eigen::Vector3d& v)
+{
+  const double n = v.norm();
+  if (!(n > 0 && n < std::numeric_limits<double>::infinity())) {
+    std::ostringstream msg;
+    msg << "shBasis: the direction (" << v.transpose() << ") is zero or not finite";
+    throw InputError(msg.str());
+  }
+  const double x = v.x() / n, y = v.y() / n, z = v.z() / n;
+  const double x2 = x * x, y2 = y * y, z2 = z * z;
+  const double ip = 1 / Pi;
+  SH9 Y;
+  Y[0] = 0.75 * std::sqrt(35 * ip) * x * y * (x2 - y2);
+  Y[1] = 0.75 * std::sqrt(17.5 * ip) * (3 * x2 - y2) * y * z;
+  Y[2] = 0.75 * std::sqrt(5 * ip) * x * y * (7 * z2 - 1);
+  Y[3] = 0.75 * std::sqrt(2.5 * ip) * y * z * (7 * z2 - 3);
+  Y[4] = (3.0 / 16.0) * std::sqrt(ip) * (35 * z2 * z2 - 30 * z2 + 3);
+  Y[5] = 0.75 * std::sqrt(2.5 * ip) * x * z * (7 * z2 - 3);
+  Y[6] = 0.375 * std::sqrt(5 * ip) * (x2 - y2) * (7 * z2 - 1);
+  Y[7] = 0.75 * std::sqrt(17.5 * ip) * (x2 - 3 * y2) * x * z;
+  Y[8] = (3.0 / 16.0) * std::sqrt(35 * ip) * (x2 * x2 - 6 * x2 * y2 + y2 * y2);
+  return Y;
+}
+
+const SH9& referenceSH()
+{
+  static const SH9 xref = [] {
+    SH9 v = SH9::Zero();
+    v[4] = XrefA;
+    v[8] = XrefB;
+    return v;
+  }();
+  return xref;
+}
+
+double shPolynomialScale()
+{
+  return 1.6 * std::sqrt(Pi / 21);
+}
+
+const Matrix9d& shGenerator(int axis)
+{
+  static const std::array<Matrix9d, 3> L = [] {
+    std::array<Matrix9d, 3> m;
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 9; ++c) {
+        SH9 e = SH9::Zero();
+        e[c] = 1;
+        m[a].col(c) = applyGenerator(a, e);
+      }
+    return m;
+  }();
+  if (axis < 0 || axis > 2)
+    throw InputError("shGenerator: axis " + std::to_string(axis) + " is not 0, 1 or 2");
+  return L[axis];
+}
+
+SH9 applyGenerator(int axis, const SH9& v)
+{
+  switch (axis) {
+    case 0:
+      return applyPairs(LxPairs, v);
+    case 1:
+      return applyPairs(LyPairs, v);
+    case 2:
+      return applyPairs(LzPairs, v);
+    default:
+      throw InputError("applyGenerator: axis " + std::to_string(axis) + " is not 0, 1 or 2");
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+WignerD::WignerD()
+{
+  for (int a = 0; a < 3; ++a)
+    powers(1, 0, this->C[a], this->S[a]);
+}
+
+WignerD::WignerD(const Eigen::Quaterniond& q)
+{
+  eulerPhases(q, this->C, this->S);
+}
+
+WignerD::WignerD(const Eigen::Matrix3d& R)
+{
+  eulerPhases(quaternionFromMatrix(R), this->C, this->S);
+}
+
+SH9 WignerD::apply(const SH9& v) const
+{
+  double a[9], b[9];
+  SH9 out;
+  dz(this->C[2], this->S[2], v.data(), a);
+  xMul(a, b);
+  dz(this->C[1], this->S[1], b, a);
+  xTMul(a, b);
+  dz(this->C[0], this->S[0], b, out.data());
+  return out;
+}
+
+SH9 WignerD::applyTranspose(const SH9& v) const
+{
+  // D^T = Dz(-gamma) X^T Dz(-beta) X Dz(-alpha).
+  double a[9], b[9];
+  SH9 out;
+  dzT(this->C[0], this->S[0], v.data(), a);
+  xMul(a, b);
+  dzT(this->C[1], this->S[1], b, a);
+  xTMul(a, b);
+  dzT(this->C[2], this->S[2], b, out.data());
+  return out;
+}
+
+SH9 WignerD::frameSH() const
+{
+  SH9 out;
+  frameFromPhases(this->C, this->S, out.data());
+  return out;
+}
+
+Matrix9d WignerD::matrix() const
+{
+  Matrix9d D;
+  for (int c = 0; c < 9; ++c) {
+    SH9 e = SH9::Zero();
+    e[c] = 1;
+    D.col(c) = this->apply(e);
+  }
+  return D;
+}
+
+SH9 applyWigner(const Eigen::Quaterniond& q, const SH9& v)
+{
+  return WignerD(q).apply(v);
+}
+
+SH9 applyWignerTranspose(const Eigen::Quaterniond& q, const SH9& v)
+{
+  return WignerD(q).applyTranspose(v);
+}
+
+SH9 frameSH(const Eigen::Quaterniond& q)
+{
+  double C[3][4], S[3][4];
+  eulerPhases(q, C, S);
+  SH9 out;
+  frameFromPhases(C, S, out.data());
+  return out;
+}
+
+Matrix9d wignerMatrix(const Eigen::Quaterniond& q)
+{
+  return WignerD(q).matrix();
+}
+
+Matrix9d wignerMatrix(const Eigen::Matrix3d& R)
+{
+  return WignerD(R).matrix();
+}
+
+SH9 applyWignerZ(double angle, const SH9& v)
+{
+  double C[4], S[4];
+  powers(std::cos(angle), std::sin(angle), C, S);
+  SH9 out;
+  dz(C, S, v.data(), out.data());
+  return out;
+}
+
+SH9 applyX(const SH9& v)
+{
+  SH9 out;
+  xMul(v.data(), out.data());
+  return out;
+}
+
+SH9 applyXTranspose(const SH9& v)
+{
+  SH9 out;
+  xTMul(v.data(), out.data());
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+int octahedralSeedCount()
+{
+  return 93;
+}
+
+const Eigen::Quaterniond& octahedralSeed(int k)
+{
+  if (k < 0 || k >= 93)
+    throw InputError("octahedralSeed: index " + std::to_string(k) + " is outside [0, 93)");
+  return seedTable().rotations[k];
+}
+
+OctahedralProjection projectOctahedral(const SH9& q, int seeds, const NewtonOptions& options)
+{
+  requireFinite(q, "projectOctahedral");
+  checkNewtonOptions(options);
+  if (seeds < 1 || seeds > 93)
+    throw InputError("projectOctahedral: seeds = " + std::to_string(seeds) + " is outside [1, 93]");
+  const ProjectionProblem P(q);
+  if (P.qnorm == 0)
+    return identityProjection(); // every frame is equally near
+  return coldProjection(P, seeds, options, nullptr, 0);
+}
+
+OctahedralProjection refineOctahedral(const SH9& q,
+                                      const Eigen::Quaterniond& start,
+                                      const NewtonOptions& options)
+{
+  requireFinite(q, "refineOctahedral");
+  checkNewtonOptions(options);
+  const ProjectionProblem P(q);
+  const NewtonResult r = newton(P, start, options.maxIterations, options.gradientTolerance);
+  return toProjection(r, r.iterations);
+}
+
+OctahedralProjection projectOctahedralWarm(const SH9& q,
+                                           const Eigen::Quaterniond& previous,
+                                           const WarmStartOptions& options)
+{
+  requireFinite(q, "projectOctahedralWarm");
+  checkNewtonOptions(options.fallbackNewton);
+  if (options.maxSteps < 0 || options.fallbackSeeds < 1 || options.fallbackSeeds > 93 ||
+      !(options.acceptGradient >= 0) || !(options.maxRotation >= 0)) {
+    std::ostringstream msg;
+    msg << "projectOctahedralWarm: invalid options (maxSteps " << options.maxSteps
+        << ", fallbackSeeds " << options.fallbackSeeds << ", acceptGradient "
+        << options.acceptGradient << ", maxRotation " << options.maxRotation << ")";
+    throw InputError(msg.str());
+  }
+  const ProjectionProblem P(q);
+  if (P.qnorm == 0) {
+    OctahedralProjection p;
+    p.rotation = canonicalQuaternion(normalized(previous));
+    p.sh = frameSH(p.rotation);
+    p.warmAccepted = true;
+    return p;
+  }
+  const NewtonResult warm =
+    newton(P, previous, options.maxSteps, options.fallbackNewton.gradientTolerance);
+  const double moved = rotationAngle(warm.rotation * normalized(previous).conjugate());
+  if (warm.startConcave && warm.gnorm <= options.acceptGradient * P.qnorm &&
+      moved <= options.maxRotation) {
+    OctahedralProjection p = toProjection(warm, warm.iterations);
+    p.warmAccepted = true;
+    return p;
+  }
+  // Poor start: seeds, plus the warm point continued to convergence (never worse than either).
+  OctahedralProjection p = coldProjection(P,
+                                          options.fallbackSeeds,
+                                          options.fallbackNewton,
+                                          &warm.rotation,
+                                          options.fallbackNewton.maxIterations);
+  p.iterations += warm.iterations;
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------
+AlignedProjector::AlignedProjector(const Eigen::Vector3d& n)
+{
+  const double len = n.norm();
+  if (!(len > 0 && len < std::numeric_limits<double>::infinity())) {
+    std::ostringstream msg;
+    msg << "aligned projection: the normal (" << n.transpose() << ") is zero or not finite";
+    throw InputError(msg.str());
+  }
+  this->N = n / len;
+  // R_n = R_z(phi) R_y(theta), trig-free: e^{i phi} = (n_x + i n_y)/rho (1 if rho = 0),
+  // e^{i theta} = n_z + i rho. Its columns are (R_z(phi) e_x cos theta - e_z sin theta,
+  // R_z(phi) e_y, n).
+  const double rho = std::sqrt(this->N.x() * this->N.x() + this->N.y() * this->N.y());
+  double cp = 1, sp = 0;
+  if (rho > 0) {
+    cp = this->N.x() / rho;
+    sp = this->N.y() / rho;
+  }
+  const double ct = this->N.z(), st = rho;
+  Eigen::Matrix3d R;
+  R << cp * ct, -sp, cp * st, sp * ct, cp, sp * st, -st, 0, ct;
+  R.col(2) = this->N; // exactly n (the product above equals it up to round-off)
+  this->Qn = quaternionFromMatrix(R);
+  this->DRn = WignerD(this->Qn);
+  SH9 e = SH9::Zero();
+  e[4] = XrefA;
+  this->Offset = this->DRn.apply(e);
+  e.setZero();
+  e[8] = 1;
+  this->Basis[0] = this->DRn.apply(e);
+  e.setZero();
+  e[0] = 1;
+  this->Basis[1] = this->DRn.apply(e);
+}
+
+AlignedProjection AlignedProjector::project(const SH9& q) const
+{
+  requireFinite(q, "aligned projection");
+  // q' = D(R_n)^T q; the aligned family is offset + sqrt(5/12)(c+ b0 + c- b1) on the unit circle
+  // |c| = 1, whose nearest point to (q'_+4, q'_-4) is the normalised pair.
+  const SH9 qp = this->DRn.applyTranspose(q);
+  const double cp = qp[8], cm = qp[0];
+  const double cn = std::sqrt(cp * cp + cm * cm);
+  AlignedProjection p;
+  double c = 1, s = 0;
+  if (cn > 0) {
+    c = cp / cn;
+    s = cm / cn;
+    p.angle = std::atan2(cm, cp) / 4;
+  }
+  p.sh = this->Offset + XrefB * (c * this->Basis[0] + s * this->Basis[1]);
+  p.rotation = this->rotation(p.angle);
+  p.value = q.dot(p.sh);
+  return p;
+}
+
+SH9 AlignedProjector::frameSH(double t) const
+{
+  return this->Offset +
+         XrefB * (std::cos(4 * t) * this->Basis[0] + std::sin(4 * t) * this->Basis[1]);
+}
+
+Eigen::Quaterniond AlignedProjector::rotation(double t) const
+{
+  const Eigen::Quaterniond qz(std::cos(0.5 * t), 0, 0, std::sin(0.5 * t));
+  return canonicalQuaternion(normalized(this->Qn * qz));
+}
+
+AlignedProjection projectAligned(const SH9& q, const Eigen::Vector3d& n)
+{
+  return AlignedProjector(n).project(q);
+}
+} // namespace mf
