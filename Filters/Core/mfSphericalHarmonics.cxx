@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -324,7 +325,9 @@ NewtonResult newton(const ProjectionProblem& P,
     double t = 1;
     bool accepted = false;
     for (int ls = 0; ls < 40; ++ls) {
-      const Eigen::Quaterniond trial = normalized(quaternionExp(t * w) * r.rotation);
+      // No renormalisation per step: exp(tw) is unit to round-off, the drift over <= 15 steps
+      // stays ~1e-15 and frameSH() only uses the direction of the quaternion.
+      const Eigen::Quaterniond trial = quaternionExp(t * w) * r.rotation;
       const SH9 yt = frameSH(trial);
       const double Ft = P.q.dot(yt);
       if (Ft >= r.F + 1e-4 * t * slope - slack) {
@@ -341,6 +344,7 @@ NewtonResult newton(const ProjectionProblem& P,
       break; // no ascent left at round-off level: r is as good as it gets
     }
   }
+  r.rotation = normalized(r.rotation);
   return r;
 }
 
@@ -470,10 +474,13 @@ Eigen::Quaterniond quaternionExp(const Eigen::Vector3d& w)
 {
   const double theta2 = w.squaredNorm();
   double c, k; // q = (cos(theta/2), k w) with k = sin(theta/2)/theta
-  if (theta2 < 1e-8) {
-    // Taylor: the truncation error (theta^6) is below double round-off for theta < 1e-4.
-    c = 1 - theta2 / 8 + theta2 * theta2 / 384;
-    k = 0.5 - theta2 / 48 + theta2 * theta2 / 3840;
+  if (theta2 < 0.01) {
+    // Taylor series in x = theta^2/4 up to x^4: for theta < 0.1 the truncation error
+    // (x^5/10! resp. x^5/11!) is below 1e-19, and Newton's late steps are all this small, so
+    // most steps need no sin/cos.
+    const double x = 0.25 * theta2;
+    c = 1 - x / 2 * (1 - x / 12 * (1 - x / 30 * (1 - x / 56)));
+    k = 0.5 * (1 - x / 6 * (1 - x / 20 * (1 - x / 42 * (1 - x / 72))));
   } else {
     const double theta = std::sqrt(theta2);
     c = std::cos(0.5 * theta);
@@ -616,13 +623,39 @@ SH9 WignerD::frameSH() const
 
 Matrix9d WignerD::matrix() const
 {
-  Matrix9d D;
-  for (int c = 0; c < 9; ++c) {
-    SH9 e = SH9::Zero();
-    e[c] = 1;
-    D.col(c) = this->apply(e);
-  }
-  return D;
+  // The factors applied to all 9 columns at once: every stage is a combination of rows, done on
+  // contiguous row-major rows (vectorised) instead of 9 separate applications.
+  using Rows = Eigen::Matrix<double, 9, 9, Eigen::RowMajor>;
+  Rows a = Rows::Identity(), b;
+  const auto dzRows = [](const double* C, const double* S, const Rows& in, Rows& out) {
+    out.row(4) = in.row(4);
+    for (int m = 1; m <= 4; ++m) {
+      out.row(4 + m) = C[m - 1] * in.row(4 + m) - S[m - 1] * in.row(4 - m);
+      out.row(4 - m) = S[m - 1] * in.row(4 + m) + C[m - 1] * in.row(4 - m);
+    }
+  };
+  dzRows(this->C[2], this->S[2], a, b);
+  a.row(0) = S14_4 * b.row(5) - S2_4 * b.row(7);
+  a.row(2) = S2_4 * b.row(5) + S14_4 * b.row(7);
+  a.row(5) = -S14_4 * b.row(0) - S2_4 * b.row(2);
+  a.row(7) = S2_4 * b.row(0) - S14_4 * b.row(2);
+  a.row(1) = -0.75 * b.row(1) + S7_4 * b.row(3);
+  a.row(3) = S7_4 * b.row(1) + 0.75 * b.row(3);
+  a.row(4) = 0.375 * b.row(4) + S5_4 * b.row(6) + S35_8 * b.row(8);
+  a.row(6) = S5_4 * b.row(4) + 0.5 * b.row(6) - S7_4 * b.row(8);
+  a.row(8) = S35_8 * b.row(4) - S7_4 * b.row(6) + 0.125 * b.row(8);
+  dzRows(this->C[1], this->S[1], a, b);
+  a.row(5) = S14_4 * b.row(0) + S2_4 * b.row(2);
+  a.row(7) = -S2_4 * b.row(0) + S14_4 * b.row(2);
+  a.row(0) = -S14_4 * b.row(5) + S2_4 * b.row(7);
+  a.row(2) = -S2_4 * b.row(5) - S14_4 * b.row(7);
+  a.row(1) = -0.75 * b.row(1) + S7_4 * b.row(3);
+  a.row(3) = S7_4 * b.row(1) + 0.75 * b.row(3);
+  a.row(4) = 0.375 * b.row(4) + S5_4 * b.row(6) + S35_8 * b.row(8);
+  a.row(6) = S5_4 * b.row(4) + 0.5 * b.row(6) - S7_4 * b.row(8);
+  a.row(8) = S35_8 * b.row(4) - S7_4 * b.row(6) + 0.125 * b.row(8);
+  dzRows(this->C[0], this->S[0], a, b);
+  return b;
 }
 
 SH9 applyWigner(const Eigen::Quaterniond& q, const SH9& v)
@@ -737,9 +770,12 @@ OctahedralProjection projectOctahedralWarm(const SH9& q,
   }
   const NewtonResult warm =
     newton(P, previous, options.maxSteps, options.fallbackNewton.gradientTolerance);
-  const double moved = rotationAngle(warm.rotation * normalized(previous).conjugate());
+  // Rotation angle between start and result <= maxRotation iff |<q_start, q_result>| >=
+  // cos(maxRotation / 2) (both unit): no trigonometry per call beyond one cos.
+  const double overlap =
+    std::abs(warm.rotation.coeffs().dot(previous.coeffs())) / previous.coeffs().norm();
   if (warm.startConcave && warm.gnorm <= options.acceptGradient * P.qnorm &&
-      moved <= options.maxRotation) {
+      overlap >= std::cos(0.5 * std::min(options.maxRotation, Pi))) {
     OctahedralProjection p = toProjection(warm, warm.iterations);
     p.warmAccepted = true;
     return p;

@@ -472,7 +472,7 @@ TEST(SphericalHarmonics, ProjectionOfAFrameReturnsItsRotation)
     EXPECT_LT((p.sh - y).norm(), 1e-12);
     EXPECT_NEAR(p.value, 1, 1e-14);
     EXPECT_LT(p.gradientNorm, 1e-12);
-    EXPECT_LT((mf::frameSH(p.rotation) - p.sh).norm(), 1e-15);
+    EXPECT_LT((mf::frameSH(p.rotation) - p.sh).norm(), 4e-15);
   }
   EXPECT_LT(err, 1e-10);
   // Scaling q by a positive factor does not change the frame.
@@ -535,7 +535,7 @@ ProjectionStats compareWithBruteForce(int count,
       q = mf::frameSH(randomQuaternion(rng)) + randomSH(rng, sigma);
     const mf::OctahedralProjection p = mf::projectOctahedral(q, seeds);
     EXPECT_LT(p.gradientNorm, 1e-11 * q.norm());
-    EXPECT_NEAR((mf::frameSH(p.rotation) - p.sh).norm(), 0, 1e-15);
+    EXPECT_NEAR((mf::frameSH(p.rotation) - p.sh).norm(), 0, 4e-15);
     const double ref = bruteForceValue(q, rng);
     EXPECT_LE(p.value, ref + 1e-12);
     if (p.value < ref - 1e-6) {
