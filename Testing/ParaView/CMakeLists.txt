@@ -1,0 +1,31 @@
+# ParaView plugin tests: the same script under pvpython and pvbatch (each run costs a few seconds
+# of ParaView start-up, so everything is checked in this one script).
+if(NOT METRICFIELDS_USE_PARAVIEW OR NOT METRICFIELDS_WRAP_PYTHON OR NOT METRICFIELDS_PARAVIEW_PLUGIN_FILE)
+  return()
+endif()
+find_program(METRICFIELDS_PVPYTHON NAMES pvpython DOC "ParaView's Python interpreter")
+find_program(METRICFIELDS_PVBATCH NAMES pvbatch DOC "ParaView's batch Python interpreter")
+
+set(mf_env
+  "METRICFIELDS_PLUGIN=${METRICFIELDS_PARAVIEW_PLUGIN_FILE}"
+  "METRICFIELDS_PLUGIN_XML=${PROJECT_SOURCE_DIR}/Wrapping/ParaView/Plugin/MetricFields.xml"
+  "METRICFIELDS_DATA_DIR=${METRICFIELDS_DATA_DIR}"
+  # The metricfields package (import check from pvpython) and the shared numpy references.
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${METRICFIELDS_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Testing/Python"
+  # ParaView must not pick up plugins or settings of whoever runs the tests.
+  "PV_PLUGIN_PATH="
+  "PARAVIEW_USER_SETTINGS_DIR=${CMAKE_CURRENT_BINARY_DIR}/settings")
+
+foreach(program pvpython pvbatch)
+  string(TOUPPER "${program}" upper)
+  if(NOT METRICFIELDS_${upper})
+    message(WARNING "MetricFields: ${program} not found; its plugin test is disabled")
+    continue()
+  endif()
+  add_test(NAME paraview.plugin.${program}
+    COMMAND "${METRICFIELDS_${upper}}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py")
+  set_tests_properties(paraview.plugin.${program} PROPERTIES
+    LABELS "paraview"
+    ENVIRONMENT "${mf_env}"
+    TIMEOUT 120)
+endforeach()

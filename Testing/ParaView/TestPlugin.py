@@ -1,0 +1,242 @@
+"""The MetricFields ParaView plugin, run by pvpython and by pvbatch (Testing/ParaView/CMakeLists.txt).
+
+1. Every proxy of the plugin's XML is checked against the C++ class it wraps: each property is
+   documented, its XML default equals the C++ default, its range / enumeration is accepted
+   unchanged by the class (vtkSetClampMacro would silently move an out-of-range value), every
+   Set/Get parameter of the class is exposed, filters show in the MetricFields menu, inputs
+   declare their data type and array selections use the array-list widgets.
+2. The filters run in ParaView's pipeline, outputs are fetched and checked with numpy.
+3. Progress: ParaView's progress handler (what the GUI progress bar listens to) observes the
+   filters, and their progress events increase to 1.
+
+Environment: METRICFIELDS_PLUGIN (the plugin .so), METRICFIELDS_PLUGIN_XML (its server-manager
+XML), METRICFIELDS_DATA_DIR; PYTHONPATH holds the metricfields package and Testing/Python.
+"""
+import os
+import sys
+import unittest
+import xml.etree.ElementTree as ET
+
+import numpy as np
+from paraview import servermanager as sm
+from paraview.simple import *  # noqa: F401,F403
+
+PLUGIN = os.environ["METRICFIELDS_PLUGIN"]
+PLUGIN_XML = os.environ["METRICFIELDS_PLUGIN_XML"]
+LoadPlugin(PLUGIN, remote=False, ns=globals())
+
+import metricfields  # noqa: E402  (from pvpython: the same library the plugin loaded)
+import mf_test_util as util  # noqa: E402
+
+VECTOR_PROPERTIES = ("IntVectorProperty", "DoubleVectorProperty", "StringVectorProperty")
+ARRAY_COMMAND = "SetInputArrayToProcess"
+
+
+def xml_proxies():
+    """(group, proxy element) for every proxy defined in the plugin's XML."""
+    root = ET.parse(PLUGIN_XML).getroot()
+    for group in root.findall("ProxyGroup"):
+        for proxy in group:
+            if proxy.tag.endswith("Proxy"):
+                yield group.get("name"), proxy
+
+
+def documentation(element):
+    doc = element.find("Documentation")
+    return "" if doc is None else " ".join((doc.text or "").split())
+
+
+def own_parameters(cls):
+    """Names X for which the class itself (not its VTK superclass) has SetX and GetX."""
+    base = cls.__mro__[1]
+    names = set()
+    for attr in dir(cls):
+        if attr.startswith("Set") and not hasattr(base, attr) and hasattr(cls, "Get" + attr[3:]):
+            names.add(attr[3:])
+    return names
+
+
+def as_numbers(text, kind):
+    convert = float if kind == "DoubleVectorProperty" else int
+    return [convert(v) for v in text.split()]
+
+
+def getter_values(obj, name):
+    value = getattr(obj, "Get" + name)()
+    return list(value) if isinstance(value, (tuple, list)) else [value]
+
+
+class TestProxyDefinitions(unittest.TestCase):
+    def test_plugin_defines_proxies(self):
+        names = [p.get("name") for _, p in xml_proxies()]
+        for expected in ("MeditMeshReader", "TetGenBox", "TetGenSurface"):
+            self.assertIn(expected, names)
+
+    def test_every_proxy_matches_its_class(self):
+        exposed = {}  # class -> set of parameter names some proxy exposes
+        for group, element in xml_proxies():
+            name, class_name = element.get("name"), element.get("class")
+            with self.subTest(proxy=name):
+                self.assertTrue(hasattr(metricfields, class_name), class_name)
+                cls = getattr(metricfields, class_name)
+                self.assertTrue(documentation(element), "proxy documentation")
+                proxy = sm.CreateProxy(group, name)
+                self.assertIsNotNone(proxy, "ParaView cannot create %s/%s" % (group, name))
+                self.check_hints(element)
+                properties = exposed.setdefault(class_name, set())
+                properties.update(p.get("command")[3:] for p in element
+                                  if p.tag in VECTOR_PROPERTIES
+                                  and p.get("command", "").startswith("Set")
+                                  and p.get("command") != ARRAY_COMMAND)
+                input_domains = {}
+                for prop in element:
+                    if prop.tag == "InputProperty":
+                        self.assertIsNotNone(prop.find("DataTypeDomain"), "input data type")
+                        for domain in prop.findall("InputArrayDomain"):
+                            input_domains[domain.get("name")] = domain
+                    if prop.tag not in VECTOR_PROPERTIES + ("InputProperty",):
+                        continue
+                    self.assertTrue(documentation(prop), "%s: documentation" % prop.get("name"))
+                    self.assertIsNotNone(proxy.GetProperty(prop.get("name")), prop.get("name"))
+                    command = prop.get("command", "")
+                    if command == ARRAY_COMMAND:
+                        self.check_array_selection(prop, input_domains)
+                    elif prop.tag != "InputProperty" and command.startswith("Set"):
+                        self.check_default_and_range(cls, prop, command[3:])
+        for class_name, names in exposed.items():
+            with self.subTest(cls=class_name):
+                missing = own_parameters(getattr(metricfields, class_name)) - names
+                self.assertFalse(missing, "parameters without a proxy property")
+
+    def check_hints(self, element):
+        hints = element.find("Hints")
+        self.assertIsNotNone(hints, "Hints")
+        reader = hints.find("ReaderFactory")
+        if reader is not None:
+            self.assertTrue(reader.get("extensions"))
+        else:
+            menu = hints.find("ShowInMenu")
+            self.assertIsNotNone(menu, "ShowInMenu")
+            self.assertEqual(menu.get("category"), "MetricFields")
+
+    def check_array_selection(self, prop, input_domains):
+        domain = prop.find("ArrayListDomain")
+        self.assertIsNotNone(domain, "array selection needs an ArrayListDomain")
+        self.assertEqual(prop.get("number_of_elements"), "5")
+        self.assertIn(domain.get("input_domain_name"), input_domains)
+
+    def check_default_and_range(self, cls, prop, name):
+        kind = prop.tag
+        fresh = cls()
+        if kind == "StringVectorProperty":
+            default = prop.get("default_values")
+            self.assertEqual(getter_values(fresh, name)[0], default, name)
+            return
+        default = as_numbers(prop.get("default_values", ""), kind)
+        actual = [float(v) if kind == "DoubleVectorProperty" else int(v)
+                  for v in getter_values(fresh, name)]
+        self.assertEqual(default, actual, "%s: XML default vs C++ default" % name)
+        values = []  # every value the XML allows at its ends must be kept as is by the class
+        for domain in prop:
+            if domain.tag in ("DoubleRangeDomain", "IntRangeDomain"):
+                low, high = domain.get("min"), domain.get("max")
+                self.assertTrue(low is not None or high is not None, "%s: empty range" % name)
+                for d in default:
+                    if low is not None:
+                        self.assertGreaterEqual(d, float(low), name)
+                    if high is not None:
+                        self.assertLessEqual(d, float(high), name)
+                values += [float(v) for v in (low, high) if v is not None]
+            elif domain.tag == "EnumerationDomain":
+                allowed = [int(e.get("value")) for e in domain.findall("Entry")]
+                self.assertTrue(set(default) <= set(allowed), name)
+                values += allowed
+            elif domain.tag == "BooleanDomain":
+                self.assertTrue(set(default) <= {0, 1}, name)
+                values += [0, 1]
+        if len(default) == 1:
+            for v in values:
+                value = v if kind == "DoubleVectorProperty" else int(v)
+                getattr(fresh, "Set" + name)(value)
+                self.assertEqual(getter_values(fresh, name)[0], value,
+                                 "%s: the class changes the allowed value %s" % (name, v))
+
+
+class TestPipeline(unittest.TestCase):
+    def fetch_tets(self, proxy):
+        proxy.UpdatePipeline()
+        grid = sm.Fetch(proxy)
+        self.assertEqual(grid.GetClassName(), "vtkUnstructuredGrid")
+        return grid, util.tets_of(grid)
+
+    def test_tetgen_box(self):
+        box = TetGenBox(Bounds=[-0.5, 1.5, 0, 1, 0, 3], MaxVolume=0.05)
+        # The object ParaView drives is the wrapped class from the metricfields package.
+        self.assertIsInstance(box.GetClientSideObject(), metricfields.vtkMFTetrahedralize)
+        grid, (points, tets) = self.fetch_tets(box)
+        np.testing.assert_array_equal(grid.GetBounds(), (-0.5, 1.5, 0, 1, 0, 3))
+        volumes = util.signed_volumes(points, tets)
+        self.assertTrue(np.all(volumes > 0))
+        self.assertAlmostEqual(volumes.sum(), 6.0, delta=6e-12)
+        self.assertLessEqual(volumes.max(), 0.05 * (1 + 1e-9))
+        Delete(box)
+
+    def test_medit_reader_and_surface_remesh(self):
+        path = util.data_file("cubeS.mesh")
+        vertices, tets_ref, refs = util.parse_medit(path)
+        reader = OpenDataFile(path)  # the ReaderFactory hint makes .mesh ours
+        self.assertEqual(reader.GetXMLName(), "MeditMeshReader")
+        reader.UpdatePipeline()
+        info = reader.GetDataInformation()
+        self.assertEqual((info.GetNumberOfPoints(), info.GetNumberOfCells()),
+                         (len(vertices), len(tets_ref)))
+        ref_range = reader.CellData["MeditReference"].GetRange()
+        self.assertEqual(ref_range, (refs.min(), refs.max()))
+        grid, (points, tets) = self.fetch_tets(reader)
+        np.testing.assert_array_equal(points, vertices)
+        np.testing.assert_array_equal(tets, tets_ref)
+
+        surface = ExtractSurface(Input=reader)
+        remeshed = TetGenSurface(Input=surface, MaxVolume=0.005)
+        grid, (points, tets) = self.fetch_tets(remeshed)
+        volumes = util.signed_volumes(points, tets)
+        self.assertTrue(np.all(volumes > 0))
+        self.assertAlmostEqual(volumes.sum(), 1.0, delta=1e-12)
+        np.testing.assert_array_equal(grid.GetBounds(), (0, 1, 0, 1, 0, 1))
+        for proxy in (remeshed, surface, reader):
+            Delete(proxy)
+
+    def test_bad_input_fails_cleanly(self):
+        reader = MeditMeshReader(FileName=util.data_file("no-such-file.mesh"))
+        errors = []
+        algorithm = reader.GetClientSideObject()
+        algorithm.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
+        # The executive's "returned failure" report too (keeps the log readable).
+        algorithm.GetExecutive().AddObserver("ErrorEvent", lambda o, e: None)
+        reader.UpdatePipeline()
+        self.assertEqual(reader.GetDataInformation().GetNumberOfCells(), 0)
+        self.assertTrue(errors)
+        Delete(reader)
+
+
+class TestProgress(unittest.TestCase):
+    def test_progress_reaches_paraview(self):
+        box = TetGenBox(MaxVolume=0.0001)
+        algorithm = box.GetClientSideObject()
+        # ParaView's progress bar is fed by the session's vtkPVProgressHandler, which observes the
+        # ProgressEvent of every algorithm it creates (the handler throttles what it forwards by
+        # wall time, so its own events are not asserted here).
+        self.assertTrue(algorithm.HasObserver("ProgressEvent"))
+        values = []
+        algorithm.AddObserver("ProgressEvent", lambda o, e: values.append(o.GetProgress()))
+        box.UpdatePipeline()
+        # The filter's own UpdateProgress calls: increasing, with intermediate steps, complete.
+        self.assertTrue(np.all(np.diff(values) >= 0), values)
+        self.assertTrue(any(0 < v < 1 for v in values), values)
+        self.assertEqual(values[-1], 1.0)
+        Delete(box)
+
+
+if __name__ == "__main__":
+    result = unittest.main(argv=[sys.argv[0], "-v"], exit=False).result
+    sys.exit(0 if result.wasSuccessful() else 1)

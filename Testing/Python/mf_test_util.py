@@ -1,0 +1,63 @@
+"""Helpers shared by the Python and ParaView tests: independent references computed with numpy.
+
+Nothing here calls MetricFields code, so the tests compare the filters against an implementation
+they do not share (a Medit parser written from the format description, tet volumes from the
+determinant formula).
+"""
+import os
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import VTK_TETRA
+
+DATA_DIR = os.environ.get(
+    "METRICFIELDS_DATA_DIR",
+    os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data"))
+
+
+def data_file(name):
+    return os.path.join(DATA_DIR, name)
+
+
+def parse_medit(path):
+    """Vertices (n, 3), 0-based tets (m, 4) and tet references (m,) of an ASCII Medit file."""
+    with open(path) as f:
+        tokens = f.read().split()
+    vertices = tets = refs = None
+    i = 0
+    while i < len(tokens):
+        word = tokens[i]
+        if word == "Vertices":
+            n = int(tokens[i + 1])
+            block = np.array(tokens[i + 2:i + 2 + 4 * n], dtype=float).reshape(n, 4)
+            vertices = block[:, :3]
+            i += 2 + 4 * n
+        elif word == "Tetrahedra":
+            m = int(tokens[i + 1])
+            block = np.array(tokens[i + 2:i + 2 + 5 * m], dtype=np.int64).reshape(m, 5)
+            tets, refs = block[:, :4] - 1, block[:, 4]
+            i += 2 + 5 * m
+        else:
+            i += 1
+    return vertices, tets, refs
+
+
+def tets_of(grid):
+    """Points (n, 3) and tets (m, 4) of a vtkUnstructuredGrid made only of VTK_TETRA cells."""
+    types = vtk_to_numpy(grid.GetCellTypesArray())
+    if not np.all(types == VTK_TETRA):
+        raise AssertionError("grid has non-tetra cells: %s" % np.unique(types))
+    cells = grid.GetCells()
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    if not np.array_equal(offsets, 4 * np.arange(len(offsets))):
+        raise AssertionError("cell offsets are not those of 4-point cells")
+    tets = vtk_to_numpy(cells.GetConnectivityArray()).reshape(-1, 4).astype(np.int64)
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    return points, tets
+
+
+def signed_volumes(points, tets):
+    """det(p1 - p0, p2 - p0, p3 - p0) / 6: positive for VTK's positive tet orientation."""
+    p = points[tets]
+    return np.linalg.det(np.stack([p[:, 1] - p[:, 0], p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]],
+                                  axis=1)) / 6.0
