@@ -2,6 +2,8 @@
 set(classes
   vtkMFMeditReader
   vtkMFTetrahedralize
+  vtkMFMetricField
+  vtkMFConnection
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).

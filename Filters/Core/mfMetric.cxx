@@ -32,7 +32,10 @@ namespace {
                                  const std::string& reason)
 {
   std::ostringstream msg;
-  msg << "point " << pointId << ": " << what << " " << reason << ": " << formatMatrix(m);
+  if (pointId >= 0) {
+    msg << "point " << pointId << ": ";
+  }
+  msg << what << " " << reason << ": " << formatMatrix(m);
   throw InputError(msg.str());
 }
 } // namespace

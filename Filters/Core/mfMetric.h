@@ -19,7 +19,7 @@ constexpr double kSymmetryTolerance = 1e-10;
 /// eigen-solver's own error bound (16 eps times the largest magnitude): anything smaller cannot be
 /// told apart from a singular matrix and would make the connection solve meaningless.
 /// Throws mf::InputError naming `what` (for example "metric g" or "MetricSqrt"), the point id
-/// and the full matrix value.
+/// (omitted when pointId < 0, for a single parameter matrix) and the full matrix value.
 Eigen::Matrix3d checkSymmetricPositiveDefinite(const Eigen::Matrix3d& m,
                                                long long pointId,
                                                const std::string& what = "matrix");

@@ -115,6 +115,14 @@ TEST(Metric, CheckerRejectsNonPositiveDefinite)
   expectInputError(
     [&] { mf::checkSymmetricPositiveDefinite(Vector3d(1.0, 1.0, 1e-20).asDiagonal(), 6); },
     {"point 6", "not positive definite"});
+  // A parameter matrix (negative point id): the message names only the parameter.
+  try {
+    mf::checkSymmetricPositiveDefinite(Vector3d(1.0, -1.0, 1.0).asDiagonal(), -1, "ConstantMatrix");
+    ADD_FAILURE() << "no error";
+  } catch (const mf::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("ConstantMatrix is not positive definite", 0), 0u)
+      << e.what();
+  }
   // Positive diagonal but indefinite: eigenvalues of [[1,2],[2,1]] are 3 and -1.
   Matrix3d m;
   m << 1.0, 2.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0, 1.0;

@@ -1,0 +1,126 @@
+#include "vtkMFConnection.h"
+
+#include "vtkMFTetMeshConversion.h"
+
+#include "mfConnection.h"
+#include "mfError.h"
+#include "mfMetric.h"
+#include "mfTetMesh.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkMFConnection);
+
+namespace {
+// The metric array: present, a point array, 9 components, one tuple per point. Finiteness,
+// symmetry and definiteness are checked by mf::Connection, which names the point and the matrix.
+// `array` and `association` are what GetInputArrayToProcess(0, ...) returned.
+std::vector<Eigen::Matrix3d> readMetric(vtkInformation* info,
+                                        vtkDataArray* array,
+                                        int association,
+                                        vtkUnstructuredGrid* input)
+{
+  const std::string name =
+    info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : "MetricSqrt";
+  if (!array) {
+    throw mf::InputError(
+      "missing point array '" + name +
+      "' (the metric square root A, 9 components; run vtkMFMetricField / `metricfields metric` "
+      "first)");
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS) {
+    throw mf::InputError("array '" + name + "' is not a point array");
+  }
+  if (array->GetNumberOfComponents() != 9) {
+    std::ostringstream msg;
+    msg << "array '" << name << "' has " << array->GetNumberOfComponents()
+        << " components; 9 (row-major A = g^(1/2)) expected";
+    throw mf::InputError(msg.str());
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<Eigen::Matrix3d> a(static_cast<std::size_t>(n));
+  double tuple[9];
+  for (vtkIdType i = 0; i < n; ++i) {
+    array->GetTuple(i, tuple);
+    a[static_cast<std::size_t>(i)] = mf::matrixFromRowMajor9(tuple);
+  }
+  return a;
+}
+
+vtkSmartPointer<vtkDoubleArray> matrixArray(const char* name, const std::vector<Eigen::Matrix3d>& m)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(9);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(m.size()));
+  double out[9];
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    mf::matrixToRowMajor9(m[i], out);
+    array->SetTypedTuple(static_cast<vtkIdType>(i), out);
+  }
+  return array;
+}
+} // namespace
+
+vtkMFConnection::vtkMFConnection()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MetricSqrt");
+}
+
+int vtkMFConnection::RequestData(vtkInformation*,
+                                 vtkInformationVector** inputVector,
+                                 vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  const auto scheme = static_cast<mf::ConnectionScheme>(this->Scheme);
+  try {
+    const mf::TetMesh mesh = mfvtk::toTetMesh(input);
+    int association = -1;
+    vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+    std::vector<Eigen::Matrix3d> a =
+      readMetric(this->GetInputArrayInformation(0), array, association, input);
+    this->UpdateProgress(0.2);
+    // Cell ids are preserved by the conversion, so the per-tet arrays line up with the input.
+    const mf::Connection connection(mesh, std::move(a), scheme);
+    this->UpdateProgress(0.8);
+
+    output->ShallowCopy(input);
+    output->GetCellData()->AddArray(matrixArray("CurlMetricSqrt", connection.tetCurls()));
+    output->GetCellData()->AddArray(matrixArray("ConnectionW", connection.centroidW()));
+    output->GetPointData()->AddArray(
+      matrixArray("ConnectionWRecovered", connection.recoveredVertexW()));
+    vtkNew<vtkStringArray> schemeName;
+    schemeName->SetName("ConnectionScheme");
+    schemeName->InsertNextValue(mf::connectionSchemeName(scheme));
+    output->GetFieldData()->AddArray(schemeName);
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< "Connection: " << e.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMFConnection::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent
+     << "Scheme: " << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(this->Scheme))
+     << "\n";
+}

@@ -1,0 +1,68 @@
+/**
+ * @class   vtkMFConnection
+ * @brief   the connection W of a metric field on a tetrahedral mesh (MATH.md section 2)
+ *
+ * Input: a vtkUnstructuredGrid of VTK_TETRA cells (either orientation) with the point array
+ * `MetricSqrt` (9 components, row-major A = g^(1/2), as written by vtkMFMetricField; another
+ * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)).
+ *
+ * Output: the input plus
+ *  - cell array `CurlMetricSqrt` (9, row-major): the constant curl of the piecewise-linear A in the
+ *    tet; column i is the curl of column i of A;
+ *  - cell array `ConnectionW` (9, row-major): W at the tet's centroid under the chosen Scheme
+ *    (row k of W is the coefficient of dx_k: dR R^T = [W^T dx]_x);
+ *  - point array `ConnectionWRecovered` (9, row-major): the vertex-recovered W (solve at each
+ *    vertex with the volume-weighted average of the surrounding tet curls), for every scheme;
+ *  - field array `ConnectionScheme` (string): the scheme's name.
+ *
+ * Schemes: THESIS (linear A, per-tet curl, W solved pointwise), RECOVERED (vertex W interpolated
+ * linearly), CONSTANT_METRIC (Fang et al.'s per-tet constant metric: W = solve(A(centroid),
+ * curl_T), constant per tet). THESIS and CONSTANT_METRIC agree at the centroid.
+ *
+ * Bad input (non-tet cells, exactly degenerate tets, NaN coordinates, empty input, a missing or
+ * malformed metric array, a non-SPD metric) is reported with an error naming the first bad cell or
+ * point, and RequestData returns 0.
+ */
+#ifndef vtkMFConnection_h
+#define vtkMFConnection_h
+
+#include "MetricFieldsFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class METRICFIELDSFILTERS_EXPORT vtkMFConnection : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkMFConnection* New();
+  vtkTypeMacro(vtkMFConnection, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Same order as mf::ConnectionScheme.
+  enum SchemeType
+  {
+    THESIS = 0,
+    RECOVERED = 1,
+    CONSTANT_METRIC = 2
+  };
+
+  ///@{
+  /// Discretisation of W; decides `ConnectionW`. Default THESIS.
+  vtkSetClampMacro(Scheme, int, THESIS, CONSTANT_METRIC);
+  vtkGetMacro(Scheme, int);
+  void SetSchemeToThesis() { this->SetScheme(THESIS); }
+  void SetSchemeToRecovered() { this->SetScheme(RECOVERED); }
+  void SetSchemeToConstantMetric() { this->SetScheme(CONSTANT_METRIC); }
+  ///@}
+
+protected:
+  vtkMFConnection();
+  ~vtkMFConnection() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Scheme = THESIS;
+
+private:
+  vtkMFConnection(const vtkMFConnection&) = delete;
+  void operator=(const vtkMFConnection&) = delete;
+};
+
+#endif

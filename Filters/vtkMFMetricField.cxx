@@ -1,0 +1,226 @@
+#include "vtkMFMetricField.h"
+
+#include "vtkMFTetMeshConversion.h"
+
+#include "mfError.h"
+#include "mfMetric.h"
+#include "mfTetMesh.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+vtkStandardNewMacro(vtkMFMetricField);
+
+namespace {
+const char* sourceName(int source)
+{
+  switch (source) {
+    case vtkMFMetricField::PRESET:
+      return "preset";
+    case vtkMFMetricField::CONSTANT:
+      return "constant matrix";
+    case vtkMFMetricField::ARRAY:
+      return "point array";
+    case vtkMFMetricField::SIZE_FIELD:
+      return "size field";
+  }
+  return "unknown";
+}
+
+// SetInputArrayToProcess(0, ...) must have been called before GetInputArrayToProcess is asked.
+void requireArrayChosen(vtkInformation* info, const char* use)
+{
+  if (!info->Has(vtkDataObject::FIELD_NAME()) &&
+      !info->Has(vtkDataObject::FIELD_ATTRIBUTE_TYPE())) {
+    throw mf::InputError(std::string("no input array chosen for the ") + use +
+                         " (choose a point array with SetInputArrayToProcess)");
+  }
+}
+
+// `array` and `association` are what GetInputArrayToProcess(0, ...) returned. It must exist and
+// be a point array (a cell array would silently change the meaning of "per point").
+vtkDataArray* checkedPointArray(vtkInformation* info,
+                                vtkDataArray* array,
+                                int association,
+                                const char* use)
+{
+  if (!array) {
+    std::ostringstream msg;
+    msg << "missing input array";
+    if (info->Has(vtkDataObject::FIELD_NAME())) {
+      msg << " '" << info->Get(vtkDataObject::FIELD_NAME()) << "'";
+    }
+    msg << " for the " << use;
+    throw mf::InputError(msg.str());
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS) {
+    throw mf::InputError(std::string("array '") + (array->GetName() ? array->GetName() : "") +
+                         "' for the " + use + " is not a point array");
+  }
+  return array;
+}
+
+std::string arrayLabel(vtkDataArray* array)
+{
+  return std::string("array '") + (array->GetName() ? array->GetName() : "(unnamed)") + "'";
+}
+
+void throwNonFinite(vtkDataArray* array, vtkIdType point, const double* tuple, int n)
+{
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "point " << point << ": " << arrayLabel(array) << " has a non-finite value (";
+  for (int k = 0; k < n; ++k) {
+    msg << (k ? ", " : "") << tuple[k];
+  }
+  msg << ")";
+  throw mf::InputError(msg.str());
+}
+
+// A (symmetric, validated) from a user matrix that is g when isMetric, else A itself.
+Eigen::Matrix3d fromUserMatrix(const Eigen::Matrix3d& m,
+                               bool isMetric,
+                               long long point,
+                               const std::string& label)
+{
+  if (isMetric) {
+    return mf::metricSqrt(mf::checkSymmetricPositiveDefinite(m, point, label + " (metric g)"));
+  }
+  return mf::checkSymmetricPositiveDefinite(m, point, label + " (A = g^(1/2))");
+}
+} // namespace
+
+vtkMFMetricField::vtkMFMetricField() = default;
+
+int vtkMFMetricField::RequestData(vtkInformation*,
+                                  vtkInformationVector** inputVector,
+                                  vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  try {
+    // Validates the cells, the coordinates and the tets' volumes; the mesh itself is not needed.
+    const mf::TetMesh mesh = mfvtk::toTetMesh(input);
+    const vtkIdType n = input->GetNumberOfPoints();
+
+    vtkNew<vtkDoubleArray> result;
+    result->SetName("MetricSqrt");
+    result->SetNumberOfComponents(9);
+    result->SetNumberOfTuples(n);
+    const vtkIdType progressStep = n / 20 + 1;
+    int association = -1;
+    double out[9];
+
+    switch (this->Source) {
+      case PRESET: {
+        const auto preset = static_cast<mf::MetricPreset>(this->Preset);
+        double b[6];
+        input->GetBounds(b);
+        const Eigen::AlignedBox3d box(Eigen::Vector3d(b[0], b[2], b[4]),
+                                      Eigen::Vector3d(b[1], b[3], b[5]));
+        for (vtkIdType i = 0; i < n; ++i) {
+          mf::matrixToRowMajor9(mf::presetMetricSqrt(preset, this->K, mesh.points[i], box), out);
+          result->SetTypedTuple(i, out);
+          if (i % progressStep == 0) {
+            this->UpdateProgress(static_cast<double>(i) / n);
+          }
+        }
+        break;
+      }
+      case CONSTANT: {
+        // Validated once; a negative point id makes the message name the parameter instead.
+        const Eigen::Matrix3d a = fromUserMatrix(
+          mf::matrixFromRowMajor9(this->ConstantMatrix), this->IsMetric, -1, "ConstantMatrix");
+        mf::matrixToRowMajor9(a, out);
+        for (vtkIdType i = 0; i < n; ++i) {
+          result->SetTypedTuple(i, out);
+        }
+        break;
+      }
+      case ARRAY: {
+        requireArrayChosen(this->GetInputArrayInformation(0), "metric");
+        vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
+        vtkDataArray* array =
+          checkedPointArray(this->GetInputArrayInformation(0), found, association, "metric");
+        const int nc = array->GetNumberOfComponents();
+        if (nc != 6 && nc != 9) {
+          std::ostringstream msg;
+          msg << arrayLabel(array) << " has " << nc
+              << " components; the metric array needs 6 (XX, YY, ZZ, XY, YZ, XZ) or 9 (row-major)";
+          throw mf::InputError(msg.str());
+        }
+        const std::string label = arrayLabel(array);
+        double tuple[9];
+        for (vtkIdType i = 0; i < n; ++i) {
+          array->GetTuple(i, tuple);
+          for (int k = 0; k < nc; ++k) {
+            if (!std::isfinite(tuple[k])) {
+              throwNonFinite(array, i, tuple, nc);
+            }
+          }
+          const Eigen::Matrix3d m =
+            nc == 6 ? mf::symmetricFromVtk6(tuple) : mf::matrixFromRowMajor9(tuple);
+          mf::matrixToRowMajor9(fromUserMatrix(m, this->IsMetric, i, label), out);
+          result->SetTypedTuple(i, out);
+          if (i % progressStep == 0) {
+            this->UpdateProgress(static_cast<double>(i) / n);
+          }
+        }
+        break;
+      }
+      case SIZE_FIELD: {
+        requireArrayChosen(this->GetInputArrayInformation(0), "size field");
+        vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
+        vtkDataArray* array =
+          checkedPointArray(this->GetInputArrayInformation(0), found, association, "size field");
+        if (array->GetNumberOfComponents() != 1) {
+          std::ostringstream msg;
+          msg << arrayLabel(array) << " has " << array->GetNumberOfComponents()
+              << " components; a size field has 1";
+          throw mf::InputError(msg.str());
+        }
+        for (vtkIdType i = 0; i < n; ++i) {
+          mf::matrixToRowMajor9(mf::sizeFieldMetricSqrt(array->GetComponent(i, 0), i), out);
+          result->SetTypedTuple(i, out);
+        }
+        break;
+      }
+      default:
+        throw mf::InputError("unknown metric source");
+    }
+
+    output->ShallowCopy(input);
+    output->GetPointData()->AddArray(result);
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< "Metric (" << sourceName(this->Source) << "): " << e.what());
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMFMetricField::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Source: " << sourceName(this->Source) << "\n";
+  os << indent << "Preset: " << mf::metricPresetName(static_cast<mf::MetricPreset>(this->Preset))
+     << "\n";
+  os << indent << "K: " << this->K << "\n";
+  os << indent << "ConstantMatrix:";
+  for (double v : this->ConstantMatrix) {
+    os << " " << v;
+  }
+  os << "\n";
+  os << indent << "IsMetric: " << (this->IsMetric ? "on" : "off") << "\n";
+}

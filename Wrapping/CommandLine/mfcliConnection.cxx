@@ -1,0 +1,74 @@
+// metricfields connection: per-tet curl of A and the connection W (vtkMFConnection).
+#include "mfcli.h"
+
+#include "vtkMFConnection.h"
+
+#include "mfConnection.h"
+#include "mfError.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace {
+// Largest absolute entry over all tuples of an array.
+double maxAbs(vtkDataArray* array)
+{
+  double m = 0.0;
+  for (int c = 0; c < array->GetNumberOfComponents(); ++c) {
+    double range[2];
+    array->GetRange(range, c);
+    m = std::max({m, std::abs(range[0]), std::abs(range[1])});
+  }
+  return m;
+}
+
+int runConnection(const mfcli::Arguments& args)
+{
+  const std::string output = args.required("-o");
+  args.expectPositional(1, "an input mesh with the point array MetricSqrt");
+  mf::ConnectionScheme scheme;
+  try {
+    scheme = mf::connectionSchemeFromName(args.string("--scheme", "thesis"));
+  } catch (const mf::InputError& e) {
+    throw mfcli::UsageError(e.what());
+  }
+  vtkNew<vtkMFConnection> filter;
+  filter->SetScheme(static_cast<int>(scheme));
+  filter->SetInputData(mfcli::readMesh(args.positional[0]));
+  mfcli::update(filter, "connection");
+
+  vtkUnstructuredGrid* result = filter->GetOutput();
+  mfcli::write(result, output);
+  std::ostringstream summary;
+  summary << "connection: scheme " << mf::connectionSchemeName(scheme) << " on "
+          << result->GetNumberOfCells()
+          << " tets; max |curl A| = " << maxAbs(result->GetCellData()->GetArray("CurlMetricSqrt"))
+          << ", max |W| at centroids = " << maxAbs(result->GetCellData()->GetArray("ConnectionW"))
+          << ", at vertices (recovered) = "
+          << maxAbs(result->GetPointData()->GetArray("ConnectionWRecovered")) << " -> " << output;
+  mfcli::info(summary.str());
+  return mfcli::ExitOk;
+}
+
+mfcli::Registrar registrar(
+  {"connection",
+   "connection W of the metric: cell arrays CurlMetricSqrt, ConnectionW; point array "
+   "ConnectionWRecovered",
+   "  metricfields connection IN.vtu [--scheme thesis|recovered|constant] -o OUT.vtu",
+   {
+     {"--scheme",
+      1,
+      "NAME",
+      "thesis (linear A, per-tet curl; default), recovered (vertex-recovered W) or constant "
+      "(per-tet constant metric, Fang et al.)"},
+     {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
+   },
+   runConnection});
+} // namespace

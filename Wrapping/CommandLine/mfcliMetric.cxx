@@ -1,0 +1,124 @@
+// metricfields metric: assigns the metric square root A = g^(1/2) to a mesh (vtkMFMetricField).
+#include "mfcli.h"
+
+#include "vtkMFMetricField.h"
+
+#include "mfError.h"
+#include "mfMetric.h"
+
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+namespace {
+int runMetric(const mfcli::Arguments& args)
+{
+  const std::string output = args.required("-o");
+  args.expectPositional(1, "an input mesh");
+  const int sources = int(args.has("--preset")) + int(args.has("--from-array")) +
+                      int(args.has("--matrix")) + int(args.has("--size-field"));
+  if (sources != 1) {
+    throw mfcli::UsageError("give exactly one of --preset, --from-array, --matrix or --size-field");
+  }
+  if (args.has("--k") && !args.has("--preset")) {
+    throw mfcli::UsageError("--k only applies to --preset");
+  }
+  if (args.has("--is-metric") && !(args.has("--from-array") || args.has("--matrix"))) {
+    throw mfcli::UsageError("--is-metric only applies to --from-array and --matrix");
+  }
+
+  vtkNew<vtkMFMetricField> filter;
+  std::ostringstream what;
+  if (args.has("--preset")) {
+    mf::MetricPreset preset;
+    try {
+      preset = mf::metricPresetFromName(args.string("--preset"));
+    } catch (const mf::InputError& e) {
+      throw mfcli::UsageError(e.what());
+    }
+    filter->SetSourceToPreset();
+    filter->SetPreset(static_cast<int>(preset));
+    filter->SetK(args.real("--k", mf::kDefaultPresetK));
+    what << "preset " << mf::metricPresetName(preset);
+    if (preset != mf::MetricPreset::Constant) {
+      what << " (k = " << filter->GetK() << ")";
+    }
+  } else if (args.has("--matrix")) {
+    const std::vector<double> m = args.reals("--matrix");
+    filter->SetSourceToConstant();
+    filter->SetConstantMatrix(m.data());
+    what << "constant " << (args.has("--is-metric") ? "g" : "A");
+  } else {
+    const bool size = args.has("--size-field");
+    const std::string name = args.string(size ? "--size-field" : "--from-array");
+    if (size) {
+      filter->SetSourceToSizeField();
+    } else {
+      filter->SetSourceToArray();
+    }
+    filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name.c_str());
+    what << (size ? "size field '" : "array '") << name << "'";
+    if (!size) {
+      what << (args.has("--is-metric") ? " (g)" : " (A = g^(1/2))");
+    }
+  }
+  filter->SetIsMetric(args.has("--is-metric"));
+  filter->SetInputData(mfcli::readMesh(args.positional[0]));
+  mfcli::update(filter, "metric");
+
+  vtkUnstructuredGrid* result = filter->GetOutput();
+  mfcli::write(result, output);
+
+  // Summary: the range of the eigenvalues of A (the local scale factors of the metric).
+  vtkDataArray* a = result->GetPointData()->GetArray("MetricSqrt");
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  double tuple[9];
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+    a->GetTuple(i, tuple);
+    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                  mf::matrixFromRowMajor9(tuple), Eigen::EigenvaluesOnly)
+                                  .eigenvalues();
+    lo = std::min(lo, eig[0]);
+    hi = std::max(hi, eig[2]);
+  }
+  std::ostringstream summary;
+  summary << "metric: " << what.str() << " on " << result->GetNumberOfPoints()
+          << " points; eigenvalues of A in [" << lo << ", " << hi << "] -> " << output;
+  mfcli::info(summary.str());
+  return mfcli::ExitOk;
+}
+
+mfcli::Registrar registrar(
+  {"metric",
+   "assign the metric square root A = g^(1/2) to every point (point array MetricSqrt)",
+   "  metricfields metric IN.(vtu|vtk|mesh) --preset constant|layers2d|layers-iso|radial [--k K] "
+   "-o OUT.vtu\n"
+   "  metricfields metric IN.vtu --from-array NAME [--is-metric] -o OUT.vtu\n"
+   "  metricfields metric IN.vtu --matrix M11 M12 M13 M21 M22 M23 M31 M32 M33 [--is-metric] "
+   "-o OUT.vtu\n"
+   "  metricfields metric IN.vtu --size-field NAME -o OUT.vtu",
+   {
+     {"--preset",
+      1,
+      "NAME",
+      "thesis experiment: constant, layers2d, layers-iso or radial (unit cube = bounding box)"},
+     {"--k", 1, "K", "layer contrast of the presets (default 10)"},
+     {"--from-array",
+      1,
+      "NAME",
+      "point array with A (or g with --is-metric): 6 comps XX YY ZZ XY YZ XZ, or 9 row-major"},
+     {"--matrix", 9, "M11 .. M33", "constant matrix A (or g with --is-metric), row-major"},
+     {"--is-metric", 0, "", "the array or matrix holds g; its square root is taken"},
+     {"--size-field", 1, "NAME", "point array with a target edge length h; A = I / h"},
+     {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
+   },
+   runMetric});
+} // namespace
