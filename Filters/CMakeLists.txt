@@ -4,11 +4,13 @@ set(classes
   vtkMFTetrahedralize
   vtkMFMetricField
   vtkMFConnection
+  vtkMFFrameGlyphs
+  vtkMFFrameStreamlines
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).
-set(private_sources vtkMFTetMeshConversion.cxx)
-set(private_headers vtkMFTetMeshConversion.h)
+set(private_sources vtkMFTetMeshConversion.cxx vtkMFFrameGridSampling.cxx)
+set(private_headers vtkMFTetMeshConversion.h vtkMFFrameGridSampling.h)
 
 vtk_module_add_module(MetricFields::Filters
   CLASSES ${classes}

@@ -1,0 +1,61 @@
+#include "vtkMFFrameGridSampling.h"
+
+#include "mfError.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+
+namespace mfvtk {
+FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation)
+{
+  if (!image) {
+    throw mf::InputError("no input image");
+  }
+  if (!frames) {
+    throw mf::InputError("the input has no frame array (expected 9 components, e.g. 'Frame')");
+  }
+  if (frames->GetNumberOfComponents() != 9) {
+    throw mf::InputError(
+      std::string("frame array '") + (frames->GetName() ? frames->GetName() : "") + "' has " +
+      std::to_string(frames->GetNumberOfComponents()) + " components; 9 expected");
+  }
+  FrameGrid grid;
+  int imageDims[3];
+  image->GetDimensions(imageDims);
+  image->GetSpacing(grid.spacing);
+  image->GetOrigin(grid.origin);
+  for (int k = 0; k < 3; ++k) {
+    grid.dims[k] = cellAssociation ? std::max(imageDims[k] - 1, 1) : imageDims[k];
+    if (cellAssociation && imageDims[k] > 1) {
+      grid.origin[k] += 0.5 * grid.spacing[k];
+    }
+  }
+  const vtkIdType n = static_cast<vtkIdType>(grid.dims[0]) * grid.dims[1] * grid.dims[2];
+  if (frames->GetNumberOfTuples() != n) {
+    throw mf::InputError("frame array has " + std::to_string(frames->GetNumberOfTuples()) +
+                         " tuples; the image has " + std::to_string(n) +
+                         (cellAssociation ? " cells" : " points"));
+  }
+  vtkDataArray* mask = cellAssociation ? image->GetCellData()->GetArray("Mask")
+                                       : image->GetPointData()->GetArray("Mask");
+  grid.frames.resize(static_cast<std::size_t>(n));
+  grid.mask.assign(static_cast<std::size_t>(n), 1);
+  double tuple[9];
+  for (vtkIdType i = 0; i < n; ++i) {
+    frames->GetTuple(i, tuple);
+    bool finite = true;
+    for (int c = 0; c < 9; ++c) {
+      finite = finite && std::isfinite(tuple[c]);
+      grid.frames[i](c / 3, c % 3) = tuple[c];
+    }
+    if (!finite || (mask && mask->GetNumberOfTuples() == n && mask->GetComponent(i, 0) == 0.0)) {
+      grid.mask[i] = 0;
+    }
+  }
+  return grid;
+}
+} // namespace mfvtk

@@ -1,0 +1,41 @@
+#ifndef vtkMFFrameGridSampling_h
+#define vtkMFFrameGridSampling_h
+// Internal (not wrapped): the voxel-centre lattice of a frames image, whether the frames live on
+// the image's points or on its cells, with the frame and mask of each lattice node.
+#include "vtkType.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+
+namespace mfvtk {
+struct FrameGrid
+{
+  int dims[3] = {0, 0, 0};
+  double origin[3] = {0, 0, 0}; ///< position of lattice node (0, 0, 0)
+  double spacing[3] = {1, 1, 1};
+  std::vector<Eigen::Matrix3d> frames; ///< F per node (columns = frame vectors)
+  std::vector<unsigned char> mask;     ///< 1 where the node holds a valid frame
+
+  vtkIdType index(int i, int j, int k) const
+  {
+    return i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
+  }
+  Eigen::Vector3d position(int i, int j, int k) const
+  {
+    return Eigen::Vector3d(
+      origin[0] + i * spacing[0], origin[1] + j * spacing[1], origin[2] + k * spacing[2]);
+  }
+};
+
+/// Reads the frame array (9 components; point or cell association decides whether the lattice is
+/// the image's points or its cell centres) and the optional `Mask` of the same association.
+/// Non-finite frames are masked out. Throws mf::InputError on a missing or malformed array.
+FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation);
+} // namespace mfvtk
+
+#endif
