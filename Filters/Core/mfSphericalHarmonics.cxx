@@ -55,21 +55,32 @@ inline void eulerPhases(const Eigen::Quaterniond& q, double C[3][4], double S[3]
         << ") is zero or not finite";
     throw InputError(msg.str());
   }
-  const double r1 = std::sqrt(r1sq);
-  const double r2 = std::sqrt(r2sq);
+  const double inv = 1 / nsq;
+  const double pp = r1sq * r2sq;
+  if (pp > 1e-200) {
+    // Generic case, one sqrt: p = rho1 rho2, e^{i alpha} = a b / p, e^{i gamma} = a conj(b) / p
+    // with a = w + iz, b = y - ix, and e^{i beta} = (rho1^2 - rho2^2 + 2i p) / |q|^2.
+    const double p = std::sqrt(pp);
+    const double ip = 1 / p;
+    powers((w * y + z * x) * ip, (z * y - w * x) * ip, C[0], S[0]);
+    powers((r1sq - r2sq) * inv, 2 * p * inv, C[1], S[1]);
+    powers((w * y - z * x) * ip, (w * x + z * y) * ip, C[2], S[2]);
+    return;
+  }
+  // beta within ~1e-100 of 0 or pi (the product above would lose precision in the subnormal
+  // range): u and v separately, with the missing one set to 1; hypot keeps rho exact even where
+  // rho^2 is subnormal.
+  const double r1 = std::hypot(w, z);
+  const double r2 = std::hypot(x, y);
   double ur = 1, ui = 0, vr = 1, vi = 0;
   if (r1 > 0) {
-    const double inv = 1 / r1;
-    ur = w * inv;
-    ui = z * inv;
+    ur = w / r1;
+    ui = z / r1;
   }
   if (r2 > 0) {
-    const double inv = 1 / r2;
-    vr = y * inv;
-    vi = -x * inv;
+    vr = y / r2;
+    vi = -x / r2;
   }
-  // e^{i alpha} = u v, e^{i gamma} = u conj(v), e^{i beta} = (rho1 + i rho2)^2 / |.|^2.
-  const double inv = 1 / nsq;
   powers(ur * vr - ui * vi, ur * vi + ui * vr, C[0], S[0]);
   powers((r1sq - r2sq) * inv, 2 * r1 * r2 * inv, C[1], S[1]);
   powers(ur * vr + ui * vi, ui * vr - ur * vi, C[2], S[2]);
@@ -150,35 +161,65 @@ inline void frameFromPhases(const double C[3][4], const double S[3][4], double* 
 }
 
 // ---- generators ------------------------------------------------------------------------------
-struct Pair
-{
-  int r, c;
-  double v; // L[r][c] = v, L[c][r] = -v
-};
+// (L v) for the antisymmetric pairs of SH-FACTS s2 (L[r][c] = value, L[c][r] = -value), written
+// out so that they compile to straight-line code with no temporaries.
 constexpr double R2 = 1.41421356237309504880168872421;   // sqrt(2)
 constexpr double R72 = 1.87082869338697069279187436616;  // sqrt(7/2)
 constexpr double R3_2 = 2.12132034355964257320253308631; // 3/sqrt(2)
 constexpr double R10 = 3.16227766016837933199889354443;  // sqrt(10)
-constexpr Pair LxPairs[7] = {{0, 7, -R2},
-                             {1, 6, -R72},
-                             {1, 8, -R2},
-                             {2, 5, -R3_2},
-                             {2, 7, -R72},
-                             {3, 4, -R10},
-                             {3, 6, -R3_2}};
-constexpr Pair LyPairs[7] =
-  {{0, 1, R2}, {1, 2, R72}, {2, 3, R3_2}, {4, 5, -R10}, {5, 6, -R3_2}, {6, 7, -R72}, {7, 8, -R2}};
-constexpr Pair LzPairs[4] = {{0, 8, 4}, {1, 7, 3}, {2, 6, 2}, {3, 5, 1}};
 
-template<int N>
-inline SH9 applyPairs(const Pair (&pairs)[N], const SH9& v)
+// L_x: [0,7] = -sqrt2, [1,6] = -sqrt(7/2), [1,8] = -sqrt2, [2,5] = -3/sqrt2, [2,7] = -sqrt(7/2),
+// [3,4] = -sqrt10, [3,6] = -3/sqrt2.
+inline void lxMul(const double* v, double* o)
 {
-  SH9 out = SH9::Zero();
-  for (int k = 0; k < N; ++k) {
-    out[pairs[k].r] += pairs[k].v * v[pairs[k].c];
-    out[pairs[k].c] -= pairs[k].v * v[pairs[k].r];
-  }
-  return out;
+  o[0] = -R2 * v[7];
+  o[1] = -R72 * v[6] - R2 * v[8];
+  o[2] = -R3_2 * v[5] - R72 * v[7];
+  o[3] = -R10 * v[4] - R3_2 * v[6];
+  o[4] = R10 * v[3];
+  o[5] = R3_2 * v[2];
+  o[6] = R72 * v[1] + R3_2 * v[3];
+  o[7] = R2 * v[0] + R72 * v[2];
+  o[8] = R2 * v[1];
+}
+
+// L_y: [0,1] = sqrt2, [1,2] = sqrt(7/2), [2,3] = 3/sqrt2, [4,5] = -sqrt10, [5,6] = -3/sqrt2,
+// [6,7] = -sqrt(7/2), [7,8] = -sqrt2.
+inline void lyMul(const double* v, double* o)
+{
+  o[0] = R2 * v[1];
+  o[1] = R72 * v[2] - R2 * v[0];
+  o[2] = R3_2 * v[3] - R72 * v[1];
+  o[3] = -R3_2 * v[2];
+  o[4] = -R10 * v[5];
+  o[5] = -R3_2 * v[6] + R10 * v[4];
+  o[6] = -R72 * v[7] + R3_2 * v[5];
+  o[7] = -R2 * v[8] + R72 * v[6];
+  o[8] = R2 * v[7];
+}
+
+// L_z: [-m, +m] = m.
+inline void lzMul(const double* v, double* o)
+{
+  o[0] = 4 * v[8];
+  o[1] = 3 * v[7];
+  o[2] = 2 * v[6];
+  o[3] = v[5];
+  o[4] = 0;
+  o[5] = -v[3];
+  o[6] = -2 * v[2];
+  o[7] = -3 * v[1];
+  o[8] = -4 * v[0];
+}
+
+using Matrix93 = Eigen::Matrix<double, 9, 3>;
+
+// Columns L_x v, L_y v, L_z v.
+inline void generatorColumns(const double* v, Matrix93& out)
+{
+  lxMul(v, out.col(0).data());
+  lyMul(v, out.col(1).data());
+  lzMul(v, out.col(2).data());
 }
 
 // ---- quaternion update -----------------------------------------------------------------------
@@ -218,30 +259,17 @@ const SeedTable& seedTable()
 }
 
 // ---- Newton ----------------------------------------------------------------------------------
-// Per-input constants. g_k = q.(L_k y) = -(L_k q).y and
-// H_kl = -1/2[(L_k q).(L_l y) + (L_l q).(L_k y)] = 1/2 (L_l L_k q + L_k L_l q).y,
-// so one 9x9 product J y gives g (rows 0-2) and H (rows 3-8: 00, 11, 22, 01, 02, 12) at any R.
+// Per-input constants: Lq = [L_x q, L_y q, L_z q]. By antisymmetry g_k = q.(L_k y) = -(L_k q).y,
+// and H_kl = -1/2 [(L_k q).(L_l y) + (L_l q).(L_k y)] = -1/2 (M + M^T)_kl with M = Lq^T Ly.
 struct ProjectionProblem
 {
   SH9 q;
   double qnorm;
-  Eigen::Matrix<double, 9, 9, Eigen::RowMajor> J;
+  Matrix93 Lq;
 
   explicit ProjectionProblem(const SH9& input) : q(input), qnorm(input.norm())
   {
-    SH9 Lq[3];
-    for (int k = 0; k < 3; ++k)
-      Lq[k] = applyGenerator(k, q);
-    SH9 LLq[3][3]; // LLq[l][k] = L_l L_k q
-    for (int l = 0; l < 3; ++l)
-      for (int k = 0; k < 3; ++k)
-        LLq[l][k] = applyGenerator(l, Lq[k]);
-    for (int k = 0; k < 3; ++k)
-      J.row(k) = -Lq[k].transpose();
-    const int kk[6] = {0, 1, 2, 0, 0, 1};
-    const int ll[6] = {0, 1, 2, 1, 2, 2};
-    for (int r = 0; r < 6; ++r)
-      J.row(3 + r) = 0.5 * (LLq[ll[r]][kk[r]] + LLq[kk[r]][ll[r]]).transpose();
+    generatorColumns(q.data(), Lq);
   }
 };
 
@@ -292,14 +320,15 @@ NewtonResult newton(const ProjectionProblem& P,
   const double delta = 0.01 * P.qnorm;  // eigenvalue floor of SH-FACTS s4
   const double slack = 1e-14 * P.qnorm; // round-off slack of the Armijo test (pitfall 4)
   for (int it = 0;; ++it) {
-    const SH9 Jy = P.J * r.y;
-    const Eigen::Vector3d g = Jy.head<3>();
+    const Eigen::Vector3d g = -(P.Lq.transpose() * r.y);
     r.gnorm = g.norm();
     r.iterations = it;
     if (r.gnorm < gradientTolerance * P.qnorm || it >= maxIterations)
       break;
-    Eigen::Matrix3d H;
-    H << Jy[3], Jy[6], Jy[7], Jy[6], Jy[4], Jy[8], Jy[7], Jy[8], Jy[5];
+    Matrix93 Ly;
+    generatorColumns(r.y.data(), Ly);
+    const Eigen::Matrix3d M = P.Lq.transpose() * Ly;
+    const Eigen::Matrix3d H = -0.5 * (M + M.transpose());
     // Ascent direction w = V diag(1 / max(|lambda|, delta)) V^T g. Near a maximum -H is positive
     // definite with every eigenvalue above delta; then the formula is exactly (-H)^-1 g, which a
     // 3x3 LDL^T gives without an eigen-decomposition.
@@ -560,13 +589,17 @@ const Matrix9d& shGenerator(int axis)
 
 SH9 applyGenerator(int axis, const SH9& v)
 {
+  SH9 out;
   switch (axis) {
     case 0:
-      return applyPairs(LxPairs, v);
+      lxMul(v.data(), out.data());
+      return out;
     case 1:
-      return applyPairs(LyPairs, v);
+      lyMul(v.data(), out.data());
+      return out;
     case 2:
-      return applyPairs(LzPairs, v);
+      lzMul(v.data(), out.data());
+      return out;
     default:
       throw InputError("applyGenerator: axis " + std::to_string(axis) + " is not 0, 1 or 2");
   }

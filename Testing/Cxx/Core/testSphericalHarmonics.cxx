@@ -324,7 +324,7 @@ std::vector<Eigen::Quaterniond> testRotations()
     qs.emplace_back(0, a.x(), a.y(), a.z());
   }
   // beta within 1e-20 of 0 (x, y tiny) and of pi (w, z tiny): gimbal lock.
-  for (double eps : {1e-20, 1e-12, 1e-8, 0.0}) {
+  for (double eps : {1e-20, 1e-12, 1e-8, 1e-110, 1e-160, 0.0}) {
     for (int i = 0; i < 5; ++i) {
       const Eigen::Quaterniond r = randomQuaternion(rng);
       Eigen::Quaterniond a(r.w(), eps * r.x(), eps * r.y(), r.z());
