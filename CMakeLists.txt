@@ -105,6 +105,7 @@ install(FILES "${CMAKE_BINARY_DIR}/MetricFieldsConfig.cmake"
 install(EXPORT MetricFields NAMESPACE MetricFields:: FILE MetricFieldsTargets.cmake
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MetricFields")
 
+add_subdirectory(Examples)
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
