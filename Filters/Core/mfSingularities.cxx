@@ -1,0 +1,465 @@
+#include "mfSingularities.h"
+
+#include "mfError.h"
+#include "mfSphericalHarmonics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace mf {
+namespace {
+// The group as (perm, sign) pairs: column i of G is sign[i] e_{perm[i]}, so
+// tr(G^T M) = sum_i sign[i] M(perm[i], i).
+struct Group
+{
+  std::array<Eigen::Matrix3d, 24> matrices;
+  std::array<std::array<int, 3>, 24> perm;
+  std::array<std::array<double, 3>, 24> sign;
+  std::array<std::array<int, 24>, 24> product;
+  std::array<int, 24> inverse;
+  std::array<int, 24> degrees;
+  std::array<Eigen::Vector3d, 24> axis;
+
+  int find(const Eigen::Matrix3d& M) const
+  {
+    for (int k = 0; k < 24; ++k)
+      if ((matrices[k] - M).cwiseAbs().maxCoeff() < 0.5)
+        return k;
+    return -1;
+  }
+
+  Group()
+  {
+    // Permutations with the identity first and sign patterns with all + first, so element 0 is I.
+    const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+    int n = 0;
+    for (const auto& p : perms)
+      for (int s = 0; s < 8; ++s) {
+        Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+        std::array<double, 3> sg;
+        for (int i = 0; i < 3; ++i) {
+          sg[i] = (s >> i) & 1 ? -1.0 : 1.0;
+          M(p[i], i) = sg[i];
+        }
+        if (M.determinant() < 0)
+          continue;
+        matrices[n] = M;
+        perm[n] = {p[0], p[1], p[2]};
+        sign[n] = sg;
+        ++n;
+      }
+    for (int a = 0; a < 24; ++a) {
+      for (int b = 0; b < 24; ++b)
+        product[a][b] = find(matrices[a] * matrices[b]);
+      inverse[a] = find(matrices[a].transpose());
+      // Integer trace 1 + 2 cos(angle): 3, 1, 0, -1 for 0, 90, 120, 180 degrees.
+      const int tr = (int)std::lround(matrices[a].trace());
+      degrees[a] = tr == 3 ? 0 : tr == 1 ? 90 : tr == 0 ? 120 : 180;
+      const Eigen::Matrix3d& G = matrices[a];
+      // vee((G - G^T) / 2) = sin(angle) k: k itself for 90 degrees, (+-1, +-1, +-1) / 2 for 120.
+      const Eigen::Vector3d v(
+        0.5 * (G(2, 1) - G(1, 2)), 0.5 * (G(0, 2) - G(2, 0)), 0.5 * (G(1, 0) - G(0, 1)));
+      if (degrees[a] == 90)
+        axis[a] = v;
+      else if (degrees[a] == 120)
+        axis[a] = v.normalized();
+      else if (degrees[a] == 180) {
+        // G = 2 k k^T - I: k is the normalised column of (G + I)/2 with the largest diagonal
+        // entry (a coordinate axis or a face diagonal); sign: first nonzero component > 0.
+        const Eigen::Matrix3d K = 0.5 * (G + Eigen::Matrix3d::Identity());
+        int i = 0;
+        for (int r = 1; r < 3; ++r)
+          if (K(r, r) > K(i, i))
+            i = r;
+        axis[a] = K.col(i).normalized();
+      } else
+        axis[a].setZero();
+    }
+  }
+};
+
+const Group& group()
+{
+  static const Group g;
+  return g;
+}
+
+void checkElement(int k, const char* what)
+{
+  if (k < 0 || k >= 24)
+    throw InputError(std::string(what) + ": group element " + std::to_string(k) +
+                     " is outside [0, 24)");
+}
+
+inline int nearest(const Group& G, const Eigen::Matrix3d& M, double* trace)
+{
+  int best = 0;
+  double bestTrace = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 24; ++k) {
+    const auto& p = G.perm[k];
+    const auto& s = G.sign[k];
+    const double t = s[0] * M(p[0], 0) + s[1] * M(p[1], 1) + s[2] * M(p[2], 2);
+    if (t > bestTrace) {
+      bestTrace = t;
+      best = k;
+    }
+  }
+  if (trace)
+    *trace = bestTrace;
+  return best;
+}
+
+bool usableQuaternion(const Eigen::Quaterniond& q)
+{
+  const double n = q.coeffs().squaredNorm();
+  return n > 0 && n < std::numeric_limits<double>::infinity();
+}
+
+std::string voxelName(const VoxelGrid& grid, int v)
+{
+  const int i = v % grid.dims[0], j = (v / grid.dims[0]) % grid.dims[1],
+            k = v / (grid.dims[0] * grid.dims[1]);
+  std::ostringstream s;
+  s << "voxel (" << i << ", " << j << ", " << k << ")";
+  return s.str();
+}
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+const Eigen::Matrix3d& octahedralElement(int k)
+{
+  checkElement(k, "octahedralElement");
+  return group().matrices[k];
+}
+
+int octahedralProduct(int a, int b)
+{
+  checkElement(a, "octahedralProduct");
+  checkElement(b, "octahedralProduct");
+  return group().product[a][b];
+}
+
+int octahedralInverse(int a)
+{
+  checkElement(a, "octahedralInverse");
+  return group().inverse[a];
+}
+
+int octahedralAngleDegrees(int k)
+{
+  checkElement(k, "octahedralAngleDegrees");
+  return group().degrees[k];
+}
+
+Eigen::Vector3d octahedralAxis(int k)
+{
+  checkElement(k, "octahedralAxis");
+  return group().axis[k];
+}
+
+int nearestOctahedral(const Eigen::Matrix3d& M, double* trace)
+{
+  return nearest(group(), M, trace);
+}
+
+int matchFrames(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rab, const Eigen::Matrix3d& Rb)
+{
+  return nearest(group(), Ra.transpose() * Rab.transpose() * Rb, nullptr);
+}
+
+int loopElement(int gab, int gbc, int gcd, int gda)
+{
+  const Group& G = group();
+  for (int k : {gab, gbc, gcd, gda})
+    checkElement(k, "loopElement");
+  return G.product[G.product[G.product[gab][gbc]][gcd]][gda];
+}
+
+const char* singularityTypeName(SingularityType type)
+{
+  switch (type) {
+    case SingularityType::Regular:
+      return "regular";
+    case SingularityType::Valence3:
+      return "valence 3";
+    case SingularityType::Valence5:
+      return "valence 5";
+    case SingularityType::HalfTurn:
+      return "half turn";
+    case SingularityType::Misaligned:
+      return "misaligned";
+    case SingularityType::Other:
+      return "other";
+  }
+  return "unknown";
+}
+
+int singularityValence(SingularityType type)
+{
+  return type == SingularityType::Valence3 ? 3 : type == SingularityType::Valence5 ? 5 : 0;
+}
+
+LoopClassification classifyLoop(int loopElement,
+                                const Eigen::Matrix3d& Ra,
+                                const Eigen::Vector3d& normal,
+                                double alignmentThreshold)
+{
+  checkElement(loopElement, "classifyLoop");
+  const Group& G = group();
+  LoopClassification c;
+  c.element = loopElement;
+  switch (G.degrees[loopElement]) {
+    case 0:
+      c.type = SingularityType::Regular;
+      return c;
+    case 180:
+      c.type = SingularityType::HalfTurn;
+      return c;
+    case 120:
+      c.type = SingularityType::Other;
+      return c;
+    default:
+      break;
+  }
+  const double len = normal.norm();
+  if (!(len > 0 && len < std::numeric_limits<double>::infinity())) {
+    std::ostringstream msg;
+    msg << "classifyLoop: the loop normal (" << normal.transpose() << ") is zero or not finite";
+    throw InputError(msg.str());
+  }
+  // w = R_a k: the +90-degree axis of G_loop (frame-a coordinates) as a direction.
+  const Eigen::Vector3d w = Ra * G.axis[loopElement];
+  c.alignment = w.dot(normal) / (len * w.norm());
+  if (std::abs(c.alignment) < alignmentThreshold)
+    c.type = SingularityType::Misaligned;
+  else
+    c.type = c.alignment < 0 ? SingularityType::Valence3 : SingularityType::Valence5;
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+void chainSingularEdges(SingularityGraph& graph)
+{
+  const int P = (int)graph.points.size();
+  const int E = (int)graph.edges.size();
+  std::vector<std::vector<int>> incident(P);
+  for (int e = 0; e < E; ++e)
+    for (int p : graph.edges[e].points) {
+      if (p < 0 || p >= P) {
+        throw InputError("chainSingularEdges: edge " + std::to_string(e) + " refers to point " +
+                         std::to_string(p) + ", outside [0, " + std::to_string(P) + ")");
+      }
+      incident[p].push_back(e);
+    }
+  // A curve passes through a point only if exactly 2 edges of the same type meet there.
+  const auto isEnd = [&](int p) {
+    return incident[p].size() != 2 ||
+           graph.edges[incident[p][0]].loop.type != graph.edges[incident[p][1]].loop.type;
+  };
+  std::vector<char> used(E, 0);
+  graph.curves.clear();
+  const auto walk = [&](int startPoint, int firstEdge) {
+    SingularCurve curve;
+    curve.type = graph.edges[firstEdge].loop.type;
+    curve.points.push_back(startPoint);
+    int p = startPoint, e = firstEdge;
+    while (true) {
+      used[e] = 1;
+      curve.edges.push_back(e);
+      curve.length += graph.edges[e].length;
+      const auto& ends = graph.edges[e].points;
+      p = ends[0] == p ? ends[1] : ends[0];
+      curve.points.push_back(p);
+      if (p == startPoint) {
+        curve.closed = true; // a closed chain, or a lasso back to its starting junction
+        break;
+      }
+      if (isEnd(p))
+        break;
+      const int next = incident[p][0] == e ? incident[p][1] : incident[p][0];
+      if (used[next])
+        break;
+      e = next;
+    }
+    graph.curves.push_back(std::move(curve));
+  };
+  for (int p = 0; p < P; ++p)
+    if (isEnd(p))
+      for (int e : incident[p])
+        if (!used[e])
+          walk(p, e);
+  // What is left are closed chains through pass-through points only.
+  for (int e = 0; e < E; ++e)
+    if (!used[e])
+      walk(graph.edges[e].points[0], e);
+}
+
+SingularityGraph extractSingularities(const VoxelGrid& grid,
+                                      const std::vector<Eigen::Quaterniond>& rotations,
+                                      const std::vector<unsigned char>& mask,
+                                      const std::vector<Eigen::Quaterniond>& transports,
+                                      const SingularityOptions& options)
+{
+  // ---- validation
+  for (int a = 0; a < 3; ++a) {
+    if (grid.dims[a] < 1) {
+      std::ostringstream msg;
+      msg << "singularities: grid dimension " << a << " is " << grid.dims[a] << " (must be >= 1)";
+      throw InputError(msg.str());
+    }
+    if (!(grid.spacing[a] > 0 && grid.spacing[a] < std::numeric_limits<double>::infinity()) ||
+        !std::isfinite(grid.origin[a])) {
+      std::ostringstream msg;
+      msg << "singularities: spacing (" << grid.spacing.transpose() << ") must be positive and "
+          << "finite and origin (" << grid.origin.transpose() << ") finite";
+      throw InputError(msg.str());
+    }
+  }
+  const long long count = grid.voxelCount();
+  if (count > std::numeric_limits<int>::max() / 4)
+    throw InputError("singularities: the grid has too many voxels (" + std::to_string(count) + ")");
+  const int N = (int)count;
+  if ((long long)rotations.size() != count) {
+    std::ostringstream msg;
+    msg << "singularities: " << rotations.size() << " rotations for " << count << " voxels";
+    throw InputError(msg.str());
+  }
+  if (!mask.empty() && (long long)mask.size() != count) {
+    std::ostringstream msg;
+    msg << "singularities: mask has " << mask.size() << " entries for " << count << " voxels";
+    throw InputError(msg.str());
+  }
+  if (!transports.empty() && (long long)transports.size() != 3 * count) {
+    std::ostringstream msg;
+    msg << "singularities: " << transports.size() << " transports for " << count
+        << " voxels (need 0 or 3 per voxel)";
+    throw InputError(msg.str());
+  }
+  if (!(options.alignmentThreshold >= 0 && options.alignmentThreshold <= 1))
+    throw InputError("singularities: alignmentThreshold " +
+                     std::to_string(options.alignmentThreshold) + " is outside [0, 1]");
+  const auto inside = [&](int v) { return mask.empty() || mask[v] != 0; };
+  for (int v = 0; v < N; ++v)
+    if (inside(v) && !usableQuaternion(rotations[v]))
+      throw InputError("singularities: the rotation of " + voxelName(grid, v) +
+                       " is zero or not finite");
+
+  const int nx = grid.dims[0], ny = grid.dims[1], nz = grid.dims[2];
+  const int stride[3] = {1, nx, nx * ny};
+  const Group& G = group();
+  const bool transported = !transports.empty();
+
+  // ---- matchings of every pair (v, v + e_axis) with both voxels inside: G index, or -1.
+  // Done once per pair (each pair lies on 4 loops), from quaternions:
+  // M = R_v^T T^T R_w  <->  conj(q_v) conj(t) q_w.
+  std::vector<signed char> match(3 * (size_t)N, -1);
+  double minTrace = 3; // largest residual <-> smallest maximal trace
+  std::vector<Eigen::Quaterniond> unit(N);
+  for (int v = 0; v < N; ++v)
+    if (inside(v))
+      unit[v] = rotations[v].normalized();
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int v = grid.index(i, j, k);
+        if (!inside(v))
+          continue;
+        const int ijk[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a) {
+          if (ijk[a] + 1 >= grid.dims[a])
+            continue;
+          const int w = v + stride[a];
+          if (!inside(w))
+            continue;
+          Eigen::Quaterniond m = unit[v].conjugate();
+          if (transported) {
+            const Eigen::Quaterniond& t = transports[3 * (size_t)v + a];
+            if (!usableQuaternion(t)) {
+              throw InputError("singularities: the transport from " + voxelName(grid, v) +
+                               " along axis " + std::to_string(a) + " is zero or not finite");
+            }
+            m = m * t.normalized().conjugate();
+          }
+          m = m * unit[w];
+          double tr;
+          match[3 * (size_t)v + a] = (signed char)nearest(G, rotationMatrix(m), &tr);
+          minTrace = std::min(minTrace, tr);
+        }
+      }
+
+  SingularityGraph out;
+  out.maxResidualAngle = std::acos(std::max(-1.0, std::min(1.0, 0.5 * (minTrace - 1))));
+
+  // ---- loops. For edge axis a, with (b, c) = (a + 1, a + 2) mod 3, the loop is
+  // v0 -> v0 + e_b -> v0 + e_b + e_c -> v0 + e_c -> v0, whose right-hand normal is e_b x e_c = e_a.
+  const int cornerDims[3] = {nx + 1, ny + 1, nz + 1};
+  std::vector<int> cornerPoint; // corner linear index -> point index, -1 if unused (lazy)
+  const auto pointOf = [&](const int c[3]) {
+    if (cornerPoint.empty())
+      cornerPoint.assign((size_t)cornerDims[0] * cornerDims[1] * cornerDims[2], -1);
+    const size_t id = c[0] + (size_t)cornerDims[0] * (c[1] + (size_t)cornerDims[1] * c[2]);
+    if (cornerPoint[id] < 0) {
+      cornerPoint[id] = (int)out.points.size();
+      out.points.push_back(grid.corner(c[0], c[1], c[2]));
+    }
+    return cornerPoint[id];
+  };
+  double maxHolonomy = 0;
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    Eigen::Vector3d nuWorld = Eigen::Vector3d::Zero();
+    nuWorld[a] = 1;
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const int ijk[3] = {i, j, k};
+          if (ijk[b] + 1 >= grid.dims[b] || ijk[c] + 1 >= grid.dims[c])
+            continue;
+          const int v0 = grid.index(i, j, k);
+          const int v1 = v0 + stride[b], v3 = v0 + stride[c], v2 = v1 + stride[c];
+          if (!inside(v0) || !inside(v1) || !inside(v2) || !inside(v3))
+            continue;
+          ++out.loopsTested;
+          const int g01 = match[3 * (size_t)v0 + b], g12 = match[3 * (size_t)v1 + c];
+          const int g32 = match[3 * (size_t)v3 + b], g03 = match[3 * (size_t)v0 + c];
+          const int gl = G.product[G.product[G.product[g01][g12]][G.inverse[g32]]][G.inverse[g03]];
+          double holonomy = 0;
+          if (transported) {
+            // H = R_30 R_23 R_12 R_01 with R_23 = T(v3, b)^T, R_30 = T(v0, c)^T.
+            const Eigen::Quaterniond H = transports[3 * (size_t)v0 + c].conjugate() *
+                                         transports[3 * (size_t)v3 + b].conjugate() *
+                                         transports[3 * (size_t)v1 + c] *
+                                         transports[3 * (size_t)v0 + b];
+            holonomy = rotationAngle(H);
+            maxHolonomy = std::max(maxHolonomy, holonomy);
+          }
+          if (gl == 0)
+            continue;
+          const Eigen::Vector3d nu =
+            options.localDirection ? options.localDirection(v0, nuWorld) : nuWorld;
+          SingularEdge e;
+          e.axis = a;
+          e.voxel = {i, j, k};
+          e.loop = classifyLoop(gl, rotationMatrix(unit[v0]), nu, options.alignmentThreshold);
+          e.holonomyAngle = holonomy;
+          e.length = grid.spacing[a];
+          int lo[3] = {i, j, k};
+          lo[b] += 1;
+          lo[c] += 1;
+          int hi[3] = {lo[0], lo[1], lo[2]};
+          hi[a] += 1;
+          e.points = {pointOf(lo), pointOf(hi)};
+          out.edges.push_back(e);
+          ++out.edgeCounts[(int)e.loop.type];
+          out.totalLength += e.length;
+        }
+  }
+  out.maxHolonomyAngle = maxHolonomy;
+
+  chainSingularEdges(out);
+  return out;
+}
+} // namespace mf
