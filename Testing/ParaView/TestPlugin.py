@@ -19,6 +19,7 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 from paraview import servermanager as sm
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from paraview.simple import *  # noqa: F401,F403
 
 PLUGIN = os.environ["METRICFIELDS_PLUGIN"]
@@ -69,7 +70,8 @@ def getter_values(obj, name):
 class TestProxyDefinitions(unittest.TestCase):
     def test_plugin_defines_proxies(self):
         names = [p.get("name") for _, p in xml_proxies()]
-        for expected in ("MeditMeshReader", "TetGenBox", "TetGenSurface"):
+        for expected in ("MeditMeshReader", "TetGenBox", "TetGenSurface", "MetricField",
+                         "MetricConnection"):
             self.assertIn(expected, names)
 
     def test_every_proxy_matches_its_class(self):
@@ -103,6 +105,7 @@ class TestProxyDefinitions(unittest.TestCase):
                         self.check_array_selection(prop, input_domains)
                     elif prop.tag != "InputProperty" and command.startswith("Set"):
                         self.check_default_and_range(cls, prop, command[3:])
+                        self.check_round_trip(proxy, prop, command[3:])
         for class_name, names in exposed.items():
             with self.subTest(cls=class_name):
                 missing = own_parameters(getattr(metricfields, class_name)) - names
@@ -162,6 +165,38 @@ class TestProxyDefinitions(unittest.TestCase):
                                  "%s: the class changes the allowed value %s" % (name, v))
 
 
+    def check_round_trip(self, proxy, prop, name):
+        """A non-default value set on the proxy must reach the VTK object unchanged: this goes
+        through ParaView's client-server wrapping, which fails (only logging an error) when the
+        XML's argument layout does not match the C++ setter."""
+        kind = prop.tag
+        if kind == "StringVectorProperty":
+            value = ["round-trip-value"]
+        else:
+            default = as_numbers(prop.get("default_values", ""), kind)
+            value = None
+            for domain in prop:
+                if domain.tag == "EnumerationDomain":
+                    value = [int(domain.findall("Entry")[-1].get("value"))]
+                elif domain.tag == "BooleanDomain":
+                    value = [1 - default[0]]
+                elif domain.tag in ("DoubleRangeDomain", "IntRangeDomain") and domain.get("max"):
+                    value = [as_numbers(domain.get("max"), kind)[0]] * len(default)
+            if value is None or value == default:
+                value = [v + 1 for v in default]  # distinct from the default in every element
+        smproperty = proxy.GetProperty(prop.get("name"))
+        for i, v in enumerate(value):
+            smproperty.SetElement(i, v)
+        proxy.UpdateVTKObjects()
+        self.assertIsNotNone(proxy.GetClientSideObject(),
+                             "%s: setting the value broke the server-side object" % name)
+        actual = getter_values(proxy.GetClientSideObject(), name)
+        if kind != "StringVectorProperty":
+            actual = [float(v) for v in actual]
+            value = [float(v) for v in value]
+        self.assertEqual(actual, value, "%s: value set in ParaView did not reach the filter" % name)
+
+
 class TestPipeline(unittest.TestCase):
     def fetch_tets(self, proxy):
         proxy.UpdatePipeline()
@@ -204,6 +239,46 @@ class TestPipeline(unittest.TestCase):
         self.assertAlmostEqual(volumes.sum(), 1.0, delta=1e-12)
         np.testing.assert_array_equal(grid.GetBounds(), (0, 1, 0, 1, 0, 1))
         for proxy in (remeshed, surface, reader):
+            Delete(proxy)
+
+    def test_metric_and_connection(self):
+        box = TetGenBox(MaxVolume=0.001)
+        metric = MetricField(Input=box, Source="Preset", Preset="Layers 2D", K=10.0)
+        metric.UpdatePipeline()
+        a = metric.PointData["MetricSqrt"]
+        self.assertEqual(a.GetNumberOfComponents(), 9)
+        # diag(h, 1, h) with h from 1 (z = 0) to k = 10 (z = 1); no off-diagonal entries.
+        ranges = [a.GetRange(c) for c in range(9)]
+        self.assertEqual(ranges[0], (1.0, 10.0))
+        self.assertEqual(ranges[8], (1.0, 10.0))
+        self.assertEqual(ranges[4], (1.0, 1.0))
+        for c in (1, 2, 3, 5, 6, 7):
+            self.assertEqual(ranges[c], (0.0, 0.0))
+
+        # With the upstream updated, the array-list domain picks the 9-component MetricSqrt.
+        connection = MetricConnection(Input=metric)
+        self.assertEqual(list(connection.MetricArray), ["POINTS", "MetricSqrt"])
+        self.assertEqual(connection.Scheme, "Thesis")
+        grid, (points, tets) = self.fetch_tets(connection)
+        self.assertEqual(grid.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0),
+                         "thesis")
+        middle, outer, expected_curl, expected_w = util.layered_connection_reference(points, tets)
+        self.assertGreater(middle.sum(), 100)
+        curl = vtk_to_numpy(grid.GetCellData().GetArray("CurlMetricSqrt")).reshape(-1, 3, 3)
+        w = vtk_to_numpy(grid.GetCellData().GetArray("ConnectionW")).reshape(-1, 3, 3)
+        np.testing.assert_allclose(curl[middle], expected_curl, rtol=0, atol=1e-10)
+        np.testing.assert_allclose(w[middle], expected_w, rtol=0, atol=1e-10)
+        np.testing.assert_allclose(w[outer], 0, rtol=0, atol=1e-10)
+        self.assertEqual(connection.PointData["ConnectionWRecovered"].GetNumberOfComponents(), 9)
+
+        # Changing an enumeration by its text re-executes with the other scheme.
+        connection.Scheme = "Constant Metric"
+        grid, _ = self.fetch_tets(connection)
+        self.assertEqual(grid.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0),
+                         "constant")
+        w_constant = vtk_to_numpy(grid.GetCellData().GetArray("ConnectionW")).reshape(-1, 3, 3)
+        np.testing.assert_allclose(w_constant, w, rtol=0, atol=1e-12)
+        for proxy in (connection, metric, box):
             Delete(proxy)
 
     def test_bad_input_fails_cleanly(self):

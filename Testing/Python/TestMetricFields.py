@@ -5,9 +5,10 @@ import sys
 import unittest
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_DOUBLE, VTK_STRING, vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkUnstructuredGrid
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -44,7 +45,8 @@ class ProgressRecorder:
 class TestPackage(unittest.TestCase):
     def test_import_exposes_filters(self):
         # Every class of Filters/CMakeLists.txt's `classes` list must be wrapped; these exist now.
-        for name in ("vtkMFMeditReader", "vtkMFTetrahedralize"):
+        for name in ("vtkMFMeditReader", "vtkMFTetrahedralize", "vtkMFMetricField",
+                     "vtkMFConnection"):
             self.assertTrue(hasattr(metricfields, name), name)
             self.assertTrue(getattr(metricfields, name)().IsA("vtkAlgorithm"), name)
         self.assertRegex(metricfields.__version__, r"^\d+\.\d+\.\d+$")
@@ -134,6 +136,183 @@ class TestMeditReader(unittest.TestCase):
         reader.Update()
         self.assertEqual(reader.GetOutput().GetNumberOfCells(), 0)
         self.assertTrue(any("no-such-file.mesh" in m for m in errors.messages), errors.messages)
+
+
+def box_mesh(bounds=(0, 1, 0, 1, 0, 1), max_volume=0.001):
+    mesher = metricfields.vtkMFTetrahedralize()
+    mesher.SetBounds(*bounds)
+    mesher.SetMaxVolume(max_volume)
+    return mesher
+
+
+def layer_profile(k, t):
+    """h_k(t) of the layered presets (MATH.md section 7), written out independently."""
+    return np.where(t <= 1 / 3, 1.0, np.where(t >= 2 / 3, k, 3 * t * (k - 1) - k + 2))
+
+
+def point_matrices(grid, name):
+    return vtk_to_numpy(grid.GetPointData().GetArray(name)).reshape(-1, 3, 3)
+
+
+def cell_matrices(grid, name):
+    return vtk_to_numpy(grid.GetCellData().GetArray(name)).reshape(-1, 3, 3)
+
+
+class TestMetricField(unittest.TestCase):
+    def run_metric(self, upstream, **settings):
+        metric = metricfields.vtkMFMetricField()
+        if isinstance(upstream, vtkUnstructuredGrid):
+            metric.SetInputData(upstream)
+        else:
+            metric.SetInputConnection(upstream.GetOutputPort())
+        for key, value in settings.items():
+            getattr(metric, "Set" + key)(*value if isinstance(value, tuple) else (value,))
+        errors = ErrorCatcher(metric)
+        metric.Update()
+        return metric.GetOutput(), errors.messages
+
+    def test_layers2d_preset_on_a_stretched_box(self):
+        # Coordinates are normalised to the box, so the layers follow t = z / 3 here.
+        k = 10.0
+        grid, errors = self.run_metric(box_mesh((0, 2, 0, 1, 0, 3), 0.01),
+                                       Preset=metricfields.vtkMFMetricField.PRESET_LAYERS_2D, K=k)
+        self.assertEqual(errors, [])
+        a = point_matrices(grid, "MetricSqrt")
+        z = vtk_to_numpy(grid.GetPoints().GetData())[:, 2]
+        h = layer_profile(k, z / 3.0)
+        expected = np.zeros_like(a)
+        expected[:, 0, 0] = expected[:, 2, 2] = h
+        expected[:, 1, 1] = 1.0
+        np.testing.assert_allclose(a, expected, rtol=0, atol=1e-13)
+        # Both constant layers and the ramp are sampled.
+        self.assertEqual(a[:, 0, 0].min(), 1.0)
+        self.assertEqual(a[:, 0, 0].max(), k)
+        self.assertTrue(np.any((h > 1) & (h < k)))
+
+    def test_radial_preset(self):
+        k = 4.0
+        grid, errors = self.run_metric(box_mesh(max_volume=0.005),
+                                       Preset=metricfields.vtkMFMetricField.PRESET_RADIAL, K=k)
+        self.assertEqual(errors, [])
+        a = point_matrices(grid, "MetricSqrt")
+        x = vtk_to_numpy(grid.GetPoints().GetData())
+        r = np.abs(x - 0.5).max(axis=1)
+        s = np.clip((r - 1 / 6) * 6, 0, 1)  # 0 in the inner third, 1 in the outer third
+        np.testing.assert_allclose(a, (1 + (k - 1) * s)[:, None, None] * np.eye(3),
+                                   rtol=0, atol=1e-13)
+
+    def test_constant_metric_is_square_rooted(self):
+        # g = Q diag(1, 4, 9) Q^T must give A = Q diag(1, 2, 3) Q^T.
+        q, _ = np.linalg.qr(np.array([[1.0, 2, 0], [0, 1, 3], [1, 0, 1]]))
+        g = q @ np.diag([1.0, 4, 9]) @ q.T
+        grid, errors = self.run_metric(box_mesh(max_volume=0.05),
+                                       Source=metricfields.vtkMFMetricField.CONSTANT,
+                                       ConstantMatrix=(tuple(g.ravel()),), IsMetric=True)
+        self.assertEqual(errors, [])
+        a = point_matrices(grid, "MetricSqrt")
+        np.testing.assert_allclose(a, np.broadcast_to(q @ np.diag([1.0, 2, 3]) @ q.T, a.shape),
+                                   rtol=0, atol=1e-13)
+
+    def test_array_and_size_field_sources(self):
+        mesher = box_mesh(max_volume=0.01)
+        mesher.Update()
+        grid = vtkUnstructuredGrid()
+        grid.DeepCopy(mesher.GetOutput())
+        x = vtk_to_numpy(grid.GetPoints().GetData())
+        # A 6-component metric g in VTK tensor order (XX, YY, ZZ, XY, YZ, XZ), varying per point.
+        g6 = np.column_stack([4 + x[:, 0], 1 + x[:, 1], 9 + x[:, 2], 0.5 * x[:, 2],
+                              np.zeros(len(x)), 0.25 * np.ones(len(x))])
+        g_array = numpy_to_vtk(g6, deep=1)
+        g_array.SetName("g")
+        grid.GetPointData().AddArray(g_array)
+        h_array = numpy_to_vtk(0.5 + x[:, 0], deep=1)
+        h_array.SetName("h")
+        grid.GetPointData().AddArray(h_array)
+
+        out, errors = self.run_metric(grid, Source=metricfields.vtkMFMetricField.ARRAY,
+                                      IsMetric=True,
+                                      InputArrayToProcess=(0, 0, 0,
+                                                           vtkDataObject.FIELD_ASSOCIATION_POINTS,
+                                                           "g"))
+        self.assertEqual(errors, [])
+        a = point_matrices(out, "MetricSqrt")
+        g = np.zeros((len(x), 3, 3))
+        for c, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)]):
+            g[:, i, j] = g[:, j, i] = g6[:, c]
+        np.testing.assert_allclose(a @ a, g, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(a, np.transpose(a, (0, 2, 1)), rtol=0, atol=1e-14)
+        self.assertTrue(np.all(np.linalg.eigvalsh(a) > 0))
+
+        out, errors = self.run_metric(grid, Source=metricfields.vtkMFMetricField.SIZE_FIELD,
+                                      InputArrayToProcess=(0, 0, 0,
+                                                           vtkDataObject.FIELD_ASSOCIATION_POINTS,
+                                                           "h"))
+        self.assertEqual(errors, [])
+        np.testing.assert_allclose(point_matrices(out, "MetricSqrt"),
+                                   np.eye(3)[None] / (0.5 + x[:, 0])[:, None, None],
+                                   rtol=1e-15, atol=0)
+
+    def test_non_spd_matrix_is_an_error(self):
+        grid, errors = self.run_metric(box_mesh(max_volume=0.05),
+                                       Source=metricfields.vtkMFMetricField.CONSTANT,
+                                       ConstantMatrix=((1, 0, 0, 0, -1, 0, 0, 0, 1),))
+        self.assertEqual(grid.GetNumberOfPoints(), 0)
+        self.assertTrue(any("positive definite" in m for m in errors), errors)
+
+
+class TestConnection(unittest.TestCase):
+    def layered_connection(self, scheme):
+        mesher = box_mesh(max_volume=0.001)
+        metric = metricfields.vtkMFMetricField()
+        metric.SetInputConnection(mesher.GetOutputPort())
+        metric.SetPreset(metricfields.vtkMFMetricField.PRESET_LAYERS_2D)
+        metric.SetK(10.0)
+        connection = metricfields.vtkMFConnection()
+        connection.SetInputConnection(metric.GetOutputPort())
+        connection.SetScheme(scheme)
+        connection.Update()
+        return connection.GetOutput()
+
+    def test_layered_metric_closed_form(self):
+        grid = self.layered_connection(metricfields.vtkMFConnection.THESIS)
+        self.assertEqual(grid.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0),
+                         "thesis")
+        points, tets = util.tets_of(grid)
+        middle, outer, expected_curl, expected_w = util.layered_connection_reference(points, tets)
+        self.assertGreater(middle.sum(), 100)
+        self.assertGreater(outer.sum(), 100)
+        curl = cell_matrices(grid, "CurlMetricSqrt")
+        w = cell_matrices(grid, "ConnectionW")
+        np.testing.assert_allclose(curl[middle], expected_curl, rtol=0, atol=1e-10)
+        np.testing.assert_allclose(w[middle], expected_w, rtol=0, atol=1e-10)
+        np.testing.assert_allclose(curl[outer], 0, rtol=0, atol=1e-10)
+        np.testing.assert_allclose(w[outer], 0, rtol=0, atol=1e-10)
+        # The vertex-recovered W averages the curls of the tets around a vertex: where all of them
+        # lie in the middle layer it is the closed form at the vertex.
+        wv = point_matrices(grid, "ConnectionWRecovered")
+        inner = np.setdiff1d(np.unique(tets[middle]), np.unique(tets[~middle]))
+        self.assertGreater(len(inner), 10)
+        expected_wv = np.zeros((len(inner), 3, 3))
+        expected_wv[:, 0, 1] = -27.0 / (27.0 * points[inner, 2] - 8.0)
+        np.testing.assert_allclose(wv[inner], expected_wv, rtol=0, atol=1e-10)
+
+    def test_constant_metric_scheme_agrees_at_centroids(self):
+        thesis = cell_matrices(self.layered_connection(metricfields.vtkMFConnection.THESIS),
+                               "ConnectionW")
+        constant = self.layered_connection(metricfields.vtkMFConnection.CONSTANT_METRIC)
+        self.assertEqual(
+            constant.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0), "constant")
+        np.testing.assert_allclose(cell_matrices(constant, "ConnectionW"), thesis,
+                                   rtol=0, atol=1e-12)
+
+    def test_missing_metric_is_an_error(self):
+        mesher = box_mesh(max_volume=0.05)  # a port does not keep its producer alive
+        connection = metricfields.vtkMFConnection()
+        connection.SetInputConnection(mesher.GetOutputPort())
+        errors = ErrorCatcher(connection)
+        connection.Update()
+        self.assertEqual(connection.GetOutput().GetNumberOfCells(), 0)
+        self.assertTrue(any("MetricSqrt" in m for m in errors.messages), errors.messages)
 
 
 class TestChaining(unittest.TestCase):

@@ -61,3 +61,23 @@ def signed_volumes(points, tets):
     p = points[tets]
     return np.linalg.det(np.stack([p[:, 1] - p[:, 0], p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]],
                                   axis=1)) / 6.0
+
+
+def layered_connection_reference(points, tets):
+    """Closed form of the connection of the Layers 2D preset with k = 10 on the unit cube.
+
+    A = diag(h, 1, h), h = 27 z - 8 in the middle layer 1/3 <= z <= 2/3. Tets with all four
+    vertices in that layer see this linear A exactly, so curl A has the single entry (y, column 0)
+    = h' = 27 and W = 0 except W[0][1] = -h'/h(centroid) (MATH.md section 2). Tets in the constant
+    layers (all vertices at z <= 1/3 or all at z >= 2/3) have curl 0 and W = 0.
+    Returns (middle mask, outer mask, expected curl of the middle tets, expected W of them).
+    """
+    z = points[tets][:, :, 2]
+    lo, hi, zc = z.min(axis=1), z.max(axis=1), z.mean(axis=1)
+    middle = (lo >= 1 / 3) & (hi <= 2 / 3)
+    outer = (hi <= 1 / 3) | (lo >= 2 / 3)
+    curl = np.zeros((middle.sum(), 3, 3))
+    curl[:, 1, 0] = 27.0
+    w = np.zeros((middle.sum(), 3, 3))
+    w[:, 0, 1] = -27.0 / (27.0 * zc[middle] - 8.0)
+    return middle, outer, curl, w
