@@ -355,12 +355,9 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
   // ---- matchings of every pair (v, v + e_axis) with both voxels inside: G index, or -1.
   // Done once per pair (each pair lies on 4 loops), from quaternions:
   // M = R_v^T T^T R_w  <->  conj(q_v) conj(t) q_w.
+  // rotationMatrix() divides by |q|^2, so the quaternions need no normalisation here.
   std::vector<signed char> match(3 * (size_t)N, -1);
   double minTrace = 3; // largest residual <-> smallest maximal trace
-  std::vector<Eigen::Quaterniond> unit(N);
-  for (int v = 0; v < N; ++v)
-    if (inside(v))
-      unit[v] = rotations[v].normalized();
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -374,16 +371,16 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
           const int w = v + stride[a];
           if (!inside(w))
             continue;
-          Eigen::Quaterniond m = unit[v].conjugate();
+          Eigen::Quaterniond m = rotations[v].conjugate();
           if (transported) {
             const Eigen::Quaterniond& t = transports[3 * (size_t)v + a];
             if (!usableQuaternion(t)) {
               throw InputError("singularities: the transport from " + voxelName(grid, v) +
                                " along axis " + std::to_string(a) + " is zero or not finite");
             }
-            m = m * t.normalized().conjugate();
+            m = m * t.conjugate();
           }
-          m = m * unit[w];
+          m = m * rotations[w];
           double tr;
           match[3 * (size_t)v + a] = (signed char)nearest(G, rotationMatrix(m), &tr);
           minTrace = std::min(minTrace, tr);
@@ -407,7 +404,9 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
     }
     return cornerPoint[id];
   };
-  double maxHolonomy = 0;
+  // Largest holonomy tracked as sin^2(angle/2) = |vec|^2 / |H|^2 (monotone in the angle), so
+  // that the loop needs no trigonometry; the angle itself only for singular edges.
+  double maxHolonomySin2 = 0;
   for (int a = 0; a < 3; ++a) {
     const int b = (a + 1) % 3, c = (a + 2) % 3;
     Eigen::Vector3d nuWorld = Eigen::Vector3d::Zero();
@@ -433,8 +432,11 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
                                          transports[3 * (size_t)v3 + b].conjugate() *
                                          transports[3 * (size_t)v1 + c] *
                                          transports[3 * (size_t)v0 + b];
-            holonomy = rotationAngle(H);
-            maxHolonomy = std::max(maxHolonomy, holonomy);
+            const double n2 = H.coeffs().squaredNorm();
+            if (n2 > 0)
+              maxHolonomySin2 = std::max(maxHolonomySin2, H.vec().squaredNorm() / n2);
+            if (gl != 0)
+              holonomy = rotationAngle(H);
           }
           if (gl == 0)
             continue;
@@ -443,7 +445,7 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
           SingularEdge e;
           e.axis = a;
           e.voxel = {i, j, k};
-          e.loop = classifyLoop(gl, rotationMatrix(unit[v0]), nu, options.alignmentThreshold);
+          e.loop = classifyLoop(gl, rotationMatrix(rotations[v0]), nu, options.alignmentThreshold);
           e.holonomyAngle = holonomy;
           e.length = grid.spacing[a];
           int lo[3] = {i, j, k};
@@ -457,7 +459,7 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
           out.totalLength += e.length;
         }
   }
-  out.maxHolonomyAngle = maxHolonomy;
+  out.maxHolonomyAngle = 2 * std::asin(std::sqrt(std::min(1.0, maxHolonomySin2)));
 
   chainSingularEdges(out);
   return out;
