@@ -322,7 +322,9 @@ void write(vtkDataObject* data, const std::string& path)
   vtkNew<vtkXMLDataObjectWriter> writer;
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
-  writer->SetDataModeToAppended();
+  // Binary (base64, zlib) rather than appended raw data: ParaView 5.11's VTK cannot read
+  // appended XML back with Debian 12's patched expat (VTK issue 19258).
+  writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
   if (!writer->Write()) {
     throw Failure("cannot write '" + path + "'");

@@ -19,7 +19,7 @@
 #include "vtkPoints.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkUnstructuredGridReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
 
 #include <gtest/gtest.h>
 
@@ -364,10 +364,9 @@ std::string workDir()
 TEST(MetricConnectionCli, PresetThenConnection)
 {
   const std::string dir = workDir();
-  // The intermediate file is legacy .vtk: with ParaView 5.11's VTK and Debian 12's patched expat,
-  // VTK XML files in appended mode larger than one parser buffer cannot be read back (VTK issue
-  // 19258), which the CLI's .vtu writer currently hits.
-  const std::string metricOut = dir + "/metric.vtk", connOut = dir + "/conn.vtk";
+  // VTK XML round trip of a mesh larger than one XML parser buffer (the CLI writes binary, not
+  // appended, data for that reason: VTK issue 19258 with Debian 12's expat).
+  const std::string metricOut = dir + "/metric.vtu", connOut = dir + "/conn.vtu";
   auto r = cli("metric " + dataDir + "/cubeS.mesh --preset layers2d --k 4 -o " + metricOut);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("metric: preset layers2d (k = 4) on"), std::string::npos) << r.output;
@@ -376,7 +375,7 @@ TEST(MetricConnectionCli, PresetThenConnection)
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("connection: scheme recovered on"), std::string::npos) << r.output;
 
-  vtkNew<vtkUnstructuredGridReader> reader;
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName(connOut.c_str());
   reader->Update();
   vtkUnstructuredGrid* out = reader->GetOutput();

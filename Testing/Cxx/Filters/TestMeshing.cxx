@@ -135,7 +135,8 @@ TEST_P(MeditFiles, ReaderMatchesFileAndRoundTrips)
   }
 
   // Write and read back: identical coordinates (%.17g), connectivity and references.
-  const std::string copy = ::testing::TempDir() + "/roundtrip.mesh";
+  // One file per parameter: ctest runs the instances in parallel processes.
+  const std::string copy = ::testing::TempDir() + "/roundtrip-" + GetParam();
   mf::writeMedit(copy, medit);
   const mf::MeditMesh again = mf::readMedit(copy);
   EXPECT_EQ(again.vertices, medit.vertices);
@@ -168,7 +169,7 @@ TEST(MeditReader, CubeVolumeIsOne)
 
 TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
 {
-  const std::string path = ::testing::TempDir() + "/bad.mesh";
+  const std::string path = ::testing::TempDir() + "/bad-reader-test.mesh";
   {
     std::ofstream out(path);
     out << "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 0 0 0\n"
