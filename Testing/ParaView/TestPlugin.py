@@ -19,7 +19,9 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 from paraview import servermanager as sm
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
 from paraview.simple import *  # noqa: F401,F403
 
 PLUGIN = os.environ["METRICFIELDS_PLUGIN"]
@@ -68,11 +70,12 @@ def getter_values(obj, name):
 
 
 class TestProxyDefinitions(unittest.TestCase):
-    def test_plugin_defines_proxies(self):
-        names = [p.get("name") for _, p in xml_proxies()]
-        for expected in ("MeditMeshReader", "TetGenBox", "TetGenSurface", "MetricField",
-                         "MetricConnection"):
-            self.assertIn(expected, names)
+    def test_every_filter_class_has_a_proxy(self):
+        # The wrapped package lists every class of the MetricFields::Filters module.
+        classes = {name for name in dir(metricfields) if name.startswith("vtkMF")}
+        self.assertGreaterEqual(len(classes), 6)
+        wrapped = {p.get("class") for _, p in xml_proxies()}
+        self.assertEqual(classes - wrapped, set(), "classes without a ParaView proxy")
 
     def test_every_proxy_matches_its_class(self):
         exposed = {}  # class -> set of parameter names some proxy exposes
@@ -279,6 +282,89 @@ class TestPipeline(unittest.TestCase):
         w_constant = vtk_to_numpy(grid.GetCellData().GetArray("ConnectionW")).reshape(-1, 3, 3)
         np.testing.assert_allclose(w_constant, w, rtol=0, atol=1e-12)
         for proxy in (connection, metric, box):
+            Delete(proxy)
+
+    def frame_image(self, n=9, angle=0.3):
+        """An n^3 image over [-1, 1]^3 with the constant frame F = R_z(angle) diag(1, 2, 0.5)
+        as the point array Frame, served to ParaView by a trivial producer."""
+        image = vtkImageData()
+        image.SetDimensions(n, n, n)
+        image.SetOrigin(-1, -1, -1)
+        image.SetSpacing(*[2.0 / (n - 1)] * 3)
+        c, s = np.cos(angle), np.sin(angle)
+        frame = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ np.diag([1.0, 2.0, 0.5])
+        array = numpy_to_vtk(np.tile(frame.ravel(), (n ** 3, 1)), deep=1)
+        array.SetName("Frame")
+        image.GetPointData().AddArray(array)
+        producer = TrivialProducer()
+        producer.GetClientSideObject().SetOutput(image)
+        producer.UpdatePipeline()
+        return producer, frame
+
+    def test_frame_glyphs(self):
+        producer, frame = self.frame_image()
+        glyphs = FrameGlyphs(Input=producer, Stride=2, ScaleFactor=0.5)
+        self.assertEqual(list(glyphs.FrameArray), ["POINTS", "Frame"])
+        glyphs.UpdatePipeline()
+        poly = sm.Fetch(glyphs)
+        # Samples at i, j, k in {0, 2, 4, 6, 8}: 125 boxes of 6 faces and 8 corners.
+        self.assertEqual(poly.GetNumberOfCells(), 6 * 125)
+        self.assertEqual(poly.GetNumberOfPoints(), 8 * 125)
+        self.assertEqual(glyphs.CellData["FrameAxis"].GetRange(), (0.0, 2.0))
+        # Each box is centred on its sample with edges scale * F_i, scale = 0.5 * (2 * 0.25) / 2:
+        # corner offsets from the centre are +-1/2 of those edges.
+        corners = vtk_to_numpy(poly.GetPoints().GetData()).reshape(125, 8, 3)
+        centres = corners.mean(axis=1)
+        edges = 0.125 * frame
+        for box in (0, 62, 124):
+            offsets = corners[box] - centres[box]
+            half = np.abs(np.linalg.solve(edges, offsets.T))
+            np.testing.assert_allclose(half, 0.5, rtol=0, atol=1e-12)
+        for proxy in (glyphs, producer):
+            Delete(proxy)
+
+    def test_frame_streamlines(self):
+        producer, frame = self.frame_image()
+        axis = frame[:, 0] / np.linalg.norm(frame[:, 0])
+        lines = FrameStreamlines(Input=producer, Direction="Vector 0", SeedStride=4)
+        self.assertEqual(list(lines.FrameArray), ["POINTS", "Frame"])
+        lines.UpdatePipeline()
+        poly = sm.Fetch(lines)
+        # Seeds at i, j, k in {0, 4, 8}: up to 27 lines (ParaView adds no seeds of its own).
+        self.assertGreater(poly.GetNumberOfCells(), 0)
+        self.assertLessEqual(poly.GetNumberOfCells(), 27)
+        points = vtk_to_numpy(poly.GetPoints().GetData())
+        lengths = vtk_to_numpy(poly.GetCellData().GetArray("Length"))
+        cells = poly.GetLines()
+        offsets = vtk_to_numpy(cells.GetOffsetsArray())
+        connectivity = vtk_to_numpy(cells.GetConnectivityArray())
+        for c in range(poly.GetNumberOfCells()):
+            x = points[connectivity[offsets[c]:offsets[c + 1]]]
+            # A constant frame field gives straight lines along the chosen frame vector...
+            off_line = (x - x[0]) - np.outer((x - x[0]) @ axis, axis)
+            self.assertLess(np.abs(off_line).max(), 1e-12)
+            # ... and Length is the polyline's length.
+            self.assertAlmostEqual(lengths[c], np.linalg.norm(np.diff(x, axis=0), axis=1).sum(),
+                                   delta=1e-12)
+
+        # The optional Seeds input: one seed at the origin gives one line through it.
+        seed = vtkPolyData()
+        seed_points = vtkPoints()
+        seed_points.InsertNextPoint(0.0, 0.0, 0.0)
+        seed.SetPoints(seed_points)
+        seeds = TrivialProducer()
+        seeds.GetClientSideObject().SetOutput(seed)
+        lines.Seeds = seeds
+        lines.UpdatePipeline()
+        poly = sm.Fetch(lines)
+        self.assertEqual(poly.GetNumberOfCells(), 1)
+        x = vtk_to_numpy(poly.GetPoints().GetData())
+        np.testing.assert_allclose(x - np.outer(x @ axis, axis), 0, rtol=0, atol=1e-12)
+        # It runs both ways to the image boundary x = +-1 (the axis is 0.3 rad off x).
+        along = x @ axis
+        self.assertGreater(along.max(), 1 / np.cos(0.3) - 0.2)
+        self.assertLess(along.min(), -(1 / np.cos(0.3) - 0.2))
+        for proxy in (lines, seeds, producer):
             Delete(proxy)
 
     def test_bad_input_fails_cleanly(self):

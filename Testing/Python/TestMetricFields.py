@@ -1,6 +1,7 @@
 """The metricfields Python package with ParaView's vtkmodules: filters chain like any VTK class, and
 their outputs are checked with numpy against references computed here (mf_test_util)."""
 import os
+import re
 import sys
 import unittest
 
@@ -44,9 +45,11 @@ class ProgressRecorder:
 
 class TestPackage(unittest.TestCase):
     def test_import_exposes_filters(self):
-        # Every class of Filters/CMakeLists.txt's `classes` list must be wrapped; these exist now.
-        for name in ("vtkMFMeditReader", "vtkMFTetrahedralize", "vtkMFMetricField",
-                     "vtkMFConnection"):
+        # Every class of the module's `classes` list (Filters/CMakeLists.txt) must be wrapped.
+        cmake = open(os.path.join(util.DATA_DIR, "..", "..", "Filters", "CMakeLists.txt")).read()
+        listed = re.search(r"set\(classes\s+([^)]*)\)", cmake).group(1).split()
+        self.assertIn("vtkMFMeditReader", listed)
+        for name in listed:
             self.assertTrue(hasattr(metricfields, name), name)
             self.assertTrue(getattr(metricfields, name)().IsA("vtkAlgorithm"), name)
         self.assertRegex(metricfields.__version__, r"^\d+\.\d+\.\d+$")

@@ -4,7 +4,8 @@
     is exposed with the default of the C++ class (keep them in sync with Filters/vtkMF*.h) and a
     range; ParaView's progress bar is driven by the filters' own UpdateProgress calls.
     Python names (paraview.simple) are the labels without spaces: MeditMeshReader, TetGenBox,
-    TetGenSurface.
+    TetGenSurface, MetricField, MetricConnection, FrameGlyphs, FrameStreamlines; so are the
+    property names (MetricField.InputArray, MetricConnection.MetricArray, ...).
   -->
   <ProxyGroup name="sources">
     <!-- Readers are reached through File > Open (the ReaderFactory hint), not through the
@@ -281,16 +282,11 @@
           Metric Field.
         </Documentation>
       </InputProperty>
-      <!-- The default names MetricSqrt; like every array selection, paraview.simple replaces it
-           with the first matching array of the input's data information when the filter is
-           created (so update the upstream first, or set MetricArray explicitly). -->
       <StringVectorProperty name="SelectInputArray"
                             label="Metric Array"
                             command="SetInputArrayToProcess"
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
-                            default_values="0;0;0;0;MetricSqrt"
-                            default_values_delimiter=";"
                             animateable="0">
         <ArrayListDomain name="array_list" input_domain_name="input_array">
           <RequiredProperties>
@@ -298,7 +294,9 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          The 9-component point array holding A = g^(1/2), row-major (MetricSqrt by default).
+          The 9-component point array holding A = g^(1/2), row-major (normally MetricSqrt; like
+          every array selection it is picked from the input's arrays when the filter is created,
+          so update the upstream first or set it explicitly in scripts).
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Scheme"
@@ -315,6 +313,167 @@
           pointwise. Recovered: the vertex-recovered W interpolated linearly (O(h^2) in every
           direction). Constant Metric: Fang et al.'s per-tet constant metric. Thesis and
           Constant Metric agree at the centroid.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="MetricFields" />
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="FrameGlyphs" class="vtkMFFrameGlyphs" label="Frame Glyphs">
+      <Documentation
+        long_help="Small boxes showing the frames F of a frame field on a subsampled voxel grid."
+        short_help="Boxes showing the frames.">
+        Draws one parallelepiped per sampled voxel with edges along the frame vectors (the
+        columns of F), scaled so that the longest frame vector of the field spans Scale Factor
+        of the sample distance; relative sizes (the metric's hex sizes) stay visible. Voxels
+        with Mask == 0 get no glyph. The cell array FrameAxis (0, 1, 2) names the frame vector
+        normal to each face, for colouring.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array"
+                          attribute_type="any-except-field"
+                          number_of_components="9" />
+        <Documentation>
+          A voxel grid whose points or cells carry a 9-component frame array (row-major F,
+          normally Frame) and optionally the unsigned char array Mask.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            label="Frame Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The 9-component point or cell array holding F, row-major.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Stride"
+                         command="SetStride"
+                         number_of_elements="1"
+                         default_values="2">
+        <IntRangeDomain name="range" min="1" max="16" />
+        <Documentation>Glyph every Stride-th voxel along each axis (1 to 1024).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ScaleFactor"
+                            command="SetScaleFactor"
+                            number_of_elements="1"
+                            default_values="0.6">
+        <DoubleRangeDomain name="range" min="0.01" max="2" />
+        <Documentation>
+          Size of the largest glyph relative to the sample distance (Stride times the smallest
+          voxel spacing); 1e-6 to 100.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="MetricFields" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="FrameStreamlines" class="vtkMFFrameStreamlines" label="Frame Streamlines">
+      <Documentation
+        long_help="Streamlines of one direction of a frame field, with the octahedral ambiguity resolved locally."
+        short_help="Streamlines of a frame direction.">
+        Traces polylines that follow, at every step, the frame vector (of the six candidates
+        +-F_i / |F_i|) best aligned with the current direction, interpolated trilinearly after
+        matching each surrounding voxel's candidate to that direction. Seeds start along frame
+        vector Direction of their voxel; integration is second-order Runge-Kutta, forward and
+        backward, and stops on leaving the valid (Mask != 0) voxels, after Maximum Number Of
+        Steps, or at a sharp turn (a singular curve). Cell arrays: SeedId and Length.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array"
+                          attribute_type="any-except-field"
+                          number_of_components="9" />
+        <Documentation>
+          A voxel grid with a 9-component frame array (normally Frame) and optionally Mask.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Seeds"
+                     command="SetInputConnection"
+                     port_index="1"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional seed points (the points of any dataset). Without seeds, every Seed Stride-th
+          valid voxel along each axis seeds a line.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            label="Frame Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The 9-component point or cell array holding F, row-major.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Direction"
+                         command="SetDirection"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Vector 0" />
+          <Entry value="1" text="Vector 1" />
+          <Entry value="2" text="Vector 2" />
+        </EnumerationDomain>
+        <Documentation>Which frame vector (column of F) the seeds start along.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StepLength"
+                            command="SetStepLength"
+                            number_of_elements="1"
+                            default_values="0.25">
+        <DoubleRangeDomain name="range" min="0.001" max="1" />
+        <Documentation>
+          Integration step as a fraction of the smallest voxel spacing (0.001 to 10).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfSteps"
+                         command="SetMaximumNumberOfSteps"
+                         number_of_elements="1"
+                         default_values="1000">
+        <IntRangeDomain name="range" min="1" max="10000" />
+        <Documentation>
+          Maximum number of steps in each direction from a seed (1 to 1e6).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SeedStride"
+                         command="SetSeedStride"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="1" max="16" />
+        <Documentation>
+          Without seeds: seed every Seed Stride-th valid voxel along each axis (1 to 1024).
         </Documentation>
       </IntVectorProperty>
       <Hints>
