@@ -1,0 +1,273 @@
+#ifndef mfFrameOptimizer_h
+#define mfFrameOptimizer_h
+// Frame-field optimisation on the voxel grid (MATH.md section 5, SH-FACTS sections 4-6): MBO as in
+// Palmer, Bommes and Solomon 2020, read on a voxel grid (mass M = I, stiffness L = the 6-neighbour
+// connection Laplacian whose off-diagonal blocks are -D(R_qp)).
+//
+//  * A frame is a rotation R (frame axes = columns, symmetry R ~ R G on the right); its 9-vector is
+//    x = D(R) x_ref. The energy is E = sum over grid edges (q, p) of w_a ||D(R_qp) x_q - x_p||^2,
+//    with R(p) = R_qp R(q) for parallel frames; w_a = (h_min / h_a)^2 per axis a (all 1 for cubic
+//    voxels, i.e. every depth-d grid over a cube; the weights keep the energy a discretised
+//    Dirichlet energy on stretched grids).
+//  * One iteration = one backward-Euler heat step (I + tau L) y = x, solved by Jacobi-
+//    preconditioned CG warm-started at x (a few iterations; boundary voxels restricted to the
+//    affine space of frames aligned with their normal), followed by the projection of every voxel
+//    onto the octahedral variety: warm-started Newton from the voxel's previous rotation in the
+//    interior, the closed-form aligned projection on the boundary. The backward-Euler step is
+//    unconditionally stable for any tau (I + tau L is SPD with eigenvalues >= 1), which is why it
+//    is used rather than an explicit step (stable only for tau < 2 / lambda_max = 1/12).
+//  * Step schedule. Coarsest level: Palmer's `MBO.m`, tau_s = tauMult / (lambda_1 s^tauExp),
+//    s = 1, 2, ... the step number and lambda_1 the smallest nonzero eigenvalue of the level's
+//    scalar grid Laplacian (defaults 50 and 3: Palmer's "modified MBO"; tau_1 is a domain-scale
+//    step). Every finer level starts from the prolongated coarse field and restarts with
+//    tau_s = refineTau / s^tauExp in its own grid units (default 4: a diffusion length of one
+//    coarse cell, the scale of the prolongation's 2x2x2 blocks). Continuing Palmer's schedule
+//    across levels instead leaves tau far below h^2 on the fine levels, which then never smooth
+//    the blocks out (measured: twice the energy of a single-level solve); restarting Palmer's
+//    schedule on every level reaches the single-level energy but costs as much as a single-level
+//    solve. Measured on the thesis layers (k = 10, depth 5): coarse to fine ends 2 % above the
+//    single-level energy at a quarter of the time.
+//  * Coarse to fine: the grid is coarsened by 2 per axis while every dimension is even and at
+//    least 2 * coarsestSize (and the coarse loop holonomy is at most maxCoarseHolonomy);
+//    transports are restricted by composing the fine ones (restrictFrameFieldInput). The coarsest
+//    level starts from the identity frame (or a seeded random field).
+//  * Boundary alignment in the metric (MATH.md section 5): on a boundary voxel one frame axis is
+//    parallel to m = A^(-1) n (so that g F_i is parallel to the normal n). A voxel with two
+//    boundary normals whose metric directions are at least 60 degrees apart (box edges and
+//    corners) gets the fully fixed frame [m1, m2', m1 x m2'] (m2' = m2 orthogonalised).
+//
+// VTK-free; threads through the ParallelFor hook (std::thread by default). Deterministic: every
+// reduction sums fixed blocks in a fixed order, so results do not depend on the thread count.
+#include "mfSingularities.h"
+#include "mfSphericalHarmonics.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mf {
+// ---------------------------------------------------------------------------------------------
+// Threads
+
+/// Runs body(b) for every b in [0, n) (b = a block index), possibly concurrently; returns when all
+/// are done. body may throw; the hook must then rethrow one of the exceptions after all
+/// concurrently running calls have finished (threadParallelFor does).
+using ParallelFor = std::function<void(long long n, const std::function<void(long long)>& body)>;
+
+/// A ParallelFor with plain std::threads (threads <= 0: std::thread::hardware_concurrency()).
+/// Blocks are handed out dynamically through an atomic counter.
+ParallelFor threadParallelFor(int threads = 0);
+
+// ---------------------------------------------------------------------------------------------
+// The grid
+
+// mf::VoxelGrid (mfSingularities.h): voxel (i, j, k) has index i + nx (j + ny k) (VTK image
+// order) and centre origin + (i, j, k) * spacing. 64-bit helpers:
+inline long long voxelIndex(const VoxelGrid& g, int i, int j, int k)
+{
+  return i + static_cast<long long>(g.dims[0]) * (j + static_cast<long long>(g.dims[1]) * k);
+}
+std::array<int, 3> voxelIjk(const VoxelGrid& g, long long v);
+Eigen::Vector3d voxelCentre(const VoxelGrid& g, long long v);
+/// Index offset of a step +1 along axis a.
+long long voxelStride(const VoxelGrid& g, int a);
+
+/// Unit boundary normals (Euclidean, either sign) of one voxel: count 0 (interior), 1, 2 or 3.
+struct BoundaryNormals
+{
+  int count = 0;
+  Eigen::Vector3d n[3];
+};
+
+/// How a voxel is treated by the optimiser.
+enum class VoxelKind : unsigned char
+{
+  Masked = 0,   ///< outside the domain: skipped, identity frame in the output
+  Interior = 1, ///< free frame
+  Aligned = 2,  ///< boundary: one axis along A^-1 n, free rotation about it
+  Fixed = 3     ///< boundary with two distinct normals: the frame is determined
+};
+
+/// A voxel is on the boundary when it is inside and one of its 6 neighbours is masked or outside
+/// the grid.
+bool isBoundaryVoxel(const VoxelGrid& grid, const std::vector<unsigned char>& mask, long long v);
+
+/// Normals from the mask alone: the axis directions in which the voxel's neighbour is missing
+/// (exact for an axis-aligned box, a staircase for anything else). Empty normals elsewhere.
+std::vector<BoundaryNormals> maskBoundaryNormals(const VoxelGrid& grid,
+                                                 const std::vector<unsigned char>& mask);
+
+/// Nearest-triangle queries on a triangulated boundary surface (the boundary faces of a tet mesh).
+/// Triangle orientation does not matter (a frame is aligned with a line, not a direction).
+class BoundarySurface
+{
+public:
+  BoundarySurface() = default;
+  /// Throws mf::InputError on a non-finite or degenerate (zero-area) triangle, naming it.
+  explicit BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles);
+
+  bool empty() const { return this->Triangles.empty(); }
+  int numberOfTriangles() const { return static_cast<int>(this->Triangles.size()); }
+  /// Unit normals of the triangles nearest to x: every triangle within `tieTolerance` of the
+  /// smallest distance counts, normals closer than 30 degrees to an earlier one are merged, and
+  /// the result (at most 3, nearest first, ties in lexicographic normal order) is independent of
+  /// the triangle order. *distance receives the smallest distance.
+  BoundaryNormals nearestNormals(const Eigen::Vector3d& x,
+                                 double tieTolerance,
+                                 double* distance = nullptr) const;
+
+private:
+  std::vector<std::array<Eigen::Vector3d, 3>> Triangles;
+  std::vector<Eigen::Vector3d> Normals;
+  // Uniform bucket grid over the triangles' bounding boxes.
+  Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
+  double Cell = 1;
+  std::array<int, 3> Cells{{0, 0, 0}};
+  std::vector<int> CellStart; // CSR: triangles of cell c at CellItems[CellStart[c] .. c+1]
+  std::vector<int> CellItems;
+};
+
+/// Normals of the boundary voxels from the nearest triangles of `surface` (ties within 1e-6 of the
+/// smallest voxel spacing), empty normals elsewhere.
+std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& grid,
+                                                    const std::vector<unsigned char>& mask,
+                                                    const BoundarySurface& surface,
+                                                    const ParallelFor& parallelFor = ParallelFor());
+
+// ---------------------------------------------------------------------------------------------
+// Input and options
+
+/// Everything the optimiser needs at the finest resolution (the layout of the coefficients image
+/// of vtkMFRotationCoefficients, decoded).
+struct FrameFieldInput
+{
+  VoxelGrid grid;
+  /// 1 where the voxel centre lies in the domain.
+  std::vector<unsigned char> mask;
+  /// transport[a][v]: unit quaternion of R_qp from voxel q = v to its +a neighbour p = v + e_a
+  /// (R(p) = R_qp R(q)); the reverse transport is its conjugate. Read only where both voxels are
+  /// inside. Either sign of the quaternion.
+  std::array<std::vector<Eigen::Quaterniond>, 3> transport;
+  /// A = g^(1/2) at the voxel centres (read where inside; SPD).
+  std::vector<Eigen::Matrix3d> metricSqrt;
+  /// Boundary normals source: a surface (normals at every level from the nearest triangles), or,
+  /// when it is empty, maskBoundaryNormals() at every level.
+  BoundarySurface surface;
+
+  /// Throws mf::InputError naming the first inconsistent size, non-finite or non-unit quaternion
+  /// (|1 - |q|| > 1e-6), non-finite or non-SPD metric, or an empty domain (no voxel inside).
+  void validate() const;
+};
+
+enum class InitialField
+{
+  Identity, ///< R = I (projected onto the boundary constraints): deterministic and symmetric
+  Random    ///< uniformly random rotations from `seed` (Palmer's RandOctahedralField)
+};
+
+struct FrameOptimizerOptions
+{
+  /// Diffusion steps (MBO iterations) per level, at most.
+  int maxIterations = 300;
+  /// Step schedule of the coarsest level tau_s = tauMult / (lambda_1 s^tauExp); Palmer's
+  /// modified MBO: 50, 3. Finer levels: refineTau / s^tauExp (grid units, h = 1).
+  double tauMult = 50;
+  double tauExp = 3;
+  double refineTau = 4;
+  /// Early stop of a level: relative energy change |E_s - E_(s-1)| <= tol E_(s-1), or relative
+  /// field change ||x_s - x_(s-1)|| <= tol ||x_(s-1)|| (Palmer's MBO.m uses 1e-5 for both), or E_s
+  /// below 1e-14 per edge (the field is parallel).
+  double relativeTolerance = 1e-5;
+  /// CG of each heat step: at most cgMaxIterations, stop when the preconditioned residual norm
+  /// has dropped by cgTolerance relative to the warm start's.
+  int cgMaxIterations = 20;
+  double cgTolerance = 1e-3;
+  /// Coarse to fine: coarsen while all dims are even and >= 2 * coarsestSize and the coarse
+  /// grid's largest loop holonomy (maxLoopHolonomy) is at most maxCoarseHolonomy radians. The
+  /// default (pi) never stops coarsening for this reason: grids whose loops turn frames by tens
+  /// of degrees (the thesis layers at k = 10 below depth 5) discretise the problem coarsely, but
+  /// the refinement levels repair it (see the schedule note above); pi / 8 keeps only coarse
+  /// levels on which the octahedral matching is unambiguous.
+  bool coarseToFine = true;
+  int coarsestSize = 8;
+  double maxCoarseHolonomy = 3.14159265358979323846;
+  InitialField initialField = InitialField::Identity;
+  unsigned long long seed = 1;
+  /// Warm-started projection (SH-FACTS s4 via projectOctahedralWarm).
+  WarmStartOptions projection;
+  /// Threads: the hook if set, else threadParallelFor(threads).
+  ParallelFor parallelFor;
+  int threads = 0;
+  /// Called after every iteration with the overall progress in [0, 1]; return false to abort
+  /// (the result is then the current field, marked aborted).
+  std::function<bool(double)> progress;
+
+  /// Throws mf::InputError naming the first invalid option.
+  void validate() const;
+};
+
+struct FrameFieldLevelReport
+{
+  std::array<int, 3> dims{{0, 0, 0}};
+  int iterations = 0;
+  int cgIterations = 0;          ///< summed over the level's steps
+  long long coldProjections = 0; ///< warm starts that fell back to the seeded projection
+  double initialEnergy = 0;      ///< of the level's starting field
+  double finalEnergy = 0;
+  bool converged = false; ///< stopped by the tolerance (not by maxIterations)
+  double lambda1 = 0;     ///< smallest nonzero eigenvalue of the scalar grid Laplacian
+};
+
+struct FrameFieldResult
+{
+  /// Per voxel of the finest grid (identity where masked).
+  std::vector<Eigen::Quaterniond> rotation; ///< unit, w >= 0; any representative R G
+  std::vector<SH9> sh;                      ///< D(R) x_ref (zero where masked)
+  std::vector<double> localEnergy; ///< half the energy of the voxel's incident edges (sums to E)
+  std::vector<VoxelKind> kind;
+  /// Energy after every iteration, all levels in order (coarse first).
+  std::vector<double> energyHistory;
+  std::vector<FrameFieldLevelReport> levels; ///< coarse first; the last one is the finest
+  double finalEnergy = 0;
+  int totalIterations = 0;
+  bool aborted = false;
+};
+
+/// Runs MBO (coarse to fine). Throws mf::InputError for invalid input or options.
+FrameFieldResult optimizeFrameField(const FrameFieldInput& input,
+                                    const FrameOptimizerOptions& options = FrameOptimizerOptions());
+
+/// The largest rotation angle (radians, in [0, pi]) of the transport around one grid square
+/// a -> b -> c -> d -> a with all four links inside: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
+double maxLoopHolonomy(const FrameFieldInput& input);
+
+/// The energy sum_edges w_a ||D(R_qp) x_q - x_p||^2 of given rotations (x = D(R) x_ref), computed
+/// independently of the optimiser (for tests and the filter).
+double frameFieldEnergy(const FrameFieldInput& input,
+                        const std::vector<Eigen::Quaterniond>& rotation);
+
+/// Bytes the optimiser allocates for a grid of `voxels` voxels (all levels, an upper bound within
+/// ~10 %), so that callers can refuse too large grids before allocating anything.
+double frameOptimizerBytes(long long voxels);
+
+// ---------------------------------------------------------------------------------------------
+// Building blocks, exposed for tests
+
+/// The chordal mean of unit quaternions (signs aligned to the first, normalised sum).
+Eigen::Quaterniond quaternionMean(const Eigen::Quaterniond* q, int n);
+/// The half rotation sqrt(R(q)) (same axis, half the angle in [0, pi]).
+Eigen::Quaterniond quaternionSqrt(const Eigen::Quaterniond& q);
+
+/// One level coarser: dims / 2 (all must be even), mask = any child inside, A = mean over the
+/// inside children, transports composed along the fine grid (sqrt(T_2I+2) T_2I+1 sqrt(T_2I) for
+/// the coarse centres 2I+1/2 -> 2I+5/2 in fine units, averaged over the 4 fine rows that surround
+/// the coarse centre line; rows with a missing fine voxel are skipped, and a coarse edge with no
+/// usable row gets no coupling: its transport is set to NaN). The surface is shared.
+FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
+} // namespace mf
+
+#endif
