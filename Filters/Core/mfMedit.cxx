@@ -2,6 +2,7 @@
 
 #include "mfError.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -80,7 +81,7 @@ public:
       fail(std::string("expected ") + what + ", found '" + token + "'");
     }
     if (!std::isfinite(value)) {
-      fail(std::string("non-finite ") + what + " '" + token + "'");
+      fail("non-finite value '" + token + "' for " + what);
     }
     return value;
   }
@@ -110,6 +111,9 @@ private:
   std::string Path;
   long long Line = 1;
 };
+
+// Elements reserved up front at most (the rest grows as read): 2^20 vertices are 24 MiB.
+constexpr long long kReserveLimit = 1LL << 20;
 
 // Number of integers per element (excluding the reference) of sections we skip.
 int skippedSectionWidth(const std::string& keyword)
@@ -153,13 +157,19 @@ MeditMesh readMedit(const std::string& path)
       }
     } else if (keyword == "Vertices") {
       const long long n = tok.count("Vertices");
-      mesh.vertices.resize(n);
-      mesh.vertexRefs.resize(n);
+      // The count is only a claim of the file: grow with what is actually read, so that a
+      // corrupt count ends in "unexpected end of file" instead of a multi-gigabyte allocation.
+      mesh.vertices.clear();
+      mesh.vertexRefs.clear();
+      mesh.vertices.reserve(static_cast<std::size_t>(std::min(n, kReserveLimit)));
+      mesh.vertexRefs.reserve(static_cast<std::size_t>(std::min(n, kReserveLimit)));
       for (long long i = 0; i < n; ++i) {
+        Eigen::Vector3d x;
         for (int k = 0; k < 3; ++k) {
-          mesh.vertices[i][k] = tok.real("a vertex coordinate");
+          x[k] = tok.real("a vertex coordinate");
         }
-        mesh.vertexRefs[i] = static_cast<int>(tok.integer("a vertex reference"));
+        mesh.vertices.push_back(x);
+        mesh.vertexRefs.push_back(static_cast<int>(tok.integer("a vertex reference")));
       }
       sawVertices = true;
     } else if (keyword == "Triangles" || keyword == "Tetrahedra") {

@@ -5,13 +5,18 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
+#include <string>
+#include <unistd.h>
 
 namespace {
+// Per-process names: several build trees may run these tests at the same time.
 std::string temp(const char* name)
 {
-  return ::testing::TempDir() + "/" + name;
+  return ::testing::TempDir() + "/mf-" + std::to_string(static_cast<long>(getpid())) + "-" + name;
 }
 } // namespace
 
@@ -44,6 +49,7 @@ TEST(FrameFiles, FraRoundTripIsExact)
   EXPECT_EQ(x, frames[0](0, 0));
   EXPECT_EQ(y, frames[0](1, 0));
   EXPECT_EQ(z, frames[0](2, 0));
+  std::remove(path.c_str());
 }
 
 TEST(FrameFiles, PermRoundTripAndSignedAxes)
@@ -71,6 +77,7 @@ TEST(FrameFiles, PermRoundTripAndSignedAxes)
     EXPECT_EQ(back[f].tetB, faces[f].tetB);
     EXPECT_EQ(back[f].targetAxis, faces[f].targetAxis);
   }
+  std::remove(path.c_str());
 }
 
 TEST(FrameFiles, MalformedFilesAreRejected)
@@ -93,4 +100,76 @@ TEST(FrameFiles, MalformedFilesAreRejected)
   }
   EXPECT_THROW(mf::readPerm(path, tets), mf::InputError);
   EXPECT_THROW(mf::readFra(temp("missing.fra")), mf::InputError);
+  std::remove(path.c_str());
+}
+
+TEST(FrameFiles, PermAxesMustBeASignedPermutation)
+{
+  // Every entry is in +-1..3, but vectors 1 and 2 of tet a would both map to vector 1 of tet b.
+  const std::string path = temp("dup.perm");
+  {
+    std::ofstream out(path);
+    out << "PERM 1\n2 1 3\n0 1 1 -1 3\n";
+  }
+  int tets = 0;
+  try {
+    mf::readPerm(path, tets);
+    ADD_FAILURE() << "no error for axes 1 -1 3";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("axes 1 -1 3, not a signed permutation"),
+              std::string::npos)
+      << e.what();
+  }
+  std::remove(path.c_str());
+
+  // The writer refuses the same matching, and a tet outside the mesh, before creating the file.
+  std::vector<mf::FaceMatching> faces(1);
+  faces[0] = {0, 1, {{2, 2, 3}}};
+  EXPECT_THROW(mf::writePerm(path, 2, faces), mf::InputError);
+  faces[0] = {0, 2, {{2, 1, 3}}};
+  EXPECT_THROW(mf::writePerm(path, 2, faces), mf::InputError);
+  EXPECT_FALSE(std::ifstream(path).good()) << "a rejected matching left a file behind";
+}
+
+TEST(FrameFiles, CorruptCountsAreReportedAsTruncation)
+{
+  // Counts of 10^12 must end in an mf::InputError at the first missing value, not in a
+  // terabyte allocation (std::bad_alloc or the OOM killer).
+  const std::string path = temp("huge");
+  {
+    std::ofstream out(path);
+    out << "FRA 1\n1000000000000 3 1\n1 0 0\n0 1 0\n0 0 1\n";
+  }
+  try {
+    mf::readFra(path);
+    ADD_FAILURE() << "no error";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing value for tet 1"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "PERM 1\n4 1000000000000 3\n0 1 2 1 3\n";
+  }
+  int tets = 0;
+  try {
+    mf::readPerm(path, tets);
+    ADD_FAILURE() << "no error";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated at face 1"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST(FrameFiles, NonFiniteFramesAreNotWritten)
+{
+  std::vector<Eigen::Matrix3d> frames(3, Eigen::Matrix3d::Identity());
+  frames[2](1, 0) = std::nan("");
+  const std::string path = temp("nan.fra");
+  try {
+    mf::writeFra(path, frames);
+    ADD_FAILURE() << "no error";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tet 2"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::ifstream(path).good());
 }

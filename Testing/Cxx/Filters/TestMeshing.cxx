@@ -23,6 +23,9 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 namespace {
 const std::string dataDir = METRICFIELDS_DATA_DIR;
@@ -169,7 +172,9 @@ TEST(MeditReader, CubeVolumeIsOne)
 
 TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
 {
-  const std::string path = ::testing::TempDir() + "/bad-reader-test.mesh";
+  // Per-process name: several build trees may run this test at the same time.
+  const std::string path = ::testing::TempDir() + "/bad-reader-test-" +
+                           std::to_string(static_cast<long>(getpid())) + ".mesh";
   {
     std::ofstream out(path);
     out << "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 0 0 0\n"
@@ -191,6 +196,33 @@ TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
   r = mftest::update(reader);
   EXPECT_FALSE(r.succeeded);
   EXPECT_TRUE(r.mentions("cannot open")) << r.all();
+
+  // A corrupt count (2e9 vertices, one given) is a truncated file, not a 48 GB allocation.
+  {
+    std::ofstream out(path);
+    out << "MeshVersionFormatted 2\nDimension 3\nVertices\n2000000000\n0 0 0 1\n";
+  }
+  try {
+    mf::readMedit(path);
+    FAIL() << "expected an error for a truncated Vertices section";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(
+      std::string(e.what()).find(":6: unexpected end of file, expected a vertex coordinate"),
+      std::string::npos)
+      << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 1\nEnd\n";
+  }
+  try {
+    mf::readMedit(path);
+    FAIL() << "expected an error for a NaN coordinate";
+  } catch (const mf::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":5: non-finite value 'nan' for a vertex coordinate"),
+              std::string::npos)
+      << e.what();
+  }
   std::remove(path.c_str());
 }
 
