@@ -20,48 +20,11 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <sstream>
-#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkMFConnection);
 
 namespace {
-// The metric array: present, a point array, 9 components, one tuple per point. Finiteness,
-// symmetry and definiteness are checked by mf::Connection, which names the point and the matrix.
-// `array` and `association` are what GetInputArrayToProcess(0, ...) returned.
-std::vector<Eigen::Matrix3d> readMetric(vtkInformation* info,
-                                        vtkDataArray* array,
-                                        int association,
-                                        vtkUnstructuredGrid* input)
-{
-  const std::string name =
-    info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : "MetricSqrt";
-  if (!array) {
-    throw mf::InputError(
-      "missing point array '" + name +
-      "' (the metric square root A, 9 components; run vtkMFMetricField / `metricfields metric` "
-      "first)");
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS) {
-    throw mf::InputError("array '" + name + "' is not a point array");
-  }
-  if (array->GetNumberOfComponents() != 9) {
-    std::ostringstream msg;
-    msg << "array '" << name << "' has " << array->GetNumberOfComponents()
-        << " components; 9 (row-major A = g^(1/2)) expected";
-    throw mf::InputError(msg.str());
-  }
-  const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<Eigen::Matrix3d> a(static_cast<std::size_t>(n));
-  double tuple[9];
-  for (vtkIdType i = 0; i < n; ++i) {
-    array->GetTuple(i, tuple);
-    a[static_cast<std::size_t>(i)] = mf::matrixFromRowMajor9(tuple);
-  }
-  return a;
-}
-
 vtkSmartPointer<vtkDoubleArray> matrixArray(const char* name, const std::vector<Eigen::Matrix3d>& m)
 {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
@@ -93,8 +56,8 @@ int vtkMFConnection::RequestData(vtkInformation*,
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
-    std::vector<Eigen::Matrix3d> a =
-      readMetric(this->GetInputArrayInformation(0), array, association, input);
+    std::vector<Eigen::Matrix3d> a = mfvtk::metricSqrtFromArray(
+      this->GetInputArrayInformation(0), array, association, input->GetNumberOfPoints());
     this->UpdateProgress(0.2);
     // Cell ids are preserved by the conversion, so the per-tet arrays line up with the input.
     const mf::Connection connection(mesh, std::move(a), scheme);

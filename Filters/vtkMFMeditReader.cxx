@@ -43,7 +43,10 @@ int vtkMFMeditReader::RequestData(vtkInformation*,
     return 0;
   }
   if (mesh.tetrahedra.empty()) {
-    vtkErrorMacro("Medit file '" << this->FileName << "' contains no Tetrahedra section.");
+    // Hexahedra, Quadrilaterals etc. are skipped by the parser, so say what was looked for.
+    vtkErrorMacro("Medit file '" << this->FileName
+                                 << "' contains no tetrahedra (a Tetrahedra section is required; "
+                                    "other element sections are skipped).");
     return 0;
   }
   this->UpdateProgress(0.5);

@@ -49,10 +49,12 @@ void requireArrayChosen(vtkInformation* info, const char* use)
 }
 
 // `array` and `association` are what GetInputArrayToProcess(0, ...) returned. It must exist and
-// be a point array (a cell array would silently change the meaning of "per point").
+// be a point array (a cell array would silently change the meaning of "per point") with one tuple
+// per point (an array built in memory need not have; reading past its end is undefined).
 vtkDataArray* checkedPointArray(vtkInformation* info,
                                 vtkDataArray* array,
                                 int association,
+                                vtkIdType numberOfPoints,
                                 const char* use)
 {
   if (!array) {
@@ -67,6 +69,12 @@ vtkDataArray* checkedPointArray(vtkInformation* info,
   if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS) {
     throw mf::InputError(std::string("array '") + (array->GetName() ? array->GetName() : "") +
                          "' for the " + use + " is not a point array");
+  }
+  if (array->GetNumberOfTuples() != numberOfPoints) {
+    std::ostringstream msg;
+    msg << "array '" << (array->GetName() ? array->GetName() : "") << "' for the " << use << " has "
+        << array->GetNumberOfTuples() << " tuples for " << numberOfPoints << " points";
+    throw mf::InputError(msg.str());
   }
   return array;
 }
@@ -152,7 +160,7 @@ int vtkMFMetricField::RequestData(vtkInformation*,
         requireArrayChosen(this->GetInputArrayInformation(0), "metric");
         vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
         vtkDataArray* array =
-          checkedPointArray(this->GetInputArrayInformation(0), found, association, "metric");
+          checkedPointArray(this->GetInputArrayInformation(0), found, association, n, "metric");
         const int nc = array->GetNumberOfComponents();
         if (nc != 6 && nc != 9) {
           std::ostringstream msg;
@@ -183,7 +191,7 @@ int vtkMFMetricField::RequestData(vtkInformation*,
         requireArrayChosen(this->GetInputArrayInformation(0), "size field");
         vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
         vtkDataArray* array =
-          checkedPointArray(this->GetInputArrayInformation(0), found, association, "size field");
+          checkedPointArray(this->GetInputArrayInformation(0), found, association, n, "size field");
         if (array->GetNumberOfComponents() != 1) {
           std::ostringstream msg;
           msg << arrayLabel(array) << " has " << array->GetNumberOfComponents()

@@ -1,19 +1,24 @@
 #include "vtkMFTetMeshConversion.h"
 
 #include "mfError.h"
+#include "mfMetric.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <string>
 
 namespace mfvtk {
 mf::TetMesh toTetMesh(vtkDataSet* input)
@@ -26,6 +31,13 @@ mf::TetMesh toTetMesh(vtkDataSet* input)
   if (numPoints == 0 || numCells == 0) {
     std::ostringstream msg;
     msg << "the input mesh is empty (" << numPoints << " points, " << numCells << " cells)";
+    throw mf::InputError(msg.str());
+  }
+  // The kernel indexes points and tets with int.
+  if (numPoints > std::numeric_limits<int>::max() || numCells > std::numeric_limits<int>::max()) {
+    std::ostringstream msg;
+    msg << "the input mesh is too large (" << numPoints << " points, " << numCells
+        << " cells; at most " << std::numeric_limits<int>::max() << " each)";
     throw mf::InputError(msg.str());
   }
   std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(numPoints));
@@ -44,8 +56,23 @@ mf::TetMesh toTetMesh(vtkDataSet* input)
       throw mf::InputError(msg.str());
     }
     input->GetCellPoints(c, ids);
+    // The cell type does not guarantee the connectivity: a malformed file can declare a
+    // VTK_TETRA with fewer ids, and reading past them would build a tet from garbage.
+    if (ids->GetNumberOfIds() != 4) {
+      std::ostringstream msg;
+      msg << "cell " << c << " is a tetrahedron with " << ids->GetNumberOfIds()
+          << " point ids (4 expected)";
+      throw mf::InputError(msg.str());
+    }
     for (int k = 0; k < 4; ++k) {
-      tets[static_cast<std::size_t>(c)][k] = static_cast<int>(ids->GetId(k));
+      // Checked before the narrowing to int: a wrapped 64-bit id could land in range.
+      const vtkIdType id = ids->GetId(k);
+      if (id < 0 || id >= numPoints) {
+        std::ostringstream msg;
+        msg << "cell " << c << " refers to point " << id << ", outside [0, " << numPoints << ")";
+        throw mf::InputError(msg.str());
+      }
+      tets[static_cast<std::size_t>(c)][k] = static_cast<int>(id);
     }
   }
   return mf::TetMesh::create(std::move(points), std::move(tets));
@@ -86,6 +113,46 @@ std::vector<Eigen::Matrix3d> toMatrices(vtkDataArray* array,
     }
   }
   return result;
+}
+
+std::vector<Eigen::Matrix3d> metricSqrtFromArray(vtkInformation* arrayInfo,
+                                                 vtkDataArray* array,
+                                                 int association,
+                                                 vtkIdType numberOfPoints)
+{
+  const std::string name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+                             ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+                             : "MetricSqrt";
+  if (!array) {
+    throw mf::InputError(
+      "missing point array '" + name +
+      "' (the metric square root A, 9 components; run vtkMFMetricField / `metricfields metric` "
+      "first)");
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS) {
+    throw mf::InputError("array '" + name + "' is not a point array");
+  }
+  if (array->GetNumberOfComponents() != 9) {
+    std::ostringstream msg;
+    msg << "array '" << name << "' has " << array->GetNumberOfComponents()
+        << " components; 9 (row-major A = g^(1/2)) expected";
+    throw mf::InputError(msg.str());
+  }
+  // A point array built in memory (Python, ParaView) need not match the point count; reading past
+  // its end would be undefined.
+  if (array->GetNumberOfTuples() != numberOfPoints) {
+    std::ostringstream msg;
+    msg << "array '" << name << "' has " << array->GetNumberOfTuples() << " tuples for "
+        << numberOfPoints << " points";
+    throw mf::InputError(msg.str());
+  }
+  std::vector<Eigen::Matrix3d> a(static_cast<std::size_t>(numberOfPoints));
+  double tuple[9];
+  for (vtkIdType i = 0; i < numberOfPoints; ++i) {
+    array->GetTuple(i, tuple);
+    a[static_cast<std::size_t>(i)] = mf::matrixFromRowMajor9(tuple);
+  }
+  return a;
 }
 
 void fromTetMesh(const mf::TetMesh& mesh, vtkUnstructuredGrid* output)

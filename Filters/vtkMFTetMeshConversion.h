@@ -13,6 +13,7 @@
 
 class vtkDataArray;
 class vtkDataSet;
+class vtkInformation;
 class vtkUnstructuredGrid;
 
 namespace mfvtk {
@@ -26,6 +27,17 @@ METRICFIELDSFILTERS_EXPORT mf::TetMesh toTetMesh(vtkDataSet* input);
 METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> toMatrices(vtkDataArray* array,
                                                                    vtkIdType expectedTuples,
                                                                    const char* description);
+
+/// The metric square root A chosen by a filter: `array` and `association` are what
+/// GetInputArrayToProcess(0, ...) returned, `arrayInfo` is GetInputArrayInformation(0) (for the
+/// name in messages; default name `MetricSqrt`). Throws unless the array is present, a point array,
+/// has 9 components (row-major) and one tuple per point. Finiteness, symmetry and definiteness are
+/// left to mf::Connection, whose messages name the point and show the matrix.
+METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
+  vtkInformation* arrayInfo,
+  vtkDataArray* array,
+  int association,
+  vtkIdType numberOfPoints);
 
 /// Builds a vtkUnstructuredGrid of VTK_TETRA cells (double points) from a kernel mesh; the tets
 /// are written with their normalised (positive) orientation.

@@ -89,6 +89,11 @@ void fillSurface(vtkPolyData* surface, tetgenio& in)
   }
   in.numberoffacets = static_cast<int>(numPolys);
   in.facetlist = new tetgenio::facet[numPolys];
+  // facet is a plain struct: new[] leaves it uninitialised, and ~tetgenio frees every facet's
+  // polygon list, so a bad polygon found half-way (the throws below) would free garbage.
+  for (vtkIdType f = 0; f < numPolys; ++f) {
+    tetgenio::init(&in.facetlist[f]);
+  }
   in.facetmarkerlist = new int[numPolys];
   auto it = vtk::TakeSmartPointer(polys->NewIterator());
   vtkIdType f = 0;
@@ -100,6 +105,16 @@ void fillSurface(vtkPolyData* surface, tetgenio& in)
       std::ostringstream msg;
       msg << "surface polygon " << f << " has " << count << " points";
       throw mf::InputError(msg.str());
+    }
+    // VTK's readers do not validate connectivity, and TetGen would index its point list with
+    // these ids unchecked.
+    for (vtkIdType k = 0; k < count; ++k) {
+      if (ids[k] < 0 || ids[k] >= numPoints) {
+        std::ostringstream msg;
+        msg << "surface polygon " << f << " refers to point " << ids[k] << ", outside [0, "
+            << numPoints << ")";
+        throw mf::InputError(msg.str());
+      }
     }
     addFacet(in.facetlist[f], ids, static_cast<int>(count));
     in.facetmarkerlist[f] = 1;

@@ -279,6 +279,17 @@ TEST(ConnectionFilterBadInput, WrongComponentCount)
   EXPECT_TRUE(r.mentions("'MetricSqrt' has 6 components")) << r.all();
 }
 
+TEST(ConnectionFilterBadInput, WrongTupleCount)
+{
+  // An array built in memory may be shorter than the point list; it must be refused, not read
+  // past its end.
+  auto grid = mftest::latticeGrid(1);
+  setMetric(grid, 9, -1, nullptr);
+  grid->GetPointData()->GetArray("MetricSqrt")->SetNumberOfTuples(grid->GetNumberOfPoints() - 3);
+  const auto r = connectionOf(grid);
+  EXPECT_TRUE(r.mentions("array 'MetricSqrt' has 5 tuples for 8 points")) << r.all();
+}
+
 TEST(ConnectionFilterBadInput, NonSpdMetricNamesThePoint)
 {
   auto grid = mftest::latticeGrid(1);

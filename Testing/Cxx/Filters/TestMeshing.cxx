@@ -111,6 +111,68 @@ TEST(Tetrahedralize, RejectsBadParameters)
   EXPECT_TRUE(r.mentions("closed surface")) << r.all();
 }
 
+namespace {
+// The closed, triangulated unit cube with one extra polygon inserted after the first triangle.
+vtkSmartPointer<vtkPolyData> cubeWithExtraPolygon(const std::vector<vtkIdType>& extra)
+{
+  vtkNew<vtkPoints> pts;
+  for (int c = 0; c < 8; ++c)
+    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+  static const vtkIdType tris[12][3] = {{0, 2, 3},
+                                        {0, 3, 1},
+                                        {4, 5, 7},
+                                        {4, 7, 6},
+                                        {0, 1, 5},
+                                        {0, 5, 4},
+                                        {2, 6, 7},
+                                        {2, 7, 3},
+                                        {0, 4, 6},
+                                        {0, 6, 2},
+                                        {1, 3, 7},
+                                        {1, 7, 5}};
+  vtkNew<vtkCellArray> polys;
+  for (int t = 0; t < 12; ++t) {
+    polys->InsertNextCell(3, tris[t]);
+    if (t == 0 && !extra.empty())
+      polys->InsertNextCell(static_cast<vtkIdType>(extra.size()), extra.data());
+  }
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(pts);
+  surface->SetPolys(polys);
+  return surface;
+}
+} // namespace
+
+TEST(Tetrahedralize, BadSurfacePolygonsAreReportedNotCrashed)
+{
+  // The unmodified cube meshes fine (so the failures below are due to the extra polygon).
+  {
+    vtkNew<vtkMFTetrahedralize> mesher;
+    mesher->SetInputData(cubeWithExtraPolygon({}));
+    mesher->SetMaxVolume(0.1);
+    const auto r = mftest::update(mesher);
+    ASSERT_TRUE(r.succeeded) << r.all();
+    EXPECT_NEAR(totalVolume(mfvtk::toTetMesh(mesher->GetOutput())), 1.0, 1e-12);
+  }
+  // A 2-point polygon in the middle: rejected after some facets were filled and before the rest
+  // were, which used to make ~tetgenio free uninitialised facets (double free, abort).
+  {
+    vtkNew<vtkMFTetrahedralize> mesher;
+    mesher->SetInputData(cubeWithExtraPolygon({0, 1}));
+    const auto r = mftest::update(mesher);
+    EXPECT_FALSE(r.succeeded);
+    EXPECT_TRUE(r.mentions("surface polygon 1 has 2 points")) << r.all();
+  }
+  // A point id past the point list (VTK's readers do not check connectivity).
+  {
+    vtkNew<vtkMFTetrahedralize> mesher;
+    mesher->SetInputData(cubeWithExtraPolygon({0, 1, 99}));
+    const auto r = mftest::update(mesher);
+    EXPECT_FALSE(r.succeeded);
+    EXPECT_TRUE(r.mentions("surface polygon 1 refers to point 99, outside [0, 8)")) << r.all();
+  }
+}
+
 class MeditFiles : public ::testing::TestWithParam<const char*>
 {};
 
@@ -290,4 +352,17 @@ TEST(TetMeshConversion, BadInputNamesTheCellOrPoint)
   nan->SetPoints(nanPts);
   nan->InsertNextCell(VTK_TETRA, 4, tet);
   expectError(nan, "point 3 has a non-finite coordinate");
+
+  // The cell type alone is trusted by nothing: a "tetrahedron" with 3 ids (as a malformed legacy
+  // file gives) and one naming a point that does not exist.
+  vtkNew<vtkUnstructuredGrid> short3;
+  short3->SetPoints(pts);
+  short3->InsertNextCell(VTK_TETRA, 4, tet);
+  short3->InsertNextCell(VTK_TETRA, 3, tri);
+  expectError(short3, "cell 1 is a tetrahedron with 3 point ids (4 expected)");
+  vtkNew<vtkUnstructuredGrid> outside;
+  outside->SetPoints(pts);
+  const vtkIdType far[4] = {0, 1, 2, 9};
+  outside->InsertNextCell(VTK_TETRA, 4, far);
+  expectError(outside, "cell 0 refers to point 9, outside [0, 5)");
 }

@@ -321,6 +321,25 @@ TEST(MetricFieldBadInput, MissingOrWrongArrays)
   }
 }
 
+TEST(MetricFieldBadInput, ArrayShorterThanThePointList)
+{
+  // Arrays built in memory need not have one tuple per point; both array sources refuse them.
+  auto grid = mftest::latticeGrid(1);
+  addPointArray(grid, "A6", 6, [](vtkIdType, double* t) {
+    const double v[6] = {1, 1, 1, 0, 0, 0};
+    std::copy(v, v + 6, t);
+  });
+  addPointArray(grid, "h", 1, [](vtkIdType, double* t) { t[0] = 1.0; });
+  grid->GetPointData()->GetArray("A6")->SetNumberOfTuples(2);
+  grid->GetPointData()->GetArray("h")->SetNumberOfTuples(7);
+  auto filter = arrayFilter("A6", vtkMFMetricField::ARRAY);
+  auto r = runExpectingFailure(filter, grid);
+  EXPECT_TRUE(r.mentions("array 'A6' for the metric has 2 tuples for 8 points")) << r.all();
+  auto size = arrayFilter("h", vtkMFMetricField::SIZE_FIELD);
+  r = runExpectingFailure(size, grid);
+  EXPECT_TRUE(r.mentions("array 'h' for the size field has 7 tuples for 8 points")) << r.all();
+}
+
 TEST(MetricFieldBadInput, BadPresetParameter)
 {
   auto grid = mftest::latticeGrid(1);
