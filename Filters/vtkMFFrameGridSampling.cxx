@@ -7,7 +7,9 @@
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace mfvtk {
 FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation)
@@ -28,7 +30,20 @@ FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssoci
   image->GetDimensions(imageDims);
   image->GetSpacing(grid.spacing);
   image->GetOrigin(grid.origin);
+  // The origin is the position of index (0, 0, 0), which need not be the first point: a sub-extent
+  // (vtkExtractVOI, a streamed piece) starts at extent[0], extent[2], extent[4].
+  const int* extent = image->GetExtent();
   for (int k = 0; k < 3; ++k) {
+    // Glyph sizes and streamline steps are multiples of the spacing; a zero, negative or NaN
+    // spacing would give empty, inside-out or NaN geometry without any error.
+    if (!(grid.spacing[k] > 0.0 && std::isfinite(grid.spacing[k])) ||
+        !std::isfinite(grid.origin[k])) {
+      throw mf::InputError("the image spacing (" + std::to_string(grid.spacing[0]) + ", " +
+                           std::to_string(grid.spacing[1]) + ", " +
+                           std::to_string(grid.spacing[2]) +
+                           ") must be positive and finite, and its origin finite");
+    }
+    grid.origin[k] += extent[2 * k] * grid.spacing[k];
     grid.dims[k] = cellAssociation ? std::max(imageDims[k] - 1, 1) : imageDims[k];
     if (cellAssociation && imageDims[k] > 1) {
       grid.origin[k] += 0.5 * grid.spacing[k];
@@ -42,6 +57,11 @@ FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssoci
   }
   vtkDataArray* mask = cellAssociation ? image->GetCellData()->GetArray("Mask")
                                        : image->GetPointData()->GetArray("Mask");
+  // A mask that does not fit would silently show masked-out voxels; refuse it instead.
+  if (mask && mask->GetNumberOfTuples() != n) {
+    throw mf::InputError("array 'Mask' has " + std::to_string(mask->GetNumberOfTuples()) +
+                         " tuples; the frame array has " + std::to_string(n));
+  }
   grid.frames.resize(static_cast<std::size_t>(n));
   grid.mask.assign(static_cast<std::size_t>(n), 1);
   double tuple[9];
@@ -52,7 +72,7 @@ FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssoci
       finite = finite && std::isfinite(tuple[c]);
       grid.frames[i](c / 3, c % 3) = tuple[c];
     }
-    if (!finite || (mask && mask->GetNumberOfTuples() == n && mask->GetComponent(i, 0) == 0.0)) {
+    if (!finite || (mask && mask->GetComponent(i, 0) == 0.0)) {
       grid.mask[i] = 0;
     }
   }

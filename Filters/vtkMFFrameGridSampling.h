@@ -34,7 +34,9 @@ struct FrameGrid
 
 /// Reads the frame array (9 components; point or cell association decides whether the lattice is
 /// the image's points or its cell centres) and the optional `Mask` of the same association.
-/// Non-finite frames are masked out. Throws mf::InputError on a missing or malformed array.
+/// Non-finite frames are masked out. Throws mf::InputError on a missing or malformed array, a
+/// Mask whose size differs from the frame array's, or a spacing that is not positive and finite.
+/// Node positions include the image's extent offset (origin + extent start * spacing).
 FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation);
 } // namespace mfvtk
 

@@ -10,6 +10,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMassProperties.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -118,6 +119,73 @@ TEST(FrameGlyphs, RejectsMissingFrames)
   EXPECT_TRUE(r.mentions("no frame array")) << r.all();
 }
 
+TEST(FrameGlyphs, SubExtentKeepsWorldPositions)
+{
+  // The same frames on points (2..6)^3 of the 9^3 image, as vtkExtractVOI would give them: the
+  // glyphs must sit at the same world positions as the full image's glyphs there.
+  const Eigen::Matrix3d F = rotationZ(0.4) * Eigen::Vector3d(1, 0.7, 0.5).asDiagonal();
+  auto full = frameImage(9, [&](const Eigen::Vector3d&) { return F; });
+  auto part = vtkSmartPointer<vtkImageData>::New();
+  part->SetExtent(2, 6, 2, 6, 2, 6);
+  part->SetOrigin(full->GetOrigin());
+  part->SetSpacing(full->GetSpacing());
+  vtkNew<vtkDoubleArray> frames;
+  frames->SetName("Frame");
+  frames->SetNumberOfComponents(9);
+  frames->SetNumberOfTuples(part->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < part->GetNumberOfPoints(); ++i)
+    for (int c = 0; c < 9; ++c)
+      frames->SetComponent(i, c, F(c / 3, c % 3));
+  part->GetPointData()->AddArray(frames);
+  vtkNew<vtkMFFrameGlyphs> glyphs;
+  glyphs->SetInputData(part);
+  glyphs->SetStride(4);
+  ASSERT_TRUE(mftest::update(glyphs).succeeded);
+  vtkPolyData* out = glyphs->GetOutput();
+  // Samples at local 0 and 4 per axis, i.e. image indices 2 and 6: 8 boxes.
+  ASSERT_EQ(out->GetNumberOfCells(), 6 * 8);
+  const double h = full->GetSpacing()[0];
+  for (vtkIdType box = 0; box < 8; ++box) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 8; ++k) {
+      Eigen::Vector3d x;
+      out->GetPoint(8 * box + k, x.data());
+      centre += x / 8.0;
+    }
+    const Eigen::Vector3d expected(
+      -1 + h * (box & 1 ? 6 : 2), -1 + h * (box & 2 ? 6 : 2), -1 + h * (box & 4 ? 6 : 2));
+    EXPECT_LT((centre - expected).norm(), 1e-14) << "box " << box;
+  }
+}
+
+TEST(FrameGlyphs, RejectsAMaskOfTheWrongSize)
+{
+  auto image = frameImage(3, [](const Eigen::Vector3d&) { return Eigen::Matrix3d::Identity(); });
+  image->GetPointData()->GetArray("Mask")->SetNumberOfTuples(5);
+  vtkNew<vtkMFFrameGlyphs> glyphs;
+  glyphs->SetInputData(image);
+  const auto r = mftest::update(glyphs);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("array 'Mask' has 5 tuples; the frame array has 27")) << r.all();
+}
+
+TEST(FrameGlyphs, RejectsANonPositiveSpacing)
+{
+  auto image = frameImage(3, [](const Eigen::Vector3d&) { return Eigen::Matrix3d::Identity(); });
+  image->SetSpacing(1, 0, 1);
+  vtkNew<vtkMFFrameGlyphs> glyphs;
+  glyphs->SetInputData(image);
+  auto r = mftest::update(glyphs);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("must be positive and finite")) << r.all();
+  image->SetSpacing(1, 1, -1);
+  vtkNew<vtkMFFrameStreamlines> lines;
+  lines->SetInputData(image);
+  r = mftest::update(lines);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("must be positive and finite")) << r.all();
+}
+
 TEST(FrameStreamlines, ConstantFieldGivesStraightLinesDespiteRelabelling)
 {
   // The same frame everywhere, but every other voxel stores it with permuted, negated columns
@@ -171,10 +239,23 @@ TEST(FrameStreamlines, CircularFieldGivesCircles)
   vtkPolyData* out = lines->GetOutput();
   ASSERT_EQ(out->GetNumberOfCells(), 1);
   ASSERT_GT(out->GetNumberOfPoints(), 200);
+  double polylineLength = 0.0;
   for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i) {
     double x[3];
     out->GetPoint(i, x);
     EXPECT_NEAR(std::hypot(x[0], x[1]), 0.6, 0.01) << "point " << i;
     EXPECT_NEAR(x[2], 0.0, 1e-12);
+    if (i > 0) {
+      double y[3];
+      out->GetPoint(i - 1, y);
+      polylineLength += std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+    }
   }
+  // Cell data: the seed's index and the arc length (every step is StepLength * spacing long).
+  vtkDataArray* seedId = out->GetCellData()->GetArray("SeedId");
+  vtkDataArray* length = out->GetCellData()->GetArray("Length");
+  ASSERT_TRUE(seedId && length);
+  EXPECT_EQ(seedId->GetComponent(0, 0), 0.0);
+  EXPECT_NEAR(length->GetComponent(0, 0), polylineLength, 1e-12 * polylineLength);
+  EXPECT_NEAR(length->GetComponent(0, 0), 0.25 * 0.05 * (out->GetNumberOfPoints() - 1), 1e-12);
 }
