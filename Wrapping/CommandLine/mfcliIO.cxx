@@ -10,6 +10,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataSetWriter.h"
 #include "vtkImageData.h"
@@ -17,6 +18,7 @@
 #include "vtkOBJReader.h"
 #include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
@@ -304,8 +306,26 @@ void write(vtkDataObject* data, const std::string& path)
     return;
   }
   if (ext == ".mesh" && vtkUnstructuredGrid::SafeDownCast(data)) {
+    // Medit holds only the geometry: refuse rather than silently drop what a subcommand computed
+    // (MetricSqrt, ConnectionW, ...). Medit's own tet references are not data we would lose.
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
+    std::string dropped;
+    for (vtkDataSetAttributes* attributes :
+         {static_cast<vtkDataSetAttributes*>(grid->GetPointData()),
+          static_cast<vtkDataSetAttributes*>(grid->GetCellData())}) {
+      for (int a = 0; a < attributes->GetNumberOfArrays(); ++a) {
+        const char* name = attributes->GetArrayName(a);
+        if (!name || std::string(name) != "MeditReference") {
+          dropped += std::string(dropped.empty() ? "" : ", ") + (name ? name : "(unnamed)");
+        }
+      }
+    }
+    if (!dropped.empty()) {
+      throw Failure("'" + path + "': a Medit .mesh file cannot hold the arrays " + dropped +
+                    "; write .vtu or .vtk instead");
+    }
     try {
-      const mf::TetMesh mesh = mfvtk::toTetMesh(vtkUnstructuredGrid::SafeDownCast(data));
+      const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
       mf::MeditMesh medit;
       medit.vertices = mesh.points;
       medit.tetrahedra = mesh.tets;

@@ -81,8 +81,10 @@ std::vector<double> Arguments::reals(const std::string& name) const
   }
   for (const std::string& text : it->second) {
     char* end = nullptr;
+    errno = 0;
     const double value = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0') {
+    // Same rules as real(): an overflowing "1e400" is an error, not infinity.
+    if (end == text.c_str() || *end != '\0' || errno == ERANGE) {
       throw UsageError("option " + name + " expects numbers, got '" + text + "'");
     }
     result.push_back(value);
@@ -206,7 +208,7 @@ void applyGlobalOptions(const mfcli::Arguments& args)
   vtkSMPTools::SetBackend("STDThread");
   const long long threads = args.integer("--threads", 0);
   if (threads < 0 || threads > 1024) {
-    throw mfcli::UsageError("--threads must be between 1 and 1024");
+    throw mfcli::UsageError("--threads must be between 0 (all cores) and 1024");
   }
   mfcli::settings().threads = static_cast<int>(threads);
   vtkSMPTools::Initialize(static_cast<int>(threads));

@@ -440,5 +440,50 @@ TEST(MetricConnectionCli, Errors)
   r = cli("metric --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("--from-array"), std::string::npos) << r.output;
+  r = cli("--threads -1 metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir + "/x.vtu");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--threads must be between 0 (all cores) and 1024"), std::string::npos)
+    << r.output;
+  r = cli("metric " + dataDir + "/cubeS.mesh --preset radial --k 1e400 -o " + dir + "/x.vtu");
+  EXPECT_EQ(r.code, 2) << r.output;
+  r = cli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 1e400 -o " + dir + "/x.vtu");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("expects numbers, got '1e400'"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MetricConnectionCli, MeditOutputWouldDropTheMetric)
+{
+  // A .mesh file holds only the geometry: writing the metric there must fail, not lose it.
+  const std::string dir = workDir();
+  const auto r = cli("metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir + "/out.mesh");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot hold the arrays MetricSqrt; write .vtu or .vtk"),
+            std::string::npos)
+    << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.mesh"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MetricConnectionCli, TetrahedronWithTooFewIdsInALegacyFile)
+{
+  // CELLS gives the cell 3 ids but CELL_TYPES calls it a VTK_TETRA (10): the 4th id used to be
+  // read from past the cell's connectivity.
+  const std::string dir = workDir();
+  const std::string path = dir + "/short.vtk";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("# vtk DataFile Version 3.0\nshort tet\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+               "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 4\n3 0 1 2\n"
+               "CELL_TYPES 1\n10\n",
+               f);
+    std::fclose(f);
+  }
+  const auto r = cli("metric " + path + " --preset radial -o " + dir + "/x.vtu");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("cell 0 is a tetrahedron with 3 point ids (4 expected)"),
+            std::string::npos)
+    << r.output;
   std::filesystem::remove_all(dir);
 }
