@@ -1,0 +1,863 @@
+#include "mfSegmentWalk.h"
+
+#include "mfError.h"
+#include "mfPredicates.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+// The expansion arithmetic below relies on every + - * being rounded separately (no contraction
+// into fused multiply-adds). GCC does not contract in ISO C++ mode (-std=c++17, the project's
+// setting); clang honours this pragma.
+#ifdef __clang__
+#pragma STDC FP_CONTRACT OFF
+#endif
+
+namespace mf {
+namespace {
+constexpr std::uint8_t kFull = 15;
+constexpr signed char kUnknown = 2;
+
+int popcount4(std::uint8_t m)
+{
+  return (m & 1) + ((m >> 1) & 1) + ((m >> 2) & 1) + ((m >> 3) & 1);
+}
+
+int lowestBit(std::uint8_t m)
+{
+  return (m & 1) ? 0 : (m & 2) ? 1 : (m & 4) ? 2 : 3;
+}
+
+bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  if (a.x() != b.x()) {
+    return a.x() < b.x();
+  }
+  if (a.y() != b.y()) {
+    return a.y() < b.y();
+  }
+  return a.z() < b.z();
+}
+
+// Sign of the permutation (a, b, i, j) of (0, 1, 2, 3).
+constexpr int permutationParity(int a, int b, int i, int j)
+{
+  const int v[4] = {a, b, i, j};
+  int inversions = 0;
+  for (int x = 0; x < 4; ++x) {
+    for (int y = x + 1; y < 4; ++y) {
+      inversions += v[x] > v[y] ? 1 : 0;
+    }
+  }
+  return inversions % 2 == 0 ? 1 : -1;
+}
+
+// ---- exact expansion arithmetic (Shewchuk 1997: Two-Sum, Two-Product, Grow-Expansion) ---------
+// An expansion is a sum of doubles, stored in increasing magnitude, non-overlapping, without
+// zeros; its sign is the sign of its last (largest) component. Used only where the walk must
+// compare crossing parameters of unrelated planes (re-entering a non-convex domain), which are
+// ratios of degree-3 polynomials of the coordinates: no orient3d answers that.
+using Expansion = std::vector<double>;
+
+void twoSum(double a, double b, double& s, double& e)
+{
+  s = a + b;
+  const double bv = s - a;
+  const double av = s - bv;
+  e = (a - av) + (b - bv);
+}
+
+void grow(Expansion& e, double b, Expansion& scratch)
+{
+  if (b == 0.0) {
+    return;
+  }
+  scratch.clear();
+  double q = b;
+  for (double c : e) {
+    double s, err;
+    twoSum(q, c, s, err);
+    if (err != 0.0) {
+      scratch.push_back(err);
+    }
+    q = s;
+  }
+  if (q != 0.0) {
+    scratch.push_back(q);
+  }
+  e.swap(scratch);
+}
+
+Expansion sum(const Expansion& a, const Expansion& b)
+{
+  Expansion r = a, scratch;
+  for (double c : b) {
+    grow(r, c, scratch);
+  }
+  return r;
+}
+
+Expansion negate(Expansion a)
+{
+  for (double& c : a) {
+    c = -c;
+  }
+  return a;
+}
+
+Expansion product(const Expansion& a, const Expansion& b)
+{
+  Expansion r, scratch;
+  for (double x : a) {
+    for (double y : b) {
+      const double hi = x * y;
+      const double lo = std::fma(x, y, -hi); // exact: x * y == hi + lo
+      grow(r, lo, scratch);
+      grow(r, hi, scratch);
+    }
+  }
+  return r;
+}
+
+Expansion difference(double a, double b)
+{
+  Expansion r, scratch;
+  grow(r, a, scratch);
+  grow(r, -b, scratch);
+  return r;
+}
+
+int sign(const Expansion& e)
+{
+  return e.empty() ? 0 : (e.back() > 0.0 ? 1 : -1);
+}
+
+// Exact ((b - a) x (c - a)) . (d - a), the value whose sign mf::orient3d returns.
+Expansion orient3dExact(const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b,
+                        const Eigen::Vector3d& c,
+                        const Eigen::Vector3d& d)
+{
+  Expansion u[3], v[3], w[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = difference(b[i], a[i]);
+    v[i] = difference(c[i], a[i]);
+    w[i] = difference(d[i], a[i]);
+  }
+  Expansion det;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    const int k = (i + 2) % 3;
+    const Expansion cross = sum(product(u[j], v[k]), negate(product(u[k], v[j])));
+    det = sum(det, product(cross, w[i]));
+  }
+  return det;
+}
+
+// A parameter value on the segment known exactly: 0, 1, or where the line crosses a plane
+// through three mesh points, t = alpha / (alpha - beta) with alpha = o(q), beta = o(p). The
+// expansions are computed on first use (most comparisons never need them).
+struct ExactParameter
+{
+  enum Kind
+  {
+    Zero,
+    One,
+    Plane
+  } kind = Zero;
+  const Eigen::Vector3d* plane[3] = {nullptr, nullptr, nullptr};
+  const Eigen::Vector3d* q = nullptr;
+  const Eigen::Vector3d* p = nullptr;
+  mutable bool computed = false;
+  mutable Expansion alpha, beta, denominator; // denominator = alpha - beta, nonzero
+
+  void ensure() const
+  {
+    if (computed) {
+      return;
+    }
+    alpha = orient3dExact(*plane[0], *plane[1], *plane[2], *q);
+    beta = orient3dExact(*plane[0], *plane[1], *plane[2], *p);
+    denominator = sum(alpha, negate(beta));
+    computed = true;
+  }
+};
+
+ExactParameter planeParameter(const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& b,
+                              const Eigen::Vector3d& c,
+                              const Eigen::Vector3d& q,
+                              const Eigen::Vector3d& p)
+{
+  ExactParameter r;
+  r.kind = ExactParameter::Plane;
+  r.plane[0] = &a;
+  r.plane[1] = &b;
+  r.plane[2] = &c;
+  r.q = &q;
+  r.p = &p;
+  return r;
+}
+
+// sign(tA - tB)
+int compare(const ExactParameter& A, const ExactParameter& B)
+{
+  using K = ExactParameter;
+  if (A.kind != K::Plane && B.kind != K::Plane) {
+    return (A.kind == K::One) - (B.kind == K::One);
+  }
+  if (B.kind != K::Plane) {
+    // t - 0 = alpha / D;  t - 1 = beta / D
+    A.ensure();
+    const Expansion& num = B.kind == K::Zero ? A.alpha : A.beta;
+    return sign(num) * sign(A.denominator);
+  }
+  if (A.kind != K::Plane) {
+    return -compare(B, A);
+  }
+  A.ensure();
+  B.ensure();
+  // tA - tB = (alphaB betaA - alphaA betaB) / (DA DB)
+  const Expansion num = sum(product(B.alpha, A.beta), negate(product(A.alpha, B.beta)));
+  return sign(num) * sign(A.denominator) * sign(B.denominator);
+}
+} // namespace
+
+int compareLinePlaneCrossings(const Eigen::Vector3d& q,
+                              const Eigen::Vector3d& p,
+                              const Eigen::Vector3d* planeA,
+                              const Eigen::Vector3d* planeB)
+{
+  const ExactParameter A = planeParameter(planeA[0], planeA[1], planeA[2], q, p);
+  const ExactParameter B = planeParameter(planeB[0], planeB[1], planeB[2], q, p);
+  A.ensure();
+  B.ensure();
+  if (sign(A.denominator) == 0 || sign(B.denominator) == 0) {
+    throw InputError("compareLinePlaneCrossings: the line q -> p does not cross one of the planes "
+                     "transversally (it is parallel to it, or q == p)");
+  }
+  return compare(A, B);
+}
+
+int WalkPiece::supportDimension() const
+{
+  return inside ? popcount4(support) - 1 : -1;
+}
+
+namespace {
+// One walk: the segment, the output, and the exact decisions. See the header for the method.
+class Walk
+{
+public:
+  Walk(const TetMesh& mesh,
+       const Eigen::Vector3d& q,
+       const Eigen::Vector3d& p,
+       std::vector<WalkPiece>& out,
+       std::vector<int>& stamp,
+       int& stampValue,
+       std::uint64_t& visited)
+    : mesh_(mesh), q_(q), p_(p), d_(p - q), dd_(d_.squaredNorm()), out_(out), stamp_(stamp),
+      stampValue_(stampValue), visited_(visited)
+  {
+  }
+
+  int run(int hint);
+
+private:
+  // The support of the piece being walked: a simplex (mask) of `tet`, plus the side of p of each
+  // face of `tet` as far as known (kUnknown otherwise).
+  struct Support
+  {
+    int tet;
+    std::uint8_t mask;
+    signed char ps[4];
+  };
+
+  struct Reentry
+  {
+    bool found = false;
+    bool atEnd = false; // the segment only reaches the domain at p
+    int tet = -1;
+    std::uint8_t simplex = 0;
+    double t = 1.0;
+    ExactParameter parameter;
+  };
+
+  const Eigen::Vector3d& point(int tet, int local) const { return mesh_.vertex(tet, local); }
+
+  // Side of p of face k of tet: > 0 strictly outside.
+  int pSign(int tet, int k) const
+  {
+    const int* fv = TetMesh::faceVertices[k];
+    return orient3dSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), p_);
+  }
+
+  int knownPSign(Support& s, int k) const
+  {
+    if (s.ps[k] == kUnknown) {
+      s.ps[k] = static_cast<signed char>(pSign(s.tet, k));
+    }
+    return s.ps[k];
+  }
+
+  // +1 if the segment crosses the plane of face i before that of face j (both crossed outward),
+  // -1 after, 0 at the same point.
+  int earlier(int tet, int i, int j) const
+  {
+    int a = -1, b = -1;
+    for (int k = 0; k < 4; ++k) {
+      if (k != i && k != j) {
+        (a < 0 ? a : b) = k;
+      }
+    }
+    // t_i - t_j = -parity(a, b, i, j) * orient3d(a, b, q, p) * (positive factor): see the header.
+    return permutationParity(a, b, i, j) * orient3dSign(point(tet, a), point(tet, b), q_, p_);
+  }
+
+  void initSupport(Support& s, int tet, std::uint8_t mask) const
+  {
+    s.tet = tet;
+    s.mask = mask;
+    s.ps[0] = s.ps[1] = s.ps[2] = s.ps[3] = kUnknown;
+  }
+
+  bool continuation(int tet, std::uint8_t simplex, Support& s) const;
+  bool tryStarTet(int tet, std::uint8_t simplex, int r, Support& s) const;
+  // Exit of the current support: returns false if the segment ends inside it (t = 1), else the
+  // simplex (a mask of s.tet) through which it leaves.
+  bool exitOf(Support& s, std::uint8_t& exitSimplex) const;
+  double canonicalT(int tet, std::uint8_t simplex) const;
+  void emit(const Support& s, double tIn, double tOut);
+  void emitOutside(double tIn, double tOut);
+  ExactParameter breakpointParameter(int tet, std::uint8_t simplex) const;
+  void reenter(const ExactParameter& after, double tAfter, Reentry& r);
+  struct Candidate
+  {
+    int tet = -1;
+    int loFace = -1, hiFace = -1; // -1: the bound is t = 0 (lo) or t = 1 (hi)
+    int role[4] = {0, 0, 0, 0};
+    bool loAtOne = false; // the segment reaches this tet only at p
+  };
+  bool evaluateCandidate(int tet, const ExactParameter& after, Candidate& c) const;
+  // sign(t_i - t_j) for faces i, j of one tet whose planes the line crosses, given the signs of
+  // alpha - beta (+1 entering, -1 leaving).
+  int compareInTet(int tet, int i, int j, int di, int dj) const
+  {
+    if (i == j) {
+      return 0;
+    }
+    return -earlier(tet, i, j) * di * dj;
+  }
+  ExactParameter faceParameter(int tet, int k) const
+  {
+    const int* fv = TetMesh::faceVertices[k];
+    return planeParameter(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_, p_);
+  }
+
+  const TetMesh& mesh_;
+  const Eigen::Vector3d& q_;
+  const Eigen::Vector3d& p_;
+  const Eigen::Vector3d d_;
+  const double dd_;
+  std::vector<WalkPiece>& out_;
+  std::vector<int>& stamp_;
+  int& stampValue_;
+  std::uint64_t& visited_;
+};
+
+bool Walk::tryStarTet(int tet, std::uint8_t simplex, int r, Support& s) const
+{
+  const std::uint8_t rm = mesh_.translateMask(tet, simplex, r);
+  initSupport(s, r, rm);
+  std::uint8_t tau = rm;
+  for (int k = 0; k < 4; ++k) {
+    if (rm & (1u << k)) {
+      continue;
+    }
+    // Face k of r contains the breakpoint: the continuation is on p's side of it.
+    const int sk = pSign(r, k);
+    s.ps[k] = static_cast<signed char>(sk);
+    if (sk > 0) {
+      return false;
+    }
+    if (sk < 0) {
+      tau = static_cast<std::uint8_t>(tau | (1u << k));
+    }
+  }
+  s.mask = tau;
+  return true;
+}
+
+bool Walk::continuation(int tet, std::uint8_t simplex, Support& s) const
+{
+  const int n = popcount4(simplex);
+  if (n == 4) {
+    initSupport(s, tet, kFull);
+    return true;
+  }
+  if (n == 3) {
+    const int m = lowestBit(static_cast<std::uint8_t>(~simplex & kFull));
+    const int sm = pSign(tet, m);
+    if (sm <= 0) {
+      // Into the tet (sm < 0) or along the face itself (p in its plane).
+      initSupport(s, tet, sm < 0 ? kFull : simplex);
+      s.ps[m] = static_cast<signed char>(sm);
+      return true;
+    }
+    const int nb = mesh_.neighbors[tet][m];
+    if (nb < 0) {
+      return false;
+    }
+    initSupport(s, nb, kFull);
+    s.ps[mesh_.neighborLocal[tet][m]] = -1;
+    return true;
+  }
+  // An edge or a vertex: try the tets of its star (ascending ids; the answer is geometric).
+  int v[2] = {-1, -1};
+  int c = 0;
+  for (int k = 0; k < 4 && c < 2; ++k) {
+    if (simplex & (1u << k)) {
+      v[c++] = mesh_.tets[tet][k];
+    }
+  }
+  const int* a = mesh_.vertexTets.data() + mesh_.vertexTetOffsets[v[0]];
+  const int* aEnd = mesh_.vertexTets.data() + mesh_.vertexTetOffsets[v[0] + 1];
+  if (n == 1) {
+    for (; a != aEnd; ++a) {
+      if (tryStarTet(tet, simplex, *a, s)) {
+        return true;
+      }
+    }
+    return false;
+  }
+  const int* b = mesh_.vertexTets.data() + mesh_.vertexTetOffsets[v[1]];
+  const int* bEnd = mesh_.vertexTets.data() + mesh_.vertexTetOffsets[v[1] + 1];
+  while (a != aEnd && b != bEnd) {
+    if (*a < *b) {
+      ++a;
+    } else if (*b < *a) {
+      ++b;
+    } else {
+      if (tryStarTet(tet, simplex, *a, s)) {
+        return true;
+      }
+      ++a;
+      ++b;
+    }
+  }
+  return false;
+}
+
+bool Walk::exitOf(Support& s, std::uint8_t& exitSimplex) const
+{
+  // Candidate exit faces: faces bounding the support (opposite its vertices) with p strictly
+  // outside. The others are either planes containing the support (p on them by construction) or
+  // planes that the segment does not leave before t = 1.
+  int o[4];
+  int no = 0;
+  for (int k = 0; k < 4; ++k) {
+    if ((s.mask & (1u << k)) && knownPSign(s, k) > 0) {
+      o[no++] = k;
+    }
+  }
+  if (no == 0) {
+    return false;
+  }
+  std::uint8_t first = static_cast<std::uint8_t>(1u << o[0]);
+  int winner = o[0];
+  for (int x = 1; x < no; ++x) {
+    const int c = earlier(s.tet, winner, o[x]);
+    if (c < 0) {
+      winner = o[x];
+      first = static_cast<std::uint8_t>(1u << o[x]);
+    } else if (c == 0) {
+      first = static_cast<std::uint8_t>(first | (1u << o[x]));
+    }
+  }
+  exitSimplex = static_cast<std::uint8_t>(s.mask & ~first);
+  return true;
+}
+
+double Walk::canonicalT(int tet, std::uint8_t simplex) const
+{
+  // Computed from the simplex alone, vertices in lexicographic order, so that the value does not
+  // depend on which tet or which vertex order the walk happened to use.
+  std::array<Eigen::Vector3d, 3> v;
+  int n = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (simplex & (1u << k)) {
+      v[n++] = point(tet, k);
+    }
+  }
+  // Sorting network for at most three points (std::sort here trips -Warray-bounds in GCC 12).
+  if (n >= 2 && lexLess(v[1], v[0])) {
+    std::swap(v[0], v[1]);
+  }
+  if (n == 3) {
+    if (lexLess(v[2], v[1])) {
+      std::swap(v[1], v[2]);
+    }
+    if (lexLess(v[1], v[0])) {
+      std::swap(v[0], v[1]);
+    }
+  }
+  double t;
+  if (n == 1) {
+    t = (v[0] - q_).dot(d_) / dd_;
+  } else if (n == 2) {
+    const Eigen::Vector3d e = v[1] - v[0];
+    const Eigen::Vector3d m = d_.cross(e);
+    t = (v[0] - q_).cross(e).dot(m) / m.squaredNorm();
+  } else {
+    const Eigen::Vector3d nrm = (v[1] - v[0]).cross(v[2] - v[0]);
+    t = nrm.dot(v[0] - q_) / nrm.dot(d_);
+  }
+  return t;
+}
+
+void Walk::emit(const Support& s, double tIn, double tOut)
+{
+  WalkPiece piece;
+  piece.inside = true;
+  piece.tIn = tIn;
+  piece.tOut = tOut;
+  if (s.mask == kFull) {
+    piece.tet = s.tet;
+    piece.support = kFull;
+  } else {
+    piece.tet = mesh_.preferredTet(s.tet, s.mask);
+    piece.support = mesh_.translateMask(s.tet, s.mask, piece.tet);
+  }
+  out_.push_back(piece);
+}
+
+void Walk::emitOutside(double tIn, double tOut)
+{
+  if (!out_.empty() && !out_.back().inside) {
+    out_.back().tOut = tOut;
+    return;
+  }
+  WalkPiece piece;
+  piece.tIn = tIn;
+  piece.tOut = tOut;
+  out_.push_back(piece);
+}
+
+ExactParameter Walk::breakpointParameter(int tet, std::uint8_t simplex) const
+{
+  // A face of tet through the breakpoint that the line crosses (p off its plane) pins t exactly.
+  for (int k = 0; k < 4; ++k) {
+    if (!(simplex & (1u << k)) && pSign(tet, k) != 0) {
+      const int* fv = TetMesh::faceVertices[k];
+      return planeParameter(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_, p_);
+    }
+  }
+  // Unreachable: p in every plane through the breakpoint would put the segment inside it.
+  return ExactParameter();
+}
+
+// Segment interval [lo, hi] of the closed tet, exactly; false if empty or not after `after`.
+// Within one tet the crossing parameters are ordered by orient3d alone (the identity of
+// earlier(), with the signs of alpha - beta known from the end points' sides); only the
+// comparison with `after`, a plane of another tet, needs expansions.
+bool Walk::evaluateCandidate(int tet, const ExactParameter& after, Candidate& c) const
+{
+  int qs[4], ps[4];
+  for (int k = 0; k < 4; ++k) {
+    const int* fv = TetMesh::faceVertices[k];
+    qs[k] = orient3dSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_);
+    ps[k] = orient3dSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), p_);
+    if (qs[k] > 0 && ps[k] > 0) {
+      return false; // the whole segment is outside this face
+    }
+  }
+  c.tet = tet;
+  c.loFace = c.hiFace = -1;
+  for (int k = 0; k < 4; ++k) {
+    // role: +1 entering (a lower bound, alpha - beta > 0), -1 leaving (an upper bound,
+    // alpha - beta < 0), 2 the line lies in the face's plane, 0 no constraint.
+    c.role[k] = qs[k] > 0 ? 1 : ps[k] > 0 ? -1 : (qs[k] == 0 && ps[k] == 0) ? 2 : 0;
+    if (c.role[k] == 1 && (c.loFace < 0 || compareInTet(tet, k, c.loFace, 1, 1) > 0)) {
+      c.loFace = k;
+    }
+    if (c.role[k] == -1 && (c.hiFace < 0 || compareInTet(tet, k, c.hiFace, -1, -1) < 0)) {
+      c.hiFace = k;
+    }
+  }
+  if (c.loFace >= 0 && c.hiFace >= 0 && compareInTet(tet, c.loFace, c.hiFace, 1, -1) > 0) {
+    return false;
+  }
+  c.loAtOne = c.loFace >= 0 && ps[c.loFace] == 0; // t - 1 = beta / (alpha - beta)
+  if (c.hiFace < 0) {
+    return true; // hi = 1 > after
+  }
+  const int* fv = TetMesh::faceVertices[c.hiFace];
+  const ExactParameter hi =
+    planeParameter(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_, p_);
+  return compare(hi, after) > 0;
+}
+
+void Walk::reenter(const ExactParameter& after, double tAfter, Reentry& r)
+{
+  r = Reentry();
+  const TetMesh::LocatorGrid& g = mesh_.grid;
+  if (g.cellOffsets.empty()) {
+    return;
+  }
+  // Floating-point bookkeeping only chooses which tets to test; the margin makes it
+  // conservative (every tet whose closure meets the segment after tAfter is tested before any
+  // later part of the segment is looked at).
+  const double diag = (g.upper - g.lower).norm();
+  const double margin =
+    1e-9 * diag + 1e-14 * std::max(q_.cwiseAbs().maxCoeff(), p_.cwiseAbs().maxCoeff());
+  double ta = std::max(0.0, tAfter), tb = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = g.lower[a] - margin, hi = g.upper[a] + margin;
+    if (d_[a] == 0.0) {
+      if (q_[a] < lo || q_[a] > hi) {
+        return;
+      }
+      continue;
+    }
+    double t0 = (lo - q_[a]) / d_[a], t1 = (hi - q_[a]) / d_[a];
+    if (t0 > t1) {
+      std::swap(t0, t1);
+    }
+    ta = std::max(ta, t0 - 1e-12);
+    tb = std::min(tb, t1 + 1e-12);
+  }
+  if (!(ta <= tb)) {
+    return;
+  }
+  const double length = std::sqrt(dd_);
+  double cell = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (g.inverseCellSize[a] > 0.0) {
+      cell = std::min(cell, 1.0 / g.inverseCellSize[a]);
+    }
+  }
+  const double span = (tb - ta) * length;
+  const long nb =
+    std::max(1L, std::min(1L << 22, static_cast<long>(std::ceil(span / (0.5 * cell)))));
+
+  if (++stampValue_ == std::numeric_limits<int>::max()) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stampValue_ = 1;
+  }
+  bool have = false;
+  double bestT = 1.0;
+  Candidate best, candidate;
+  ExactParameter bestLo;
+  for (long i = 0; i < nb; ++i) {
+    const double t0 = ta + (tb - ta) * static_cast<double>(i) / static_cast<double>(nb);
+    const double t1 = ta + (tb - ta) * static_cast<double>(i + 1) / static_cast<double>(nb);
+    // Stop once this stretch starts after the best re-entry found (with slack for the
+    // floating-point estimate of its t).
+    if (have && t0 > bestT + 1e-6) {
+      break;
+    }
+    const Eigen::Vector3d x0 = q_ + t0 * d_, x1 = q_ + t1 * d_;
+    int range[6];
+    for (int a = 0; a < 3; ++a) {
+      range[a] = g.cellCoordinate(std::min(x0[a], x1[a]) - margin, a);
+      range[a + 3] = g.cellCoordinate(std::max(x0[a], x1[a]) + margin, a);
+    }
+    for (int ck = range[2]; ck <= range[5]; ++ck) {
+      for (int cj = range[1]; cj <= range[4]; ++cj) {
+        for (int ci = range[0]; ci <= range[3]; ++ci) {
+          const int c = g.cellIndex(ci, cj, ck);
+          for (int x = g.cellOffsets[c]; x < g.cellOffsets[c + 1]; ++x) {
+            const int tet = g.cellTets[x];
+            if (stamp_[tet] == stampValue_) {
+              continue;
+            }
+            stamp_[tet] = stampValue_;
+            // lo = 0 would put q in this tet with the segment inside it just after `after`,
+            // which contradicts being outside there: such a tet cannot qualify.
+            if (!evaluateCandidate(tet, after, candidate) || candidate.loFace < 0) {
+              continue;
+            }
+            ExactParameter lo = faceParameter(tet, candidate.loFace);
+            if (have && compare(lo, bestLo) >= 0) {
+              continue;
+            }
+            have = true;
+            best = candidate;
+            bestLo = lo;
+            // The re-entry point lies on the faces crossed at t = lo and on those whose plane
+            // contains the line; its simplex is spanned by the other vertices.
+            std::uint8_t simplex = 0;
+            for (int k = 0; k < 4; ++k) {
+              const int role = candidate.role[k];
+              const bool onFace =
+                role == 2 ||
+                ((role == 1 || role == -1) && compareInTet(tet, k, candidate.loFace, role, 1) == 0);
+              if (!onFace) {
+                simplex = static_cast<std::uint8_t>(simplex | (1u << k));
+              }
+            }
+            r.simplex = simplex;
+            bestT = candidate.loAtOne ? 1.0 : canonicalT(tet, simplex);
+          }
+        }
+      }
+    }
+  }
+  if (!have) {
+    return;
+  }
+  r.found = true;
+  r.tet = best.tet;
+  r.parameter = bestLo;
+  r.atEnd = best.loAtOne;
+  r.t = r.atEnd ? 1.0 : std::min(1.0, std::max(tAfter, bestT));
+}
+
+int Walk::run(int hint)
+{
+  out_.clear();
+  const int nt = mesh_.numberOfTets();
+  int tet = -1;
+  std::uint8_t simplex = 0;
+  if (hint >= 0 && hint < nt) {
+    simplex = mesh_.pointSimplex(hint, q_);
+    if (simplex != 0) {
+      tet = hint;
+    }
+  }
+  if (tet < 0) {
+    tet = mesh_.locate(q_, &simplex);
+  }
+  if (dd_ == 0.0) {
+    // A point: one piece, in the preferred tet containing it.
+    WalkPiece piece;
+    piece.tIn = 0.0;
+    piece.tOut = 1.0;
+    if (tet >= 0) {
+      piece.inside = true;
+      piece.tet = mesh_.preferredTet(tet, simplex);
+      piece.support = mesh_.translateMask(tet, simplex, piece.tet);
+      ++visited_;
+    }
+    out_.push_back(piece);
+    return tet;
+  }
+
+  double t = 0.0;
+  bool haveAfter = false;
+  ExactParameter after;
+  Support s;
+  // A straight segment meets each simplex of a conforming mesh in one interval, so the pieces are
+  // bounded by the number of tets, faces and edges; more means the mesh is not conforming (e.g.
+  // hanging vertices, which create() cannot detect) and the walk would cycle.
+  const std::size_t maxPieces = 16 * static_cast<std::size_t>(nt) + 64;
+  while (true) {
+    if (tet >= 0 && continuation(tet, simplex, s)) {
+      while (true) {
+        ++visited_;
+        if (out_.size() > maxPieces) {
+          std::ostringstream msg;
+          msg << "segment walk (" << q_.transpose() << ") -> (" << p_.transpose()
+              << ") does not terminate near cell " << s.tet
+              << ": the mesh is not conforming (faces that do not match, hanging vertices)";
+          throw InputError(msg.str());
+        }
+        std::uint8_t exitSimplex = 0;
+        if (!exitOf(s, exitSimplex)) {
+          emit(s, t, 1.0);
+          return s.tet;
+        }
+        double te = canonicalT(s.tet, exitSimplex);
+        te = std::min(1.0, std::max(t, te)); // the exact order is known: keep t monotone
+        if (!(te == te)) {
+          te = t;
+        }
+        emit(s, t, te);
+        t = te;
+        if (s.mask == kFull && popcount4(exitSimplex) == 3) {
+          // Through the relative interior of a face: straight into the neighbour's interior.
+          const int m = lowestBit(static_cast<std::uint8_t>(~exitSimplex & kFull));
+          const int nb = mesh_.neighbors[s.tet][m];
+          if (nb >= 0) {
+            const int mn = mesh_.neighborLocal[s.tet][m];
+            initSupport(s, nb, kFull);
+            s.ps[mn] = -1;
+            continue;
+          }
+        }
+        tet = s.tet;
+        simplex = exitSimplex;
+        haveAfter = false;
+        break;
+      }
+      continue;
+    }
+    // The segment is outside the domain from t on: find where it comes back, exactly.
+    if (!haveAfter) {
+      after = tet >= 0 ? breakpointParameter(tet, simplex) : ExactParameter();
+    }
+    Reentry r;
+    reenter(after, t, r);
+    if (!r.found) {
+      emitOutside(t, 1.0);
+      return -1;
+    }
+    if (r.atEnd) {
+      emitOutside(t, 1.0);
+      return r.tet;
+    }
+    emitOutside(t, r.t);
+    t = r.t;
+    tet = r.tet;
+    simplex = r.simplex;
+    after = r.parameter;
+    haveAfter = true;
+  }
+}
+} // namespace
+
+SegmentWalker::SegmentWalker(const TetMesh& mesh) : mesh_(&mesh), stamp_(mesh.tets.size(), 0)
+{
+  initializePredicates();
+}
+
+int SegmentWalker::walk(const Eigen::Vector3d& q,
+                        const Eigen::Vector3d& p,
+                        std::vector<WalkPiece>& pieces,
+                        int startHint)
+{
+  if (!q.allFinite() || !p.allFinite()) {
+    std::ostringstream msg;
+    msg << "segment walk: non-finite end point (" << q.transpose() << ") -> (" << p.transpose()
+        << ")";
+    throw InputError(msg.str());
+  }
+  Walk w(*mesh_, q, p, pieces, stamp_, stampValue_, visited_);
+  return w.run(startHint);
+}
+
+std::vector<WalkPiece> walkSegment(const TetMesh& mesh,
+                                   const Eigen::Vector3d& q,
+                                   const Eigen::Vector3d& p)
+{
+  SegmentWalker walker(mesh);
+  std::vector<WalkPiece> pieces;
+  walker.walk(q, p, pieces);
+  return pieces;
+}
+
+void tetsContainingPiece(const TetMesh& mesh, const WalkPiece& piece, std::vector<int>& tets)
+{
+  tets.clear();
+  if (!piece.inside || piece.tet < 0) {
+    return;
+  }
+  mesh.incidentTets(piece.tet, piece.support, tets);
+}
+} // namespace mf
