@@ -28,8 +28,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 using Matrix = std::array<double, 9>;
@@ -340,49 +338,18 @@ TEST(ConnectionFilterBadInput, BadMeshes)
 
 // ---- the CLI ---------------------------------------------------------------------------------
 
-namespace {
-struct CliResult
-{
-  int code = -1;
-  std::string output; // stdout and stderr together
-};
-
-CliResult cli(const std::string& arguments)
-{
-  CliResult result;
-  const std::string command = std::string("\"") + METRICFIELDS_CLI + "\" " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe)
-    return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
-    result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string workDir()
-{
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("mf-cli-connection-" + std::to_string(static_cast<long>(getpid())));
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-} // namespace
-
 TEST(MetricConnectionCli, PresetThenConnection)
 {
-  const std::string dir = workDir();
+  const std::string dir = mftest::workDir("mf-cli-connection");
   // VTK XML round trip of a mesh larger than one XML parser buffer (the CLI writes binary, not
   // appended, data for that reason: VTK issue 19258 with Debian 12's expat).
   const std::string metricOut = dir + "/metric.vtu", connOut = dir + "/conn.vtu";
-  auto r = cli("metric " + dataDir + "/cubeS.mesh --preset layers2d --k 4 -o " + metricOut);
+  auto r =
+    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset layers2d --k 4 -o " + metricOut);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("metric: preset layers2d (k = 4) on"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("eigenvalues of A in [1, 4]"), std::string::npos) << r.output;
-  r = cli("connection " + metricOut + " --scheme recovered -o " + connOut);
+  r = mftest::runCli("connection " + metricOut + " --scheme recovered -o " + connOut);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("connection: scheme recovered on"), std::string::npos) << r.output;
 
@@ -411,42 +378,48 @@ TEST(MetricConnectionCli, PresetThenConnection)
 
 TEST(MetricConnectionCli, Errors)
 {
-  const std::string dir = workDir();
-  auto r = cli("metric " + dataDir + "/cubeS.mesh --preset spherical -o " + dir + "/x.vtu");
+  const std::string dir = mftest::workDir("mf-cli-connection");
+  auto r =
+    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset spherical -o " + dir + "/x.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown metric preset 'spherical'"), std::string::npos) << r.output;
-  r = cli("metric " + dataDir + "/cubeS.mesh -o " + dir + "/x.vtu");
+  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh -o " + dir + "/x.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("exactly one of"), std::string::npos) << r.output;
-  r = cli("metric " + dataDir + "/cubeS.mesh --from-array Nope -o " + dir + "/x.vtu");
+  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --from-array Nope -o " + dir + "/x.vtu");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("missing input array 'Nope'"), std::string::npos) << r.output;
-  r = cli("metric " + dataDir + "/cubeS.mesh --preset radial --k 0 -o " + dir + "/x.vtu");
+  r =
+    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial --k 0 -o " + dir + "/x.vtu");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("k = 0"), std::string::npos) << r.output;
-  r = cli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 -1 -o " + dir + "/x.vtu");
+  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 -1 -o " + dir +
+                     "/x.vtu");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("not positive definite"), std::string::npos) << r.output;
   // connection on a mesh without MetricSqrt.
-  r = cli("connection " + dataDir + "/cubeS.mesh -o " + dir + "/y.vtu");
+  r = mftest::runCli("connection " + dataDir + "/cubeS.mesh -o " + dir + "/y.vtu");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("missing point array 'MetricSqrt'"), std::string::npos) << r.output;
-  r = cli("connection " + dataDir + "/cubeS.mesh --scheme fang -o " + dir + "/y.vtu");
+  r = mftest::runCli("connection " + dataDir + "/cubeS.mesh --scheme fang -o " + dir + "/y.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown connection scheme 'fang'"), std::string::npos) << r.output;
-  r = cli("connection --help");
+  r = mftest::runCli("connection --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("--scheme"), std::string::npos) << r.output;
-  r = cli("metric --help");
+  r = mftest::runCli("metric --help");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.output.find("--from-array"), std::string::npos) << r.output;
-  r = cli("--threads -1 metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir + "/x.vtu");
+  r = mftest::runCli("--threads -1 metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir +
+                     "/x.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--threads must be between 0 (all cores) and 1024"), std::string::npos)
     << r.output;
-  r = cli("metric " + dataDir + "/cubeS.mesh --preset radial --k 1e400 -o " + dir + "/x.vtu");
+  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial --k 1e400 -o " + dir +
+                     "/x.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
-  r = cli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 1e400 -o " + dir + "/x.vtu");
+  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 1e400 -o " + dir +
+                     "/x.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("expects numbers, got '1e400'"), std::string::npos) << r.output;
   std::filesystem::remove_all(dir);
@@ -455,8 +428,9 @@ TEST(MetricConnectionCli, Errors)
 TEST(MetricConnectionCli, MeditOutputWouldDropTheMetric)
 {
   // A .mesh file holds only the geometry: writing the metric there must fail, not lose it.
-  const std::string dir = workDir();
-  const auto r = cli("metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir + "/out.mesh");
+  const std::string dir = mftest::workDir("mf-cli-connection");
+  const auto r =
+    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir + "/out.mesh");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("cannot hold the arrays MetricSqrt; write .vtu or .vtk"),
             std::string::npos)
@@ -469,7 +443,7 @@ TEST(MetricConnectionCli, TetrahedronWithTooFewIdsInALegacyFile)
 {
   // CELLS gives the cell 3 ids but CELL_TYPES calls it a VTK_TETRA (10): the 4th id used to be
   // read from past the cell's connectivity.
-  const std::string dir = workDir();
+  const std::string dir = mftest::workDir("mf-cli-connection");
   const std::string path = dir + "/short.vtk";
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
@@ -480,7 +454,7 @@ TEST(MetricConnectionCli, TetrahedronWithTooFewIdsInALegacyFile)
                f);
     std::fclose(f);
   }
-  const auto r = cli("metric " + path + " --preset radial -o " + dir + "/x.vtu");
+  const auto r = mftest::runCli("metric " + path + " --preset radial -o " + dir + "/x.vtu");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("cell 0 is a tetrahedron with 3 point ids (4 expected)"),
             std::string::npos)

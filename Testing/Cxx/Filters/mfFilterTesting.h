@@ -8,8 +8,13 @@
 #include "vtkExecutive.h"
 #include "vtkNew.h"
 
+#include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace mftest {
 struct UpdateResult
@@ -52,6 +57,42 @@ inline UpdateResult update(vtkAlgorithm* algorithm)
   algorithm->RemoveObserver(t1);
   algorithm->GetExecutive()->RemoveObserver(t2);
   return result;
+}
+
+/// Exit code and output of one `metricfields` run.
+struct CliResult
+{
+  int code = -1;      ///< exit status, -1 if the program did not exit normally (crash, signal)
+  std::string output; ///< stdout and stderr together
+};
+
+#ifdef METRICFIELDS_CLI
+/// Runs the CLI built with the tests: `metricfields <arguments>` through the shell.
+inline CliResult runCli(const std::string& arguments)
+{
+  CliResult result;
+  const std::string command = std::string("\"") + METRICFIELDS_CLI + "\" " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe)
+    return result;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
+    result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+#endif
+
+/// A fresh directory under the system temp folder, unique per process (ctest runs test cases in
+/// parallel processes, and several build trees may share /tmp). The caller removes it.
+inline std::string workDir(const std::string& prefix)
+{
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + "-" + std::to_string(static_cast<long>(getpid())));
+  std::filesystem::create_directories(dir);
+  return dir.string();
 }
 } // namespace mftest
 
