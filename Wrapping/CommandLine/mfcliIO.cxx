@@ -122,27 +122,28 @@ vtkSmartPointer<vtkPolyData> readOFF(const std::string& path)
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(numVertices);
+  // The counts are only claims of the file: allocating 10^12 points up front aborted the program
+  // inside VTK. Grow with what is read; a corrupt count then fails as a truncated list.
   for (long long i = 0; i < numVertices; ++i) {
     double x[3];
     if (!(in >> x[0] >> x[1] >> x[2])) {
       throw Failure("'" + path + "': truncated vertex list at vertex " + std::to_string(i));
     }
-    points->SetPoint(i, x);
+    points->InsertNextPoint(x);
   }
   vtkNew<vtkCellArray> polys;
   for (long long f = 0; f < numFaces; ++f) {
     long long n = 0;
-    if (!(in >> n) || n < 3) {
+    if (!(in >> n) || n < 3 || n > numVertices) {
       throw Failure("'" + path + "': malformed face " + std::to_string(f));
     }
-    std::vector<vtkIdType> ids(static_cast<std::size_t>(n));
-    for (auto& id : ids) {
+    std::vector<vtkIdType> ids;
+    for (long long k = 0; k < n; ++k) {
       long long v;
       if (!(in >> v) || v < 0 || v >= numVertices) {
         throw Failure("'" + path + "': face " + std::to_string(f) + " has an invalid vertex index");
       }
-      id = v;
+      ids.push_back(v);
     }
     std::string rest;
     std::getline(in, rest); // optional colour

@@ -366,3 +366,18 @@ TEST(TetMeshConversion, BadInputNamesTheCellOrPoint)
   outside->InsertNextCell(VTK_TETRA, 4, far);
   expectError(outside, "cell 0 refers to point 9, outside [0, 5)");
 }
+
+TEST(MeshCli, CorruptOffCountIsATruncatedFile)
+{
+  // 10^12 vertices claimed, one given: VTK aborted the process allocating them up front.
+  const std::string dir = mftest::workDir("mf-cli-meshing");
+  const std::string path = dir + "/huge.off";
+  {
+    std::ofstream out(path);
+    out << "OFF\n1000000000000 1 0\n0 0 0\n";
+  }
+  const auto r = mftest::runCli("mesh " + path + " -o " + dir + "/x.vtu");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("truncated vertex list at vertex 1"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
