@@ -73,6 +73,47 @@ private:
 };
 vtkStandardNewMacro(CollectingOutputWindow);
 
+// Routes VTK's error and warning text to a CollectingOutputWindow while it lives, and restores
+// the previous window even when the guarded call throws.
+class ScopedCollector
+{
+public:
+  ScopedCollector() : Previous(vtkOutputWindow::GetInstance())
+  {
+    vtkOutputWindow::SetInstance(this->Window);
+  }
+  ~ScopedCollector() { vtkOutputWindow::SetInstance(this->Previous); }
+  ScopedCollector(const ScopedCollector&) = delete;
+  ScopedCollector& operator=(const ScopedCollector&) = delete;
+  CollectingOutputWindow* operator->() { return this->Window; }
+
+private:
+  vtkNew<CollectingOutputWindow> Window;
+  vtkSmartPointer<vtkOutputWindow> Previous;
+};
+
+// Runs a VTK writer's Write(). The writers report a file they cannot open only as error text:
+// Write() still returns 1, and vtkXMLDataObjectWriter / vtkDataSetWriter leave their error code at
+// 0 (checked with ParaView 5.11's VTK), so the collected text decides.
+template<typename Writer>
+void runWriter(Writer* writer, const std::string& path)
+{
+  std::vector<std::string> errors;
+  int ok = 0;
+  {
+    ScopedCollector collector;
+    ok = writer->Write();
+    errors = collector->Errors;
+  }
+  if (!ok || !errors.empty()) {
+    std::string msg = "cannot write '" + path + "'";
+    for (const auto& e : errors) {
+      msg += "\n" + e;
+    }
+    throw Failure(msg);
+  }
+}
+
 struct ProgressState
 {
   std::string stage;
@@ -188,10 +229,7 @@ void info(const std::string& line)
 
 void update(vtkAlgorithm* algorithm, const std::string& stage)
 {
-  vtkNew<CollectingOutputWindow> window;
-  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
-  vtkOutputWindow::SetInstance(window);
-
+  ScopedCollector window;
   ProgressState state;
   state.stage = stage;
   vtkNew<vtkCallbackCommand> progress;
@@ -209,7 +247,6 @@ void update(vtkAlgorithm* algorithm, const std::string& stage)
       std::fprintf(stderr, "\r%s\r", std::string(56, ' ').c_str());
     }
   }
-  vtkOutputWindow::SetInstance(previous);
 
   for (const auto& w : window->Warnings) {
     std::cerr << "warning: " << w << "\n";
@@ -301,9 +338,7 @@ void write(vtkDataObject* data, const std::string& path)
     writer->SetInputData(data);
     writer->SetFileName(path.c_str());
     writer->SetFileTypeToBinary();
-    if (!writer->Write()) {
-      throw Failure("cannot write '" + path + "'");
-    }
+    runWriter(writer.GetPointer(), path);
     return;
   }
   if (ext == ".mesh" && vtkUnstructuredGrid::SafeDownCast(data)) {
@@ -347,8 +382,6 @@ void write(vtkDataObject* data, const std::string& path)
   // appended XML back with Debian 12's patched expat (VTK issue 19258).
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (!writer->Write()) {
-    throw Failure("cannot write '" + path + "'");
-  }
+  runWriter(writer.GetPointer(), path);
 }
 } // namespace mfcli

@@ -439,6 +439,20 @@ TEST(MetricConnectionCli, MeditOutputWouldDropTheMetric)
   std::filesystem::remove_all(dir);
 }
 
+TEST(MetricConnectionCli, UnwritableOutputFails)
+{
+  // VTK's writers return success for a file they cannot open; the CLI used to exit 0 then.
+  const std::string missing = mftest::workDir("mf-cli-connection") + "/no-such-dir";
+  for (const char* ext : {".vtu", ".vtk"}) {
+    const std::string out = missing + "/x" + ext;
+    const auto r =
+      mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial --quiet -o " + out);
+    EXPECT_EQ(r.code, 1) << ext << ": " << r.output;
+    EXPECT_NE(r.output.find("cannot write '" + out + "'"), std::string::npos) << r.output;
+  }
+  std::filesystem::remove_all(std::filesystem::path(missing).parent_path());
+}
+
 TEST(MetricConnectionCli, TetrahedronWithTooFewIdsInALegacyFile)
 {
   // CELLS gives the cell 3 ids but CELL_TYPES calls it a VTK_TETRA (10): the 4th id used to be
