@@ -108,7 +108,10 @@ void runWriter(Writer* writer, const std::string& path)
   if (!ok || !errors.empty()) {
     std::string msg = "cannot write '" + path + "'";
     for (const auto& e : errors) {
-      msg += "\n" + e;
+      // The executive's follow-up dump carries no information beyond the writer's own message.
+      if (e.find("returned failure for request") == std::string::npos) {
+        msg += "\n" + e;
+      }
     }
     throw Failure(msg);
   }
