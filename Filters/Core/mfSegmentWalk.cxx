@@ -58,6 +58,42 @@ constexpr int permutationParity(int a, int b, int i, int j)
   return inversions % 2 == 0 ? 1 : -1;
 }
 
+// ---- orientation with an inline floating-point filter ------------------------------------------
+// The walk spends most of its time in orientation tests. This evaluates the determinant exactly as
+// Shewchuk's orient3d does (differences to d, then the 2x2 minors) and accepts its sign when it
+// exceeds his a-priori error bound errboundA * permanent, errboundA = (7 + 56 eps) eps with
+// eps = 2^-53 (Shewchuk 1997, section 4.3, the bound of the first, floating-point stage). Only
+// the uncertain cases go to mf::orient3dSign (the adaptive exact predicate), so the sign is
+// always exact. Shewchuk's det is positive when d lies below the plane of a, b, c, the opposite
+// of MetricFields' convention, hence the negation.
+constexpr double kEpsilon = 1.1102230246251565e-16; // 2^-53
+constexpr double kOrientErrorBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
+
+inline int orientSign(const Eigen::Vector3d& a,
+                      const Eigen::Vector3d& b,
+                      const Eigen::Vector3d& c,
+                      const Eigen::Vector3d& d)
+{
+  const double adx = a.x() - d.x(), bdx = b.x() - d.x(), cdx = c.x() - d.x();
+  const double ady = a.y() - d.y(), bdy = b.y() - d.y(), cdy = c.y() - d.y();
+  const double adz = a.z() - d.z(), bdz = b.z() - d.z(), cdz = c.z() - d.z();
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * std::abs(adz) +
+                           (std::abs(cdxady) + std::abs(adxcdy)) * std::abs(bdz) +
+                           (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cdz);
+  const double bound = kOrientErrorBound * permanent;
+  if (det > bound) {
+    return -1;
+  }
+  if (-det > bound) {
+    return 1;
+  }
+  return orient3dSign(a, b, c, d);
+}
+
 // ---- exact expansion arithmetic (Shewchuk 1997: Two-Sum, Two-Product, Grow-Expansion) ---------
 // An expansion is a sum of doubles, stored in increasing magnitude, non-overlapping, without
 // zeros; its sign is the sign of its last (largest) component. Used only where the walk must
@@ -252,6 +288,8 @@ int WalkPiece::supportDimension() const
 
 namespace {
 // One walk: the segment, the output, and the exact decisions. See the header for the method.
+using StartCache = SegmentWalker::StartCache;
+
 class Walk
 {
 public:
@@ -261,9 +299,10 @@ public:
        std::vector<WalkPiece>& out,
        std::vector<int>& stamp,
        int& stampValue,
-       std::uint64_t& visited)
+       std::uint64_t& visited,
+       StartCache& start)
     : mesh_(mesh), q_(q), p_(p), d_(p - q), dd_(d_.squaredNorm()), out_(out), stamp_(stamp),
-      stampValue_(stampValue), visited_(visited)
+      stampValue_(stampValue), visited_(visited), start_(start)
   {
   }
 
@@ -295,7 +334,24 @@ private:
   int pSign(int tet, int k) const
   {
     const int* fv = TetMesh::faceVertices[k];
-    return orient3dSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), p_);
+    return orientSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), p_);
+  }
+
+  // TetMesh::pointSimplex with the filtered predicate.
+  std::uint8_t pointSimplex(int tet, const Eigen::Vector3d& x) const
+  {
+    std::uint8_t mask = 0;
+    for (int k = 0; k < 4; ++k) {
+      const int* fv = TetMesh::faceVertices[k];
+      const int s = orientSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), x);
+      if (s > 0) {
+        return 0;
+      }
+      if (s < 0) {
+        mask = static_cast<std::uint8_t>(mask | (1u << k));
+      }
+    }
+    return mask;
   }
 
   int knownPSign(Support& s, int k) const
@@ -317,7 +373,7 @@ private:
       }
     }
     // t_i - t_j = -parity(a, b, i, j) * orient3d(a, b, q, p) * (positive factor): see the header.
-    return permutationParity(a, b, i, j) * orient3dSign(point(tet, a), point(tet, b), q_, p_);
+    return permutationParity(a, b, i, j) * orientSign(point(tet, a), point(tet, b), q_, p_);
   }
 
   void initSupport(Support& s, int tet, std::uint8_t mask) const
@@ -369,6 +425,7 @@ private:
   std::vector<int>& stamp_;
   int& stampValue_;
   std::uint64_t& visited_;
+  StartCache& start_;
 };
 
 bool Walk::tryStarTet(int tet, std::uint8_t simplex, int r, Support& s) const
@@ -488,37 +545,35 @@ double Walk::canonicalT(int tet, std::uint8_t simplex) const
 {
   // Computed from the simplex alone, vertices in lexicographic order, so that the value does not
   // depend on which tet or which vertex order the walk happened to use.
-  std::array<Eigen::Vector3d, 3> v;
+  const Eigen::Vector3d* v[3];
   int n = 0;
   for (int k = 0; k < 4; ++k) {
     if (simplex & (1u << k)) {
-      v[n++] = point(tet, k);
+      v[n++] = &point(tet, k);
     }
   }
-  // Sorting network for at most three points (std::sort here trips -Warray-bounds in GCC 12).
-  if (n >= 2 && lexLess(v[1], v[0])) {
+  // Sorting network for at most three points.
+  if (n >= 2 && lexLess(*v[1], *v[0])) {
     std::swap(v[0], v[1]);
   }
   if (n == 3) {
-    if (lexLess(v[2], v[1])) {
+    if (lexLess(*v[2], *v[1])) {
       std::swap(v[1], v[2]);
     }
-    if (lexLess(v[1], v[0])) {
+    if (lexLess(*v[1], *v[0])) {
       std::swap(v[0], v[1]);
     }
   }
-  double t;
   if (n == 1) {
-    t = (v[0] - q_).dot(d_) / dd_;
-  } else if (n == 2) {
-    const Eigen::Vector3d e = v[1] - v[0];
-    const Eigen::Vector3d m = d_.cross(e);
-    t = (v[0] - q_).cross(e).dot(m) / m.squaredNorm();
-  } else {
-    const Eigen::Vector3d nrm = (v[1] - v[0]).cross(v[2] - v[0]);
-    t = nrm.dot(v[0] - q_) / nrm.dot(d_);
+    return (*v[0] - q_).dot(d_) / dd_;
   }
-  return t;
+  if (n == 2) {
+    const Eigen::Vector3d e = *v[1] - *v[0];
+    const Eigen::Vector3d m = d_.cross(e);
+    return (*v[0] - q_).cross(e).dot(m) / m.squaredNorm();
+  }
+  const Eigen::Vector3d nrm = (*v[1] - *v[0]).cross(*v[2] - *v[0]);
+  return nrm.dot(*v[0] - q_) / nrm.dot(d_);
 }
 
 void Walk::emit(const Support& s, double tIn, double tOut)
@@ -571,8 +626,8 @@ bool Walk::evaluateCandidate(int tet, const ExactParameter& after, Candidate& c)
   int qs[4], ps[4];
   for (int k = 0; k < 4; ++k) {
     const int* fv = TetMesh::faceVertices[k];
-    qs[k] = orient3dSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_);
-    ps[k] = orient3dSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), p_);
+    qs[k] = orientSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_);
+    ps[k] = orientSign(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), p_);
     if (qs[k] > 0 && ps[k] > 0) {
       return false; // the whole segment is outside this face
     }
@@ -725,14 +780,24 @@ int Walk::run(int hint)
   const int nt = mesh_.numberOfTets();
   int tet = -1;
   std::uint8_t simplex = 0;
-  if (hint >= 0 && hint < nt) {
-    simplex = mesh_.pointSimplex(hint, q_);
-    if (simplex != 0) {
-      tet = hint;
+  if (start_.valid && start_.q == q_) {
+    // Walks from the same point (the +x, +y, +z neighbours of a voxel): reuse its location.
+    tet = start_.tet;
+    simplex = start_.simplex;
+  } else {
+    if (hint >= 0 && hint < nt) {
+      simplex = pointSimplex(hint, q_);
+      if (simplex != 0) {
+        tet = hint;
+      }
     }
-  }
-  if (tet < 0) {
-    tet = mesh_.locate(q_, &simplex);
+    if (tet < 0) {
+      tet = mesh_.locate(q_, &simplex);
+    }
+    start_.valid = true;
+    start_.q = q_;
+    start_.tet = tet;
+    start_.simplex = simplex;
   }
   if (dd_ == 0.0) {
     // A point: one piece, in the preferred tet containing it.
@@ -838,7 +903,7 @@ int SegmentWalker::walk(const Eigen::Vector3d& q,
         << ")";
     throw InputError(msg.str());
   }
-  Walk w(*mesh_, q, p, pieces, stamp_, stampValue_, visited_);
+  Walk w(*mesh_, q, p, pieces, stamp_, stampValue_, visited_, start_);
   return w.run(startHint);
 }
 

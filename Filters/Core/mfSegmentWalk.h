@@ -79,7 +79,19 @@ public:
   const TetMesh& mesh() const { return *mesh_; }
 
 private:
+public:
+  /// The location of the last start point (reused when the next walk starts at the same point).
+  struct StartCache
+  {
+    bool valid = false;
+    Eigen::Vector3d q = Eigen::Vector3d::Zero();
+    int tet = -1;
+    std::uint8_t simplex = 0;
+  };
+
+private:
   const TetMesh* mesh_;
+  StartCache start_;
   std::vector<int> stamp_; // per-tet marks for the re-entry search
   int stampValue_ = 0;
   std::uint64_t visited_ = 0;
