@@ -40,6 +40,12 @@ inline bool isIdentity(const Eigen::Quaterniond& q)
   return q.x() == 0 && q.y() == 0 && q.z() == 0;
 }
 
+// Whether voxels v and v + e_a (both inside, v not on the last layer) are coupled.
+inline bool pairCoupled(const FrameFieldInput& in, int a, long long v)
+{
+  return in.pairValid[a].empty() || in.pairValid[a][static_cast<std::size_t>(v)] != 0;
+}
+
 // Block loop and deterministic block sums over [0, n).
 class Blocks
 {
@@ -298,6 +304,7 @@ void setupLinks(Level& L)
   L.links.assign(static_cast<std::size_t>(n), 0);
   L.degree.assign(static_cast<std::size_t>(n), 0.0);
   L.dTable.clear();
+  L.dTable.reserve(static_cast<std::size_t>(3 * n));
   L.linkCount = 0;
   for (int a = 0; a < 3; ++a)
     L.dIndex[a].assign(static_cast<std::size_t>(n), -1);
@@ -310,7 +317,7 @@ void setupLinks(Level& L)
         continue;
       const long long u = v + voxelStride(g, a);
       const Eigen::Quaterniond& q = in.transport[a][static_cast<std::size_t>(v)];
-      if (!L.inside(u) || !q.coeffs().allFinite())
+      if (!L.inside(u) || !pairCoupled(in, a, v) || !q.coeffs().allFinite())
         continue;
       L.links[static_cast<std::size_t>(v)] |= std::uint8_t(1u << a);
       L.links[static_cast<std::size_t>(u)] |= std::uint8_t(1u << (3 + a));
@@ -1062,9 +1069,12 @@ void FrameFieldInput::validate() const
   if (this->metricSqrt.size() != n)
     sizeError("MetricSqrt", this->metricSqrt.size());
   const char* names[3] = {"the +x transport", "the +y transport", "the +z transport"};
+  const char* valid[3] = {"PairValid (x)", "PairValid (y)", "PairValid (z)"};
   for (int a = 0; a < 3; ++a) {
     if (this->transport[a].size() != n)
       sizeError(names[a], this->transport[a].size());
+    if (!this->pairValid[a].empty() && this->pairValid[a].size() != n)
+      sizeError(valid[a], this->pairValid[a].size());
   }
   long long inside = 0;
   for (long long v = 0; v < g.voxelCount(); ++v) {
@@ -1085,7 +1095,7 @@ void FrameFieldInput::validate() const
     }
     const auto c = voxelIjk(g, v);
     for (int a = 0; a < 3; ++a) {
-      if (c[a] + 1 >= g.dims[a] || !this->mask[v + voxelStride(g, a)])
+      if (c[a] + 1 >= g.dims[a] || !this->mask[v + voxelStride(g, a)] || !pairCoupled(*this, a, v))
         continue;
       const Eigen::Quaterniond& q = this->transport[a][v];
       if (!q.coeffs().allFinite() || std::abs(q.norm() - 1) > 1e-6) {
@@ -1165,8 +1175,10 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& f)
   const long long n = c.grid.voxelCount();
   c.mask.assign(static_cast<std::size_t>(n), 0);
   c.metricSqrt.assign(static_cast<std::size_t>(n), Eigen::Matrix3d::Identity());
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < 3; ++a) {
     c.transport[a].assign(static_cast<std::size_t>(n), Eigen::Quaterniond(kNaN, kNaN, kNaN, kNaN));
+    c.pairValid[a].assign(static_cast<std::size_t>(n), 0);
+  }
   auto fineInside = [&](int i, int j, int k) { return f.mask[voxelIndex(fg, i, j, k)] != 0; };
   for (long long V = 0; V < n; ++V) {
     const auto C = voxelIjk(c.grid, V);
@@ -1208,17 +1220,19 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& f)
             id[t] = voxelIndex(fg, idx[0], idx[1], idx[2]);
             in[t] = fineInside(idx[0], idx[1], idx[2]);
           }
-          if (!in[1] || !in[2])
+          if (!in[1] || !in[2] || !pairCoupled(f, a, id[1]))
             continue; // the middle link is missing: this row does not connect the coarse voxels
           Eigen::Quaterniond R = f.transport[a][id[1]];
-          if (in[0])
+          if (in[0] && pairCoupled(f, a, id[0]))
             R = R * quaternionSqrt(f.transport[a][id[0]]);
-          if (in[3])
+          if (in[3] && pairCoupled(f, a, id[2]))
             R = quaternionSqrt(f.transport[a][id[2]]) * R;
           rows[used++] = R.normalized();
         }
-      if (used > 0)
+      if (used > 0) {
         c.transport[a][V] = quaternionMean(rows, used);
+        c.pairValid[a][V] = 1;
+      }
     }
   }
   return c;
@@ -1241,7 +1255,7 @@ double maxLoopHolonomy(const FrameFieldInput& input)
   auto linked = [&](long long v, int a) {
     const auto c = voxelIjk(g, v);
     return c[a] + 1 < g.dims[a] && input.mask[v] && input.mask[v + voxelStride(g, a)] &&
-           input.transport[a][v].coeffs().allFinite();
+           pairCoupled(input, a, v) && input.transport[a][v].coeffs().allFinite();
   };
   double worst = 0;
   for (long long v = 0; v < g.voxelCount(); ++v) {
@@ -1275,7 +1289,8 @@ double frameFieldEnergy(const FrameFieldInput& input,
       if (c[a] + 1 >= g.dims[a])
         continue;
       const long long u = v + voxelStride(g, a);
-      if (!input.mask[u] || !input.transport[a][v].coeffs().allFinite())
+      if (!input.mask[u] || !pairCoupled(input, a, v) ||
+          !input.transport[a][v].coeffs().allFinite())
         continue;
       const double w = (hmin / g.spacing[a]) * (hmin / g.spacing[a]);
       // q = v, p = u: ||D(R_qp) x_q - x_p||^2.

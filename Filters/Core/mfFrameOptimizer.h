@@ -152,6 +152,10 @@ struct FrameFieldInput
   /// (R(p) = R_qp R(q)); the reverse transport is its conjugate. Read only where both voxels are
   /// inside. Either sign of the quaternion.
   std::array<std::vector<Eigen::Quaterniond>, 3> transport;
+  /// pairValid[a][v] = 0: voxels v and v + e_a are not coupled (the segment between the two
+  /// centres leaves a non-convex domain; vtkMFRotationCoefficients' `PairValid`). Empty: every
+  /// pair of inside voxels is coupled.
+  std::array<std::vector<unsigned char>, 3> pairValid;
   /// A = g^(1/2) at the voxel centres (read where inside; SPD).
   std::vector<Eigen::Matrix3d> metricSqrt;
   /// Boundary normals source: a surface (normals at every level from the nearest triangles), or,
@@ -179,13 +183,17 @@ struct FrameOptimizerOptions
   double tauExp = 3;
   double refineTau = 4;
   /// Early stop of a level: relative energy change |E_s - E_(s-1)| <= tol E_(s-1), or relative
-  /// field change ||x_s - x_(s-1)|| <= tol ||x_(s-1)|| (Palmer's MBO.m uses 1e-5 for both), or E_s
-  /// below 1e-14 per edge (the field is parallel).
-  double relativeTolerance = 1e-5;
+  /// field change ||x_s - x_(s-1)|| <= tol ||x_(s-1)||, or E_s below 1e-14 per edge (the field
+  /// is parallel). Palmer's MBO.m uses 1e-5; measured on the thesis layers (k = 10, depth 5,
+  /// tet-mesh coefficients) 1e-4 ends within 0.1 % of the 1e-5 energy with the same singular
+  /// edges after half the fine-level iterations (the decaying schedule leaves a slow tail).
+  double relativeTolerance = 1e-4;
   /// CG of each heat step: at most cgMaxIterations, stop when the preconditioned residual norm
-  /// has dropped by cgTolerance relative to the warm start's.
+  /// has dropped by cgTolerance relative to the warm start's. MBO projects right after, so the
+  /// heat step need not be accurate: 1e-2 gave the same final energy (0.4 % lower) and the same
+  /// singular edges as 1e-3 with a third fewer CG iterations (same measurement).
   int cgMaxIterations = 20;
-  double cgTolerance = 1e-3;
+  double cgTolerance = 1e-2;
   /// Coarse to fine: coarsen while all dims are even and >= 2 * coarsestSize and the coarse
   /// grid's largest loop holonomy (maxLoopHolonomy) is at most maxCoarseHolonomy radians. The
   /// default (pi) never stops coarsening for this reason: grids whose loops turn frames by tens
@@ -242,7 +250,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input,
                                     const FrameOptimizerOptions& options = FrameOptimizerOptions());
 
 /// The largest rotation angle (radians, in [0, pi]) of the transport around one grid square
-/// a -> b -> c -> d -> a with all four links inside: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
+/// a -> b -> c -> d -> a with all four pairs coupled: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
 double maxLoopHolonomy(const FrameFieldInput& input);
 
 /// The energy sum_edges w_a ||D(R_qp) x_q - x_p||^2 of given rotations (x = D(R) x_ref), computed
@@ -266,7 +274,8 @@ Eigen::Quaterniond quaternionSqrt(const Eigen::Quaterniond& q);
 /// inside children, transports composed along the fine grid (sqrt(T_2I+2) T_2I+1 sqrt(T_2I) for
 /// the coarse centres 2I+1/2 -> 2I+5/2 in fine units, averaged over the 4 fine rows that surround
 /// the coarse centre line; rows with a missing fine voxel are skipped, and a coarse edge with no
-/// usable row gets no coupling: its transport is set to NaN). The surface is shared.
+/// usable row gets no coupling: its transport is set to NaN and pairValid to 0). The surface is
+/// shared.
 FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
 } // namespace mf
 

@@ -559,6 +559,41 @@ TEST(FrameOptimizer, RestrictionMasksAndMissingRows)
   EXPECT_THROW(mf::restrictFrameFieldInput(cubeInput(5)), mf::InputError);
 }
 
+TEST(FrameOptimizer, UncoupledPairsAreIgnored)
+{
+  // The pairs across the plane between x-layers 3 and 4 are not coupled (a segment leaving a
+  // non-convex domain): their transports are never read and carry no energy.
+  mf::FrameFieldInput in = cubeInput(8);
+  const long long N = in.grid.voxelCount();
+  for (int a = 0; a < 3; ++a)
+    in.pairValid[a].assign(N, 1);
+  std::vector<Quaterniond> rot(N, Quaterniond::Identity());
+  const Quaterniond turn(Eigen::AngleAxisd(0.3, Vector3d::UnitZ()));
+  for (long long v = 0; v < N; ++v) {
+    const auto c = mf::voxelIjk(in.grid, v);
+    if (c[0] == 3) {
+      in.pairValid[0][v] = 0;
+      in.transport[0][v] = Quaterniond(std::nan(""), 0, 0, 0);
+    }
+    if (c[0] >= 4)
+      rot[v] = turn;
+  }
+  EXPECT_LT(mf::frameFieldEnergy(in, rot), 1e-25); // round-off of D(I) x only
+  // Coupled, the 64 pairs across the plane each cost (5/6)(1 - cos 4t) (SH-FACTS s2).
+  mf::FrameFieldInput coupled = in;
+  for (int a = 0; a < 3; ++a)
+    coupled.pairValid[a].clear();
+  for (auto& q : coupled.transport[0])
+    if (std::isnan(q.w()))
+      q = Quaterniond::Identity();
+  EXPECT_NEAR(mf::frameFieldEnergy(coupled, rot), 64 * (5.0 / 6.0) * (1 - std::cos(1.2)), 1e-12);
+  const mf::FrameFieldResult r = mf::optimizeFrameField(in);
+  EXPECT_LT(r.finalEnergy, 1e-20);
+  EXPECT_TRUE(in.pairValid[0].size() == static_cast<std::size_t>(N));
+  in.pairValid[1].resize(5);
+  EXPECT_THROW(mf::optimizeFrameField(in), mf::InputError);
+}
+
 TEST(FrameOptimizer, QuaternionHelpers)
 {
   std::mt19937 rng(7);
