@@ -6,6 +6,7 @@ set(classes
   vtkMFConnection
   vtkMFFrameGlyphs
   vtkMFFrameStreamlines
+  vtkMFRotationCoefficients
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).

@@ -19,10 +19,16 @@
 //
 // The core routine transportStraight() is generic over the W evaluator (any callable
 // Eigen::Matrix3d(const Eigen::Vector3d&)), so that it can be tested with analytic connections;
-// mfTransportMesh (MeshTransport) applies it piecewise along the exact walk through a tet mesh.
+// MeshTransporter applies it piecewise along the exact walk through a tet mesh.
+#include "mfConnection.h"
+#include "mfSegmentWalk.h"
+#include "mfTetMesh.h"
+
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace mf {
 /// exp([w]_x): the rotation by the angle |w| about w / |w| (Rodrigues' formula; a Taylor series
@@ -175,6 +181,85 @@ Eigen::Matrix3d transportPolyline(const WFunction& W,
   }
   return R;
 }
+
+// ---- Transport through a tet mesh ---------------------------------------------------------
+
+/// R_qp along the straight segment q -> p through a tet mesh.
+struct SegmentTransport
+{
+  /// R_qp (R(p) = R_qp R(q)); the identity when !valid.
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// False when the closed segment is not entirely inside the domain (q or p outside, or the
+  /// segment leaves a non-convex domain on the way; the transport is then undefined, MetricFields
+  /// does not continue it through the void) or when W was not finite.
+  bool valid = false;
+  /// A tet whose closure contains p (from the walk), -1 if p is outside the domain. Pass it as the
+  /// start hint of a segment that starts at p.
+  int endTet = -1;
+};
+
+/// Transports frames along segments through a tet mesh with the W of a Connection. The segment
+/// is cut into the exact walk's pieces (mfSegmentWalk.h); each piece is integrated with
+/// transportStraight() using W of its own tet (W is smooth inside a tet but jumps across faces
+/// for the thesis and constant-metric schemes, which is why pieces are never merged), and the
+/// pieces are composed in order, the later on the left.
+///
+/// Tie rule for a piece that runs inside a face or along an edge shared by several tets: W is the
+/// mean of W over all tets whose closure contains the piece (tetsContainingPiece()), summed in the
+/// walk's geometric tet order (TetMesh::geometricallyPrecedes), so the result does not depend on
+/// cell ids, bit for bit. For the recovered scheme W is continuous and the mean changes nothing;
+/// for the others it is the symmetric choice between the one-sided limits.
+///
+/// Holds a SegmentWalker and scratch buffers: use one object per thread. The mesh and the
+/// connection must outlive it.
+class MeshTransporter
+{
+public:
+  MeshTransporter(const TetMesh& mesh,
+                  const Connection& connection,
+                  const TransportSettings& settings = TransportSettings());
+
+  /// R_qp along q -> p. startHint: a tet whose closure probably contains q (see
+  /// SegmentWalker::walk; it never changes the result). Adds to statistics(). Throws
+  /// mf::InputError for non-finite q or p.
+  SegmentTransport transport(const Eigen::Vector3d& q,
+                             const Eigen::Vector3d& p,
+                             int startHint = -1);
+
+  /// The walk pieces of the last transport() call.
+  const std::vector<WalkPiece>& lastPieces() const { return this->Pieces; }
+  /// Accumulated counters of the subdivision (depthCapHits > 0 means eps was not met somewhere).
+  const TransportStats& statistics() const { return this->Stats; }
+  std::uint64_t tetsVisited() const { return this->Walker.tetsVisited(); }
+  void resetStatistics()
+  {
+    this->Stats = TransportStats();
+    this->Walker.resetStatistics();
+  }
+  const TransportSettings& settings() const { return this->Settings; }
+
+  /// W on a piece at x: W of the piece's tet, or the mean over the tets containing the piece
+  /// (the tie rule above). Exposed for tests.
+  Eigen::Matrix3d pieceW(const WalkPiece& piece, const Eigen::Vector3d& x);
+
+private:
+  const TetMesh* Mesh;
+  const Connection* Conn;
+  TransportSettings Settings;
+  SegmentWalker Walker;
+  std::vector<WalkPiece> Pieces;
+  std::vector<int> PieceTets;
+  TransportStats Stats;
+
+  void collectPieceTets(const WalkPiece& piece);
+};
+
+/// Convenience for one segment (builds a transporter).
+SegmentTransport transportSegment(const TetMesh& mesh,
+                                  const Connection& connection,
+                                  const Eigen::Vector3d& q,
+                                  const Eigen::Vector3d& p,
+                                  const TransportSettings& settings = TransportSettings());
 
 /// Unit quaternion (w, x, y, z) of a rotation matrix, with w >= 0 (the sign that makes the
 /// encoding unique up to the w = 0 half-turns), and its inverse. Used to store coefficients

@@ -33,3 +33,27 @@ mf_cli_test(mesh.missing-file CODE 1 STDERR "cannot open 'nonexistent.stl'"
   ARGS mesh nonexistent.stl -o x.vtu)
 mf_cli_test(mesh.wrong-extension CODE 1 STDERR "should have the extension .vtu"
   ARGS mesh --box 0 0 0 1 1 1 --max-volume 0.1 -o x.vti)
+
+# transport / coefficients (values are checked in Testing/Cxx/Filters/TestRotationCoefficients)
+mf_cli_test(transport.help CODE 0 STDOUT "--segments" ARGS transport --help)
+mf_cli_test(coefficients.help CODE 0 STDOUT "--depth" ARGS coefficients --help)
+mf_cli_test(coefficients.mesh CODE 0 STDOUT "mesh:"
+  ARGS mesh --box 0 0 0 1 1 1 --max-volume 0.01 -o coeff-cube.vtu)
+mf_cli_test(coefficients.metric CODE 0 STDOUT "metric:" DEPENDS coefficients.mesh
+  ARGS metric coeff-cube.vtu --preset layers2d --k 10 -o coeff-cube-l2d.vtu)
+mf_cli_test(coefficients.depth1 CODE 0 STDOUT "coefficients: 4 x 4 x 4 voxels, 64 inside, 0 invalid"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 1 -o coeff.vti)
+mf_cli_test(coefficients.scheme CODE 0 STDOUT "scheme recovered" DEPENDS coefficients.metric
+  ARGS coefficients coeff-cube-l2d.vtu --dimensions 3 4 5 --scheme recovered -o coeff-r.vti)
+mf_cli_test(coefficients.no-metric CODE 1 STDERR "missing point array 'MetricSqrt'"
+  DEPENDS coefficients.mesh ARGS coefficients coeff-cube.vtu --depth 1 -o x.vti)
+mf_cli_test(coefficients.bad-depth CODE 2 STDERR "--depth must be between 0 and 10"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 12 -o x.vti)
+mf_cli_test(coefficients.bad-scheme CODE 2 STDERR "unknown connection scheme 'fancy'"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --scheme fancy -o x.vti)
+mf_cli_test(coefficients.bad-eps CODE 1 STDERR "Epsilon must be finite and > 0"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --eps -1 -o x.vti)
+mf_cli_test(transport.missing-segments CODE 1 STDERR "cannot open 'nonexistent.txt'"
+  DEPENDS coefficients.metric ARGS transport coeff-cube-l2d.vtu --segments nonexistent.txt -o r.txt)
+mf_cli_test(transport.bad-eps CODE 2 STDERR "--eps must be finite and > 0"
+  DEPENDS coefficients.metric ARGS transport coeff-cube-l2d.vtu --segments x.txt --eps 0 -o r.txt)

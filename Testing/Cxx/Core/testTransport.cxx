@@ -2,18 +2,26 @@
 // against exact oracles (flat metrics, where R_qp = Q(p)^T Q(q) for every path, and the thesis's
 // layered metric, whose transports are rotations about y with closed-form angles).
 #include "mfConnection.h"
+#include "mfError.h"
+#include "mfMedit.h"
+#include "mfSegmentWalk.h"
+#include "mfTetMesh.h"
 #include "mfTransport.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -448,5 +456,412 @@ TEST(Transport, NonFiniteWStopsImmediately)
   EXPECT_FALSE(R.allFinite());
   EXPECT_EQ(stats.nonFinite, 1);
   EXPECT_LE(stats.evaluations, 3); // no refinement of NaN
+}
+
+// ---- Transport through tet meshes -------------------------------------------------------------
+
+/// The box [0, 1]^3 as an n^3 lattice of cubes, each split into the 6 tets around its main
+/// diagonal. With jitter > 0 the interior vertices move by up to jitter * (1 / n) per axis, which
+/// removes the degeneracies (segments in faces and along edges) of the exact lattice.
+mf::TetMesh latticeMesh(int n, double jitter = 0.0, unsigned seed = 11)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Vector3d> points;
+  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        Vector3d x(double(i) / n, double(j) / n, double(k) / n);
+        const bool interior = i > 0 && i < n && j > 0 && j < n && k > 0 && k < n;
+        if (jitter > 0 && interior)
+          x += jitter / n * Vector3d(u(rng), u(rng), u(rng));
+        points.push_back(x);
+      }
+  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  std::vector<std::array<int, 4>> tets;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& pm : perms) {
+          int c[3] = {i, j, k};
+          std::array<int, 4> t;
+          t[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s) {
+            ++c[pm[s]];
+            t[s + 1] = id(c[0], c[1], c[2]);
+          }
+          tets.push_back(t);
+        }
+  return mf::TetMesh::create(std::move(points), std::move(tets));
+}
+
+mf::TetMesh meditMesh(const std::string& name)
+{
+  const mf::MeditMesh m = mf::readMedit(std::string(METRICFIELDS_DATA_DIR) + "/" + name);
+  return mf::TetMesh::create(m.vertices, m.tetrahedra);
+}
+
+template<class AFunction>
+std::vector<Matrix3d> sampleMetric(const mf::TetMesh& mesh, const AFunction& A)
+{
+  std::vector<Matrix3d> values;
+  for (const Vector3d& x : mesh.points)
+    values.push_back(A(x));
+  return values;
+}
+
+const mf::ConnectionScheme kSchemes[] = {mf::ConnectionScheme::Thesis,
+                                         mf::ConnectionScheme::Recovered,
+                                         mf::ConnectionScheme::ConstantMetric};
+
+/// Generic segments well inside the unit cube (random directions and lengths).
+std::vector<std::pair<Vector3d, Vector3d>> genericSegments(int count, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  std::vector<std::pair<Vector3d, Vector3d>> s;
+  for (int i = 0; i < count; ++i)
+    s.emplace_back(Vector3d(u(rng), u(rng), u(rng)), Vector3d(u(rng), u(rng), u(rng)));
+  return s;
+}
+
+/// Mean error of the mesh transport against the flat metric's exact R_qp over the segments.
+double meanMeshError(const mf::TetMesh& mesh,
+                     const FlatMetric& f,
+                     mf::ConnectionScheme scheme,
+                     const std::vector<std::pair<Vector3d, Vector3d>>& segments,
+                     double eps)
+{
+  const mf::Connection conn(
+    mesh, sampleMetric(mesh, [&](const Vector3d& x) { return f.S(x); }), scheme);
+  mf::MeshTransporter transporter(mesh, conn, withEpsilon(eps));
+  double sum = 0.0;
+  for (const auto& s : segments) {
+    const mf::SegmentTransport t = transporter.transport(s.first, s.second);
+    EXPECT_TRUE(t.valid);
+    sum += rotationDistance(t.rotation, f.exact(s.first, s.second));
+  }
+  EXPECT_EQ(transporter.statistics().depthCapHits, 0);
+  return sum / segments.size();
+}
+
+TEST(MeshTransport, FlatMetricConvergesUnderRefinement)
+{
+  // The discretisation error of the piecewise-linear metric dominates the subdivision error
+  // (eps = 1e-10, i.e. about 1e-5 per unit length), so refining the mesh must reduce the error at
+  // the scheme's order. Jittered lattices avoid the degenerate face/edge pieces here (tested
+  // separately) and make the tets irregular. Orders on generic directions (MATH.md 3): O(h^2)
+  // for the thesis and the recovered scheme; the per-tet constant metric is first order.
+  const FlatMetric f = shearMetric();
+  const auto segments = genericSegments(40, 21);
+  for (mf::ConnectionScheme scheme : kSchemes) {
+    std::vector<double> err;
+    for (int n : {4, 8, 16, 32})
+      err.push_back(meanMeshError(latticeMesh(n, 0.15), f, scheme, segments, 1e-10));
+    // measured (mean over the segments): thesis 6.6e-3 2.8e-3 9.6e-4 2.5e-4, recovered 1.1e-2
+    // 3.0e-3 8.2e-4 1.7e-4, constant 6.9e-3 2.7e-3 9.3e-4 2.5e-4: the orders approach 2
+    // (pre-asymptotic at n = 4, 8)
+    for (int i = 0; i + 1 < 4; ++i)
+      EXPECT_LT(err[i + 1], err[i]) << mf::connectionSchemeName(scheme);
+    EXPECT_GT(std::log2(err[2] / err[3]), 1.7) << mf::connectionSchemeName(scheme);
+    // the tolerance from eps and h: sqrt(eps) L (subdivision) + C h^2 L (discretisation), with
+    // C = 0.5 for this map (the mean is 0.25 / unit length at n = 32)
+    EXPECT_LT(err[3], std::sqrt(1e-10) + 0.5 / (32.0 * 32.0));
+  }
+}
+
+/// Exact lattice with the layered metric (n a multiple of 3, so z = 1/3 and 2/3 are vertex planes).
+struct LayersOnLattice
+{
+  Layers2D m;
+  mf::TetMesh mesh;
+  std::unique_ptr<mf::Connection> conn;
+  LayersOnLattice(int n, mf::ConnectionScheme scheme, double jitter = 0.0)
+    : mesh(latticeMesh(n, jitter))
+  {
+    conn.reset(new mf::Connection(
+      mesh,
+      sampleMetric(mesh,
+                   [&](const Vector3d& x) {
+                     return Matrix3d(Vector3d(m.h(x.z()), 1.0, m.h(x.z())).asDiagonal());
+                   }),
+      scheme));
+  }
+};
+
+TEST(MeshTransport, Layers2DOnAlignedLatticeGivesTheClosedFormAngles)
+{
+  // The linear interpolant of diag(h, 1, h) is exact on this lattice and so is every tet's curl:
+  // the thesis W equals the analytic W, and the closed forms of the analytic test hold on the
+  // mesh, including segments crossing the layer planes (the walk splits them there, where W
+  // jumps).
+  LayersOnLattice L(6, mf::ConnectionScheme::Thesis);
+  mf::MeshTransporter t(L.mesh, *L.conn, withEpsilon(1e-10));
+  for (double z : {0.2, 0.4, 0.5, 0.6, 0.8}) {
+    const Vector3d a(0.07, 0.31, z), b(0.93, 0.31, z);
+    const mf::SegmentTransport r = t.transport(a, b);
+    ASSERT_TRUE(r.valid);
+    EXPECT_LT(rotationDistance(r.rotation, rotationAboutY(-L.m.dh(z) / L.m.h(z) * (b.x() - a.x()))),
+              1e-12)
+      << "z " << z;
+    EXPECT_LT(
+      rotationDistance(t.transport(a, Vector3d(0.07, 0.95, z)).rotation, Matrix3d::Identity()),
+      1e-13);
+  }
+  EXPECT_LT(
+    rotationDistance(t.transport(Vector3d(0.4, 0.45, 0.02), Vector3d(0.4, 0.45, 0.97)).rotation,
+                     Matrix3d::Identity()),
+    1e-13);
+  // Oblique segments across all three layers: angle -(dx/dz) ln(h(z1')/h(z0')) with the ends
+  // clamped to the middle layer, where h varies.
+  for (double eps : {1e-6, 1e-10}) {
+    const Vector3d a(0.1, 0.2, 0.1), b(0.6, 0.9, 0.9);
+    const mf::SegmentTransport r = mf::transportSegment(L.mesh, *L.conn, a, b, withEpsilon(eps));
+    const double angle =
+      -(b.x() - a.x()) / (b.z() - a.z()) * std::log(L.m.h(2.0 / 3) / L.m.h(1.0 / 3));
+    EXPECT_LT(rotationDistance(r.rotation, rotationAboutY(angle)), std::sqrt(eps) * (b - a).norm());
+  }
+}
+
+TEST(MeshTransport, Layers2DOnTetGenMeshIsApproximatelyAboutY)
+{
+  // cubeM.mesh (TetGen, 21,877 tets) has no vertex planes at z = 1/3, 2/3. In the middle of the
+  // middle layer (z = 0.5, tets of size ~0.05 lie inside the layer) the metric is linear, its
+  // interpolant exact: the thesis scheme gives the closed form to round-off; the recovered W
+  // (vertex curl averages) and the constant metric (h frozen at the centroid) are off by their
+  // O(h) error (measured 1-2 % and 2-5 %). Next to z = 1/3 the tets straddle the kink of h and
+  // the interpolated metric mixes x and y into W: the rotation is only approximately about y.
+  const mf::TetMesh mesh = meditMesh("cubeM.mesh");
+  const Layers2D m;
+  for (mf::ConnectionScheme scheme : kSchemes) {
+    const mf::Connection conn(mesh,
+                              sampleMetric(mesh,
+                                           [&](const Vector3d& x) {
+                                             return Matrix3d(
+                                               Vector3d(m.h(x.z()), 1.0, m.h(x.z())).asDiagonal());
+                                           }),
+                              scheme);
+    mf::MeshTransporter t(mesh, conn);
+    const double tolerance = scheme == mf::ConnectionScheme::Thesis      ? 1e-12
+                             : scheme == mf::ConnectionScheme::Recovered ? 0.03
+                                                                         : 0.08;
+    for (double y : {0.3, 0.5, 0.7}) {
+      const Vector3d a(0.2, y, 0.5), b(0.3, y, 0.5);
+      const mf::SegmentTransport r = t.transport(a, b);
+      ASSERT_TRUE(r.valid);
+      const Eigen::AngleAxisd aa(r.rotation);
+      const double angle = aa.angle() * (aa.axis().y() < 0 ? -1.0 : 1.0);
+      const double expected = -m.dh(0.5) / m.h(0.5) * 0.1;
+      EXPECT_NEAR(angle, expected, tolerance * std::abs(expected))
+        << mf::connectionSchemeName(scheme);
+      EXPECT_GT(std::abs(aa.axis().y()), 1 - 1e-6);
+      // at the kink: still mostly about y
+      const mf::SegmentTransport k = t.transport(Vector3d(0.2, y, 0.34), Vector3d(0.3, y, 0.34));
+      ASSERT_TRUE(k.valid);
+      const Eigen::AngleAxisd ak(k.rotation);
+      EXPECT_GT(std::abs(ak.axis().y()), 0.9);
+    }
+  }
+}
+
+TEST(MeshTransport, ReverseIsTransposeOnMeshes)
+{
+  const FlatMetric f = shearMetric();
+  const mf::TetMesh mesh = meditMesh("cubeS.mesh");
+  for (mf::ConnectionScheme scheme : kSchemes) {
+    const mf::Connection conn(
+      mesh, sampleMetric(mesh, [&](const Vector3d& x) { return f.S(x); }), scheme);
+    mf::MeshTransporter t(mesh, conn, withEpsilon(1e-8));
+    for (const auto& s : genericSegments(40, 31)) {
+      const mf::SegmentTransport fwd = t.transport(s.first, s.second);
+      const mf::SegmentTransport rev = t.transport(s.second, s.first);
+      ASSERT_TRUE(fwd.valid && rev.valid);
+      // not bitwise: the walk computes the crossing parameters of the reverse segment itself
+      EXPECT_LT(rotationDistance(rev.rotation, fwd.rotation.transpose()), 1e-12);
+    }
+  }
+}
+
+TEST(MeshTransport, PathsAgreeAndHolonomyVanishesUnderRefinement)
+{
+  // Flat metric: two paths between the same points give the same rotation and a closed loop
+  // gives the identity, up to the discretisation error, which falls with h.
+  const FlatMetric f = shearMetric();
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(0.1, 0.9);
+  std::vector<std::array<Vector3d, 3>> triangles;
+  for (int i = 0; i < 20; ++i)
+    triangles.push_back({Vector3d(u(rng), u(rng), u(rng)),
+                         Vector3d(u(rng), u(rng), u(rng)),
+                         Vector3d(u(rng), u(rng), u(rng))});
+  std::vector<double> pathGap, holonomy;
+  for (int n : {6, 12, 24}) {
+    const mf::TetMesh mesh = latticeMesh(n, 0.15);
+    const mf::Connection conn(mesh,
+                              sampleMetric(mesh, [&](const Vector3d& x) { return f.S(x); }),
+                              mf::ConnectionScheme::Thesis);
+    mf::MeshTransporter t(mesh, conn, withEpsilon(1e-10));
+    double gap = 0, hol = 0;
+    for (const auto& tri : triangles) {
+      const Matrix3d Rqm = t.transport(tri[0], tri[1]).rotation;
+      const Matrix3d Rmp = t.transport(tri[1], tri[2]).rotation;
+      const Matrix3d Rqp = t.transport(tri[0], tri[2]).rotation;
+      gap += rotationDistance(Rmp * Rqm, Rqp) / triangles.size();
+      // a loop through a fourth point r, q -> m -> p -> r -> q (its own segments, so not the
+      // path gap again: with R_pq = R_qp^T that would be the same number)
+      const Vector3d r = Vector3d::Constant(1.0) - tri[1];
+      const Matrix3d Rpr = t.transport(tri[2], r).rotation;
+      const Matrix3d Rrq = t.transport(r, tri[0]).rotation;
+      hol += rotationDistance(Rrq * Rpr * Rmp * Rqm, Matrix3d::Identity()) / triangles.size();
+    }
+    pathGap.push_back(gap);
+    holonomy.push_back(hol);
+  }
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(pathGap[i + 1], 0.6 * pathGap[i]);
+    EXPECT_LT(holonomy[i + 1], 0.6 * holonomy[i]);
+  }
+  EXPECT_LT(holonomy[2], 2e-3);
+}
+
+TEST(MeshTransport, TieRuleAveragesWOverTheTetsContainingThePiece)
+{
+  // On the exact lattice a segment along a lattice line runs along edges (shared by 4 or 6 tets)
+  // and one at a face-diagonal offset runs inside faces. The transport must equal an independent
+  // computation: pieces found by brute force (every tet whose closure contains the piece's
+  // midpoint, by barycentric coordinates), W averaged over them, composed in order; and it must
+  // not change, bit for bit, when the cells are renumbered. A single-tet choice would differ
+  // (checked, so the test can fail), because the thesis W jumps between tets for this metric.
+  const FlatMetric f = shearMetric();
+  const int n = 4;
+  const mf::TetMesh mesh = latticeMesh(n);
+  const auto metric = sampleMetric(mesh, [&](const Vector3d& x) { return f.S(x); });
+  const mf::Connection conn(mesh, metric, mf::ConnectionScheme::Thesis);
+
+  std::vector<std::array<int, 4>> permuted = mesh.tets;
+  std::vector<int> order(permuted.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = static_cast<int>(i);
+  std::shuffle(order.begin(), order.end(), std::mt19937(3));
+  for (std::size_t i = 0; i < order.size(); ++i)
+    permuted[i] = mesh.tets[order[i]];
+  const mf::TetMesh shuffled = mf::TetMesh::create(mesh.points, permuted);
+  const mf::Connection shuffledConn(shuffled, metric, mf::ConnectionScheme::Thesis);
+
+  const std::vector<std::pair<Vector3d, Vector3d>> segments = {
+    {Vector3d(0.0, 0.5, 0.5), Vector3d(1.0, 0.5, 0.5)},     // along lattice edges, x
+    {Vector3d(0.25, 0.0, 0.75), Vector3d(0.25, 1.0, 0.75)}, // along lattice edges, y
+    {Vector3d(0.1, 0.25, 0.25), Vector3d(0.9, 0.25, 0.25)}, // starting inside an edge
+    {Vector3d(0.0, 0.0, 0.0), Vector3d(1.0, 1.0, 1.0)},     // the Kuhn main diagonals
+    {Vector3d(0.1, 0.3, 0.3), Vector3d(0.9, 0.3, 0.3)},     // inside the faces y_l = z_l
+  };
+  const mf::TransportSettings settings = withEpsilon(1e-8);
+  for (const auto& s : segments) {
+    const Vector3d q = s.first, p = s.second;
+    mf::MeshTransporter t(mesh, conn, settings);
+    const mf::SegmentTransport r = t.transport(q, p);
+    ASSERT_TRUE(r.valid);
+    bool degenerate = false;
+    Matrix3d reference = Matrix3d::Identity(), singleTet = Matrix3d::Identity();
+    for (const mf::WalkPiece& piece : t.lastPieces()) {
+      const Vector3d a = (1 - piece.tIn) * q + piece.tIn * p,
+                     b = (1 - piece.tOut) * q + piece.tOut * p;
+      const Vector3d mid = 0.5 * (a + b);
+      std::vector<int> around;
+      for (int tet = 0; tet < mesh.numberOfTets(); ++tet)
+        if (mesh.barycentric(tet, mid).minCoeff() > -1e-12)
+          around.push_back(tet);
+      ASSERT_FALSE(around.empty());
+      degenerate = degenerate || around.size() > 1;
+      // the brute-force set is the walk's set
+      std::vector<int> walkSet;
+      mf::tetsContainingPiece(mesh, piece, walkSet);
+      std::sort(walkSet.begin(), walkSet.end());
+      EXPECT_EQ(walkSet, around);
+      auto mean = [&](const Vector3d& x) {
+        Matrix3d sum = Matrix3d::Zero();
+        for (int tet : around)
+          sum += conn.W(tet, x);
+        return Matrix3d(sum / double(around.size()));
+      };
+      reference = mf::transportStraight(mean, a, b, settings) * reference;
+      auto single = [&](const Vector3d& x) { return conn.W(around.back(), x); };
+      singleTet = mf::transportStraight(single, a, b, settings) * singleTet;
+    }
+    EXPECT_TRUE(degenerate);
+    EXPECT_LT(rotationDistance(r.rotation, reference), 1e-13);
+    EXPECT_GT(rotationDistance(singleTet, reference), 1e-6);
+    // renumbered cells: identical bits
+    const mf::SegmentTransport rs = mf::transportSegment(shuffled, shuffledConn, q, p, settings);
+    ASSERT_TRUE(rs.valid);
+    EXPECT_TRUE(rs.rotation == r.rotation)
+      << "cell order changed the result by " << rotationDistance(rs.rotation, r.rotation);
+  }
+}
+
+TEST(MeshTransport, SegmentsLeavingANonConvexDomainAreInvalid)
+{
+  // An L-shaped domain: the lattice n = 4 without the cubes with i >= 2 and j >= 2.
+  const int n = 4;
+  const mf::TetMesh full = latticeMesh(n);
+  std::vector<std::array<int, 4>> tets;
+  for (int c = 0; c < full.numberOfTets(); ++c) {
+    const int cube = c / 6, i = cube % n, j = (cube / n) % n;
+    if (!(i >= 2 && j >= 2))
+      tets.push_back(full.tets[c]);
+  }
+  const mf::TetMesh mesh = mf::TetMesh::create(full.points, tets);
+  const mf::Connection conn(
+    mesh,
+    sampleMetric(mesh,
+                 [](const Vector3d& x) {
+                   return Matrix3d(Vector3d(1 + x.y(), 1 + x.z(), 1 + x.x()).asDiagonal());
+                 }),
+    mf::ConnectionScheme::Thesis);
+  mf::MeshTransporter t(mesh, conn);
+  // inside the L, around the corner the straight way: leaves through the notch
+  const mf::SegmentTransport across = t.transport(Vector3d(0.9, 0.3, 0.5), Vector3d(0.3, 0.9, 0.5));
+  EXPECT_FALSE(across.valid);
+  EXPECT_GE(across.endTet, 0); // p itself is inside
+  EXPECT_EQ(across.rotation, Matrix3d::Identity());
+  // staying inside (along the notch's edge, in the boundary face x = 0.5 of the L)
+  const mf::SegmentTransport along = t.transport(Vector3d(0.5, 0.9, 0.5), Vector3d(0.2, 0.9, 0.5));
+  EXPECT_TRUE(along.valid);
+  EXPECT_GT(rotationDistance(along.rotation, Matrix3d::Identity()), 1e-3);
+  const mf::SegmentTransport inside = t.transport(Vector3d(0.9, 0.3, 0.5), Vector3d(0.1, 0.3, 0.5));
+  EXPECT_TRUE(inside.valid);
+  // ending or starting in the notch
+  const mf::SegmentTransport intoNotch =
+    t.transport(Vector3d(0.9, 0.3, 0.5), Vector3d(0.9, 0.8, 0.5));
+  EXPECT_FALSE(intoNotch.valid);
+  EXPECT_EQ(intoNotch.endTet, -1);
+  EXPECT_FALSE(t.transport(Vector3d(0.9, 0.8, 0.5), Vector3d(0.9, 0.3, 0.5)).valid);
+  EXPECT_FALSE(t.transport(Vector3d(2.0, 0.3, 0.5), Vector3d(0.9, 0.3, 0.5)).valid);
+  // a zero-length segment: the identity where defined
+  EXPECT_TRUE(t.transport(Vector3d(0.2, 0.2, 0.2), Vector3d(0.2, 0.2, 0.2)).valid);
+  EXPECT_FALSE(t.transport(Vector3d(0.8, 0.8, 0.2), Vector3d(0.8, 0.8, 0.2)).valid);
+}
+
+TEST(MeshTransport, DepthCapAndBadInputAreReported)
+{
+  LayersOnLattice L(3, mf::ConnectionScheme::Thesis, 0.2);
+  mf::TransportSettings s = withEpsilon(1e-30); // unreachable: every step hits the cap
+  s.maxDepth = 3;
+  mf::MeshTransporter t(L.mesh, *L.conn, s);
+  EXPECT_TRUE(t.transport(Vector3d(0.1, 0.5, 0.4), Vector3d(0.9, 0.6, 0.6)).valid);
+  EXPECT_GT(t.statistics().depthCapHits, 0);
+  EXPECT_EQ(t.statistics().deepest, 3);
+  t.resetStatistics();
+  EXPECT_EQ(t.statistics().depthCapHits, 0);
+
+  EXPECT_THROW(mf::MeshTransporter(L.mesh, *L.conn, withEpsilon(0.0)), mf::InputError);
+  EXPECT_THROW(mf::MeshTransporter(L.mesh, *L.conn, withEpsilon(std::nan(""))), mf::InputError);
+  mf::TransportSettings deep;
+  deep.maxDepth = 100;
+  EXPECT_THROW(mf::MeshTransporter(L.mesh, *L.conn, deep), mf::InputError);
+  const mf::TetMesh other = latticeMesh(2);
+  EXPECT_THROW(mf::MeshTransporter(other, *L.conn), mf::InputError);
+  EXPECT_THROW(t.transport(Vector3d(std::nan(""), 0, 0), Vector3d(0.5, 0.5, 0.5)), mf::InputError);
 }
 } // namespace

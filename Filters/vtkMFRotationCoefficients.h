@@ -1,0 +1,140 @@
+/**
+ * @class   vtkMFRotationCoefficients
+ * @brief   rotation coefficients (parallel transport of frames) between neighbouring voxels
+ *
+ * Input: a vtkUnstructuredGrid of VTK_TETRA cells (either orientation) with the point array
+ * `MetricSqrt` (9 components, row-major A = g^(1/2), as written by vtkMFMetricField; another
+ * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)).
+ *
+ * Output: a vtkImageData whose POINTS ARE THE VOXEL CENTRES (point data; voxel (i, j, k) is point
+ * i + nx (j + ny k)). The voxel grid covers the mesh's bounding box, or Bounds when
+ * UseCustomBounds is on, with Depth d meaning 2^(d+1) voxels per axis (MATH.md section 5), or
+ * Dimensions voxels when all three are > 0. Origin = box minimum + half a voxel, spacing = box
+ * extent / voxels. Point arrays:
+ *  - `RotationXPlus`, `RotationYPlus`, `RotationZPlus` (double, 4 components, unit quaternion
+ *    w, x, y, z with w >= 0): R_qp from this voxel q to its +x / +y / +z neighbour p, so that
+ *    parallel frames satisfy R(p) = R_qp R(q). The reverse is the transpose (the conjugate
+ *    quaternion). Identity (1, 0, 0, 0) where the pair is not valid.
+ *  - `PairValid` (unsigned char, 3 components, for +x, +y, +z): 1 where the neighbour exists, both
+ *    centres are in the domain and the whole segment between them lies in the domain; 0 otherwise
+ *    (the last voxel of a row, a centre outside, or a segment leaving a non-convex domain: the
+ *    transport through the void is undefined and is not invented).
+ *  - `Mask` (unsigned char): 1 where the voxel centre lies in the closed domain (exact location).
+ *  - `MetricSqrt` (double, 9, row-major): A at the voxel centre as the chosen Scheme sees it (the
+ *    linear interpolant, or the tet's centroid value for CONSTANT_METRIC); zero outside the domain.
+ * Field data: `VoxelBounds` (6: the voxel box, VTK order), `Depth` (-1 when Dimensions were
+ * given), `Epsilon`, `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the
+ * grid that are not valid), and the diagnostics `SubdivisionCapHits`, `WEvaluations`,
+ * `TetsVisited` (summed over all transports).
+ *
+ * Each transport runs the exact segment walk through the mesh and integrates every piece with
+ * the trapezoid + Rodrigues rule and recursive midpoint subdivision to tolerance Epsilon
+ * (mfTransport.h; later pieces compose on the left). Multi-threaded with vtkSMPTools: if the
+ * current backend is "Sequential" (ParaView 5.11's default) the filter switches it to
+ * "STDThread". Progress is reported and the filter can be aborted (the output is then empty).
+ *
+ * Bad input (non-tet cells, degenerate tets, NaN coordinates, a missing, malformed, non-finite or
+ * non-SPD metric, Epsilon <= 0, an absurd Depth or voxel count) is reported with an error naming
+ * the problem, before anything large is allocated, and RequestData returns 0.
+ */
+#ifndef vtkMFRotationCoefficients_h
+#define vtkMFRotationCoefficients_h
+
+#include "MetricFieldsFiltersModule.h"
+#include "vtkImageAlgorithm.h"
+
+class METRICFIELDSFILTERS_EXPORT vtkMFRotationCoefficients : public vtkImageAlgorithm
+{
+public:
+  static vtkMFRotationCoefficients* New();
+  vtkTypeMacro(vtkMFRotationCoefficients, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Same order as mf::ConnectionScheme (and vtkMFConnection::SchemeType).
+  enum SchemeType
+  {
+    THESIS = 0,
+    RECOVERED = 1,
+    CONSTANT_METRIC = 2
+  };
+
+  ///@{
+  /// Grid depth d: 2^(d+1) voxels per axis (depth 0: the box split once). Used when Dimensions
+  /// is not set. Values outside [0, 10] are refused in RequestData (not silently clamped).
+  /// Default 4 (32^3 voxels).
+  vtkSetMacro(Depth, int);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// Explicit voxel counts per axis; used instead of Depth when all three are > 0. Default 0 0 0.
+  vtkSetVector3Macro(Dimensions, int);
+  vtkGetVector3Macro(Dimensions, int);
+  ///@}
+
+  ///@{
+  /// Use Bounds instead of the mesh's bounding box. Default off.
+  vtkSetMacro(UseCustomBounds, bool);
+  vtkGetMacro(UseCustomBounds, bool);
+  vtkBooleanMacro(UseCustomBounds, bool);
+  /// The voxel box (xmin, xmax, ymin, ymax, zmin, zmax) when UseCustomBounds is on.
+  vtkSetVector6Macro(Bounds, double);
+  vtkGetVector6Macro(Bounds, double);
+  ///@}
+
+  ///@{
+  /// Subdivision tolerance eps of the transport: a step a -> b is accepted when
+  /// ||R_ab - R_mb R_am||_F^2 < eps |b - a|^2; the error is about 0.1 sqrt(eps) per unit length.
+  /// Units 1/length^2. Default 1e-6.
+  vtkSetMacro(Epsilon, double);
+  vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /// Cap on the subdivision depth of one straight piece (2^cap sub-steps); hits are counted in
+  /// `SubdivisionCapHits` and reported as a warning. Default 16, accepted range [1, 40].
+  vtkSetMacro(MaximumSubdivisionDepth, int);
+  vtkGetMacro(MaximumSubdivisionDepth, int);
+  ///@}
+
+  ///@{
+  /// Discretisation of the connection W. Default THESIS.
+  vtkSetClampMacro(Scheme, int, THESIS, CONSTANT_METRIC);
+  vtkGetMacro(Scheme, int);
+  void SetSchemeToThesis() { this->SetScheme(THESIS); }
+  void SetSchemeToRecovered() { this->SetScheme(RECOVERED); }
+  void SetSchemeToConstantMetric() { this->SetScheme(CONSTANT_METRIC); }
+  ///@}
+
+  ///@{
+  /// Refuse grids with more voxels than this (the output needs about 170 bytes per voxel).
+  /// Default 256^3 = 16777216 (depth 7, about 2.9 GB).
+  vtkSetMacro(MaximumNumberOfVoxels, vtkIdType);
+  vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
+  ///@}
+
+protected:
+  vtkMFRotationCoefficients();
+  ~vtkMFRotationCoefficients() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Voxels per axis from Depth / Dimensions; false (with an error) if they are unusable.
+  bool ComputeGridDimensions(int dims[3]);
+
+  int Depth = 4;
+  int Dimensions[3] = {0, 0, 0};
+  bool UseCustomBounds = false;
+  double Bounds[6] = {0.0, 1.0, 0.0, 1.0, 0.0, 1.0};
+  double Epsilon = 1e-6;
+  int MaximumSubdivisionDepth = 16;
+  int Scheme = THESIS;
+  vtkIdType MaximumNumberOfVoxels = 16777216;
+
+private:
+  vtkMFRotationCoefficients(const vtkMFRotationCoefficients&) = delete;
+  void operator=(const vtkMFRotationCoefficients&) = delete;
+};
+
+#endif

@@ -1,0 +1,162 @@
+// metricfields transport: rotation coefficients R_qp along given segments (mf::MeshTransporter).
+#include "mfcli.h"
+
+#include "vtkMFTetMeshConversion.h"
+
+#include "mfConnection.h"
+#include "mfError.h"
+#include "mfTetMesh.h"
+#include "mfTransport.h"
+
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+struct Segment
+{
+  Eigen::Vector3d q, p;
+};
+
+/// SEGS.txt: one segment per line, "x0 y0 z0 x1 y1 z1"; blank lines and lines starting with '#'
+/// are skipped. Anything else is an error naming the line.
+std::vector<Segment> readSegments(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in) {
+    throw mfcli::Failure("cannot open '" + path + "'");
+  }
+  std::vector<Segment> segments;
+  std::string line;
+  int lineNumber = 0;
+  while (std::getline(in, line)) {
+    ++lineNumber;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') {
+      continue;
+    }
+    std::istringstream fields(line);
+    double v[6];
+    int count = 0;
+    while (count < 6 && fields >> v[count]) {
+      ++count;
+    }
+    std::string rest;
+    if (count != 6 || (fields >> rest)) {
+      std::ostringstream msg;
+      msg << path << ":" << lineNumber << ": expected 6 numbers \"x0 y0 z0 x1 y1 z1\", got '"
+          << line << "'";
+      throw mfcli::Failure(msg.str());
+    }
+    Segment s{Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5])};
+    if (!s.q.allFinite() || !s.p.allFinite()) {
+      std::ostringstream msg;
+      msg << path << ":" << lineNumber << ": non-finite coordinate";
+      throw mfcli::Failure(msg.str());
+    }
+    segments.push_back(s);
+  }
+  return segments;
+}
+
+int runTransport(const mfcli::Arguments& args)
+{
+  const std::string output = args.required("-o");
+  const std::string segmentsPath = args.required("--segments");
+  args.expectPositional(1, "an input mesh with the point array MetricSqrt");
+  mf::ConnectionScheme scheme;
+  try {
+    scheme = mf::connectionSchemeFromName(args.string("--scheme", "thesis"));
+  } catch (const mf::InputError& e) {
+    throw mfcli::UsageError(e.what());
+  }
+  mf::TransportSettings settings;
+  settings.epsilon = args.real("--eps", mf::kDefaultTransportEpsilon);
+  if (!(settings.epsilon > 0.0) || !std::isfinite(settings.epsilon)) {
+    throw mfcli::UsageError("--eps must be finite and > 0");
+  }
+
+  vtkSmartPointer<vtkUnstructuredGrid> grid = mfcli::readMesh(args.positional[0]);
+  const std::vector<Segment> segments = readSegments(segmentsPath);
+  std::vector<mf::SegmentTransport> results;
+  results.reserve(segments.size());
+  try {
+    vtkDataArray* metric = grid->GetPointData()->GetArray("MetricSqrt");
+    if (!metric) {
+      throw mf::InputError("'" + args.positional[0] +
+                           "' has no point array 'MetricSqrt' (run `metricfields metric` first)");
+    }
+    const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+    const mf::Connection connection(
+      mesh, mfvtk::toMatrices(metric, grid->GetNumberOfPoints(), "MetricSqrt"), scheme);
+    mf::MeshTransporter transporter(mesh, connection, settings);
+    int hint = -1;
+    for (const Segment& s : segments) {
+      results.push_back(transporter.transport(s.q, s.p, hint));
+      // consecutive segments often continue one another: p of one is q of the next
+      hint = results.back().endTet;
+    }
+    if (transporter.statistics().depthCapHits > 0) {
+      std::fprintf(stderr,
+                   "warning: %lld sub-steps reached the subdivision cap without meeting eps\n",
+                   transporter.statistics().depthCapHits);
+    }
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure(e.what());
+  }
+
+  std::FILE* out = std::fopen(output.c_str(), "w");
+  if (!out) {
+    throw mfcli::Failure("cannot write '" + output + "'");
+  }
+  std::size_t outside = 0;
+  for (const mf::SegmentTransport& r : results) {
+    for (int k = 0; k < 9; ++k) {
+      const double value = r.rotation(k / 3, k % 3);
+      if (r.valid) {
+        std::fprintf(out, k ? " %.17g" : "%.17g", value);
+      } else {
+        std::fputs(k ? " nan" : "nan", out);
+      }
+    }
+    std::fputc('\n', out);
+    outside += r.valid ? 0 : 1;
+  }
+  if (std::fclose(out) != 0) {
+    throw mfcli::Failure("cannot write '" + output + "'");
+  }
+  std::ostringstream summary;
+  summary << "transport: " << results.size() << " segments, " << outside
+          << " leaving the domain (written as nan); scheme " << mf::connectionSchemeName(scheme)
+          << ", eps " << settings.epsilon << " -> " << output;
+  mfcli::info(summary.str());
+  return mfcli::ExitOk;
+}
+
+mfcli::Registrar registrar(
+  {"transport",
+   "parallel-transport rotations R_qp along segments (R(p) = R_qp R(q))",
+   "  metricfields transport MESH.vtu --segments SEGS.txt [--eps E]\n"
+   "                         [--scheme thesis|recovered|constant] -o ROTS.txt\n"
+   "  SEGS.txt: one segment per line, \"x0 y0 z0 x1 y1 z1\" ('#' starts a comment line).\n"
+   "  ROTS.txt: one line per segment, the 9 entries of R_qp row-major (%.17g); 9 times nan\n"
+   "  where the segment is not entirely inside the domain (the transport is undefined there).",
+   {
+     {"--segments", 1, "SEGS", "segments file (see above)"},
+     {"--eps", 1, "E", "subdivision tolerance (default 1e-6; error ~ 0.1 sqrt(E) per unit length)"},
+     {"--scheme",
+      1,
+      "NAME",
+      "connection: thesis (default), recovered (vertex-recovered W) or constant (per-tet metric)"},
+     {"-o", 1, "OUT", "output text file"},
+   },
+   runTransport});
+} // namespace
