@@ -11,6 +11,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -72,6 +73,13 @@ TEST(Tetrahedralize, SurfaceOfSphere)
   const double v = totalVolume(mesh);
   EXPECT_GT(v, 0.95 * 4.0 / 3.0 * M_PI);
   EXPECT_LT(v, 4.0 / 3.0 * M_PI);
+  // TetGen's "p" keeps the input boundary, so the tets fill the polyhedron itself: its volume by
+  // the divergence theorem. Measured agreement is 5e-10 relative, not round-off (presumably
+  // TetGen's coplanarity tolerance, 1e-8, at the boundary Steiner points); 1e-8 bounds it.
+  vtkNew<vtkMassProperties> surfaceVolume;
+  surfaceVolume->SetInputConnection(sphere->GetOutputPort());
+  surfaceVolume->Update();
+  EXPECT_NEAR(v, surfaceVolume->GetVolume(), 1e-8 * v);
 }
 
 TEST(Tetrahedralize, RejectsBadParameters)
