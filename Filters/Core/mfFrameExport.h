@@ -1,0 +1,58 @@
+#ifndef mfFrameExport_h
+#define mfFrameExport_h
+// Resampling a voxel frame field onto the tets of a mesh, for the hex-meshing tools that read a
+// Medit .mesh plus a .fra frame file (CubeCover and tools built on it), and the face matchings
+// of a .perm file (mfFrameFiles.h).
+#include "mfFrameFiles.h"
+#include "mfSphericalHarmonics.h"
+#include "mfTetMesh.h"
+#include "mfTransport.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <vector>
+
+namespace mf {
+class Connection;
+
+/// A frame field on a voxel lattice (node (i, j, k) at origin + (i, j, k) * spacing), as SH
+/// 9-vectors with a validity mask.
+struct SHGrid
+{
+  std::array<int, 3> dims{{0, 0, 0}};
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
+  std::vector<SH9> sh;
+  std::vector<unsigned char> mask;
+};
+
+/// The frame rotation at x: the trilinear interpolation of the valid lattice nodes' SH vectors
+/// around x (renormalised weights; the nearest valid node if none of the 8 is valid), projected
+/// onto the octahedral variety. Interpolating in SH space is what makes this well defined: SH
+/// vectors are invariant under the octahedral relabelling of a frame, rotations are not.
+/// Throws mf::InputError if no node of the grid is valid.
+Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d& x);
+
+struct TetFrameField
+{
+  std::vector<Eigen::Quaterniond> rotations; ///< R per tet (at its centroid)
+  std::vector<Eigen::Matrix3d> frames;       ///< F = A^{-1} R per tet (columns: frame vectors)
+  /// Interior faces (a < b) whose matching is not the identity: frame vector i of a corresponds
+  /// to frame vector |targetAxis[i]| - 1 of b, with that sign.
+  std::vector<FaceMatching> matchings;
+  int invalidTransports = 0; ///< faces whose centroid-to-centroid segment left the domain
+};
+
+/// Samples the field at every tet centroid (A there: the mean of the tet's vertex A) and, if
+/// `connection` is given, matches the frames of face-adjacent tets after transporting along the
+/// segment between their centroids (R_b ~ R_ab R_a G, G nearest in the octahedral group).
+TetFrameField resampleOntoTets(const TetMesh& mesh,
+                               const std::vector<Eigen::Matrix3d>& vertexA,
+                               const SHGrid& grid,
+                               const Connection* connection,
+                               const TransportSettings& settings = TransportSettings());
+} // namespace mf
+
+#endif

@@ -1,0 +1,124 @@
+// metricfields export: the frame field resampled onto the tets of a mesh, for the hex-meshing
+// tools that read a Medit .mesh plus a .fra frame file (and optionally a .perm matching file).
+#include "mfcli.h"
+
+#include "vtkMFTetMeshConversion.h"
+
+#include "mfConnection.h"
+#include "mfError.h"
+#include "mfFrameExport.h"
+#include "mfFrameFiles.h"
+#include "mfMedit.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace {
+mf::SHGrid shGridFromImage(vtkImageData* image)
+{
+  vtkDataArray* sh = image->GetPointData()->GetArray("SH");
+  if (!sh || sh->GetNumberOfComponents() != 9) {
+    throw mfcli::Failure("the frames image has no 9-component point array 'SH' (is it the output "
+                         "of metricfields frames?)");
+  }
+  vtkDataArray* mask = image->GetPointData()->GetArray("Mask");
+  mf::SHGrid grid;
+  int dims[3];
+  image->GetDimensions(dims);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a) {
+    grid.dims[a] = dims[a];
+    grid.origin[a] = origin[a];
+    grid.spacing[a] = spacing[a];
+  }
+  const vtkIdType n = image->GetNumberOfPoints();
+  grid.sh.resize(static_cast<std::size_t>(n));
+  grid.mask.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i) {
+    bool finite = true;
+    for (int c = 0; c < 9; ++c) {
+      grid.sh[i][c] = sh->GetComponent(i, c);
+      finite = finite && std::isfinite(grid.sh[i][c]);
+    }
+    grid.mask[i] = finite && (!mask || mask->GetComponent(i, 0) != 0.0);
+  }
+  return grid;
+}
+
+std::string stem(const std::string& path)
+{
+  const std::string ext = mfcli::extension(path);
+  return ext.empty() ? path : path.substr(0, path.size() - ext.size());
+}
+
+int runExport(const mfcli::Arguments& args)
+{
+  args.expectPositional(2, "a frames image and a tet mesh");
+  const std::string output = args.required("-o");
+  if (mfcli::extension(output) != ".fra") {
+    throw mfcli::UsageError("the output must be a .fra file");
+  }
+  auto image = vtkImageData::SafeDownCast(mfcli::readXML(args.positional[0]));
+  if (!image) {
+    throw mfcli::Failure("'" + args.positional[0] + "' is not an image (.vti)");
+  }
+  auto grid = mfcli::readMesh(args.positional[1]);
+  try {
+    const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+    std::vector<Eigen::Matrix3d> vertexA(static_cast<std::size_t>(mesh.numberOfPoints()),
+                                         Eigen::Matrix3d::Identity());
+    vtkDataArray* metric = grid->GetPointData()->GetArray("MetricSqrt");
+    if (metric) {
+      vertexA = mfvtk::toMatrices(metric, mesh.numberOfPoints(), "MetricSqrt of the mesh");
+    } else {
+      std::cerr << "warning: the mesh has no MetricSqrt array; frames use A = I\n";
+    }
+    const bool perm = args.has("--perm");
+    std::unique_ptr<mf::Connection> connection;
+    if (perm) {
+      connection = std::make_unique<mf::Connection>(mesh, vertexA, mf::ConnectionScheme::Thesis);
+    }
+    const mf::TetFrameField field =
+      mf::resampleOntoTets(mesh, vertexA, shGridFromImage(image), connection.get());
+    mf::writeFra(output, field.frames);
+    mf::MeditMesh medit;
+    medit.vertices = mesh.points;
+    medit.tetrahedra = mesh.tets;
+    mf::writeMedit(stem(output) + ".mesh", medit);
+    std::ostringstream summary;
+    summary << "export: " << mesh.numberOfTets() << " tet frames -> " << output << " (+ "
+            << stem(output) << ".mesh";
+    if (perm) {
+      mf::writePerm(stem(output) + ".perm", mesh.numberOfTets(), field.matchings);
+      summary << ", " << stem(output) << ".perm with " << field.matchings.size()
+              << " non-identity face matchings";
+      if (field.invalidTransports > 0)
+        summary << "; " << field.invalidTransports << " faces left unmatched";
+    }
+    summary << ")";
+    mfcli::info(summary.str());
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure(e.what());
+  }
+  return mfcli::ExitOk;
+}
+
+mfcli::Registrar registrar(
+  {"export",
+   "frame field on the tets of a mesh: .fra (+ .mesh, optional .perm) for CubeCover-style tools",
+   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] -o OUT.fra",
+   {
+     {"--perm", 0, "", "also write OUT.perm: face matchings that are not the identity"},
+     {"-o", 1, "OUT.fra", "output frame file; OUT.mesh (the tets, positively oriented) beside it"},
+   },
+   runExport});
+} // namespace
