@@ -30,3 +30,10 @@ if(CGAL_FOUND)
 else()
   message(STATUS "benchWalk: CGAL not found, its comparison is skipped")
 endif()
+
+add_executable(benchPipeline benchPipeline.cxx)
+target_link_libraries(benchPipeline PRIVATE MetricFields::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_definitions(benchPipeline PRIVATE
+  METRICFIELDS_DATA_DIR="${METRICFIELDS_DATA_DIR}")
+target_compile_options(benchPipeline PRIVATE ${METRICFIELDS_WARNING_FLAGS})

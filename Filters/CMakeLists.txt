@@ -7,6 +7,8 @@ set(classes
   vtkMFFrameGlyphs
   vtkMFFrameStreamlines
   vtkMFRotationCoefficients
+  vtkMFFrameField
+  vtkMFSingularities
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).

@@ -57,3 +57,31 @@ mf_cli_test(transport.missing-segments CODE 1 STDERR "cannot open 'nonexistent.t
   DEPENDS coefficients.metric ARGS transport coeff-cube-l2d.vtu --segments nonexistent.txt -o r.txt)
 mf_cli_test(transport.bad-eps CODE 2 STDERR "--eps must be finite and > 0"
   DEPENDS coefficients.metric ARGS transport coeff-cube-l2d.vtu --segments x.txt --eps 0 -o r.txt)
+
+# frames / singularities / run (values are checked in Testing/Cxx/Filters/TestFrameField)
+mf_cli_test(frames.help CODE 0 STDOUT "--steps" ARGS frames --help)
+mf_cli_test(singularities.help CODE 0 STDOUT "SING.vtp" ARGS singularities --help)
+mf_cli_test(run.help CODE 0 STDOUT "--preset" ARGS run --help)
+mf_cli_test(run.box CODE 0
+  STDOUT "run: 512 voxels \\(512 inside\\), [0-9]+ iterations, final energy [-0-9.e+]+, [0-9]+ singular curves .*, total length [0-9.]+, wall [0-9.]+ s"
+  ARGS run --box 0 0 0 1 1 1 --preset layers2d --k 10 --depth 2 -o run-l2d)
+mf_cli_test(frames.coefficients CODE 0 STDOUT "frames: 8 x 8 x 8 voxels \\(512 inside\\)"
+  DEPENDS run.box ARGS frames run-l2d/coefficients.vti --mesh run-l2d/mesh.vtu -o frames-l2d.vti)
+mf_cli_test(frames.mesh CODE 0 STDOUT "frames: 4 x 4 x 4 voxels"
+  DEPENDS run.box ARGS frames run-l2d/mesh.vtu --depth 1 --steps 10 -o frames-d1.vti)
+mf_cli_test(singularities.frames CODE 0 STDOUT "singularities: [0-9]+ singular curves"
+  DEPENDS frames.coefficients ARGS singularities frames-l2d.vti -o sing-l2d.vtp)
+mf_cli_test(frames.depth-for-image CODE 2 STDERR "--depth applies to a mesh input"
+  DEPENDS run.box ARGS frames run-l2d/coefficients.vti --depth 3 -o x.vti)
+mf_cli_test(frames.too-deep CODE 1 STDERR "refused before allocating"
+  DEPENDS run.box ARGS frames run-l2d/mesh.vtu --depth 9 -o x.vti)
+mf_cli_test(frames.no-metric CODE 1 STDERR "rotation coefficients failed"
+  DEPENDS coefficients.mesh ARGS frames coeff-cube.vtu --depth 1 -o x.vti)
+mf_cli_test(frames.bad-steps CODE 2 STDERR "--steps must be between 1 and 1000000"
+  DEPENDS run.box ARGS frames run-l2d/coefficients.vti --steps 0 -o x.vti)
+mf_cli_test(singularities.not-frames CODE 1 STDERR "no point array 'Rotation'"
+  DEPENDS run.box ARGS singularities run-l2d/coefficients.vti -o x.vtp)
+mf_cli_test(run.no-depth CODE 2 STDERR "--depth D is required"
+  ARGS run --box 0 0 0 1 1 1 --preset constant -o x)
+mf_cli_test(run.bad-preset CODE 2 STDERR "preset"
+  ARGS run --box 0 0 0 1 1 1 --preset wavy --depth 1 -o x)

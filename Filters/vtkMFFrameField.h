@@ -1,0 +1,170 @@
+/**
+ * @class   vtkMFFrameField
+ * @brief   octahedral frame field in a metric on a voxel grid (MBO, Palmer, Bommes, Solomon 2020)
+ *
+ * Input port 0, either
+ *  - the coefficients image of vtkMFRotationCoefficients (point data at the voxel centres:
+ *    `RotationXPlus`, `RotationYPlus`, `RotationZPlus` (4 components w, x, y, z), `Mask`,
+ *    `MetricSqrt` (9, row-major A = g^(1/2)) and optionally `PairValid` (3)), or
+ *  - a tetrahedral mesh (vtkUnstructuredGrid) with the point array `MetricSqrt`: the filter then
+ *    runs vtkMFRotationCoefficients internally at Depth (its default settings otherwise).
+ * Input port 1 (optional): the tetrahedral mesh of the domain, whose boundary faces give the
+ * boundary normals when port 0 is an image. Without a mesh (image input and nothing on port 1)
+ * the normals are the axis directions in which a boundary voxel's neighbour is missing: exact for
+ * a box, a staircase for curved domains.
+ *
+ * Optimisation (mfFrameOptimizer.h): frames are degree-4 spherical-harmonic 9-vectors; each
+ * iteration is one backward-Euler heat step of the connection Laplacian (neighbours transported
+ * by D(R_qp); Jacobi-preconditioned CG, warm-started) followed by the projection onto the
+ * octahedral variety (warm-started Newton) and, on boundary voxels, onto the frames with one axis
+ * along A^-1 n (one frame vector g-orthogonal to the boundary). Coarse to fine over grid levels.
+ *
+ * Output: vtkImageData on the same voxel grid, point data
+ *  - `Frame` (9, row-major F = A^-1 R: its columns are the g-orthonormal frame vectors; zero where
+ *    masked), `Rotation` (9, row-major R; identity where masked), `SH` (9, D(R) x_ref),
+ *    `Energy` (local energy: half the energy of the voxel's edges, so that it sums to the total),
+ *    `Mask`, `Constraint` (unsigned char: 0 masked, 1 interior, 2 aligned with one boundary
+ *    normal, 3 fixed by two boundary normals at edges and corners),
+ *  - and the input's coefficient arrays passed through (`RotationXPlus` ..., `PairValid`,
+ *    `MetricSqrt`), so that vtkMFSingularities can run on the output alone.
+ * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
+ * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
+ * `Aborted`, plus the input image's field data.
+ *
+ * Multi-threaded with vtkSMPTools (switches the "Sequential" backend to "STDThread"), reports
+ * progress, abortable (the output is then the field reached so far, `Aborted` = 1).
+ *
+ * Bad input (missing or malformed coefficient arrays, NaN in the coefficients or the metric, an
+ * all-masked domain, invalid parameters, a grid whose memory estimate exceeds MaximumMemory) is
+ * reported with an error naming the problem before anything large is allocated, and RequestData
+ * returns 0.
+ */
+#ifndef vtkMFFrameField_h
+#define vtkMFFrameField_h
+
+#include "MetricFieldsFiltersModule.h"
+#include "vtkImageAlgorithm.h"
+
+class vtkAlgorithmOutput;
+class vtkDataObject;
+
+class METRICFIELDSFILTERS_EXPORT vtkMFFrameField : public vtkImageAlgorithm
+{
+public:
+  static vtkMFFrameField* New();
+  vtkTypeMacro(vtkMFFrameField, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum InitialFieldType
+  {
+    INITIAL_IDENTITY = 0, ///< R = I projected onto the boundary constraints (deterministic)
+    INITIAL_RANDOM = 1    ///< uniformly random rotations from Seed
+  };
+
+  ///@{
+  /// The optional mesh for the boundary normals (input port 1).
+  void SetBoundaryMeshData(vtkDataObject* mesh);
+  void SetBoundaryMeshConnection(vtkAlgorithmOutput* output);
+  ///@}
+
+  ///@{
+  /// Grid depth d (2^(d+1) voxels per axis) when port 0 is a mesh. Default 4. Values outside
+  /// [0, 10] are refused.
+  vtkSetMacro(Depth, int);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// Diffusion steps (MBO iterations) per grid level, at most. Default 300.
+  vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /// Step schedule of the coarsest level tau_s = TauMultiplier / (lambda_1 s^TauExponent)
+  /// (Palmer et al.'s modified MBO: 50 and 3); finer levels RefineTau / s^TauExponent in grid
+  /// units (default 4).
+  vtkSetClampMacro(TauMultiplier, double, 1e-12, 1e12);
+  vtkGetMacro(TauMultiplier, double);
+  vtkSetClampMacro(TauExponent, double, 0.0, 100.0);
+  vtkGetMacro(TauExponent, double);
+  vtkSetClampMacro(RefineTau, double, 1e-12, 1e12);
+  vtkGetMacro(RefineTau, double);
+  ///@}
+
+  ///@{
+  /// Early stop of a level when the relative energy change or the relative field change of an
+  /// iteration is below this. Default 1e-4 (see mfFrameOptimizer.h for the measurement).
+  vtkSetClampMacro(RelativeTolerance, double, 0.0, 1.0);
+  vtkGetMacro(RelativeTolerance, double);
+  ///@}
+
+  ///@{
+  /// CG of each heat step: iteration cap (default 20) and residual reduction (default 1e-2).
+  vtkSetClampMacro(CGMaximumIterations, int, 1, 100000);
+  vtkGetMacro(CGMaximumIterations, int);
+  vtkSetClampMacro(CGTolerance, double, 0.0, 1.0);
+  vtkGetMacro(CGTolerance, double);
+  ///@}
+
+  ///@{
+  /// Coarse to fine (default on): coarsen by 2 while every dimension is even and at least
+  /// 2 * CoarsestSize (default 8) and the coarse loop holonomy is at most MaximumCoarseHolonomy
+  /// radians (default pi: no limit).
+  vtkSetMacro(CoarseToFine, bool);
+  vtkGetMacro(CoarseToFine, bool);
+  vtkBooleanMacro(CoarseToFine, bool);
+  vtkSetClampMacro(CoarsestSize, int, 1, 1 << 20);
+  vtkGetMacro(CoarsestSize, int);
+  vtkSetClampMacro(MaximumCoarseHolonomy, double, 0.0, 3.14159265358979323846);
+  vtkGetMacro(MaximumCoarseHolonomy, double);
+  ///@}
+
+  ///@{
+  /// Starting field of the coarsest level. Default INITIAL_IDENTITY.
+  vtkSetClampMacro(InitialField, int, INITIAL_IDENTITY, INITIAL_RANDOM);
+  vtkGetMacro(InitialField, int);
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /// Refuse grids whose estimated memory (coefficients, optimiser, output) exceeds this many
+  /// MiB. 0 (default): three quarters of the machine's physical memory.
+  vtkSetClampMacro(MaximumMemory, double, 0.0, 1e12);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  /// Estimated peak memory in MiB for a grid of `voxels` voxels, with (`withCoefficients`) or
+  /// without computing the coefficients here.
+  static double EstimateMemory(double voxels, bool withCoefficients);
+
+protected:
+  vtkMFFrameField();
+  ~vtkMFFrameField() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Depth = 4;
+  int MaximumIterations = 300;
+  double TauMultiplier = 50.0;
+  double TauExponent = 3.0;
+  double RefineTau = 4.0;
+  double RelativeTolerance = 1e-4;
+  int CGMaximumIterations = 20;
+  double CGTolerance = 1e-2;
+  bool CoarseToFine = true;
+  int CoarsestSize = 8;
+  double MaximumCoarseHolonomy = 3.14159265358979323846;
+  int InitialField = INITIAL_IDENTITY;
+  int Seed = 1;
+  double MaximumMemory = 0.0;
+
+private:
+  vtkMFFrameField(const vtkMFFrameField&) = delete;
+  void operator=(const vtkMFFrameField&) = delete;
+};
+
+#endif

@@ -1,0 +1,451 @@
+// Filter tests of vtkMFFrameField and vtkMFSingularities on the real pipeline (Medit mesh ->
+// vtkMFMetricField -> vtkMFRotationCoefficients -> frames -> singularities): constant metric on
+// the cube (exact answer), the thesis's 2D analogue (straight singular lines along y), the unit
+// ball (a stable singular network), the mesh-input mode, bad input, and the CLI.
+#include "vtkMFFrameField.h"
+#include "vtkMFMeditReader.h"
+#include "vtkMFMetricField.h"
+#include "vtkMFRotationCoefficients.h"
+#include "vtkMFSingularities.h"
+
+#include "mfFilterTesting.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+
+namespace {
+const std::string kData = METRICFIELDS_DATA_DIR;
+
+vtkSmartPointer<vtkUnstructuredGrid> meshWithMetric(const std::string& file, int preset, double k)
+{
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((kData + "/" + file).c_str());
+  vtkNew<vtkMFMetricField> metric;
+  metric->SetInputConnection(reader->GetOutputPort());
+  metric->SetSourceToPreset();
+  metric->SetPreset(preset);
+  metric->SetK(k);
+  metric->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> out = metric->GetOutput();
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> coefficients(vtkUnstructuredGrid* mesh, int depth, int scheme)
+{
+  vtkNew<vtkMFRotationCoefficients> coef;
+  coef->SetInputData(mesh);
+  coef->SetDepth(depth);
+  coef->SetScheme(scheme);
+  coef->Update();
+  vtkSmartPointer<vtkImageData> out = coef->GetOutput();
+  return out;
+}
+
+struct Pipeline
+{
+  vtkSmartPointer<vtkImageData> frames;
+  vtkSmartPointer<vtkPolyData> curves;
+};
+
+Pipeline run(vtkImageData* coef, vtkUnstructuredGrid* boundary)
+{
+  vtkNew<vtkMFFrameField> frames;
+  frames->SetInputData(coef);
+  if (boundary)
+    frames->SetBoundaryMeshData(boundary);
+  const mftest::UpdateResult r = mftest::update(frames);
+  EXPECT_TRUE(r.succeeded) << r.all();
+  vtkNew<vtkMFSingularities> sing;
+  sing->SetInputData(frames->GetOutput());
+  const mftest::UpdateResult s = mftest::update(sing);
+  EXPECT_TRUE(s.succeeded) << s.all();
+  Pipeline p;
+  p.frames = frames->GetOutput();
+  p.curves = sing->GetOutput();
+  return p;
+}
+
+double field(vtkDataObject* d, const char* name)
+{
+  vtkDataArray* a = d->GetFieldData()->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+
+Eigen::Matrix3d rowMajor(vtkDataArray* a, vtkIdType i)
+{
+  double t[9];
+  a->GetTuple(i, t);
+  Eigen::Matrix3d m;
+  m << t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8];
+  return m;
+}
+
+// Distance of a rotation to the octahedral group: 1 - max |R_ij| per column (0 iff a signed
+// permutation).
+double offAxis(const Eigen::Matrix3d& R)
+{
+  double worst = 0;
+  for (int c = 0; c < 3; ++c)
+    worst = std::max(worst, 1 - R.col(c).cwiseAbs().maxCoeff());
+  return worst;
+}
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+TEST(FrameField, ConstantMetricOnTheCubeIsConstantAndAxisAligned)
+{
+  auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_CONSTANT, 1);
+  auto coef = coefficients(mesh, 3, vtkMFRotationCoefficients::THESIS);
+  const Pipeline p = run(coef, mesh);
+  vtkPointData* pd = p.frames->GetPointData();
+  for (const char* name :
+       {"Frame", "Rotation", "SH", "Energy", "Mask", "Constraint", "RotationXPlus", "MetricSqrt"})
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
+  vtkDataArray* F = pd->GetArray("Frame");
+  vtkDataArray* R = pd->GetArray("Rotation");
+  EXPECT_EQ(p.frames->GetNumberOfPoints(), 16 * 16 * 16);
+  for (vtkIdType v = 0; v < p.frames->GetNumberOfPoints(); ++v) {
+    // A = I: F = R, a signed permutation.
+    EXPECT_LT((rowMajor(F, v) - rowMajor(R, v)).norm(), 1e-12);
+    ASSERT_LT(offAxis(rowMajor(R, v)), 1e-9) << "voxel " << v;
+  }
+  EXPECT_LT(field(p.frames, "FinalEnergy"), 1e-20);
+  EXPECT_GT(field(p.frames, "Iterations"), 0);
+  EXPECT_EQ(field(p.curves, "NumberOfCurves"), 0);
+  EXPECT_EQ(p.curves->GetNumberOfCells(), 0);
+  EXPECT_EQ(field(p.curves, "TotalLength"), 0);
+  // 14^2 * 6 face voxels aligned, 12 * 14 + 8 edge/corner voxels fixed (box normals).
+  vtkDataArray* c = pd->GetArray("Constraint");
+  std::map<int, int> kinds;
+  for (vtkIdType v = 0; v < c->GetNumberOfTuples(); ++v)
+    ++kinds[static_cast<int>(c->GetTuple1(v))];
+  EXPECT_EQ(kinds[1], 14 * 14 * 14);
+  EXPECT_EQ(kinds[2], 6 * 14 * 14);
+  EXPECT_EQ(kinds[3], 12 * 14 + 8);
+}
+
+TEST(FrameField, MeshInputRunsTheCoefficientsInternally)
+{
+  auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
+  auto coef = coefficients(mesh, 2, vtkMFRotationCoefficients::THESIS);
+  const Pipeline a = run(coef, mesh);
+  vtkNew<vtkMFFrameField> direct;
+  direct->SetInputData(mesh);
+  direct->SetDepth(2);
+  const mftest::UpdateResult r = mftest::update(direct);
+  ASSERT_TRUE(r.succeeded) << r.all();
+  vtkImageData* b = direct->GetOutput();
+  ASSERT_EQ(b->GetNumberOfPoints(), a.frames->GetNumberOfPoints());
+  vtkDataArray* ra = a.frames->GetPointData()->GetArray("Rotation");
+  vtkDataArray* rb = b->GetPointData()->GetArray("Rotation");
+  for (vtkIdType v = 0; v < b->GetNumberOfPoints(); ++v)
+    ASSERT_EQ((rowMajor(ra, v) - rowMajor(rb, v)).norm(), 0.0) << v;
+  EXPECT_EQ(field(b, "FinalEnergy"), field(a.frames, "FinalEnergy"));
+  double oa[3], ob[3];
+  a.frames->GetOrigin(oa);
+  b->GetOrigin(ob);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(oa[k], ob[k]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The thesis's 2D analogue through the tet mesh (cubeM, 21,877 tets) with the vertex-recovered
+// connection. (The thesis scheme's per-tet constant curl makes W jump between the tets that a
+// voxel segment crosses; at depth 4 its x-transports below z = 1/3, exactly 0, scatter over
+// [-0.71, 0.13] rad and the field breaks into ~160 short singular pieces. The recovered W is
+// continuous and gives the clean lines.)
+struct LineSet
+{
+  int valence3 = 0, valence5 = 0;     // distinct lines, by type
+  bool allAlongY = true;              // every valence-3/5 edge is parallel to y
+  bool allSpan = true;                // every line covers y in [0, 1]
+  std::set<std::pair<long, long>> xz; // line positions (x, z) in voxel units, doubled
+};
+
+// Groups the valence-3/5 curves into lines along y: a line may jog by one voxel in x or z
+// (the tet mesh is not y-invariant); jogs are the short "misaligned" pieces between them.
+LineSet linesAlongY(vtkPolyData* curves, double h)
+{
+  LineSet s;
+  vtkDataArray* type = curves->GetCellData()->GetArray("Type");
+  struct Piece
+  {
+    double x, z, y0, y1;
+    int type;
+  };
+  std::vector<Piece> pieces;
+  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c) {
+    const int t = static_cast<int>(type->GetTuple1(c));
+    vtkIdList* ids = curves->GetCell(c)->GetPointIds();
+    double p0[3], p1[3];
+    curves->GetPoint(ids->GetId(0), p0);
+    curves->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), p1);
+    if (t != 1 && t != 2) {
+      EXPECT_LT(std::abs(p1[1] - p0[1]) + std::abs(p1[0] - p0[0]) + std::abs(p1[2] - p0[2]),
+                1.5 * h)
+        << "a non-valence piece longer than one voxel step";
+      continue;
+    }
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+      double q[3];
+      curves->GetPoint(ids->GetId(k), q);
+      if (std::abs(q[0] - p0[0]) > 1e-12 || std::abs(q[2] - p0[2]) > 1e-12)
+        s.allAlongY = false;
+    }
+    pieces.push_back({p0[0], p0[2], std::min(p0[1], p1[1]), std::max(p0[1], p1[1]), t});
+  }
+  // Union-find over pieces of one type that touch (y ranges meet) within one voxel in x and z.
+  std::vector<int> parent(pieces.size());
+  for (std::size_t i = 0; i < parent.size(); ++i)
+    parent[i] = static_cast<int>(i);
+  auto find = [&](int i) {
+    while (parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (std::size_t j = i + 1; j < pieces.size(); ++j) {
+      const Piece &a = pieces[i], &b = pieces[j];
+      if (a.type == b.type && std::abs(a.x - b.x) < 1.5 * h && std::abs(a.z - b.z) < 1.5 * h &&
+          a.y0 <= b.y1 + 1e-9 && b.y0 <= a.y1 + 1e-9)
+        parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
+    }
+  std::map<int, std::pair<double, double>> span;
+  std::map<int, int> typeOf;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const int r = find(static_cast<int>(i));
+    auto it = span.find(r);
+    if (it == span.end())
+      span[r] = {pieces[i].y0, pieces[i].y1};
+    else
+      it->second = {std::min(it->second.first, pieces[i].y0),
+                    std::max(it->second.second, pieces[i].y1)};
+    typeOf[r] = pieces[i].type;
+    s.xz.insert({std::lround(2 * pieces[i].x / h), std::lround(2 * pieces[i].z / h)});
+  }
+  for (const auto& [r, yy] : span) {
+    if (yy.first > 1e-9 || yy.second < 1 - 1e-9)
+      s.allSpan = false;
+    (typeOf[r] == 1 ? s.valence3 : s.valence5) += 1;
+  }
+  return s;
+}
+
+TEST(FrameField, Layers2DSingularitiesAreLinesAlongY)
+{
+  int lines[2] = {0, 0};
+  int idx = 0;
+  for (const double k : {10.0, 4.0}) {
+    auto mesh = meshWithMetric("cubeM.mesh", vtkMFMetricField::PRESET_LAYERS_2D, k);
+    auto coef = coefficients(mesh, 4, vtkMFRotationCoefficients::RECOVERED);
+    const Pipeline p = run(coef, mesh);
+    const LineSet s = linesAlongY(p.curves, 1.0 / 32);
+    EXPECT_TRUE(s.allAlongY) << "k = " << k;
+    EXPECT_TRUE(s.allSpan) << "k = " << k;
+    // Index balance (Gauss-Bonnet on the aligned square: the curvature of the layers integrates
+    // to 0): as many valence-3 as valence-5 lines.
+    EXPECT_EQ(s.valence3, s.valence5) << "k = " << k;
+    EXPECT_GT(s.valence3, 0) << "k = " << k;
+    lines[idx++] = s.valence3 + s.valence5;
+    // No singular edge along x or z other than the one-voxel jogs.
+    vtkDataArray* edges = p.curves->GetFieldData()->GetArray("SingularEdges");
+    EXPECT_EQ(edges->GetComponent(0, 3) + edges->GetComponent(0, 5), 0) << "k = " << k;
+  }
+  // Measured at depth 4: 8 lines for k = 10 (4 valence 5 just above z = 1/3, 4 valence 3 in the
+  // upper half), 4 for k = 4.
+  EXPECT_EQ(lines[0], 8);
+  EXPECT_LT(lines[1], lines[0]);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The unit ball with a constant metric: boundary normals from the mesh's boundary faces.
+struct BallGraph
+{
+  double length = 0;
+  int components = 0, junctions = 0, valence3 = 0, valence5 = 0;
+};
+
+BallGraph ball(const char* file, int depth)
+{
+  auto mesh = meshWithMetric(file, vtkMFMetricField::PRESET_CONSTANT, 1);
+  auto coef = coefficients(mesh, depth, vtkMFRotationCoefficients::THESIS);
+  const Pipeline p = run(coef, mesh);
+  BallGraph g;
+  g.length = field(p.curves, "TotalLength");
+  g.valence3 = static_cast<int>(field(p.curves, "Valence3Curves"));
+  g.valence5 = static_cast<int>(field(p.curves, "Valence5Curves"));
+  // Connected components and junctions (points of degree > 2) of the whole network.
+  std::map<vtkIdType, std::set<vtkIdType>> adj;
+  for (vtkIdType c = 0; c < p.curves->GetNumberOfCells(); ++c) {
+    vtkIdList* ids = p.curves->GetCell(c)->GetPointIds();
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k) {
+      adj[ids->GetId(k)].insert(ids->GetId(k + 1));
+      adj[ids->GetId(k + 1)].insert(ids->GetId(k));
+    }
+  }
+  std::set<vtkIdType> seen;
+  for (const auto& [start, nb] : adj) {
+    g.junctions += nb.size() > 2 ? 1 : 0;
+    if (seen.count(start))
+      continue;
+    ++g.components;
+    std::vector<vtkIdType> stack{start};
+    seen.insert(start);
+    while (!stack.empty()) {
+      const vtkIdType u = stack.back();
+      stack.pop_back();
+      for (vtkIdType w : adj[u])
+        if (seen.insert(w).second)
+          stack.push_back(w);
+    }
+  }
+  return g;
+}
+
+TEST(FrameField, UnitBallSingularNetworkIsStableUnderRefinement)
+{
+  const BallGraph coarse = ball("sphere_r0.17.mesh", 3);
+  const BallGraph fine = ball("sphere_r0.17.mesh", 4);
+  const BallGraph finerMesh = ball("sphere_r0.12.mesh", 4);
+  for (const BallGraph* g : {&coarse, &fine, &finerMesh}) {
+    // One connected network of valence-3 curves meeting at 8 junctions (Palmer et al.'s MBO ball:
+    // "one connected network"; the positive curvature of the sphere needs index +1/4 only).
+    EXPECT_EQ(g->components, 1);
+    EXPECT_EQ(g->junctions, 8);
+    EXPECT_GT(g->valence3, 0);
+    EXPECT_EQ(g->valence5, 0);
+  }
+  // Total length (along voxel edges): measured 12.96 (16^3), 14.52 (32^3), 15.05 (64^3) on
+  // sphere_r0.17 and 14.34 (32^3) on sphere_r0.12.
+  EXPECT_GT(coarse.length, 10.0);
+  EXPECT_LT(std::abs(fine.length - coarse.length), 0.15 * fine.length);
+  EXPECT_LT(std::abs(finerMesh.length - fine.length), 0.05 * fine.length);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(FrameField, BadInputIsRefusedWithAClearMessage)
+{
+  auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_CONSTANT, 1);
+  auto good = coefficients(mesh, 1, vtkMFRotationCoefficients::THESIS);
+  auto expectFailure =
+    [](vtkDataObject* input, const std::string& fragment, double memoryMiB = 0, int depth = 4) {
+      vtkNew<vtkMFFrameField> frames;
+      frames->SetInputData(input);
+      frames->SetMaximumMemory(memoryMiB);
+      frames->SetDepth(depth);
+      const mftest::UpdateResult r = mftest::update(frames);
+      EXPECT_FALSE(r.succeeded) << fragment;
+      EXPECT_TRUE(r.mentions(fragment)) << "expected '" << fragment << "', got: " << r.all();
+    };
+  {
+    vtkNew<vtkImageData> img;
+    img->DeepCopy(good);
+    img->GetPointData()->RemoveArray("RotationYPlus");
+    expectFailure(img, "no point array 'RotationYPlus'");
+  }
+  {
+    vtkNew<vtkImageData> img;
+    img->DeepCopy(good);
+    vtkDataArray* m = img->GetPointData()->GetArray("Mask");
+    for (vtkIdType v = 0; v < m->GetNumberOfTuples(); ++v)
+      m->SetTuple1(v, 0);
+    expectFailure(img, "every voxel is masked");
+  }
+  {
+    vtkNew<vtkImageData> img;
+    img->DeepCopy(good);
+    double q[4] = {std::nan(""), 0, 0, 0};
+    img->GetPointData()->GetArray("RotationXPlus")->SetTuple(5, q);
+    expectFailure(img, "the transport from voxel 5 (1, 1, 0) along +x is not a unit quaternion");
+  }
+  {
+    vtkNew<vtkImageData> img;
+    img->DeepCopy(good);
+    vtkDataArray* a = img->GetPointData()->GetArray("MetricSqrt");
+    a->SetComponent(7, 4, std::nan(""));
+    expectFailure(img, "MetricSqrt at voxel 7");
+  }
+  {
+    vtkNew<vtkImageData> img;
+    img->DeepCopy(good);
+    vtkNew<vtkDoubleArray> wrong;
+    wrong->SetName("MetricSqrt");
+    wrong->SetNumberOfComponents(6);
+    wrong->SetNumberOfTuples(img->GetNumberOfPoints());
+    img->GetPointData()->AddArray(wrong);
+    expectFailure(img, "'MetricSqrt' has 6 components");
+  }
+  // Depth 9 (1024^3 voxels) is refused before anything is allocated, with the estimate.
+  expectFailure(mesh, "depth 9 means", 0, 9);
+  expectFailure(mesh, "refused before allocating", 1.0, 3);
+  expectFailure(mesh, "Depth must be in [0, 10]", 0, 11);
+  // A mesh without MetricSqrt: the coefficients' own message.
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((kData + "/cubeS.mesh").c_str());
+  reader->Update();
+  expectFailure(reader->GetOutput(), "rotation coefficients failed", 0, 1);
+
+  // Singularities: a frames image without Rotation.
+  vtkNew<vtkMFSingularities> sing;
+  sing->SetInputData(good);
+  const mftest::UpdateResult s = mftest::update(sing);
+  EXPECT_FALSE(s.succeeded);
+  EXPECT_TRUE(s.mentions("no point array 'Rotation'")) << s.all();
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(FrameField, CommandLine)
+{
+  const std::string dir = mftest::workDir("mf-frames-cli");
+  const std::string out = dir + "/run";
+  mftest::CliResult r =
+    mftest::runCli("run --box 0 0 0 1 1 1 --preset constant --depth 2 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("run: 512 voxels (512 inside)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 singular curves"), std::string::npos) << r.output;
+  for (const char* f : {"mesh.vtu", "coefficients.vti", "frames.vti", "singularities.vtp"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  r = mftest::runCli("frames " + out + "/coefficients.vti --mesh " + out +
+                     "/mesh.vtu --steps 5 -o " + dir + "/f.vti");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames: 8 x 8 x 8 voxels (512 inside)"), std::string::npos) << r.output;
+  r = mftest::runCli("singularities " + dir + "/f.vti -o " + dir + "/s.vtp");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("singularities: 0 singular curves"), std::string::npos) << r.output;
+  r = mftest::runCli("frames " + out + "/mesh.vtu --depth 1 -o " + dir + "/g.vti");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 x 4 x 4 voxels"), std::string::npos) << r.output;
+  // Usage and data errors.
+  r = mftest::runCli("frames " + out + "/coefficients.vti --depth 3 -o " + dir + "/x.vti");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--depth applies to a mesh input"), std::string::npos) << r.output;
+  r = mftest::runCli("frames " + out + "/mesh.vtu --depth 9 --max-memory 100 -o " + dir + "/x.vti");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("refused before allocating"), std::string::npos) << r.output;
+  r = mftest::runCli("singularities " + out + "/coefficients.vti -o " + dir + "/x.vtp");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("no point array 'Rotation'"), std::string::npos) << r.output;
+  r = mftest::runCli("run --box 0 0 0 1 1 1 --preset constant -o " + dir + "/y");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--depth D is required"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
