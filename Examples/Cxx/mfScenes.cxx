@@ -93,6 +93,7 @@ void addFrameGlyphs(vtkRenderer* renderer, vtkImageData* frames, int stride)
   mapper->SetInputConnection(glyphs->GetOutputPort());
   mapper->SetScalarModeToUseCellFieldData();
   mapper->SelectColorArray("FrameAxis");
+  mapper->SetColorModeToMapScalars(); // unsigned char would otherwise be taken as colours
   mapper->SetLookupTable(lut);
   mapper->UseLookupTableScalarRangeOn();
   vtkNew<vtkActor> actor;
