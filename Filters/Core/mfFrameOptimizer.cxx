@@ -1335,7 +1335,13 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
   }
   std::reverse(levels.begin(), levels.end());
   const int finest = static_cast<int>(levels.size()) - 1;
-  const int first = finest - resolvedDepth;
+  const bool given = !opt.initialRotation.empty();
+  if (given && opt.initialRotation.size() != static_cast<std::size_t>(input.grid.voxelCount())) {
+    throw InputError("frame optimiser: initialRotation has " +
+                     std::to_string(opt.initialRotation.size()) + " entries, the grid has " +
+                     std::to_string(input.grid.voxelCount()) + " voxels");
+  }
+  const int first = given ? finest : finest - resolvedDepth;
 
   // lambda_1 on the coarsest level, scaled by 1/4 per refinement (the spacing halves).
   setupLinks(*levels[0]);
@@ -1365,7 +1371,13 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
       for (long long v = 0; v < n; ++v) {
         if (!L.inside(v))
           continue;
-        if (opt.initialField == InitialField::Random)
+        if (given) {
+          const Eigen::Quaterniond& q = opt.initialRotation[static_cast<std::size_t>(v)];
+          if (!q.coeffs().allFinite() || !(q.norm() > 0))
+            throw InputError("frame optimiser: initialRotation at voxel " + std::to_string(v) +
+                             " is zero or not finite");
+          rot[v] = canonicalQuaternion(q.normalized());
+        } else if (opt.initialField == InitialField::Random)
           rot[v] = randomRotation(rng);
         w.x[v] = frameSH(rot[v]);
         applyConstraint(L, v, rot[v], w.x[v]);
@@ -1390,8 +1402,9 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
       // Coarsest level: Palmer's schedule in the level's own lambda_1. Refinement levels start
       // from the prolongated (2x2x2-blocky) field: refineTau / it^tauExp in fine grid units.
       const double tau =
-        l == first ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
-                   : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
+        l == first && !given
+          ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
+          : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
       // E of the field after iteration it - 1 (the same pass starts the heat step's CG).
       double rz = 0;
       const double E = startStep(L, w, tau, blocks, &rz);

@@ -205,6 +205,11 @@ struct FrameOptimizerOptions
   double maxCoarseHolonomy = 3.14159265358979323846;
   InitialField initialField = InitialField::Identity;
   unsigned long long seed = 1;
+  /// A given starting field on the finest grid (one rotation per voxel; empty = none). When set,
+  /// only the finest level runs, from this field (projected onto the boundary constraints), with
+  /// the refinement schedule refineTau / s^tauExp: a warm restart, or a probe of the local
+  /// minimum near a chosen singularity structure.
+  std::vector<Eigen::Quaterniond> initialRotation;
   /// Warm-started projection (SH-FACTS s4 via projectOctahedralWarm).
   WarmStartOptions projection;
   /// Threads: the hook if set, else threadParallelFor(threads).

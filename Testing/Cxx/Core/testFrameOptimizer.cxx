@@ -594,6 +594,35 @@ TEST(FrameOptimizer, UncoupledPairsAreIgnored)
   EXPECT_THROW(mf::optimizeFrameField(in), mf::InputError);
 }
 
+TEST(FrameOptimizer, ThesisFourLineStructureIsAHigherLocalMinimumAtK10)
+{
+  // The thesis reports 4 singular lines for k = 10. At 32^3 the k = 4 optimum has exactly that
+  // structure (2 valence-3 + 2 valence-5 lines); relaxed under k = 10 it stays a 4-line local
+  // minimum, above the 8-line field the optimiser finds for k = 10 (measured 2189 vs 2004). And
+  // conversely the 8-line field relaxed under k = 4 stays above the k = 4 optimum.
+  const mf::FrameFieldInput k10 = layers2D(32, 10), k4 = layers2D(32, 4);
+  const mf::FrameFieldResult r10 = mf::optimizeFrameField(k10);
+  const mf::FrameFieldResult r4 = mf::optimizeFrameField(k4);
+  EXPECT_EQ(singularities(k4, r4).curves.size(), 4u);
+  EXPECT_EQ(singularities(k10, r10).curves.size(), 8u);
+  mf::FrameOptimizerOptions from4;
+  from4.initialRotation = r4.rotation;
+  const mf::FrameFieldResult r10from4 = mf::optimizeFrameField(k10, from4);
+  EXPECT_EQ(r10from4.levels.size(), 1u); // a warm restart runs on the given grid only
+  EXPECT_EQ(singularities(k10, r10from4).curves.size(), 4u);
+  EXPECT_GT(r10from4.finalEnergy, 1.05 * r10.finalEnergy);
+  mf::FrameOptimizerOptions from10;
+  from10.initialRotation = r10.rotation;
+  const mf::FrameFieldResult r4from10 = mf::optimizeFrameField(k4, from10);
+  EXPECT_GT(r4from10.finalEnergy, 1.05 * r4.finalEnergy);
+  // Restarting from the optimum itself changes little (and never by a new structure).
+  const mf::FrameFieldResult again = mf::optimizeFrameField(k10, from10);
+  EXPECT_LT(again.finalEnergy, 1.001 * r10.finalEnergy);
+  EXPECT_EQ(singularities(k10, again).curves.size(), 8u);
+  from10.initialRotation.pop_back();
+  EXPECT_THROW(mf::optimizeFrameField(k10, from10), mf::InputError);
+}
+
 TEST(FrameOptimizer, QuaternionHelpers)
 {
   std::mt19937 rng(7);
