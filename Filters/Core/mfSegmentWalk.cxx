@@ -1,6 +1,7 @@
 #include "mfSegmentWalk.h"
 
 #include "mfError.h"
+#include "mfOrientationFilter.h"
 #include "mfPredicates.h"
 
 #include <Eigen/Geometry>
@@ -34,17 +35,6 @@ int lowestBit(std::uint8_t m)
   return (m & 1) ? 0 : (m & 2) ? 1 : (m & 4) ? 2 : 3;
 }
 
-bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  if (a.x() != b.x()) {
-    return a.x() < b.x();
-  }
-  if (a.y() != b.y()) {
-    return a.y() < b.y();
-  }
-  return a.z() < b.z();
-}
-
 // Sign of the permutation (a, b, i, j) of (0, 1, 2, 3).
 constexpr int permutationParity(int a, int b, int i, int j)
 {
@@ -58,40 +48,13 @@ constexpr int permutationParity(int a, int b, int i, int j)
   return inversions % 2 == 0 ? 1 : -1;
 }
 
-// ---- orientation with an inline floating-point filter ------------------------------------------
-// The walk spends most of its time in orientation tests. This evaluates the determinant exactly as
-// Shewchuk's orient3d does (differences to d, then the 2x2 minors) and accepts its sign when it
-// exceeds his a-priori error bound errboundA * permanent, errboundA = (7 + 56 eps) eps with
-// eps = 2^-53 (Shewchuk 1997, section 4.3, the bound of the first, floating-point stage). Only
-// the uncertain cases go to mf::orient3dSign (the adaptive exact predicate), so the sign is
-// always exact. Shewchuk's det is positive when d lies below the plane of a, b, c, the opposite
-// of MetricFields' convention, hence the negation.
-constexpr double kEpsilon = 1.1102230246251565e-16; // 2^-53
-constexpr double kOrientErrorBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
-
+// The walk's orientation tests: exact signs with the inline filter of mfOrientationFilter.h.
 inline int orientSign(const Eigen::Vector3d& a,
                       const Eigen::Vector3d& b,
                       const Eigen::Vector3d& c,
                       const Eigen::Vector3d& d)
 {
-  const double adx = a.x() - d.x(), bdx = b.x() - d.x(), cdx = c.x() - d.x();
-  const double ady = a.y() - d.y(), bdy = b.y() - d.y(), cdy = c.y() - d.y();
-  const double adz = a.z() - d.z(), bdz = b.z() - d.z(), cdz = c.z() - d.z();
-  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
-  const double cdxady = cdx * ady, adxcdy = adx * cdy;
-  const double adxbdy = adx * bdy, bdxady = bdx * ady;
-  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
-  const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * std::abs(adz) +
-                           (std::abs(cdxady) + std::abs(adxcdy)) * std::abs(bdz) +
-                           (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cdz);
-  const double bound = kOrientErrorBound * permanent;
-  if (det > bound) {
-    return -1;
-  }
-  if (-det > bound) {
-    return 1;
-  }
-  return orient3dSign(a, b, c, d);
+  return orient3dSignFiltered(a, b, c, d);
 }
 
 // ---- exact expansion arithmetic (Shewchuk 1997: Two-Sum, Two-Product, Grow-Expansion) ---------
@@ -241,10 +204,48 @@ ExactParameter planeParameter(const Eigen::Vector3d& a,
   return r;
 }
 
-// sign(tA - tB)
+// A certified enclosure [lo, hi] of the parameter from floating-point determinants and their
+// error bounds (mfOrientationFilter.h), widened by a relative 1e-12 for the rounding of the few
+// operations here. False when the sign of alpha - beta is not certain.
+bool enclose(const ExactParameter& A, double& lo, double& hi)
+{
+  if (A.kind != ExactParameter::Plane) {
+    lo = hi = A.kind == ExactParameter::One ? 1.0 : 0.0;
+    return true;
+  }
+  double ea, eb;
+  const double a = orient3dWithBound(*A.plane[0], *A.plane[1], *A.plane[2], *A.q, ea);
+  const double b = orient3dWithBound(*A.plane[0], *A.plane[1], *A.plane[2], *A.p, eb);
+  const double D = a - b;
+  const double eD = (ea + eb) * (1.0 + 1e-12) + std::abs(D) * 4.5e-16 + 1e-300;
+  if (!(std::abs(D) > eD)) {
+    return false;
+  }
+  const double en = ea * (1.0 + 1e-12) + std::abs(a) * 4.5e-16 + 1e-300;
+  const double r[4] = {
+    (a - en) / (D - eD), (a - en) / (D + eD), (a + en) / (D - eD), (a + en) / (D + eD)};
+  lo = std::min(std::min(r[0], r[1]), std::min(r[2], r[3]));
+  hi = std::max(std::max(r[0], r[1]), std::max(r[2], r[3]));
+  lo -= std::abs(lo) * 1e-12 + 1e-300;
+  hi += std::abs(hi) * 1e-12 + 1e-300;
+  return std::isfinite(lo) && std::isfinite(hi);
+}
+
+// sign(tA - tB): the certified floating-point enclosures when they are disjoint, else exactly.
 int compare(const ExactParameter& A, const ExactParameter& B)
 {
   using K = ExactParameter;
+  {
+    double la, ha, lb, hb;
+    if (enclose(A, la, ha) && enclose(B, lb, hb)) {
+      if (ha < lb) {
+        return -1;
+      }
+      if (la > hb) {
+        return 1;
+      }
+    }
+  }
   if (A.kind != K::Plane && B.kind != K::Plane) {
     return (A.kind == K::One) - (B.kind == K::One);
   }
@@ -392,7 +393,13 @@ private:
   void emit(const Support& s, double tIn, double tOut);
   void emitOutside(double tIn, double tOut);
   ExactParameter breakpointParameter(int tet, std::uint8_t simplex) const;
-  void reenter(const ExactParameter& after, double tAfter, Reentry& r);
+  // `fromTet`/`fromSimplex`: the breakpoint's simplex (fromTet = -1 when q is outside); the tets
+  // around it are excluded (see reenter()).
+  void reenter(const ExactParameter& after,
+               double tAfter,
+               int fromTet,
+               std::uint8_t fromSimplex,
+               Reentry& r);
   struct Candidate
   {
     int tet = -1;
@@ -426,6 +433,7 @@ private:
   int& stampValue_;
   std::uint64_t& visited_;
   StartCache& start_;
+  std::vector<int> scratchTets_;
 };
 
 bool Walk::tryStarTet(int tet, std::uint8_t simplex, int r, Support& s) const
@@ -486,6 +494,24 @@ bool Walk::continuation(int tet, std::uint8_t simplex, Support& s) const
   const int* a = mesh_.vertexTets.data() + mesh_.vertexTetOffsets[v[0]];
   const int* aEnd = mesh_.vertexTets.data() + mesh_.vertexTetOffsets[v[0] + 1];
   if (n == 1) {
+    // Walk around the vertex: from a star tet that the segment does not enter, cross a face
+    // through the vertex with p strictly outside (the continuation lies beyond it). Usually a few
+    // steps instead of the whole star; bounded, and backed by the full scan since such a walk can
+    // cycle in badly shaped stars. Which tet it reaches never changes the result.
+    const int starSize = static_cast<int>(aEnd - a);
+    int cur = tet;
+    for (int step = 0; step < starSize && cur >= 0; ++step) {
+      if (tryStarTet(tet, simplex, cur, s)) {
+        return true;
+      }
+      int next = -1;
+      for (int k = 0; k < 4 && next < 0; ++k) {
+        if (s.ps[k] != kUnknown && s.ps[k] > 0) {
+          next = mesh_.neighbors[cur][k];
+        }
+      }
+      cur = next;
+    }
     for (; a != aEnd; ++a) {
       if (tryStarTet(tet, simplex, *a, s)) {
         return true;
@@ -543,37 +569,37 @@ bool Walk::exitOf(Support& s, std::uint8_t& exitSimplex) const
 
 double Walk::canonicalT(int tet, std::uint8_t simplex) const
 {
-  // Computed from the simplex alone, vertices in lexicographic order, so that the value does not
-  // depend on which tet or which vertex order the walk happened to use.
-  const Eigen::Vector3d* v[3];
+  // Computed from the simplex alone, its vertices in ascending point id, so that the value does
+  // not depend on which tet or which vertex order inside a cell the walk happened to use.
+  int id[3];
   int n = 0;
   for (int k = 0; k < 4; ++k) {
     if (simplex & (1u << k)) {
-      v[n++] = &point(tet, k);
+      id[n++] = mesh_.tets[tet][k];
     }
   }
-  // Sorting network for at most three points.
-  if (n >= 2 && lexLess(*v[1], *v[0])) {
-    std::swap(v[0], v[1]);
+  if (n >= 2 && id[1] < id[0]) {
+    std::swap(id[0], id[1]);
   }
   if (n == 3) {
-    if (lexLess(*v[2], *v[1])) {
-      std::swap(v[1], v[2]);
+    if (id[2] < id[1]) {
+      std::swap(id[1], id[2]);
     }
-    if (lexLess(*v[1], *v[0])) {
-      std::swap(v[0], v[1]);
+    if (id[1] < id[0]) {
+      std::swap(id[0], id[1]);
     }
   }
+  const Eigen::Vector3d& v0 = mesh_.points[id[0]];
   if (n == 1) {
-    return (*v[0] - q_).dot(d_) / dd_;
+    return (v0 - q_).dot(d_) / dd_;
   }
   if (n == 2) {
-    const Eigen::Vector3d e = *v[1] - *v[0];
+    const Eigen::Vector3d e = mesh_.points[id[1]] - v0;
     const Eigen::Vector3d m = d_.cross(e);
-    return (*v[0] - q_).cross(e).dot(m) / m.squaredNorm();
+    return (v0 - q_).cross(e).dot(m) / m.squaredNorm();
   }
-  const Eigen::Vector3d nrm = (*v[1] - *v[0]).cross(*v[2] - *v[0]);
-  return nrm.dot(*v[0] - q_) / nrm.dot(d_);
+  const Eigen::Vector3d nrm = (mesh_.points[id[1]] - v0).cross(mesh_.points[id[2]] - v0);
+  return nrm.dot(v0 - q_) / nrm.dot(d_);
 }
 
 void Walk::emit(const Support& s, double tIn, double tOut)
@@ -658,7 +684,11 @@ bool Walk::evaluateCandidate(int tet, const ExactParameter& after, Candidate& c)
   return compare(hi, after) > 0;
 }
 
-void Walk::reenter(const ExactParameter& after, double tAfter, Reentry& r)
+void Walk::reenter(const ExactParameter& after,
+                   double tAfter,
+                   int fromTet,
+                   std::uint8_t fromSimplex,
+                   Reentry& r)
 {
   r = Reentry();
   const TetMesh::LocatorGrid& g = mesh_.grid;
@@ -704,6 +734,15 @@ void Walk::reenter(const ExactParameter& after, double tAfter, Reentry& r)
   if (++stampValue_ == std::numeric_limits<int>::max()) {
     std::fill(stamp_.begin(), stamp_.end(), 0);
     stampValue_ = 1;
+  }
+  // The tets around the breakpoint contain it, and none contains the segment just after it
+  // (continuation() tried them all), so by convexity none meets the segment after tAfter: skip
+  // them. This also avoids their exact ties with `after`, the expensive comparisons here.
+  if (fromTet >= 0) {
+    mesh_.incidentTets(fromTet, fromSimplex, scratchTets_);
+    for (int t : scratchTets_) {
+      stamp_[t] = stampValue_;
+    }
   }
   bool have = false;
   double bestT = 1.0;
@@ -868,7 +907,7 @@ int Walk::run(int hint)
       after = tet >= 0 ? breakpointParameter(tet, simplex) : ExactParameter();
     }
     Reentry r;
-    reenter(after, t, r);
+    reenter(after, t, tet, simplex, r);
     if (!r.found) {
       emitOutside(t, 1.0);
       return -1;

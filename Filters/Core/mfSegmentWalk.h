@@ -14,8 +14,8 @@
 // in mfTetMesh.h (symbolic translation by eps * (1, delta, delta^2), then a geometric order); all
 // tets containing it are available from tetsContainingPiece(). Nothing depends on cell ids or on
 // the order of vertices inside a cell: the same segment on a renumbered mesh gives the same pieces
-// with the same t values, bit for bit (t is computed from the crossed simplex with its vertices in
-// lexicographic coordinate order).
+// with the same t values, bit for bit (t is computed from the crossed simplex alone, its vertices
+// in ascending point id).
 //
 // How it decides (every decision is an exact orient3d sign; floating point computes t only):
 //   - Location: the hint tet if its closure contains q, else the grid locator of the mesh.

@@ -1,6 +1,7 @@
 #include "mfTetMesh.h"
 
 #include "mfError.h"
+#include "mfOrientationFilter.h"
 #include "mfPredicates.h"
 
 #include <Eigen/Dense>
@@ -306,7 +307,8 @@ std::uint8_t TetMesh::pointSimplex(int tet, const Eigen::Vector3d& x) const
     const int* fv = faceVertices[k];
     // orient3d > 0: x is on the outer side of face k; < 0: the barycentric coordinate of local
     // vertex k is positive; 0: x lies on the plane of face k.
-    const int s = orient3dSign(vertex(tet, fv[0]), vertex(tet, fv[1]), vertex(tet, fv[2]), x);
+    const int s =
+      orient3dSignFiltered(vertex(tet, fv[0]), vertex(tet, fv[1]), vertex(tet, fv[2]), x);
     if (s > 0) {
       return 0;
     }
@@ -426,16 +428,12 @@ int TetMesh::faceNormalLexSign(int tet, int k) const
   const Eigen::Vector3d& a = vertex(tet, fv[0]);
   const Eigen::Vector3d& b = vertex(tet, fv[1]);
   const Eigen::Vector3d& c = vertex(tet, fv[2]);
-  // n = (b - a) x (c - a). Its component along axis i is the 2D orientation of the face projected
-  // on the other two axes (j, l) = (i+1, i+2): exactly orient3d((0, a_j, a_l), (0, b_j, b_l),
-  // (0, c_j, c_l), (1, a_j, a_l)), all of whose coordinates are the input doubles.
+  // n = (b - a) x (c - a). Its component along axis i is the 2D orientation of the face
+  // projected on the other two axes (j, l) = (i+1, i+2), evaluated exactly.
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     const int l = (i + 2) % 3;
-    const int s = orient3dSign(Eigen::Vector3d(0.0, a[j], a[l]),
-                               Eigen::Vector3d(0.0, b[j], b[l]),
-                               Eigen::Vector3d(0.0, c[j], c[l]),
-                               Eigen::Vector3d(1.0, a[j], a[l]));
+    const int s = orient2dSign(a[j], a[l], b[j], b[l], c[j], c[l]);
     if (s != 0) {
       return s;
     }

@@ -1,0 +1,144 @@
+#ifndef mfOrientationFilter_h
+#define mfOrientationFilter_h
+// Kernel-internal: the exact orientation sign with an inline floating-point filter in front of
+// mf::orient3dSign, for the hot loops of point location and the segment walk (where the call
+// into TetGen, the argument copies and the one-time-initialisation check cost more than the
+// arithmetic itself).
+//
+// The determinant is evaluated exactly as in Shewchuk's orient3d (differences to d, then the 2x2
+// minors, then the sum), and its sign is accepted when |det| exceeds his a-priori bound on the
+// error of that evaluation, errboundA * permanent with errboundA = (7 + 56 eps) eps, eps = 2^-53
+// (J. R. Shewchuk, "Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
+// Predicates", 1997, section 4.3). Otherwise the adaptive exact predicate decides. The bound
+// assumes separately rounded operations: no contraction into fused multiply-adds (GCC does not
+// contract in ISO C++ mode, the project's -std=c++17; clang honours the pragma below) and no
+// underflow (coordinates far from the denormal range).
+#include "mfPredicates.h"
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+#ifdef __clang__
+#pragma STDC FP_CONTRACT OFF
+#endif
+
+namespace mf {
+namespace detail {
+constexpr double kHalfUlp = 1.1102230246251565e-16; // 2^-53
+constexpr double kOrientErrorBound = (7.0 + 56.0 * kHalfUlp) * kHalfUlp;
+
+/// Floating-point determinant in Shewchuk's order and its absolute error bound. Shewchuk's sign
+/// convention (positive when d lies below the plane of a, b, c) is the opposite of MetricFields'.
+inline double shewchukDeterminant(const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& b,
+                                  const Eigen::Vector3d& c,
+                                  const Eigen::Vector3d& d,
+                                  double& errorBound)
+{
+  const double adx = a.x() - d.x(), bdx = b.x() - d.x(), cdx = c.x() - d.x();
+  const double ady = a.y() - d.y(), bdy = b.y() - d.y(), cdy = c.y() - d.y();
+  const double adz = a.z() - d.z(), bdz = b.z() - d.z(), cdz = c.z() - d.z();
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * std::abs(adz) +
+                           (std::abs(cdxady) + std::abs(adxcdy)) * std::abs(bdz) +
+                           (std::abs(adxbdy) + std::abs(bdxady)) * std::abs(cdz);
+  errorBound = kOrientErrorBound * permanent;
+  return det;
+}
+} // namespace detail
+
+/// Exactly mf::orient3dSign(a, b, c, d), faster when the sign is clear.
+inline int orient3dSignFiltered(const Eigen::Vector3d& a,
+                                const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& c,
+                                const Eigen::Vector3d& d)
+{
+  double bound;
+  const double det = detail::shewchukDeterminant(a, b, c, d, bound);
+  if (det > bound) {
+    return -1;
+  }
+  if (-det > bound) {
+    return 1;
+  }
+  return orient3dSign(a, b, c, d);
+}
+
+/// mf::orient3d(a, b, c, d) (MetricFields' sign) approximately, with a bound on its error:
+/// |value - exact| <= errorBound.
+inline double orient3dWithBound(const Eigen::Vector3d& a,
+                                const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& c,
+                                const Eigen::Vector3d& d,
+                                double& errorBound)
+{
+  return -detail::shewchukDeterminant(a, b, c, d, errorBound);
+}
+/// Exact sign of (bx - ax)(cy - ay) - (by - ay)(cx - ax), the 2D orientation of (a, b, c):
+/// Shewchuk's orient2d filter bound (3 + 16 eps) eps (|left| + |right|) first, then exact
+/// expansion arithmetic on fixed-size arrays (Two-Sum, Two-Product via fma, Grow-Expansion).
+inline int orient2dSign(double ax, double ay, double bx, double by, double cx, double cy)
+{
+  const double left = (bx - ax) * (cy - ay);
+  const double right = (by - ay) * (cx - ax);
+  const double det = left - right;
+  const double bound =
+    (3.0 + 16.0 * detail::kHalfUlp) * detail::kHalfUlp * (std::abs(left) + std::abs(right));
+  if (det > bound) {
+    return 1;
+  }
+  if (-det > bound) {
+    return -1;
+  }
+  // Exact: each difference is hi + lo exactly, each product of two such pairs is a sum of four
+  // exact Two-Products; accumulate all 16 terms into one non-overlapping expansion.
+  auto twoDiff = [](double a, double b, double& hi, double& lo) {
+    hi = a - b;
+    const double bv = a - hi;
+    const double av = hi + bv;
+    lo = (a - av) + (bv - b);
+  };
+  double u[2], v[2], w[2], x[2];
+  twoDiff(bx, ax, u[0], u[1]);
+  twoDiff(cy, ay, v[0], v[1]);
+  twoDiff(by, ay, w[0], w[1]);
+  twoDiff(cx, ax, x[0], x[1]);
+  double e[33];
+  int n = 0;
+  auto grow = [&](double b) {
+    double q = b;
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const double s = q + e[i];
+      const double bv = s - q;
+      const double av = s - bv;
+      const double err = (q - av) + (e[i] - bv);
+      if (err != 0.0) {
+        e[m++] = err;
+      }
+      q = s;
+    }
+    if (q != 0.0) {
+      e[m++] = q;
+    }
+    n = m;
+  };
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const double p1 = u[i] * v[j];
+      grow(std::fma(u[i], v[j], -p1));
+      grow(p1);
+      const double p2 = w[i] * x[j];
+      grow(-std::fma(w[i], x[j], -p2));
+      grow(-p2);
+    }
+  }
+  return n == 0 ? 0 : (e[n - 1] > 0.0 ? 1 : -1);
+}
+} // namespace mf
+
+#endif
