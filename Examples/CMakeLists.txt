@@ -16,7 +16,7 @@ file(GLOB MF_EXAMPLES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/mfExamp
 foreach(example_source IN LISTS MF_EXAMPLES)
   get_filename_component(example "${example_source}" NAME_WE)
   add_executable(${example} ${example_source})
-  target_link_libraries(${example} PRIVATE MetricFieldsScenes VTK::IOXML)
+  target_link_libraries(${example} PRIVATE MetricFieldsScenes VTK::IOXML VTK::CommonSystem)
   target_compile_options(${example} PRIVATE ${METRICFIELDS_WARNING_FLAGS})
   vtk_module_autoinit(TARGETS ${example} MODULES ${MF_RENDER_MODULES})
 endforeach()

@@ -7,7 +7,7 @@ target_link_libraries(TestRenderScenes PRIVATE MetricFieldsScenes VTK::TestingRe
 target_compile_options(TestRenderScenes PRIVATE ${METRICFIELDS_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS TestRenderScenes MODULES ${MF_RENDER_MODULES} VTK::TestingRendering)
 
-set(MF_RENDER_SCENES metric-slice metric-slice-radial)
+set(MF_RENDER_SCENES metric-slice metric-slice-radial glyphs-layers2d streamlines-layers2d singularities-layers2d)
 set(baseline_dir "${CMAKE_SOURCE_DIR}/Testing/Baseline")
 set(temp_dir "${CMAKE_CURRENT_BINARY_DIR}/images")
 file(MAKE_DIRECTORY "${temp_dir}")

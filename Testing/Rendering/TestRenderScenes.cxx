@@ -9,8 +9,15 @@
 #include "mfScenes.h"
 
 #include "vtkMFConnection.h"
+#include "vtkMFFrameField.h"
 #include "vtkMFMetricField.h"
+#include "vtkMFRotationCoefficients.h"
+#include "vtkMFSingularities.h"
 #include "vtkMFTetrahedralize.h"
+
+#include "vtkImageData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -42,6 +49,35 @@ vtkSmartPointer<vtkUnstructuredGrid> cubeWithMetric(int preset, double k)
   return mesh;
 }
 
+// The whole pipeline on the unit cube at a small depth. One thread, so that the optimiser's
+// floating-point reductions, and hence the image, are reproducible.
+struct PipelineResult
+{
+  vtkSmartPointer<vtkUnstructuredGrid> mesh;
+  vtkSmartPointer<vtkImageData> frames;
+  vtkSmartPointer<vtkPolyData> singularities;
+};
+
+PipelineResult cubePipeline(int preset, double k, int depth)
+{
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(1);
+  PipelineResult result;
+  result.mesh = cubeWithMetric(preset, k);
+  vtkNew<vtkMFRotationCoefficients> coefficients;
+  coefficients->SetInputData(result.mesh);
+  coefficients->SetDepth(depth);
+  vtkNew<vtkMFFrameField> frames;
+  frames->SetInputConnection(coefficients->GetOutputPort());
+  frames->SetBoundaryMeshData(result.mesh);
+  vtkNew<vtkMFSingularities> singularities;
+  singularities->SetInputConnection(frames->GetOutputPort());
+  singularities->Update();
+  result.frames = frames->GetOutput();
+  result.singularities = singularities->GetOutput();
+  return result;
+}
+
 const std::map<std::string, std::function<void(vtkRenderer*)>>& scenes()
 {
   static const std::map<std::string, std::function<void(vtkRenderer*)>> registry = {
@@ -55,6 +91,22 @@ const std::map<std::string, std::function<void(vtkRenderer*)>>& scenes()
      [](vtkRenderer* renderer) {
        mfscenes::addMetricSlice(
          renderer, cubeWithMetric(vtkMFMetricField::PRESET_RADIAL, 10.0), 2, 0);
+     }},
+    {"glyphs-layers2d",
+     [](vtkRenderer* renderer) {
+       const auto r = cubePipeline(vtkMFMetricField::PRESET_LAYERS_2D, 10.0, 2);
+       mfscenes::addFrameGlyphs(renderer, r.frames, 1);
+     }},
+    {"streamlines-layers2d",
+     [](vtkRenderer* renderer) {
+       const auto r = cubePipeline(vtkMFMetricField::PRESET_LAYERS_2D, 10.0, 3);
+       mfscenes::addStreamlines(renderer, r.frames, 0, 4);
+     }},
+    {"singularities-layers2d",
+     [](vtkRenderer* renderer) {
+       const auto r = cubePipeline(vtkMFMetricField::PRESET_LAYERS_2D, 10.0, 3);
+       mfscenes::addSingularityTubes(renderer, r.singularities, 0.008);
+       mfscenes::addOutline(renderer, r.mesh);
      }},
   };
   return registry;
