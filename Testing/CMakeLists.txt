@@ -1,6 +1,6 @@
 add_subdirectory(Cxx/Core)
 add_subdirectory(Cxx/Filters)
-foreach(dir CLI Python ParaView Install Rendering)
+foreach(dir CLI Python ParaView Install Rendering Examples)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
