@@ -31,7 +31,8 @@ LoadPlugin(PLUGIN, remote=False, ns=globals())
 import metricfields  # noqa: E402  (from pvpython: the same library the plugin loaded)
 import mf_test_util as util  # noqa: E402
 
-VECTOR_PROPERTIES = ("IntVectorProperty", "DoubleVectorProperty", "StringVectorProperty")
+VECTOR_PROPERTIES = ("IntVectorProperty", "IdTypeVectorProperty", "DoubleVectorProperty",
+                     "StringVectorProperty")
 ARRAY_COMMAND = "SetInputArrayToProcess"
 
 
@@ -145,14 +146,17 @@ class TestProxyDefinitions(unittest.TestCase):
         values = []  # every value the XML allows at its ends must be kept as is by the class
         for domain in prop:
             if domain.tag in ("DoubleRangeDomain", "IntRangeDomain"):
-                low, high = domain.get("min"), domain.get("max")
+                # One min / max for every element, or one per element ("0 0 0").
+                low, high = [None if v is None else [float(x) for x in v.split()]
+                             for v in (domain.get("min"), domain.get("max"))]
                 self.assertTrue(low is not None or high is not None, "%s: empty range" % name)
-                for d in default:
+                for i, d in enumerate(default):
                     if low is not None:
-                        self.assertGreaterEqual(d, float(low), name)
+                        self.assertGreaterEqual(d, low[min(i, len(low) - 1)], name)
                     if high is not None:
-                        self.assertLessEqual(d, float(high), name)
-                values += [float(v) for v in (low, high) if v is not None]
+                        self.assertLessEqual(d, high[min(i, len(high) - 1)], name)
+                if len(default) == 1:
+                    values += [v[0] for v in (low, high) if v is not None]
             elif domain.tag == "EnumerationDomain":
                 allowed = [int(e.get("value")) for e in domain.findall("Entry")]
                 self.assertTrue(set(default) <= set(allowed), name)
@@ -183,8 +187,14 @@ class TestProxyDefinitions(unittest.TestCase):
                     value = [int(domain.findall("Entry")[-1].get("value"))]
                 elif domain.tag == "BooleanDomain":
                     value = [1 - default[0]]
-                elif domain.tag in ("DoubleRangeDomain", "IntRangeDomain") and domain.get("max"):
-                    value = [as_numbers(domain.get("max"), kind)[0]] * len(default)
+                elif domain.tag in ("DoubleRangeDomain", "IntRangeDomain"):
+                    # The range's max, or its min where the default is the max.
+                    for end in ("max", "min"):
+                        if domain.get(end) is not None:
+                            bound = as_numbers(domain.get(end), kind)
+                            value = [bound[min(i, len(bound) - 1)] for i in range(len(default))]
+                            if value != default:
+                                break
             if value is None or value == default:
                 value = [v + 1 for v in default]  # distinct from the default in every element
         smproperty = proxy.GetProperty(prop.get("name"))
@@ -282,6 +292,60 @@ class TestPipeline(unittest.TestCase):
         w_constant = vtk_to_numpy(grid.GetCellData().GetArray("ConnectionW")).reshape(-1, 3, 3)
         np.testing.assert_allclose(w_constant, w, rtol=0, atol=1e-12)
         for proxy in (connection, metric, box):
+            Delete(proxy)
+
+    def test_rotation_coefficients(self):
+        # A = I: W = 0, so every transport is exactly the identity quaternion (1, 0, 0, 0).
+        box = TetGenBox(MaxVolume=0.01)
+        metric = MetricField(Input=box, Source="Preset", Preset="Constant (A = I)")
+        metric.UpdatePipeline()
+        coefficients = RotationCoefficients(Input=metric, Depth=1)
+        self.assertEqual(list(coefficients.MetricArray), ["POINTS", "MetricSqrt"])
+        coefficients.UpdatePipeline()
+        info = coefficients.GetDataInformation()
+        self.assertEqual(info.GetDataClassName(), "vtkImageData")
+        self.assertEqual(info.GetNumberOfPoints(), 4 ** 3)  # depth 1: 2^2 voxels per axis
+        self.assertEqual(coefficients.PointData["Mask"].GetRange(), (1.0, 1.0))
+        for name in ("RotationXPlus", "RotationYPlus", "RotationZPlus"):
+            q = coefficients.PointData[name]
+            self.assertEqual(q.GetNumberOfComponents(), 4)
+            np.testing.assert_allclose(q.GetRange(0), (1.0, 1.0), rtol=0, atol=1e-15)
+            for c in (1, 2, 3):
+                np.testing.assert_allclose(q.GetRange(c), (0.0, 0.0), rtol=0, atol=1e-15)
+        for proxy in (coefficients, metric, box):
+            Delete(proxy)
+
+    def test_full_pipeline_constant_metric(self):
+        # The thesis's first experiment: A = I on the unit cube gives constant boundary-aligned
+        # frames, energy 0 and no singularities (MATH.md 7). Box -> metric -> coefficients ->
+        # frames (with the mesh on the optional BoundaryMesh port) -> singularities.
+        box = TetGenBox(MaxVolume=0.005)
+        metric = MetricField(Input=box, Source="Preset", Preset="Constant (A = I)")
+        metric.UpdatePipeline()
+        coefficients = RotationCoefficients(Input=metric, Depth=2)
+        frames = FrameField(Input=coefficients, BoundaryMesh=metric, MaximumIterations=50)
+        singularities = Singularities(Input=frames)
+        singularities.UpdatePipeline()
+
+        image = sm.Fetch(frames)
+        self.assertEqual(image.GetDimensions(), (8, 8, 8))
+        r = vtk_to_numpy(image.GetPointData().GetArray("Rotation")).reshape(-1, 3, 3)
+        f = vtk_to_numpy(image.GetPointData().GetArray("Frame")).reshape(-1, 3, 3)
+        np.testing.assert_allclose(f, r, rtol=0, atol=1e-12)  # F = A^-1 R with A = I
+        np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
+        np.testing.assert_allclose(np.linalg.det(r), 1, rtol=0, atol=1e-12)
+        self.assertLess(abs(image.GetFieldData().GetArray("FinalEnergy").GetValue(0)), 1e-10)
+        # Boundary voxels are constrained (2: one normal, 3: edges and corners), the rest free.
+        constraint = vtk_to_numpy(image.GetPointData().GetArray("Constraint"))
+        i, j, k = np.unravel_index(np.arange(512), (8, 8, 8), order="F")
+        on_faces = sum(((a == 0) | (a == 7)).astype(int) for a in (i, j, k))
+        np.testing.assert_array_equal(constraint, np.select([on_faces == 0, on_faces == 1],
+                                                            [1, 2], 3))
+
+        curves = sm.Fetch(singularities)
+        self.assertEqual(curves.GetNumberOfCells(), 0)
+        self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
+        for proxy in (singularities, frames, coefficients, metric, box):
             Delete(proxy)
 
     def frame_image(self, n=9, angle=0.3):

@@ -318,6 +318,103 @@ class TestConnection(unittest.TestCase):
         self.assertTrue(any("MetricSqrt" in m for m in errors.messages), errors.messages)
 
 
+def quaternion_matrices(q):
+    """Rotation matrices of unit quaternions (w, x, y, z), shape (n, 4) -> (n, 3, 3)."""
+    w, x, y, z = q.T
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1)], 1)
+
+
+class TestRotationCoefficients(unittest.TestCase):
+    def test_layered_metric_transport_closed_form(self):
+        # Layers 2D (k = 10) on a 6^3 Kuhn lattice: the layer planes z = 1/3, 2/3 are lattice
+        # planes, so between them the linear A = diag(h, 1, h), h = 27 z - 8, is exact and W = 0
+        # except W[0][1] = -27 / h (MATH.md 2). W does not vary along x, so the transport to the
+        # +x neighbour is exactly the rotation about +y by -27 / h(z) * dx; along y and z, and
+        # in the constant layers, the transport is the identity (MATH.md 7: rotations about y).
+        metric = metricfields.vtkMFMetricField()
+        metric.SetInputData(util.lattice_grid(6))
+        metric.SetPreset(metricfields.vtkMFMetricField.PRESET_LAYERS_2D)
+        metric.SetK(10.0)
+        coefficients = metricfields.vtkMFRotationCoefficients()
+        coefficients.SetInputConnection(metric.GetOutputPort())
+        coefficients.SetDepth(2)  # 8^3 voxels, centres at (i + 1/2) / 8
+        coefficients.Update()
+        image = coefficients.GetOutput()
+        self.assertEqual(image.GetDimensions(), (8, 8, 8))
+        np.testing.assert_allclose(image.GetOrigin(), [1 / 16] * 3, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(image.GetSpacing(), [1 / 8] * 3, rtol=0, atol=1e-15)
+        data = image.GetPointData()
+        mask = vtk_to_numpy(data.GetArray("Mask"))
+        valid = vtk_to_numpy(data.GetArray("PairValid")).astype(bool)
+        self.assertTrue(np.all(mask == 1))  # every centre lies in the (convex) cube
+        # Voxel (i, j, k) is point i + 8 (j + 8 k); only the last voxel of a row has no +x pair.
+        i, j, k = np.unravel_index(np.arange(512), (8, 8, 8), order="F")
+        np.testing.assert_array_equal(valid[:, 0], i < 7)
+        np.testing.assert_array_equal(valid[:, 1], j < 7)
+        np.testing.assert_array_equal(valid[:, 2], k < 7)
+
+        identity = np.broadcast_to(np.eye(3), (512, 3, 3))
+        for name in ("RotationYPlus", "RotationZPlus"):
+            q = vtk_to_numpy(data.GetArray(name))
+            np.testing.assert_allclose(np.linalg.norm(q, axis=1), 1, rtol=0, atol=1e-14)
+            np.testing.assert_allclose(quaternion_matrices(q), identity, rtol=0, atol=1e-12)
+        rx = quaternion_matrices(vtk_to_numpy(data.GetArray("RotationXPlus")))
+        z = (k + 0.5) / 8
+        middle = (z > 1 / 3) & (z < 2 / 3) & valid[:, 0]
+        outer = ((z < 1 / 3) | (z > 2 / 3)) & valid[:, 0]
+        self.assertEqual(middle.sum(), 2 * 7 * 8)  # z = 7/16 and 9/16
+        angle = -27.0 / (27.0 * z[middle] - 8.0) / 8.0
+        c, s_ = np.cos(angle), np.sin(angle)
+        expected = np.zeros((middle.sum(), 3, 3))
+        expected[:, 0, 0] = expected[:, 2, 2] = c
+        expected[:, 0, 2], expected[:, 2, 0], expected[:, 1, 1] = s_, -s_, 1.0
+        np.testing.assert_allclose(rx[middle], expected, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(rx[outer], identity[outer], rtol=0, atol=1e-12)
+
+
+class TestFramePipeline(unittest.TestCase):
+    def test_constant_metric_box_has_aligned_frames_and_no_singularities(self):
+        # A = I on the unit cube: the optimal boundary-aligned field is constant and axis-aligned
+        # (MATH.md 7: energy 0, no singularities). F = A^-1 R = R here.
+        mesher = box_mesh(max_volume=0.005)
+        metric = metricfields.vtkMFMetricField()
+        metric.SetInputConnection(mesher.GetOutputPort())
+        metric.SetPreset(metricfields.vtkMFMetricField.PRESET_CONSTANT)
+        coefficients = metricfields.vtkMFRotationCoefficients()
+        coefficients.SetInputConnection(metric.GetOutputPort())
+        coefficients.SetDepth(2)
+        frames = metricfields.vtkMFFrameField()
+        frames.SetInputConnection(coefficients.GetOutputPort())
+        frames.SetMaximumIterations(50)
+        singularities = metricfields.vtkMFSingularities()
+        singularities.SetInputConnection(frames.GetOutputPort())
+        progress = ProgressRecorder(frames)
+        singularities.Update()
+        self.assertEqual(progress.values[-1], 1.0)
+
+        image = frames.GetOutput()
+        f = vtk_to_numpy(image.GetPointData().GetArray("Frame")).reshape(-1, 3, 3)
+        r = vtk_to_numpy(image.GetPointData().GetArray("Rotation")).reshape(-1, 3, 3)
+        self.assertEqual(len(f), 512)
+        np.testing.assert_allclose(f, r, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(r @ np.transpose(r, (0, 2, 1)),
+                                   np.broadcast_to(np.eye(3), r.shape), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(np.linalg.det(r), 1, rtol=0, atol=1e-12)
+        # Axis-aligned: every column is +-e_i, i.e. |R| is a permutation matrix.
+        np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
+        final = image.GetFieldData().GetArray("FinalEnergy").GetValue(0)
+        self.assertLess(abs(final), 1e-10)
+
+        curves = singularities.GetOutput()
+        self.assertEqual(curves.GetNumberOfCells(), 0)
+        self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
+        self.assertEqual(curves.GetFieldData().GetArray("LoopsTested").GetValue(0),
+                         3 * 7 * 7 * 8)  # interior edges of the 8^3 centre lattice
+
+
 class TestChaining(unittest.TestCase):
     def test_surface_of_medit_cube_remeshed_by_tetgen(self):
         # Medit reader -> VTK's surface filter -> TetGen on that surface: the enclosed volume

@@ -81,3 +81,37 @@ def layered_connection_reference(points, tets):
     w = np.zeros((middle.sum(), 3, 3))
     w[:, 0, 1] = -27.0 / (27.0 * zc[middle] - 8.0)
     return middle, outer, curl, w
+
+
+def lattice_grid(n):
+    """vtkUnstructuredGrid of the unit cube: an n^3 lattice of cubes, each split into the 6 Kuhn
+    tets (x0, x0 + e_a, x0 + e_a + e_b, x0 + 1) over the axis orders (a, b, c). Every lattice
+    plane is a union of tet faces, so a metric that is linear between two planes is exact there.
+    """
+    from itertools import permutations
+
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkUnstructuredGrid
+
+    ijk = np.stack(np.meshgrid(*[np.arange(n + 1)] * 3, indexing="ij"), axis=-1).reshape(-1, 3)
+    index = lambda c: c[..., 0] * (n + 1) ** 2 + c[..., 1] * (n + 1) + c[..., 2]  # noqa: E731
+    cubes = np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), axis=-1).reshape(-1, 3)
+    tets = []
+    for order in permutations(range(3)):
+        corners = [np.zeros(3, dtype=np.int64)]
+        for axis in order:
+            step = corners[-1].copy()
+            step[axis] += 1
+            corners.append(step)
+        tets.append(np.stack([index(cubes + c) for c in corners], axis=1))
+    tets = np.concatenate(tets).astype(np.int64)
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(ijk.astype(float) / n, deep=1))
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtkIdTypeArray(4 * np.arange(len(tets) + 1), deep=1),
+                  numpy_to_vtkIdTypeArray(tets.ravel(), deep=1))
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(points)
+    grid.SetCells(VTK_TETRA, cells)
+    return grid

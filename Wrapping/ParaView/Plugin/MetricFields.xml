@@ -319,6 +319,388 @@
         <ShowInMenu category="MetricFields" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="RotationCoefficients" class="vtkMFRotationCoefficients"
+                 label="Rotation Coefficients">
+      <Documentation
+        long_help="Parallel transport of frames between neighbouring voxels of a grid over the mesh."
+        short_help="Rotation coefficients between voxels.">
+        Builds a voxel grid over the mesh (its bounding box, or Bounds) whose points are the
+        voxel centres, and computes for every voxel the rotation R_qp to its +x, +y and +z
+        neighbours (point arrays RotationXPlus, RotationYPlus, RotationZPlus: unit quaternions
+        w, x, y, z), so that parallel frames satisfy R(p) = R_qp R(q). Each transport walks the
+        segment exactly through the tets and integrates the connection with recursive midpoint
+        subdivision to tolerance Epsilon. PairValid marks pairs whose segment lies in the
+        domain, Mask the voxel centres inside it, MetricSqrt the metric at the centres. Runs on
+        all cores (vtkSMPTools, STDThread backend) and can be aborted.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="9" />
+        <Documentation>
+          A tetrahedral mesh with a 9-component point array A = g^(1/2), such as the output of
+          Metric Field.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            label="Metric Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The 9-component point array holding A = g^(1/2), row-major (normally MetricSqrt).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Depth"
+                         command="SetDepth"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Grid depth d: 2^(d+1) voxels per axis (0: the box split once; 4: 32^3 voxels). Used
+          unless all three Dimensions are positive.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Dimensions"
+                         command="SetDimensions"
+                         number_of_elements="3"
+                         default_values="0 0 0">
+        <IntRangeDomain name="range" min="0 0 0" max="256 256 256" />
+        <Documentation>
+          Explicit voxel counts per axis, used instead of Depth when all three are positive.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseCustomBounds"
+                         command="SetUseCustomBounds"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Grid the box given by Bounds instead of the mesh's bounding box.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Bounds"
+                            command="SetBounds"
+                            number_of_elements="6"
+                            default_values="0 1 0 1 0 1">
+        <Documentation>
+          The voxel box (xmin, xmax, ymin, ymax, zmin, zmax) when Use Custom Bounds is on.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseCustomBounds" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Epsilon"
+                            command="SetEpsilon"
+                            number_of_elements="1"
+                            default_values="1e-06">
+        <DoubleRangeDomain name="range" min="1e-12" max="0.01" />
+        <Documentation>
+          Subdivision tolerance of the transport (1/length^2): a step a -> b is accepted when
+          ||R_ab - R_mb R_am||_F^2 &lt; Epsilon |b - a|^2; the error is about 0.1 sqrt(Epsilon)
+          per unit length. Must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumSubdivisionDepth"
+                         command="SetMaximumSubdivisionDepth"
+                         panel_visibility="advanced"
+                         number_of_elements="1"
+                         default_values="16">
+        <IntRangeDomain name="range" min="1" max="40" />
+        <Documentation>
+          Cap on the subdivision depth of one straight piece (2^cap sub-steps); hits are
+          counted in the field array SubdivisionCapHits and reported as a warning.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Thesis" />
+          <Entry value="1" text="Recovered" />
+          <Entry value="2" text="Constant Metric" />
+        </EnumerationDomain>
+        <Documentation>
+          Discretisation of the connection W along the segments. Thesis: linear A, per-tet
+          curl. Recovered: vertex-recovered W interpolated linearly (O(h^2) in every
+          direction). Constant Metric: Fang et al.'s per-tet constant metric.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfVoxels"
+                         command="SetMaximumNumberOfVoxels"
+                         panel_visibility="advanced"
+                         number_of_elements="1"
+                         default_values="16777216">
+        <IntRangeDomain name="range" min="1" max="134217728" />
+        <Documentation>
+          Grids with more voxels are refused before anything is allocated (the output needs
+          about 170 bytes per voxel; the default 256^3 is about 2.9 GB).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="MetricFields" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="FrameField" class="vtkMFFrameField" label="Frame Field">
+      <Documentation
+        long_help="Octahedral frame field in the metric on a voxel grid (MBO, Palmer, Bommes, Solomon 2020)."
+        short_help="Frame field optimisation in the metric.">
+        Optimises a frame field F = A^-1 R (columns g-orthonormal) on the voxel grid of
+        Rotation Coefficients, or on a grid of Depth built internally from a tetrahedral mesh
+        with MetricSqrt. Each iteration is one backward-Euler heat step of the connection
+        Laplacian (neighbours transported by the rotation coefficients) followed by the
+        projection onto the octahedral variety and, at the boundary, onto frames with one
+        vector g-orthogonal to the boundary; coarse to fine over grid levels. Point arrays:
+        Frame, Rotation, SH, Energy, Mask, Constraint, plus the coefficients passed through for
+        Singularities. Field arrays: Iterations, EnergyHistory, FinalEnergy, ... Runs on all
+        cores, reports progress and can be aborted (the output is then the field so far).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <!-- Coefficients images carry the 4-component quaternions, meshes the 9-component
+             MetricSqrt; the arrays are read by name. -->
+        <InputArrayDomain name="coefficients"
+                          data_type="vtkImageData"
+                          attribute_type="point"
+                          number_of_components="4" />
+        <InputArrayDomain name="metric"
+                          data_type="vtkUnstructuredGrid"
+                          attribute_type="point"
+                          number_of_components="9" />
+        <Documentation>
+          The output of Rotation Coefficients (RotationXPlus, RotationYPlus, RotationZPlus,
+          Mask, MetricSqrt), or a tetrahedral mesh with the point array MetricSqrt.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="BoundaryMesh"
+                     command="SetInputConnection"
+                     port_index="1"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional: the tetrahedral mesh whose boundary faces give the boundary normals when
+          Input is a coefficients image. Without it the normals are the axis directions of the
+          missing neighbours (exact for a box, a staircase on curved domains).
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+      <IntVectorProperty name="Depth"
+                         command="SetDepth"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Grid depth d (2^(d+1) voxels per axis) when Input is a mesh; ignored for a coefficients
+          image.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumIterations"
+                         command="SetMaximumIterations"
+                         number_of_elements="1"
+                         default_values="300">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>
+          Diffusion steps (MBO iterations) per grid level, at most (1 to 1e6).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TauMultiplier"
+                         command="SetTauMultiplier"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="50">
+        <DoubleRangeDomain name="range" min="0.1" max="500" />
+        <Documentation>
+          Step schedule of the coarsest level: tau_s = Tau Multiplier / (lambda_1 s^Tau Exponent)
+          (Palmer et al.'s modified MBO: 50 and 3). Positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TauExponent"
+                         command="SetTauExponent"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="3">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>
+          Exponent of the step schedule (coarsest level and finer levels); 0 to 100.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RefineTau"
+                         command="SetRefineTau"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="4">
+        <DoubleRangeDomain name="range" min="0.01" max="100" />
+        <Documentation>
+          Step schedule of the finer levels: Refine Tau / s^Tau Exponent in grid units. Positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeTolerance"
+                         command="SetRelativeTolerance"
+                         number_of_elements="1"
+                         default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="0.01" />
+        <Documentation>
+          Early stop of a level when the relative energy change or the relative field change of an
+          iteration is below this (0 to 1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CGMaximumIterations"
+                         command="SetCGMaximumIterations"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="20">
+        <IntRangeDomain name="range" min="1" max="200" />
+        <Documentation>
+          Iteration cap of the conjugate-gradient solve of each heat step (1 to 100000).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CGTolerance"
+                         command="SetCGTolerance"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="0.1" />
+        <Documentation>
+          Residual reduction of the conjugate-gradient solve of each heat step (0 to 1).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CoarseToFine"
+                         command="SetCoarseToFine"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Solve coarse to fine: coarsen by 2 while every dimension is even and at least twice
+          Coarsest Size and the coarse loop holonomy is at most Maximum Coarse Holonomy.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CoarsestSize"
+                         command="SetCoarsestSize"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="8">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>
+          Smallest grid dimension of a coarse level (coarse to fine).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumCoarseHolonomy"
+                         command="SetMaximumCoarseHolonomy"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="3.14159265358979323846">
+        <DoubleRangeDomain name="range" min="0" max="3.14159265358979323846" />
+        <Documentation>
+          Largest loop holonomy (radians) a coarse level may have; pi means no limit.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="InitialField"
+                         command="SetInitialField"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Identity" />
+          <Entry value="1" text="Random" />
+        </EnumerationDomain>
+        <Documentation>
+          Starting field of the coarsest level: R = I projected onto the boundary constraints
+          (deterministic), or uniformly random rotations from Seed.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed"
+                         command="SetSeed"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="0" max="1000000" />
+        <Documentation>
+          Random seed of the Random initial field.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumMemory"
+                         command="SetMaximumMemory"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="131072" />
+        <Documentation>
+          Refuse grids whose estimated memory exceeds this many MiB; 0 means three quarters of the
+          machine's physical memory.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="MetricFields" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="Singularities" class="vtkMFSingularities" label="Singularities">
+      <Documentation
+        long_help="Singular curves of a voxel frame field, as polylines coloured by valence."
+        short_help="Singular curves of a frame field.">
+        Matches consecutive frames after transport around every interior grid edge and
+        classifies the loop (valence 3 or 5 edge singularities, half turns, misaligned and other
+        loops); singular edges are chained into polylines on the voxel-corner lattice. Cell
+        arrays: Valence, Type, Length, Closed; field arrays: NumberOfCurves, Valence3Curves,
+        Valence5Curves, TotalLength, MaxHolonomyAngle, MaxResidualAngle, ...
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="rotation" attribute_type="point" number_of_components="9" />
+        <Documentation>
+          The output of Frame Field: the point array Rotation (9, row-major R), and optionally
+          Mask, the transports RotationXPlus/YPlus/ZPlus and MetricSqrt (without the transports
+          the grid is taken as flat, with a warning).
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="AlignmentThreshold"
+                         command="SetAlignmentThreshold"
+                         number_of_elements="1"
+                         default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          A quarter-turn loop whose rotation axis makes |cos| below this with the edge is classified
+          misaligned (Type 4) instead of valence 3 or 5.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="MetricFields" />
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="FrameGlyphs" class="vtkMFFrameGlyphs" label="Frame Glyphs">
       <Documentation
         long_help="Small boxes showing the frames F of a frame field on a subsampled voxel grid."
