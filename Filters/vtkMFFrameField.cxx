@@ -305,6 +305,7 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     copy->ShallowCopy(mesh);
     coef->SetInputData(copy);
     coef->SetDepth(this->Depth);
+    coef->SetScheme(this->CoefficientScheme);
     InnerFilterObserver observer;
     observer.owner = this;
     observer.from = 0.0;
@@ -490,6 +491,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Depth: " << this->Depth << "\n"
+     << indent << "CoefficientScheme: " << this->CoefficientScheme << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "TauMultiplier: " << this->TauMultiplier << "\n"
      << indent << "TauExponent: " << this->TauExponent << "\n"

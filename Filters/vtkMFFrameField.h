@@ -7,7 +7,8 @@
  *    `RotationXPlus`, `RotationYPlus`, `RotationZPlus` (4 components w, x, y, z), `Mask`,
  *    `MetricSqrt` (9, row-major A = g^(1/2)) and optionally `PairValid` (3)), or
  *  - a tetrahedral mesh (vtkUnstructuredGrid) with the point array `MetricSqrt`: the filter then
- *    runs vtkMFRotationCoefficients internally at Depth (its default settings otherwise).
+ *    runs vtkMFRotationCoefficients internally at Depth with CoefficientScheme (its default
+ *    settings otherwise).
  * Input port 1 (optional): the tetrahedral mesh of the domain, whose boundary faces give the
  * boundary normals when port 0 is an image. Without a mesh (image input and nothing on port 1)
  * the normals are the axis directions in which a boundary voxel's neighbour is missing: exact for
@@ -72,6 +73,16 @@ public:
   /// [0, 10] are refused.
   vtkSetMacro(Depth, int);
   vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// Connection scheme of the internal vtkMFRotationCoefficients (mesh input), in its numbering
+  /// (0 thesis, 1 recovered, 2 constant metric). Default 1 (recovered), as `metricfields run`:
+  /// the thesis scheme's per-tet constant curl makes W jump between the tets a voxel segment
+  /// crosses, and on a TetGen box mesh of the 2D-analogue layers the transports that should
+  /// vanish scatter by tenths of a radian; the field then breaks into many short singular pieces.
+  vtkSetClampMacro(CoefficientScheme, int, 0, 2);
+  vtkGetMacro(CoefficientScheme, int);
   ///@}
 
   ///@{
@@ -148,6 +159,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Depth = 4;
+  int CoefficientScheme = 1;
   int MaximumIterations = 300;
   double TauMultiplier = 50.0;
   double TauExponent = 3.0;

@@ -71,7 +71,7 @@ mf_cli_test(frames.mesh CODE 0 STDOUT "frames: 4 x 4 x 4 voxels"
   DEPENDS run.box ARGS frames run-l2d/mesh.vtu --depth 1 --steps 10 -o frames-d1.vti)
 mf_cli_test(singularities.frames CODE 0 STDOUT "singularities: [0-9]+ singular curves"
   DEPENDS frames.coefficients ARGS singularities frames-l2d.vti -o sing-l2d.vtp)
-mf_cli_test(frames.depth-for-image CODE 2 STDERR "--depth applies to a mesh input"
+mf_cli_test(frames.depth-for-image CODE 2 STDERR "--depth and --scheme apply to a mesh input"
   DEPENDS run.box ARGS frames run-l2d/coefficients.vti --depth 3 -o x.vti)
 mf_cli_test(frames.too-deep CODE 1 STDERR "refused before allocating"
   DEPENDS run.box ARGS frames run-l2d/mesh.vtu --depth 9 -o x.vti)

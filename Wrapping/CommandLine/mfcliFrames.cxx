@@ -4,6 +4,9 @@
 
 #include "vtkMFFrameField.h"
 
+#include "mfConnection.h"
+#include "mfError.h"
+
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -103,8 +106,9 @@ int runFrames(const mfcli::Arguments& args)
   mfcli::applyFrameOptions(args, filter);
   const std::string& input = args.positional[0];
   if (mfcli::extension(input) == ".vti") {
-    if (args.has("--depth")) {
-      throw mfcli::UsageError("--depth applies to a mesh input (a .vti image has its grid)");
+    if (args.has("--depth") || args.has("--scheme")) {
+      throw mfcli::UsageError(
+        "--depth and --scheme apply to a mesh input (a .vti image has its grid and transports)");
     }
     // Keep the reference: the reader's output dies with the last smart pointer.
     const vtkSmartPointer<vtkDataObject> data = mfcli::readXML(input);
@@ -125,6 +129,12 @@ int runFrames(const mfcli::Arguments& args)
       throw mfcli::UsageError("--depth must be between 0 and 10 (2^(D+1) voxels per axis)");
     }
     filter->SetDepth(static_cast<int>(depth));
+    try {
+      filter->SetCoefficientScheme(
+        static_cast<int>(mf::connectionSchemeFromName(args.string("--scheme", "recovered"))));
+    } catch (const mf::InputError& e) {
+      throw mfcli::UsageError(e.what());
+    }
     filter->SetInputData(mfcli::readMesh(input));
   }
   mfcli::update(filter, "frames");
@@ -138,6 +148,7 @@ std::vector<mfcli::Option> options()
 {
   std::vector<mfcli::Option> o = {
     {"--depth", 1, "D", "mesh input: 2^(D+1) voxels per axis (default 4)"},
+    {"--scheme", 1, "S", "mesh input: connection recovered (default), thesis, constant"},
     {"--mesh", 1, "MESH", ".vti input: tet mesh whose boundary gives the normals"},
   };
   for (const auto& f : mfcli::frameOptions())

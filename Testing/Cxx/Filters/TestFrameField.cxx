@@ -146,11 +146,12 @@ TEST(FrameField, ConstantMetricOnTheCubeIsConstantAndAxisAligned)
 TEST(FrameField, MeshInputRunsTheCoefficientsInternally)
 {
   auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
-  auto coef = coefficients(mesh, 2, vtkMFRotationCoefficients::THESIS);
+  auto coef = coefficients(mesh, 2, vtkMFRotationCoefficients::RECOVERED);
   const Pipeline a = run(coef, mesh);
   vtkNew<vtkMFFrameField> direct;
   direct->SetInputData(mesh);
   direct->SetDepth(2);
+  EXPECT_EQ(direct->GetCoefficientScheme(), vtkMFRotationCoefficients::RECOVERED); // the default
   const mftest::UpdateResult r = mftest::update(direct);
   ASSERT_TRUE(r.succeeded) << r.all();
   vtkImageData* b = direct->GetOutput();
@@ -437,7 +438,8 @@ TEST(FrameField, CommandLine)
   // Usage and data errors.
   r = mftest::runCli("frames " + out + "/coefficients.vti --depth 3 -o " + dir + "/x.vti");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("--depth applies to a mesh input"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--depth and --scheme apply to a mesh input"), std::string::npos)
+    << r.output;
   r = mftest::runCli("frames " + out + "/mesh.vtu --depth 9 --max-memory 100 -o " + dir + "/x.vti");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("refused before allocating"), std::string::npos) << r.output;
