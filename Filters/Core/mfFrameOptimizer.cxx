@@ -1327,7 +1327,10 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     auto L = std::make_unique<Level>();
     L->owned = restrictFrameFieldInput(*levels.back()->in);
     L->in = &L->owned;
-    if (resolved && opt.coarseToFine && maxLoopHolonomy(L->owned) <= opt.maxCoarseHolonomy)
+    // (Holonomy angles are at most pi: no need to compute them for the default limit.)
+    if (resolved && opt.coarseToFine &&
+        (opt.maxCoarseHolonomy >= 3.14159265358979323846 ||
+         maxLoopHolonomy(L->owned) <= opt.maxCoarseHolonomy))
       ++resolvedDepth;
     else
       resolved = false;

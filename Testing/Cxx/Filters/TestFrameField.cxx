@@ -10,7 +10,9 @@
 
 #include "mfFilterTesting.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -166,6 +168,42 @@ TEST(FrameField, MeshInputRunsTheCoefficientsInternally)
   b->GetOrigin(ob);
   for (int k = 0; k < 3; ++k)
     EXPECT_EQ(oa[k], ob[k]);
+}
+
+TEST(FrameField, FramesAreMetricOrthonormalAndAbortable)
+{
+  auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
+  auto coef = coefficients(mesh, 2, vtkMFRotationCoefficients::RECOVERED);
+  const Pipeline p = run(coef, mesh);
+  vtkDataArray* F = p.frames->GetPointData()->GetArray("Frame");
+  vtkDataArray* A = p.frames->GetPointData()->GetArray("MetricSqrt");
+  vtkDataArray* E = p.frames->GetPointData()->GetArray("Energy");
+  double sum = 0;
+  for (vtkIdType v = 0; v < p.frames->GetNumberOfPoints(); ++v) {
+    // F = A^-1 R has g-orthonormal columns: F^T g F = I with g = A^2.
+    const Eigen::Matrix3d f = rowMajor(F, v), a = rowMajor(A, v);
+    EXPECT_LT((f.transpose() * a * a * f - Eigen::Matrix3d::Identity()).norm(), 1e-12) << v;
+    sum += E->GetTuple1(v);
+  }
+  EXPECT_NEAR(sum, field(p.frames, "FinalEnergy"), 1e-9 * sum);
+  vtkDataArray* h = p.frames->GetFieldData()->GetArray("EnergyHistory");
+  ASSERT_NE(h, nullptr);
+  EXPECT_GE(h->GetNumberOfTuples(), field(p.frames, "Iterations"));
+  EXPECT_DOUBLE_EQ(h->GetTuple1(h->GetNumberOfTuples() - 1), field(p.frames, "FinalEnergy"));
+
+  // Abort from a progress observer: the field reached so far, marked aborted.
+  vtkNew<vtkMFFrameField> frames;
+  frames->SetInputData(coef);
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetCallback([](vtkObject* caller, unsigned long, void*, void* data) {
+    if (*static_cast<double*>(data) > 0.05)
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  });
+  frames->AddObserver(vtkCommand::ProgressEvent, abort);
+  frames->Update();
+  EXPECT_EQ(field(frames->GetOutput(), "Aborted"), 1);
+  EXPECT_LT(field(frames->GetOutput(), "Iterations"), field(p.frames, "Iterations"));
+  EXPECT_EQ(frames->GetOutput()->GetNumberOfPoints(), coef->GetNumberOfPoints());
 }
 
 // ---------------------------------------------------------------------------------------------
