@@ -10,8 +10,11 @@
 
 namespace mf {
 /// Relative tolerance for "symmetric up to round-off": max |m_ij - m_ji| <= tol * max |m_ij|.
-/// Round-off of a symmetric computation is a few ulps; 1e-10 leaves room for matrices that went
-/// through single-precision text or float arrays, while catching genuinely non-symmetric input.
+/// A symmetric matrix stays exactly symmetric when stored as float or printed as text (m_ij and
+/// m_ji round alike); what differs is a matrix *computed* asymmetrically, e.g. R D R^T: in double
+/// its asymmetry is a few ulps (1e-16..1e-13), far below 1e-10, while genuinely non-symmetric input
+/// (a wrong component layout) is O(1). Note that R D R^T computed in single precision (asymmetry
+/// ~1e-7) is rejected: symmetrise such input before handing it over.
 constexpr double kSymmetryTolerance = 1e-10;
 
 /// Checks that m is finite, symmetric up to kSymmetryTolerance and positive definite, and returns
