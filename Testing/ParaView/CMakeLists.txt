@@ -12,9 +12,8 @@ set(mf_env
   "METRICFIELDS_DATA_DIR=${METRICFIELDS_DATA_DIR}"
   # The metricfields package (import check from pvpython) and the shared numpy references.
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${METRICFIELDS_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Testing/Python"
-  # ParaView must not pick up plugins or settings of whoever runs the tests.
-  "PV_PLUGIN_PATH="
-  "PARAVIEW_USER_SETTINGS_DIR=${CMAKE_CURRENT_BINARY_DIR}/settings")
+  # ParaView must not autoload plugins of whoever runs the tests (--dr skips their settings).
+  "PV_PLUGIN_PATH=")
 
 foreach(program pvpython pvbatch)
   string(TOUPPER "${program}" upper)
@@ -23,7 +22,7 @@ foreach(program pvpython pvbatch)
     continue()
   endif()
   add_test(NAME paraview.plugin.${program}
-    COMMAND "${METRICFIELDS_${upper}}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py")
+    COMMAND "${METRICFIELDS_${upper}}" --dr "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py")
   set_tests_properties(paraview.plugin.${program} PROPERTIES
     LABELS "paraview"
     ENVIRONMENT "${mf_env}"
