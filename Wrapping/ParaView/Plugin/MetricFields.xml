@@ -523,6 +523,22 @@
           image.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CoefficientScheme"
+                         command="SetCoefficientScheme"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Thesis" />
+          <Entry value="1" text="Recovered" />
+          <Entry value="2" text="Constant Metric" />
+        </EnumerationDomain>
+        <Documentation>
+          Connection scheme of the rotation coefficients computed here when Input is a mesh
+          (ignored for a coefficients image). Recovered (the default) interpolates a
+          vertex-recovered W and gives smooth transports; the thesis scheme's per-tet constant
+          curl makes the transports jump between tets.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations"
                          command="SetMaximumIterations"
                          number_of_elements="1"
