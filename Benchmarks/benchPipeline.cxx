@@ -202,9 +202,12 @@ int main(int argc, char** argv)
     std::string levels;
     vtkDataArray* ld = ff->GetArray("LevelDimensions");
     vtkDataArray* li = ff->GetArray("LevelIterations");
+    vtkDataArray* ls = ff->GetArray("LevelSeconds");
     for (vtkIdType l = 0; l < li->GetNumberOfTuples(); ++l) {
+      char sec[32];
+      std::snprintf(sec, sizeof sec, " in %.2f s", ls->GetTuple1(l));
       levels += (l ? ", " : "") + std::to_string(static_cast<int>(ld->GetComponent(l, 0))) +
-                "^3: " + std::to_string(static_cast<int>(li->GetTuple1(l)));
+                "^3: " + std::to_string(static_cast<int>(li->GetTuple1(l))) + sec;
     }
     const long long n = 1LL << (3 * (depth + 1));
     std::printf("depth %d (%lld voxels): wall: metric %.3f s, coefficients %.3f s, frames %.3f s, "

@@ -474,15 +474,19 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     history->SetValue(static_cast<vtkIdType>(k), result.energyHistory[k]);
   fd->AddArray(history);
   vtkNew<vtkIntArray> levelDims, levelIts;
+  vtkNew<vtkDoubleArray> levelSeconds;
   levelDims->SetName("LevelDimensions");
   levelDims->SetNumberOfComponents(3);
   levelIts->SetName("LevelIterations");
+  levelSeconds->SetName("LevelSeconds");
   for (const auto& l : result.levels) {
     levelDims->InsertNextTypedTuple(l.dims.data());
     levelIts->InsertNextValue(l.iterations);
+    levelSeconds->InsertNextValue(l.seconds);
   }
   fd->AddArray(levelDims);
   fd->AddArray(levelIts);
+  fd->AddArray(levelSeconds);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -30,7 +30,7 @@
  *    `MetricSqrt`), so that vtkMFSingularities can run on the output alone.
  * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
- * `Aborted`, plus the input image's field data.
+ * `LevelSeconds` (wall time per level), `Aborted`, plus the input image's field data.
  *
  * Multi-threaded with vtkSMPTools (switches the "Sequential" backend to "STDThread"), reports
  * progress, abortable (the output is then the field reached so far, `Aborted` = 1).

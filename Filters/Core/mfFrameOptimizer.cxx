@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdint>
@@ -591,6 +592,7 @@ struct StepStats
   int cgIterations = 0;
   long long cold = 0;
   double change2 = 0, norm2 = 0; // ||x_new - x||^2, ||x||^2
+  double projectionSeconds = 0;
 };
 
 // Start of an MBO iteration: warm start y = x of the heat step (I + tau L) y = x, residual
@@ -673,6 +675,7 @@ StepStats finishStep(const Level& L,
     });
   }
   // Projection onto the octahedral variety (warm-started) or onto the boundary constraint.
+  const auto projectionStart = std::chrono::steady_clock::now();
   const auto a3 = blocks.sum<3>([&](long long b, long long e, double* acc) {
     for (long long v = b; v < e; ++v) {
       if (!L.inside(v))
@@ -704,6 +707,8 @@ StepStats finishStep(const Level& L,
   st.change2 = a3[0];
   st.norm2 = a3[1];
   st.cold = static_cast<long long>(a3[2]);
+  st.projectionSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - projectionStart).count();
   return st;
 }
 
@@ -1357,6 +1362,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
 
   Workspace w;
   for (int l = first; l <= finest; ++l) {
+    const auto levelStart = std::chrono::steady_clock::now();
     Level& L = *levels[l];
     const VoxelGrid& g = L.grid();
     const long long n = g.voxelCount();
@@ -1425,6 +1431,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
       ++rep.iterations;
       rep.cgIterations += st.cgIterations;
       rep.coldProjections += st.cold;
+      rep.projectionSeconds += st.projectionSeconds;
       prevEnergy = E;
       prevChange = st.norm2 > 0 ? std::sqrt(st.change2 / st.norm2) : 0;
       const double progress =
@@ -1432,6 +1439,8 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
       if (opt.progress && !opt.progress(std::min(progress, 1.0)))
         result.aborted = true; // the energy of the current field is still recorded
     }
+    rep.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
     result.totalIterations += rep.iterations;
     result.levels.push_back(rep);
     doneWork += static_cast<double>(n);

@@ -231,8 +231,10 @@ struct FrameFieldLevelReport
   long long coldProjections = 0; ///< warm starts that fell back to the seeded projection
   double initialEnergy = 0;      ///< of the level's starting field
   double finalEnergy = 0;
-  bool converged = false; ///< stopped by the tolerance (not by maxIterations)
-  double lambda1 = 0;     ///< smallest nonzero eigenvalue of the scalar grid Laplacian
+  bool converged = false;       ///< stopped by the tolerance (not by maxIterations)
+  double lambda1 = 0;           ///< smallest nonzero eigenvalue of the scalar grid Laplacian
+  double seconds = 0;           ///< wall time of the level (setup and iterations)
+  double projectionSeconds = 0; ///< of which in the projections
 };
 
 struct FrameFieldResult
