@@ -51,7 +51,59 @@ inline double shewchukDeterminant(const Eigen::Vector3d& a,
 }
 } // namespace detail
 
-/// Exactly mf::orient3dSign(a, b, c, d), faster when the sign is clear.
+namespace detail {
+// x = a - b, and whether it is exact (Two-Diff's rounding error is zero).
+inline double exactDiff(double a, double b, bool& exact)
+{
+  const double x = a - b;
+  const double bv = a - x;
+  const double av = x + bv;
+  exact = exact && ((a - av) + (bv - b)) == 0.0;
+  return x;
+}
+inline double exactSum(double a, double b, bool& exact)
+{
+  const double x = a + b;
+  const double bv = x - a;
+  const double av = x - bv;
+  exact = exact && ((a - av) + (b - bv)) == 0.0;
+  return x;
+}
+inline double exactProduct(double a, double b, bool& exact)
+{
+  const double x = a * b;
+  exact = exact && std::fma(a, b, -x) == 0.0;
+  return x;
+}
+
+// The same determinant when every operation is exact (lattice-like coordinates: small integers,
+// halves, quarters): then the computed value is the exact one, zero included. Returns false when
+// some operation rounded.
+inline bool determinantIfExact(const Eigen::Vector3d& a,
+                               const Eigen::Vector3d& b,
+                               const Eigen::Vector3d& c,
+                               const Eigen::Vector3d& d,
+                               double& det)
+{
+  bool ok = true;
+  const double adx = exactDiff(a.x(), d.x(), ok), bdx = exactDiff(b.x(), d.x(), ok);
+  const double cdx = exactDiff(c.x(), d.x(), ok), ady = exactDiff(a.y(), d.y(), ok);
+  const double bdy = exactDiff(b.y(), d.y(), ok), cdy = exactDiff(c.y(), d.y(), ok);
+  const double adz = exactDiff(a.z(), d.z(), ok), bdz = exactDiff(b.z(), d.z(), ok);
+  const double cdz = exactDiff(c.z(), d.z(), ok);
+  const double m1 = exactDiff(exactProduct(bdx, cdy, ok), exactProduct(cdx, bdy, ok), ok);
+  const double m2 = exactDiff(exactProduct(cdx, ady, ok), exactProduct(adx, cdy, ok), ok);
+  const double m3 = exactDiff(exactProduct(adx, bdy, ok), exactProduct(bdx, ady, ok), ok);
+  det = exactSum(exactSum(exactProduct(adz, m1, ok), exactProduct(bdz, m2, ok), ok),
+                 exactProduct(cdz, m3, ok),
+                 ok);
+  return ok;
+}
+} // namespace detail
+
+/// Exactly mf::orient3dSign(a, b, c, d); fast when the sign is clear (the error bound) or when
+/// all the arithmetic happens to be exact (lattice coordinates, where zeros are common and the
+/// adaptive predicate would have to work hardest).
 inline int orient3dSignFiltered(const Eigen::Vector3d& a,
                                 const Eigen::Vector3d& b,
                                 const Eigen::Vector3d& c,
@@ -64,6 +116,10 @@ inline int orient3dSignFiltered(const Eigen::Vector3d& a,
   }
   if (-det > bound) {
     return 1;
+  }
+  double exactDet;
+  if (detail::determinantIfExact(a, b, c, d, exactDet)) {
+    return (exactDet < 0.0) - (exactDet > 0.0); // Shewchuk's sign, negated
   }
   return orient3dSign(a, b, c, d);
 }

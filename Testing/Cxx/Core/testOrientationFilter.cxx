@@ -74,3 +74,27 @@ TEST(OrientationFilter, ErrorBoundHoldsAgainstExactIntegers)
   }
   EXPECT_EQ(checked, 20000);
 }
+
+TEST(OrientationFilter, LatticeCoordinatesIncludingZeros)
+{
+  // Quarter-integer coordinates: the floating-point evaluation is exact, so the second stage
+  // decides (zeros included) without the adaptive predicate; the sign must still be exact.
+  std::mt19937_64 rng(10);
+  std::uniform_int_distribution<int> c(-8, 8);
+  int zeros = 0;
+  for (int it = 0; it < 200000; ++it) {
+    Vector3d p[4];
+    for (auto& x : p) {
+      for (int a = 0; a < 3; ++a) {
+        x[a] = c(rng) / 4.0;
+      }
+    }
+    if (it % 2) {
+      p[3] = p[0] + (p[1] - p[0]) * (c(rng) / 4.0) + (p[2] - p[0]) * (c(rng) / 4.0);
+    }
+    const int exact = mf::orient3dSign(p[0], p[1], p[2], p[3]);
+    ASSERT_EQ(mf::orient3dSignFiltered(p[0], p[1], p[2], p[3]), exact) << it;
+    zeros += exact == 0;
+  }
+  EXPECT_GT(zeros, 50000);
+}
