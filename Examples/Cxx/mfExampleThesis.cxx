@@ -144,6 +144,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkMFRotationCoefficients> coefficients;
   coefficients->SetInputConnection(metric->GetOutputPort());
   coefficients->SetDepth(depth);
+  // The vertex-recovered W: second order in every direction (docs/frames-layers2d.md).
+  coefficients->SetSchemeToRecovered();
   // 4. The frame field (MBO), boundary normals from the mesh.
   vtkNew<vtkMFFrameField> frames;
   frames->SetInputConnection(coefficients->GetOutputPort());

@@ -67,6 +67,8 @@ PipelineResult cubePipeline(int preset, double k, int depth)
   vtkNew<vtkMFRotationCoefficients> coefficients;
   coefficients->SetInputData(result.mesh);
   coefficients->SetDepth(depth);
+  // The vertex-recovered W: second order in every direction (docs/frames-layers2d.md).
+  coefficients->SetSchemeToRecovered();
   vtkNew<vtkMFFrameField> frames;
   frames->SetInputConnection(coefficients->GetOutputPort());
   frames->SetBoundaryMeshData(result.mesh);
