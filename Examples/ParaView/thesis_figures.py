@@ -22,6 +22,8 @@ their defaults; set METRICFIELDS_PLUGIN if the plugin is not in build/). Options
   --depth D            voxel grid depth, 2^(D+1) voxels per axis (default 4)
   --steps N            maximum diffusion steps per grid level (default 300)
   --experiments LIST   comma-separated subset of layers2d-k10,layers2d-k4,layers-iso,radial
+  --scheme S           recovered (default), thesis or constant: the connection's
+                       discretisation (Rotation Coefficients' Scheme)
   --plugin FILE        the plugin (default $METRICFIELDS_PLUGIN, else
                        build/lib/paraview-5.11/plugins/MetricFields/MetricFields.so)
 """
@@ -48,7 +50,28 @@ EXPERIMENTS = {
     "radial": ("Radial", 10.0),
 }
 
+# --scheme -> the Rotation Coefficients' Scheme entry
+SCHEMES = {"thesis": "Thesis", "recovered": "Recovered", "constant": "Constant Metric"}
+
 RESOLUTION = [800, 640]
+
+
+def x_display_opens():
+    """Whether Xlib can connect to $DISPLAY (unset, or a server that is gone, makes VTK abort)."""
+    import ctypes
+    import ctypes.util
+    name = ctypes.util.find_library("X11")
+    if name is None:
+        return bool(os.environ.get("DISPLAY"))  # cannot ask Xlib: trust the variable
+    xlib = ctypes.CDLL(name)
+    xlib.XOpenDisplay.restype = ctypes.c_void_p
+    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = xlib.XOpenDisplay(None)
+    if not display:
+        return False
+    xlib.XCloseDisplay(display)
+    return True
 
 
 def parse_arguments():
@@ -58,6 +81,8 @@ def parse_arguments():
     parser.add_argument("--depth", type=int, default=4)
     parser.add_argument("--steps", type=int, default=300)
     parser.add_argument("--experiments", default=",".join(EXPERIMENTS))
+    # The vertex-recovered W (second order in every direction), as the C++ and Python examples.
+    parser.add_argument("--scheme", choices=list(SCHEMES), default="recovered")
     parser.add_argument("--plugin", default=os.environ.get("METRICFIELDS_PLUGIN", DEFAULT_PLUGIN))
     # In the GUI's Python shell sys.argv is [''] or absent: take the defaults.
     args = parser.parse_args(getattr(sys, "argv", [""])[1:])
@@ -70,10 +95,10 @@ def parse_arguments():
         parser.error("--depth must be in 0..7")
     if args.steps < 1:
         parser.error("--steps must be >= 1")
-    if (vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow"
-            and not os.environ.get("DISPLAY")):
+    if vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow" and not x_display_opens():
         # ParaView's X render window would abort the process at the first render.
-        parser.error("rendering needs an X display: run under xvfb-run -a")
+        parser.error("cannot open the X display %r: run under xvfb-run -a"
+                     % os.environ.get("DISPLAY", ""))
     if not os.path.isfile(args.plugin):
         parser.error("plugin not found: %s (build it, or pass --plugin / set METRICFIELDS_PLUGIN)"
                      % args.plugin)
@@ -139,7 +164,8 @@ def run_experiment(name, box, args):
     preset, k = EXPERIMENTS[name]
     metric = MetricField(Input=box, Source="Preset", Preset=preset, K=k)
     metric.UpdatePipeline()  # so that the array lists below see MetricSqrt
-    coefficients = RotationCoefficients(Input=metric, Depth=args.depth)
+    coefficients = RotationCoefficients(Input=metric, Depth=args.depth,
+                                        Scheme=SCHEMES[args.scheme])
     coefficients.MetricArray = ["POINTS", "MetricSqrt"]
     frames = FrameField(Input=coefficients, BoundaryMesh=metric,
                         MaximumIterations=args.steps)
@@ -173,7 +199,7 @@ def run_experiment(name, box, args):
 
     # 2. Frame glyphs, about 8 per axis.
     view = new_view()
-    stride = max(1, 1 << (args.depth - 2))
+    stride = 1 << (args.depth - 2) if args.depth >= 2 else 1  # about 8 glyphs per axis
     glyphs = FrameGlyphs(Input=frames, Stride=stride)
     glyphs.FrameArray = ["POINTS", "Frame"]
     display = Show(glyphs, view)

@@ -41,6 +41,14 @@ except ImportError as error:
     sys.exit("cannot import metricfields (%s): set PYTHONPATH=<build>/lib/python3.11/site-packages "
              "and use /usr/bin/python3" % error)
 
+SCHEMES = {
+    "thesis": metricfields.vtkMFRotationCoefficients.THESIS,
+    "recovered": metricfields.vtkMFRotationCoefficients.RECOVERED,
+    "constant": metricfields.vtkMFRotationCoefficients.CONSTANT_METRIC,
+}
+
+DEFAULT_SCHEME = "recovered"  # what mfExampleThesis uses
+
 PRESETS = {
     "constant": metricfields.vtkMFMetricField.PRESET_CONSTANT,
     "layers2d": metricfields.vtkMFMetricField.PRESET_LAYERS_2D,
@@ -102,6 +110,7 @@ def build_pipeline(args):
     coefficients = metricfields.vtkMFRotationCoefficients()
     coefficients.SetInputConnection(metric.GetOutputPort())
     coefficients.SetDepth(args.depth)
+    coefficients.SetScheme(SCHEMES[args.scheme])
     # The frame field; the mesh's boundary faces give the boundary normals (not the staircase of
     # the voxel mask, which would be wrong on the octopus).
     frames = metricfields.vtkMFFrameField()
@@ -408,7 +417,7 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
         check("transports are the identity where A is constant (%d pairs)" % tested[0],
               tested[0] > 0 and worst_constant < 1e-12,
               "max |q - (1, 0, 0, 0)| %g" % worst_constant)
-    if tested[1]:  # none at depth <= 2: the middle layer is within one tet of its kinks there
+    if tested[1]:  # none at depth <= 2: the middle layer is within a tet of its kinks there
         check("layers2d: middle-layer transports rotate about y only (%d pairs)" % tested[1],
               worst_axis < 1e-12, "max |q_x|, |q_z| %g" % worst_axis)
     if glyphs is not None:
@@ -425,57 +434,82 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
     return check
 
 
-def transport_checks(args, mesh, frames):
-    """The transports of the valid voxel pairs whose segment stays more than one tet extent away
-    from the preset's kinks (the planes z = 1/3, 2/3 of the layers, the shells r = 1/6, 1/3 of
-    the radial preset, in box-normalised coordinates), so that every tet the walk meets lies in
-    one piece of the preset, where the piecewise-linear A reproduces it exactly:
-      - where A is constant, W = 0 and the transport is the identity (to round-off);
-      - in the middle layer of Layers 2D, A = diag(h(z), 1, h(z)) with h linear makes W = 0 except
-        W[0][1], so every transport is a rotation about y (MATH.md 7).
-    Near the kinks the interpolant mixes the pieces and neither holds (by up to 0.4 in a quaternion
-    component at depth 2): those pairs are not tested.
-    Returns (worst constant-region deviation, worst off-y component, (pairs tested, middle pairs)).
-    """
-    b = np.array(mesh.GetBounds())
-    low, extent = b[0::2], b[1::2] - b[0::2]
+def tet_classes(args, mesh):
+    """Per tet of the mesh: `flat` (the piecewise-linear A is constant on it: all four vertex
+    values equal, so curl A = 0 and W = 0) and `about_y` (Layers 2D only: A = diag(a, 1, a) with
+    grad a along z, so curl A has the single entry (y, column 0) and W = 0 except W[0][1],
+    MATH.md 2). Tets in one piece of a preset are flat or about_y; tets across its kinks (z = 1/3,
+    2/3; r = 1/6, 1/3) are neither. For the recovered scheme (W solved per vertex from the curls
+    averaged over the vertex's star) a tet only counts if every tet around its vertices does."""
     points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
     tets = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    corners = (points[tets] - low) / extent
-    margin = (corners.max(axis=1) - corners.min(axis=1)).max()  # normalised, every axis
-    nx, ny, nz = frames.GetDimensions()
-    i, j, k = np.unravel_index(np.arange(nx * ny * nz), (nx, ny, nz), order="F")
-    centres = np.stack([i, j, k], axis=1) * np.array(frames.GetSpacing()) + frames.GetOrigin()
+    a = points_of(mesh, "MetricSqrt", (9,))[tets]  # (tets, 4 vertices, 9)
+    flat = np.all(a == a[:, :1], axis=(1, 2))
+    about_y = np.zeros(len(tets), bool)
+    if args.experiment == "layers2d":
+        edges = points[tets[:, 1:]] - points[tets[:, :1]]
+        grad = np.linalg.solve(edges, (a[:, 1:, 0] - a[:, :1, 0])[..., None])[..., 0]
+        about_y = np.all(np.abs(grad[:, :2]) <= 1e-9 * (1 + np.abs(grad[:, 2:])), axis=1)
+        about_y |= flat
+    if args.scheme == "recovered":
+        for good in (flat, about_y):
+            star_ok = np.ones(len(points), bool)
+            np.logical_and.at(star_ok, tets.ravel(), np.repeat(good, 4))
+            good &= np.all(star_ok[tets], axis=1)
+    return tets, points, flat, about_y
+
+
+def pairs_touching(bad_boxes, frames, axis):
+    """Boolean per voxel: does the segment from its centre to its +axis neighbour's meet one of
+    the closed boxes (n, 6: xmin, xmax, ymin, ...)? Conservative: a tet's bounding box contains
+    every piece of a segment that the walk can attribute to the tet."""
+    dims = frames.GetDimensions()
+    origin, spacing = np.array(frames.GetOrigin()), np.array(frames.GetSpacing())
+    coords = [origin[d] + spacing[d] * np.arange(dims[d]) for d in range(3)]
+    hit = np.zeros(dims[::-1], bool)  # indexed [k, j, i]: voxel i + nx (j + ny k)
+    tol = 1e-12 * spacing.max()
+    for box in bad_boxes:
+        ranges = []
+        for d in range(3):
+            lo, hi = box[2 * d] - tol, box[2 * d + 1] + tol
+            if d == axis:  # segment [c_i, c_i + h] overlaps [lo, hi]
+                first = np.searchsorted(coords[d] + spacing[d], lo, side="left")
+            else:  # the segment's fixed coordinate lies in [lo, hi]
+                first = np.searchsorted(coords[d], lo, side="left")
+            last = np.searchsorted(coords[d], hi, side="right")
+            ranges.append(slice(first, last))
+        hit[ranges[2], ranges[1], ranges[0]] = True
+    return hit.ravel()
+
+
+def transport_checks(args, mesh, frames):
+    """Transports of the valid voxel pairs whose segment meets only tets where the scheme's W is
+    known in closed form (tet_classes):
+      - only flat tets: W = 0 along the segment and the transport is the identity;
+      - (Layers 2D) only about_y tets: every step is a rotation about y, so is the transport.
+    The other pairs cross the kinks, where the piecewise-linear A mixes the pieces and neither
+    holds (by up to 0.4 in a quaternion component at depth 2): they are not tested. The Constant
+    Metric scheme (per-tet centroid metrics) is only tested on flat tets.
+    Returns (worst deviation from the identity, worst off-y component, (pairs, about-y pairs)).
+    """
+    tets, points, flat, about_y = tet_classes(args, mesh)
+    corners = points[tets]
+    boxes = np.stack([corners.min(axis=1), corners.max(axis=1)], axis=2).reshape(-1, 6)
     valid = points_of(frames, "PairValid", (3,)).astype(bool)
+    check_y = args.experiment == "layers2d" and args.scheme != "constant"
     worst_constant = worst_axis = 0.0
     tested = [0, 0]
     for axis, name in enumerate(("RotationXPlus", "RotationYPlus", "RotationZPlus")):
-        step = np.zeros(3)
-        step[axis] = frames.GetSpacing()[axis]
-        a, c = (centres - low) / extent, (centres + step - low) / extent
-        reach = margin + step[axis] / extent[axis]  # every tet touching the segment lies within
-        if args.experiment == "radial":
-            r_a, r_c = np.abs(a - 0.5).max(axis=1), np.abs(c - 0.5).max(axis=1)
-            constant = ((np.maximum(r_a, r_c) + reach < 1 / 6)
-                        | (np.minimum(r_a, r_c) - reach > 1 / 3))
-            middle = np.zeros_like(constant)
-        elif args.experiment == "constant":
-            constant, middle = np.ones(len(a), bool), np.zeros(len(a), bool)
-        else:
-            t_lo, t_hi = np.minimum(a[:, 2], c[:, 2]), np.maximum(a[:, 2], c[:, 2])
-            constant = (t_hi + margin < 1 / 3) | (t_lo - margin > 2 / 3)
-            # A = h I (layers-iso) has W[i][j] != 0 off y too: only Layers 2D keeps the y axis.
-            middle = ((t_lo - margin > 1 / 3) & (t_hi + margin < 2 / 3)
-                      & (args.experiment == "layers2d"))
         q = points_of(frames, name, (4,))
-        constant &= valid[:, axis]
-        middle &= valid[:, axis]
+        constant = valid[:, axis] & ~pairs_touching(boxes[~flat], frames, axis)
         if constant.any():
             worst_constant = max(worst_constant, np.abs(q[constant] - [1, 0, 0, 0]).max())
-        if middle.any():
-            worst_axis = max(worst_axis, np.abs(q[middle][:, [1, 3]]).max())
         tested[0] += int(constant.sum())
-        tested[1] += int(middle.sum())
+        if check_y:
+            middle = valid[:, axis] & ~constant & ~pairs_touching(boxes[~about_y], frames, axis)
+            if middle.any():
+                worst_axis = max(worst_axis, np.abs(q[middle][:, [1, 3]]).max())
+            tested[1] += int(middle.sum())
     return worst_constant, worst_axis, tested
 
 
@@ -496,6 +530,11 @@ def compare_with_cxx(check, directory, name, frames, curves):
 
     theirs = read(vtkXMLImageDataReader, "-frames.vti")
     if theirs is not None:
+        ours_scheme = frames.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0)
+        cxx_scheme = theirs.GetFieldData().GetAbstractArray("ConnectionScheme")
+        cxx_scheme = cxx_scheme.GetValue(0) if cxx_scheme is not None else "?"
+        check("same connection scheme as the C++ example", ours_scheme == cxx_scheme,
+              "%s here, %s there" % (ours_scheme, cxx_scheme))
         check("same voxel grid as the C++ example",
               theirs.GetDimensions() == frames.GetDimensions() and
               np.allclose(theirs.GetOrigin(), frames.GetOrigin(), rtol=0, atol=1e-15))
@@ -516,9 +555,37 @@ def compare_with_cxx(check, directory, name, frames, curves):
                   "%r vs %r" % (a, b))
 
 
+def scheme_of(frames_file):
+    """The ConnectionScheme (field data) of a frames .vti, or None."""
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(frames_file)
+    reader.Update()
+    array = reader.GetOutput().GetFieldData().GetAbstractArray("ConnectionScheme")
+    scheme = array.GetValue(0) if array is not None and array.GetNumberOfValues() else None
+    return scheme if scheme in SCHEMES else None
+
+
 def needs_x_display():
     """True when this VTK renders through X (Debian's ParaView build), not EGL or OSMesa."""
     return vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow"
+
+
+def x_display_opens():
+    """Whether Xlib can connect to $DISPLAY (unset, or a server that is gone, makes VTK abort)."""
+    import ctypes
+    import ctypes.util
+    name = ctypes.util.find_library("X11")
+    if name is None:
+        return bool(os.environ.get("DISPLAY"))  # cannot ask Xlib: trust the variable
+    xlib = ctypes.CDLL(name)
+    xlib.XOpenDisplay.restype = ctypes.c_void_p
+    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = xlib.XOpenDisplay(None)
+    if not display:
+        return False
+    xlib.XCloseDisplay(display)
+    return True
 
 
 def glyph_stride(depth):
@@ -537,6 +604,10 @@ def main(argv=None):
                         help="maximum diffusion steps per grid level (default 300)")
     parser.add_argument("--mesh", help="a Medit .mesh or VTK .vtu tetrahedral mesh instead of the"
                         " unit cube")
+    parser.add_argument("--scheme", choices=list(SCHEMES),
+                        help="discretisation of the connection W (default: the C++ run's with "
+                        "--compare-with, else %s as in mfExampleThesis; recovered: vertex-"
+                        "recovered W, O(h^2))" % DEFAULT_SCHEME)
     parser.add_argument("--max-volume", type=float, default=1e-4,
                         help="TetGen's tet volume bound for the unit cube (default 1e-4)")
     parser.add_argument("--out", default=".", help="output folder (created if needed)")
@@ -554,13 +625,19 @@ def main(argv=None):
         parser.error("--k must be finite and > 0")
     if args.mesh and not os.path.isfile(args.mesh):
         parser.error("no such mesh file: %s" % args.mesh)
-    if not args.no_render and needs_x_display() and not os.environ.get("DISPLAY"):
+    if not args.no_render and needs_x_display() and not x_display_opens():
         # VTK's X render window would abort the process at the first Render().
-        parser.error("rendering needs an X display: run under xvfb-run -a, or pass --no-render")
+        parser.error("cannot open the X display %r: rendering needs one (run under xvfb-run -a) "
+                     "or pass --no-render" % os.environ.get("DISPLAY", ""))
     os.makedirs(args.out, exist_ok=True)
+    name = experiment_name(args)
+    if args.scheme is None:
+        # Reproduce the C++ run being compared with, whatever scheme it used.
+        cxx = os.path.join(args.compare_with or "", name + "-frames.vti")
+        args.scheme = scheme_of(cxx) if args.compare_with and os.path.isfile(cxx) else None
+        args.scheme = args.scheme or DEFAULT_SCHEME
 
     vtkSMPTools.SetBackend("STDThread")
-    name = experiment_name(args)
     prefix = os.path.join(args.out, name)
     stages = build_pipeline(args)
     errors = PipelineErrors()

@@ -1,9 +1,9 @@
 # Smoke tests of the example scripts (Examples/Python, Examples/ParaView) at a tiny depth: the
 # whole pipeline runs, files and pictures are written, and the Python example's numpy checks
-# (closed-form metric, g-orthonormal frames, energy and curve bookkeeping, exact transports where
-# the piecewise-linear metric is exact, energy 0 and no curves for A = I, the same result as the
-# C++ example) must pass. They render, so they need an X server: scripts/test.sh runs ctest under
-# xvfb-run. Label "examples".
+# (closed-form metric, g-orthonormal frames, energy and curve bookkeeping, closed-form transports
+# where the piecewise-linear metric is constant or diag(h(z), 1, h(z)), energy 0 and no curves for
+# A = I, the same result as the C++ example) must pass. They render, so they need an X server:
+# scripts/test.sh runs ctest under xvfb-run. Label "examples".
 if(NOT METRICFIELDS_WRAP_PYTHON)
   return()
 endif()
@@ -24,9 +24,10 @@ if(METRICFIELDS_PYTHON_EXECUTABLE)
     FIXTURES_SETUP mf_examples_cxx
     TIMEOUT 300)
 
-  # examples.python.<name> runs thesis_experiments.py with the given arguments. Depth 2 = 8^3
-  # voxels, 3 = 16^3: seconds each. layers2d at depth 3 because at depth 2 no voxel pair of the
-  # middle layer is a tet away from the layer planes, so its rotation-about-y check would not run.
+  # examples.python.<name> runs thesis_experiments.py with the given arguments (depth 2 = 8^3
+  # voxels, 3 = 16^3: seconds each). layers2d at depth 3: with the recovered scheme no depth-2
+  # pair of the middle layer avoids the tets around the layer planes, so its rotation-about-y
+  # check would not run.
   function(mf_python_example name)
     add_test(NAME examples.python.${name}
       COMMAND "${METRICFIELDS_PYTHON_EXECUTABLE}" -B "${mf_examples}/Python/thesis_experiments.py"
