@@ -85,3 +85,11 @@ mf_cli_test(run.no-depth CODE 2 STDERR "--depth D is required"
   ARGS run --box 0 0 0 1 1 1 --preset constant -o x)
 mf_cli_test(run.bad-preset CODE 2 STDERR "preset"
   ARGS run --box 0 0 0 1 1 1 --preset wavy --depth 1 -o x)
+
+# export: the run's frames onto its tets (.fra + .mesh + .perm), then bad inputs.
+mf_cli_test(export.run CODE 0 STDOUT "export: [0-9]+ tet frames -> run-l2d.fra \\(\\+ run-l2d.mesh, run-l2d.perm with"
+  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --perm -o run-l2d.fra)
+mf_cli_test(export.not-frames CODE 1 STDERR "has no 9-component point array 'SH'"
+  DEPENDS run.box ARGS export run-l2d/coefficients.vti run-l2d/mesh.vtu -o x.fra)
+mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
+  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)

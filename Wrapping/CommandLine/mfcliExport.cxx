@@ -67,7 +67,9 @@ int runExport(const mfcli::Arguments& args)
   if (mfcli::extension(output) != ".fra") {
     throw mfcli::UsageError("the output must be a .fra file");
   }
-  auto image = vtkImageData::SafeDownCast(mfcli::readXML(args.positional[0]));
+  // Keep the reader's output alive: SafeDownCast returns a raw pointer.
+  const vtkSmartPointer<vtkDataObject> data = mfcli::readXML(args.positional[0]);
+  auto image = vtkImageData::SafeDownCast(data);
   if (!image) {
     throw mfcli::Failure("'" + args.positional[0] + "' is not an image (.vti)");
   }
