@@ -1,6 +1,7 @@
 #include "vtkMFFrameField.h"
 
 #include "vtkMFRotationCoefficients.h"
+#include "vtkMFThreads.h"
 
 #include "mfError.h"
 #include "mfFrameOptimizer.h"
@@ -22,7 +23,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
@@ -353,10 +353,6 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     return 0;
   }
 
-  // ParaView 5.11's VTK defaults to the sequential backend; STDThread is always compiled in.
-  if (std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0) {
-    vtkSMPTools::SetBackend("STDThread");
-  }
   mf::FrameOptimizerOptions opt;
   opt.maxIterations = this->MaximumIterations;
   opt.tauMult = this->TauMultiplier;
@@ -371,27 +367,7 @@ int vtkMFFrameField::RequestData(vtkInformation*,
   opt.initialField =
     this->InitialField == INITIAL_RANDOM ? mf::InitialField::Random : mf::InitialField::Identity;
   opt.seed = static_cast<unsigned long long>(this->Seed);
-  // Blocks through vtkSMPTools; an exception must not escape a worker thread, so it is kept and
-  // rethrown here after the loop.
-  opt.parallelFor = [](long long n, const std::function<void(long long)>& body) {
-    std::exception_ptr error;
-    std::mutex mutex;
-    std::atomic<bool> failed(false);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType k = b; k < e && !failed.load(); ++k) {
-        try {
-          body(static_cast<long long>(k));
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!error)
-            error = std::current_exception();
-          failed.store(true);
-        }
-      }
-    });
-    if (error)
-      std::rethrow_exception(error);
-  };
+  opt.parallelFor = vtkMFSMPParallelFor(this->UseAllCores, this->ThreadNumber);
   opt.progress = [this, progressCoefficients](double p) {
     this->UpdateProgress(progressCoefficients + (1.0 - progressCoefficients) * p);
     return !this->GetAbortExecute();
@@ -508,5 +484,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "MaximumCoarseHolonomy: " << this->MaximumCoarseHolonomy << "\n"
      << indent << "InitialField: " << this->InitialField << "\n"
      << indent << "Seed: " << this->Seed << "\n"
-     << indent << "MaximumMemory: " << this->MaximumMemory << "\n";
+     << indent << "MaximumMemory: " << this->MaximumMemory << "\n"
+     << indent << "UseAllCores: " << this->UseAllCores << "\n"
+     << indent << "ThreadNumber: " << this->ThreadNumber << "\n";
 }

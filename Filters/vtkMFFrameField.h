@@ -32,7 +32,7 @@
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
  * `LevelSeconds` (wall time per level), `Aborted`, plus the input image's field data.
  *
- * Multi-threaded with vtkSMPTools (switches the "Sequential" backend to "STDThread"), reports
+ * Multi-threaded through vtkMFThreads.h (UseAllCores, ThreadNumber), reports
  * progress, abortable (the output is then the field reached so far, `Aborted` = 1).
  *
  * Bad input (missing or malformed coefficient arrays, NaN in the coefficients or the metric, an
@@ -146,6 +146,16 @@ public:
   vtkGetMacro(MaximumMemory, double);
   ///@}
 
+  ///@{
+  /// Threads (vtkMFThreads.h): all cores (default), or ThreadNumber when UseAllCores is off. The
+  /// frames do not depend on the thread count. The process-wide vtkSMPTools state is not changed.
+  vtkSetMacro(UseAllCores, bool);
+  vtkGetMacro(UseAllCores, bool);
+  vtkBooleanMacro(UseAllCores, bool);
+  vtkSetClampMacro(ThreadNumber, int, 1, 1024);
+  vtkGetMacro(ThreadNumber, int);
+  ///@}
+
   /// Estimated peak memory in MiB for a grid of `voxels` voxels, with (`withCoefficients`) or
   /// without computing the coefficients here.
   static double EstimateMemory(double voxels, bool withCoefficients);
@@ -173,6 +183,8 @@ protected:
   int InitialField = INITIAL_IDENTITY;
   int Seed = 1;
   double MaximumMemory = 0.0;
+  bool UseAllCores = true;
+  int ThreadNumber = 1;
 
 private:
   vtkMFFrameField(const vtkMFFrameField&) = delete;

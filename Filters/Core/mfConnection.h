@@ -73,6 +73,11 @@ enum class ConnectionScheme
   ConstantMetric
 };
 
+/// The scheme of every entry point (CLI, filters, ParaView, Python) unless told otherwise: the
+/// recovered W gives clean fields on unstructured meshes, where the thesis scheme's per-tet curl
+/// scatters (docs/frames-layers2d.md).
+constexpr ConnectionScheme kDefaultConnectionScheme = ConnectionScheme::Recovered;
+
 /// Parses "thesis", "recovered", "constant" (the CLI spelling); throws InputError.
 ConnectionScheme connectionSchemeFromName(const std::string& name);
 /// The CLI spelling of a scheme.

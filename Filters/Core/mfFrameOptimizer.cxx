@@ -6,23 +6,16 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 namespace mf {
 namespace {
-// Voxels per parallel block. Reductions sum per-block partials in block order, so the results do
-// not depend on the thread count or the scheduling.
-constexpr long long kBlock = 1024;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- link bits of a voxel ------------------------------------------------------------------
@@ -46,54 +39,6 @@ inline bool pairCoupled(const FrameFieldInput& in, int a, long long v)
 {
   return in.pairValid[a].empty() || in.pairValid[a][static_cast<std::size_t>(v)] != 0;
 }
-
-// Block loop and deterministic block sums over [0, n).
-class Blocks
-{
-public:
-  Blocks(const ParallelFor& pf, long long n) : PF(pf), N(n), Count((n + kBlock - 1) / kBlock) {}
-
-  template<class F>
-  void run(const F& f) const // f(begin, end)
-  {
-    auto body = [&](long long b) { f(b * kBlock, std::min(this->N, (b + 1) * kBlock)); };
-    if (this->Count <= 1) {
-      for (long long b = 0; b < this->Count; ++b)
-        body(b);
-    } else {
-      this->PF(this->Count, body);
-    }
-  }
-
-  template<int K, class F>
-  std::array<double, K> sum(const F& f) const // f(begin, end, double* partial[K])
-  {
-    std::vector<std::array<double, K>> partial(static_cast<std::size_t>(this->Count));
-    auto body = [&](long long b) {
-      std::array<double, K> s;
-      s.fill(0.0);
-      f(b * kBlock, std::min(this->N, (b + 1) * kBlock), s.data());
-      partial[static_cast<std::size_t>(b)] = s;
-    };
-    if (this->Count <= 1) {
-      for (long long b = 0; b < this->Count; ++b)
-        body(b);
-    } else {
-      this->PF(this->Count, body);
-    }
-    std::array<double, K> total;
-    total.fill(0.0);
-    for (const auto& s : partial)
-      for (int k = 0; k < K; ++k)
-        total[k] += s[k];
-    return total;
-  }
-
-private:
-  const ParallelFor& PF;
-  long long N;
-  long long Count;
-};
 
 std::string voxelName(const VoxelGrid& g, long long v)
 {
@@ -518,7 +463,7 @@ void prolongate(const Level& coarse,
                 const Level& fine,
                 std::vector<Eigen::Quaterniond>& rot,
                 std::vector<SH9>& x,
-                const Blocks& blocks)
+                const BlockLoop& blocks)
 {
   const VoxelGrid& fg = fine.grid();
   const VoxelGrid& cg = coarse.grid();
@@ -566,7 +511,7 @@ struct Workspace
 // Energy of x (direct sum of squared differences) and optionally the local energies.
 double levelEnergy(const Level& L,
                    const std::vector<SH9>& x,
-                   const Blocks& blocks,
+                   const BlockLoop& blocks,
                    std::vector<double>* local)
 {
   const auto s = blocks.sum<1>([&](long long b, long long e, double* acc) {
@@ -598,7 +543,7 @@ struct StepStats
 // Start of an MBO iteration: warm start y = x of the heat step (I + tau L) y = x, residual
 // r = -tau P L x, p = z = r / (1 + tau deg) (Jacobi). The same pass gives the energy of x (direct
 // sum of squared differences, robust near 0), returned; *rz = r . z.
-double startStep(const Level& L, Workspace& w, double tau, const Blocks& blocks, double* rz)
+double startStep(const Level& L, Workspace& w, double tau, const BlockLoop& blocks, double* rz)
 {
   const auto a0 = blocks.sum<2>([&](long long b, long long e, double* acc) {
     for (long long v = b; v < e; ++v) {
@@ -633,7 +578,7 @@ StepStats finishStep(const Level& L,
                      double tau,
                      double rz,
                      const FrameOptimizerOptions& opt,
-                     const Blocks& blocks)
+                     const BlockLoop& blocks)
 {
   StepStats st;
   const double stop = opt.cgTolerance * opt.cgTolerance * rz;
@@ -722,116 +667,6 @@ void checkFiniteOption(double v, const char* name, bool positive)
   }
 }
 } // namespace
-
-// ---------------------------------------------------------------------------------------------
-namespace {
-// A persistent pool: the optimiser runs thousands of short parallel phases (several per CG
-// iteration), so threads are started once and woken per phase instead of spawned per phase.
-class ThreadPool
-{
-public:
-  explicit ThreadPool(int threads)
-  {
-    for (int k = 1; k < threads; ++k)
-      this->Workers.emplace_back([this]() { this->workerLoop(); });
-  }
-  ~ThreadPool()
-  {
-    {
-      std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Stop = true;
-    }
-    this->Wake.notify_all();
-    for (auto& t : this->Workers)
-      t.join();
-  }
-  int size() const { return static_cast<int>(this->Workers.size()) + 1; }
-
-  void run(long long n, const std::function<void(long long)>& body)
-  {
-    std::lock_guard<std::mutex> serial(this->RunMutex); // one job at a time per pool
-    {
-      std::lock_guard<std::mutex> lock(this->Mutex);
-      this->Body = &body;
-      this->N = n;
-      this->Next.store(0);
-      this->Error = nullptr;
-      this->Active = static_cast<int>(this->Workers.size());
-      ++this->Generation;
-    }
-    this->Wake.notify_all();
-    this->work();
-    std::unique_lock<std::mutex> lock(this->Mutex);
-    this->Done.wait(lock, [this]() { return this->Active == 0; });
-    this->Body = nullptr;
-    if (this->Error)
-      std::rethrow_exception(this->Error);
-  }
-
-private:
-  void work()
-  {
-    for (;;) {
-      const long long b = this->Next.fetch_add(1);
-      if (b >= this->N)
-        return;
-      try {
-        (*this->Body)(b);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(this->Mutex);
-        if (!this->Error)
-          this->Error = std::current_exception();
-        this->Next.store(this->N); // stop handing out blocks
-      }
-    }
-  }
-  void workerLoop()
-  {
-    unsigned long long seen = 0;
-    for (;;) {
-      {
-        std::unique_lock<std::mutex> lock(this->Mutex);
-        this->Wake.wait(lock, [&]() { return this->Stop || this->Generation != seen; });
-        if (this->Stop)
-          return;
-        seen = this->Generation;
-      }
-      this->work();
-      {
-        std::lock_guard<std::mutex> lock(this->Mutex);
-        if (--this->Active == 0)
-          this->Done.notify_one();
-      }
-    }
-  }
-
-  std::vector<std::thread> Workers;
-  std::mutex Mutex, RunMutex;
-  std::condition_variable Wake, Done;
-  const std::function<void(long long)>* Body = nullptr;
-  long long N = 0;
-  std::atomic<long long> Next{0};
-  std::exception_ptr Error;
-  int Active = 0;
-  unsigned long long Generation = 0;
-  bool Stop = false;
-};
-} // namespace
-
-ParallelFor threadParallelFor(int threads)
-{
-  int t = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  if (t < 1)
-    t = 1;
-  if (t == 1) {
-    return [](long long n, const std::function<void(long long)>& body) {
-      for (long long b = 0; b < n; ++b)
-        body(b);
-    };
-  }
-  auto pool = std::make_shared<ThreadPool>(t);
-  return [pool](long long n, const std::function<void(long long)>& body) { pool->run(n, body); };
-}
 
 std::array<int, 3> voxelIjk(const VoxelGrid& g, long long v)
 {
@@ -1030,7 +865,7 @@ std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
   std::vector<BoundaryNormals> out(static_cast<std::size_t>(g.voxelCount()));
   const double tie = 1e-6 * g.spacing.minCoeff();
   const ParallelFor pf = parallelFor ? parallelFor : threadParallelFor();
-  Blocks blocks(pf, g.voxelCount());
+  BlockLoop blocks(pf, g.voxelCount());
   blocks.run([&](long long b, long long e) {
     for (long long v = b; v < e; ++v) {
       if (isBoundaryVoxel(g, mask, v))
@@ -1366,7 +1201,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     Level& L = *levels[l];
     const VoxelGrid& g = L.grid();
     const long long n = g.voxelCount();
-    Blocks blocks(pf, n);
+    BlockLoop blocks(pf, n);
     setupLinks(L);
     setupConstraints(L,
                      L.in->surface.empty()
@@ -1448,7 +1283,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
 
   // Output on the finest grid.
   Level& F = *levels[finest];
-  Blocks blocks(pf, F.size());
+  BlockLoop blocks(pf, F.size());
   result.kind = F.kind;
   result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
   result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);

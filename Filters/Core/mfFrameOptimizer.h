@@ -38,6 +38,7 @@
 //
 // VTK-free; threads through the ParallelFor hook (std::thread by default). Deterministic: every
 // reduction sums fixed blocks in a fixed order, so results do not depend on the thread count.
+#include "mfParallel.h"
 #include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
 
@@ -50,18 +51,6 @@
 #include <vector>
 
 namespace mf {
-// ---------------------------------------------------------------------------------------------
-// Threads
-
-/// Runs body(b) for every b in [0, n) (b = a block index), possibly concurrently; returns when all
-/// are done. body may throw; the hook must then rethrow one of the exceptions after all
-/// concurrently running calls have finished (threadParallelFor does).
-using ParallelFor = std::function<void(long long n, const std::function<void(long long)>& body)>;
-
-/// A ParallelFor with plain std::threads (threads <= 0: std::thread::hardware_concurrency()).
-/// Blocks are handed out dynamically through an atomic counter.
-ParallelFor threadParallelFor(int threads = 0);
-
 // ---------------------------------------------------------------------------------------------
 // The grid
 
