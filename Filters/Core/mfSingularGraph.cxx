@@ -1,0 +1,275 @@
+#include "mfSingularGraph.h"
+
+#include "mfError.h"
+#include "mfSphericalHarmonics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace mf {
+namespace {
+// Taubin's pair: lambda > 0 smooths, mu < -lambda re-inflates; pass band k = 1/lambda + 1/mu
+// = 0.11 (of the Laplacian's [0, 2]): a staircase's one-voxel periods (k >= 1) lose about 55 %
+// per pair, a curve sampled at 10 points per radius (k = 0.005) keeps its shape.
+constexpr double kTaubinLambda = 0.5;
+constexpr double kTaubinMu = -0.53;
+
+struct Incidence
+{
+  std::vector<std::vector<int>> edgesAt;    // per point: incident edge indices
+  std::vector<std::array<int, 3>> cornerOf; // per point: corner lattice coordinates
+};
+
+Incidence incidence(const SingularityGraph& g)
+{
+  const int P = static_cast<int>(g.points.size());
+  Incidence inc;
+  inc.edgesAt.assign(static_cast<std::size_t>(P), {});
+  inc.cornerOf.assign(static_cast<std::size_t>(P), {{0, 0, 0}});
+  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
+    const SingularEdge& edge = g.edges[static_cast<std::size_t>(e)];
+    const int a = edge.axis, b = (a + 1) % 3, c = (a + 2) % 3;
+    std::array<int, 3> lo = edge.voxel;
+    lo[b] += 1;
+    lo[c] += 1;
+    std::array<int, 3> hi = lo;
+    hi[a] += 1;
+    for (int end = 0; end < 2; ++end) {
+      const int p = edge.points[end];
+      if (p < 0 || p >= P)
+        throw InputError("singular graph: edge " + std::to_string(e) + " refers to point " +
+                         std::to_string(p) + ", outside [0, " + std::to_string(P) + ")");
+      inc.edgesAt[static_cast<std::size_t>(p)].push_back(e);
+      inc.cornerOf[static_cast<std::size_t>(p)] = end == 0 ? lo : hi;
+    }
+  }
+  return inc;
+}
+
+// Whether one of the 8 voxels around corner c is outside the grid or the mask.
+bool touchesBoundary(const VoxelGrid& grid,
+                     const std::vector<unsigned char>& mask,
+                     const std::array<int, 3>& c)
+{
+  for (int dk = -1; dk <= 0; ++dk)
+    for (int dj = -1; dj <= 0; ++dj)
+      for (int di = -1; di <= 0; ++di) {
+        const int i = c[0] + di, j = c[1] + dj, k = c[2] + dk;
+        if (i < 0 || j < 0 || k < 0 || i >= grid.dims[0] || j >= grid.dims[1] || k >= grid.dims[2])
+          return true;
+        if (!mask.empty() && mask[static_cast<std::size_t>(grid.index(i, j, k))] == 0)
+          return true;
+      }
+  return false;
+}
+
+// One Laplacian pass with weight w over the free points, then the box constraint.
+void smoothingPass(std::vector<Eigen::Vector3d>& x,
+                   const std::vector<Eigen::Vector3d>& raw,
+                   const Eigen::Vector3d& halfBox,
+                   bool closed,
+                   double w)
+{
+  const int n = static_cast<int>(x.size());
+  const int count = closed ? n - 1 : n; // a closed curve repeats its first point at the end
+  std::vector<Eigen::Vector3d> next = x;
+  for (int i = 0; i < count; ++i) {
+    if (!closed && (i == 0 || i == n - 1))
+      continue;
+    const int prev = i > 0 ? i - 1 : count - 1;
+    const int succ = i + 1 < count ? i + 1 : 0;
+    const Eigen::Vector3d target =
+      0.5 * (x[static_cast<std::size_t>(prev)] + x[static_cast<std::size_t>(succ)]);
+    Eigen::Vector3d p =
+      x[static_cast<std::size_t>(i)] + w * (target - x[static_cast<std::size_t>(i)]);
+    p = p.cwiseMax(raw[static_cast<std::size_t>(i)] - halfBox)
+          .cwiseMin(raw[static_cast<std::size_t>(i)] + halfBox);
+    next[static_cast<std::size_t>(i)] = p;
+  }
+  if (closed)
+    next[static_cast<std::size_t>(n - 1)] = next[0];
+  x.swap(next);
+}
+
+std::vector<Eigen::Vector3d> smoothCurve(const std::vector<Eigen::Vector3d>& raw,
+                                         const Eigen::Vector3d& spacing,
+                                         bool closed,
+                                         int iterations)
+{
+  std::vector<Eigen::Vector3d> x = raw;
+  if (raw.size() < 3)
+    return x;
+  for (int it = 0; it < iterations; ++it) {
+    smoothingPass(x, raw, spacing, closed, kTaubinLambda);
+    smoothingPass(x, raw, spacing, closed, kTaubinMu);
+  }
+  return x;
+}
+
+double polylineLength(const std::vector<Eigen::Vector3d>& x)
+{
+  double length = 0;
+  for (std::size_t i = 1; i < x.size(); ++i)
+    length += (x[i] - x[i - 1]).norm();
+  return length;
+}
+
+// The type of a curve from its edges, each quarter turn classified against the curve tangent.
+void classifyCurve(SingularGraphCurve& curve,
+                   const SingularityGraph& g,
+                   const VoxelGrid& grid,
+                   const std::vector<Eigen::Quaterniond>& rotations,
+                   const SingularityOptions& extraction,
+                   double alignmentThreshold)
+{
+  const int n = static_cast<int>(curve.smoothed.size());
+  double quarter = 0, half = 0, other = 0, alignment = 0;
+  for (int s = 0; s < static_cast<int>(curve.edges.size()); ++s) {
+    const SingularEdge& edge =
+      g.edges[static_cast<std::size_t>(curve.edges[static_cast<std::size_t>(s)])];
+    const int degrees = octahedralAngleDegrees(edge.loop.element);
+    if (degrees == 180) {
+      half += edge.length;
+      continue;
+    }
+    if (degrees != 90) {
+      other += edge.length;
+      continue;
+    }
+    quarter += edge.length;
+    // Tangent over a window of the smoothed curve, oriented like the edge's own loop normal +e_a.
+    const int i0 = std::max(0, s - 1), i1 = std::min(n - 1, s + 2);
+    Eigen::Vector3d t =
+      curve.smoothed[static_cast<std::size_t>(i1)] - curve.smoothed[static_cast<std::size_t>(i0)];
+    const bool forward = curve.points[static_cast<std::size_t>(s)] == edge.points[0];
+    if (!forward)
+      t = -t;
+    if (!(t.norm() > 0)) {
+      t.setZero();
+      t[edge.axis] = 1;
+    }
+    const int v0 = grid.index(edge.voxel[0], edge.voxel[1], edge.voxel[2]);
+    const Eigen::Vector3d nu = extraction.localDirection ? extraction.localDirection(v0, t) : t;
+    const Eigen::Vector3d w =
+      rotationMatrix(rotations[static_cast<std::size_t>(v0)]) * octahedralAxis(edge.loop.element);
+    const double norms = nu.norm() * w.norm();
+    if (norms > 0)
+      alignment += edge.length * w.dot(nu) / norms;
+  }
+  curve.alignment = quarter > 0 ? alignment / quarter : 0;
+  if (quarter >= half && quarter >= other && quarter > 0) {
+    if (std::abs(curve.alignment) < alignmentThreshold)
+      curve.type = SingularityType::Other;
+    else
+      curve.type = curve.alignment < 0 ? SingularityType::Valence3 : SingularityType::Valence5;
+  } else if (half >= other && half > 0) {
+    curve.type = SingularityType::HalfTurn;
+  } else {
+    curve.type = SingularityType::Other;
+  }
+}
+} // namespace
+
+const char* singularNodeTypeName(SingularNodeType type)
+{
+  switch (type) {
+    case SingularNodeType::Junction:
+      return "junction";
+    case SingularNodeType::BoundaryEnd:
+      return "boundary end";
+    case SingularNodeType::InteriorEnd:
+      return "interior end";
+  }
+  return "unknown";
+}
+
+SingularGraph buildSingularGraph(const SingularityGraph& g,
+                                 const VoxelGrid& grid,
+                                 const std::vector<Eigen::Quaterniond>& rotations,
+                                 const std::vector<unsigned char>& mask,
+                                 const SingularityOptions& extraction,
+                                 const SingularGraphOptions& options)
+{
+  if (static_cast<long long>(rotations.size()) != grid.voxelCount())
+    throw InputError("singular graph: " + std::to_string(rotations.size()) + " rotations for " +
+                     std::to_string(grid.voxelCount()) + " voxels");
+  if (!mask.empty() && static_cast<long long>(mask.size()) != grid.voxelCount())
+    throw InputError("singular graph: the mask has " + std::to_string(mask.size()) +
+                     " entries for " + std::to_string(grid.voxelCount()) + " voxels");
+  if (!(options.alignmentThreshold >= 0 && options.alignmentThreshold <= 1))
+    throw InputError("singular graph: alignmentThreshold " +
+                     std::to_string(options.alignmentThreshold) + " is outside [0, 1]");
+  if (options.smoothingIterations < 0)
+    throw InputError("singular graph: smoothingIterations " +
+                     std::to_string(options.smoothingIterations) + " is negative");
+
+  const Incidence inc = incidence(g);
+  const int P = static_cast<int>(g.points.size());
+  SingularGraph out;
+  std::vector<int> nodeOf(static_cast<std::size_t>(P), -1);
+  for (int p = 0; p < P; ++p) {
+    const int degree = static_cast<int>(inc.edgesAt[static_cast<std::size_t>(p)].size());
+    if (degree == 0 || degree == 2)
+      continue;
+    SingularNode node;
+    node.point = p;
+    node.position = g.points[static_cast<std::size_t>(p)];
+    node.degree = degree;
+    node.type = degree >= 3 ? SingularNodeType::Junction
+                : touchesBoundary(grid, mask, inc.cornerOf[static_cast<std::size_t>(p)])
+                  ? SingularNodeType::BoundaryEnd
+                  : SingularNodeType::InteriorEnd;
+    nodeOf[static_cast<std::size_t>(p)] = static_cast<int>(out.nodes.size());
+    out.nodes.push_back(node);
+    ++out.nodeCounts[static_cast<int>(node.type)];
+  }
+
+  std::vector<char> used(g.edges.size(), 0);
+  const auto walk = [&](int startPoint, int firstEdge) {
+    SingularGraphCurve curve;
+    curve.points.push_back(startPoint);
+    int p = startPoint, e = firstEdge;
+    for (;;) {
+      used[static_cast<std::size_t>(e)] = 1;
+      curve.edges.push_back(e);
+      const SingularEdge& edge = g.edges[static_cast<std::size_t>(e)];
+      curve.rawLength += edge.length;
+      p = edge.points[0] == p ? edge.points[1] : edge.points[0];
+      curve.points.push_back(p);
+      if (nodeOf[static_cast<std::size_t>(p)] >= 0 || p == startPoint)
+        break;
+      const auto& at = inc.edgesAt[static_cast<std::size_t>(p)];
+      const int next = at[0] == e ? at[1] : at[0];
+      if (used[static_cast<std::size_t>(next)])
+        break;
+      e = next;
+    }
+    const int first = nodeOf[static_cast<std::size_t>(startPoint)];
+    const int last = nodeOf[static_cast<std::size_t>(p)];
+    curve.closed = first < 0 && p == startPoint;
+    curve.nodes = {first, last};
+    std::vector<Eigen::Vector3d> raw;
+    raw.reserve(curve.points.size());
+    for (int q : curve.points)
+      raw.push_back(g.points[static_cast<std::size_t>(q)]);
+    curve.smoothed = smoothCurve(raw, grid.spacing, curve.closed, options.smoothingIterations);
+    curve.length = polylineLength(curve.smoothed);
+    classifyCurve(curve, g, grid, rotations, extraction, options.alignmentThreshold);
+    ++out.curveCounts[static_cast<int>(curve.type)];
+    out.curveLengths[static_cast<int>(curve.type)] += curve.length;
+    out.totalLength += curve.length;
+    out.totalRawLength += curve.rawLength;
+    out.curves.push_back(std::move(curve));
+  };
+  for (const SingularNode& node : out.nodes)
+    for (int e : inc.edgesAt[static_cast<std::size_t>(node.point)])
+      if (!used[static_cast<std::size_t>(e)])
+        walk(node.point, e);
+  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e)
+    if (!used[static_cast<std::size_t>(e)])
+      walk(g.edges[static_cast<std::size_t>(e)].points[0], e);
+  return out;
+}
+
+} // namespace mf

@@ -1,0 +1,99 @@
+#ifndef mfSingularGraph_h
+#define mfSingularGraph_h
+// The singular graph of a voxel frame field: what a user reads off a frame field (MATH.md s6).
+//
+// extractSingularities (mfSingularities.h) finds the singular dual edges, each classified by its
+// own 4-voxel loop. Those edges are a staircase on the voxel-corner lattice: a singular line that
+// runs diagonally through the grid jogs at every voxel, and a jog edge's own axis is far from the
+// line's direction. Classifying each edge against its own axis therefore makes the type depend on
+// the angle between the line and the voxel faces. This file builds the graph a hex mesher sees:
+//
+//  * nodes: corners where the number of singular edges is not 2 -- junctions (degree >= 3),
+//    boundary ends (degree 1 at a corner touching a voxel outside the domain or the grid) and
+//    interior ends (degree 1 inside the domain: a correct field has none; reported as defects);
+//  * curves: maximal chains of singular edges between nodes (closed loops allowed), whatever the
+//    per-edge types -- a singular curve's holonomy is conserved along it, so two pieces meeting at
+//    a degree-2 corner are one curve;
+//  * geometry: the staircase smoothed at sub-voxel accuracy. Taubin's lambda|mu smoothing (a
+//    low-pass filter that does not shrink: it removes the staircase's one-voxel periods and keeps
+//    the curve's shape), with the nodes fixed and every point kept inside the 8 voxels around its
+//    original corner, i.e. inside the voxels the raw curve touches. The geometric length is that
+//    polyline's length; the raw (staircase) length is kept too. A diagonal staircase is 3 / sqrt(3)
+//    times longer than its line; the smoothed length converges to the line's;
+//  * ONE type per curve: every quarter-turn edge is classified against the smoothed curve's
+//    tangent instead of its own axis (w = R_a k, the rotation axis of G_loop, dotted with the
+//    tangent in the frame's coordinates), and the curve takes the length-weighted majority of its
+//    edges: valence 3 or 5 for quarter turns (sign of the mean alignment), half turn, or other
+//    (120-degree loops, and quarter turns whose axis stays far from the curve).
+#include "mfSingularities.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <vector>
+
+namespace mf {
+
+enum class SingularNodeType : int
+{
+  Junction = 0,    ///< degree >= 3
+  BoundaryEnd = 1, ///< degree 1 (or 2 of a curve that stops there) on the domain boundary
+  InteriorEnd = 2  ///< degree 1 inside the domain: a defect of the field
+};
+constexpr int SingularNodeTypeCount = 3;
+const char* singularNodeTypeName(SingularNodeType type);
+
+struct SingularNode
+{
+  int point = -1; ///< index into SingularityGraph::points (a voxel corner)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  SingularNodeType type = SingularNodeType::Junction;
+  int degree = 0; ///< singular edges at the corner
+};
+
+struct SingularGraphCurve
+{
+  std::vector<int> edges;                ///< indices into SingularityGraph::edges, in order
+  std::vector<int> points;               ///< raw corner points (SingularityGraph::points), in order
+  std::vector<Eigen::Vector3d> smoothed; ///< the same number of points, smoothed (world)
+  std::array<int, 2> nodes{{-1, -1}};    ///< first and last node (-1 -1 for a closed loop)
+  bool closed = false;
+  SingularityType type = SingularityType::Regular; ///< Valence3, Valence5, HalfTurn or Other
+  double alignment = 0; ///< length-weighted mean of w.t over its quarter-turn edges, in [-1, 1]
+  double length = 0;    ///< geometric length (of the smoothed polyline)
+  double rawLength = 0; ///< staircase length (sum of its edges)
+};
+
+struct SingularGraphOptions
+{
+  /// |mean w.t| below this types a quarter-turn curve Other (its rotation axis is not along it).
+  double alignmentThreshold = 0.5;
+  /// Taubin lambda|mu pairs (0: the raw staircase).
+  int smoothingIterations = 20;
+};
+
+struct SingularGraph
+{
+  std::vector<SingularNode> nodes;
+  std::vector<SingularGraphCurve> curves; ///< open curves from nodes in order, then closed loops
+  std::array<int, SingularityTypeCount> curveCounts{{}}; ///< per type (Regular, Misaligned: 0)
+  std::array<double, SingularityTypeCount> curveLengths{{}};
+  std::array<int, SingularNodeTypeCount> nodeCounts{{}};
+  double totalLength = 0;
+  double totalRawLength = 0;
+};
+
+/// Builds the graph from extractSingularities's edges. grid, rotations, mask and
+/// options.localDirection must be the ones the edges were extracted with (rotations: the voxel
+/// frames' R; mask: empty = every voxel inside).
+SingularGraph buildSingularGraph(const SingularityGraph& edges,
+                                 const VoxelGrid& grid,
+                                 const std::vector<Eigen::Quaterniond>& rotations,
+                                 const std::vector<unsigned char>& mask,
+                                 const SingularityOptions& extraction,
+                                 const SingularGraphOptions& options = SingularGraphOptions());
+
+} // namespace mf
+
+#endif

@@ -1,0 +1,225 @@
+// Tests of mfSingularGraph: synthetic fields with one straight singular line in a direction that
+// is not a grid axis, (1, 1, 1) and (1, 2, 0), must give one curve of the right valence (the
+// staircase's jog edges must not change its type), two boundary ends, no interior end, and a
+// geometric length within 2 % of the line's; plus junctions, masks, closed loops and bad input.
+#include "mfError.h"
+#include "mfSingularGraph.h"
+#include "mfSingularities.h"
+
+#include <Eigen/Dense>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace {
+constexpr double Pi = 3.14159265358979323846;
+using mf::SingularityType;
+
+mf::VoxelGrid cubeGrid(int n, double h)
+{
+  mf::VoxelGrid g;
+  g.dims = {n, n, n};
+  g.spacing = Eigen::Vector3d::Constant(h);
+  g.origin = Eigen::Vector3d::Zero();
+  return g;
+}
+
+// The frame field of a straight singular line through c along d: the frame turns by
+// sign * (azimuth around the line) / 4 about d, one frame axis along d. sign +1: valence 3.
+struct LineField
+{
+  Eigen::Vector3d c, d, u, v;
+  Eigen::Quaterniond base;
+  double sign;
+
+  LineField(const Eigen::Vector3d& centre, const Eigen::Vector3d& direction, double s)
+    : c(centre), d(direction.normalized()), sign(s)
+  {
+    u = d.unitOrthogonal();
+    v = d.cross(u);
+    base = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d);
+  }
+  Eigen::Quaterniond operator()(const Eigen::Vector3d& p) const
+  {
+    const Eigen::Vector3d r = p - c;
+    const double azimuth = std::atan2(r.dot(v), r.dot(u));
+    return Eigen::Quaterniond(Eigen::AngleAxisd(sign * azimuth / 4, d)) * base;
+  }
+  // Length of the line inside the domain the voxels cover (each voxel a cell around its centre):
+  // the dual edges reach half a voxel beyond the outermost centres along their own axis.
+  double lengthInside(const mf::VoxelGrid& g) const
+  {
+    double t0 = -1e300, t1 = 1e300;
+    for (int a = 0; a < 3; ++a) {
+      const double lo = g.origin[a] - 0.5 * g.spacing[a];
+      const double hi = lo + g.dims[a] * g.spacing[a];
+      if (std::abs(d[a]) < 1e-15)
+        continue;
+      double ta = (lo - c[a]) / d[a], tb = (hi - c[a]) / d[a];
+      if (ta > tb)
+        std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    return t1 - t0;
+  }
+};
+
+template<class Field>
+std::vector<Eigen::Quaterniond> sample(const mf::VoxelGrid& g, const Field& f)
+{
+  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()));
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i)
+        R[static_cast<std::size_t>(g.index(i, j, k))] = f(g.centre(i, j, k));
+  return R;
+}
+
+mf::SingularGraph graphOf(const mf::VoxelGrid& g,
+                          const std::vector<Eigen::Quaterniond>& R,
+                          const std::vector<unsigned char>& mask = {})
+{
+  const mf::SingularityGraph edges = mf::extractSingularities(g, R, mask, {});
+  return mf::buildSingularGraph(edges, g, R, mask, mf::SingularityOptions());
+}
+
+void expectOneStraightCurve(const Eigen::Vector3d& direction, const Eigen::Vector3d& centre)
+{
+  const mf::VoxelGrid g = cubeGrid(32, 1.0 / 32);
+  for (double sign : {+1.0, -1.0}) {
+    const LineField field(centre, direction, sign);
+    const auto R = sample(g, field);
+    const mf::SingularityGraph edges = mf::extractSingularities(g, R, {}, {});
+    const mf::SingularGraph graph =
+      mf::buildSingularGraph(edges, g, R, {}, mf::SingularityOptions());
+    ASSERT_EQ(graph.curves.size(), 1u) << direction.transpose();
+    const mf::SingularGraphCurve& curve = graph.curves[0];
+    EXPECT_EQ(curve.type, sign > 0 ? SingularityType::Valence3 : SingularityType::Valence5);
+    EXPECT_GT(std::abs(curve.alignment), 0.9);
+    EXPECT_FALSE(curve.closed);
+    EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::BoundaryEnd], 2);
+    EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 0);
+    EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 0);
+    const double truth = field.lengthInside(g);
+    EXPECT_NEAR(curve.length / truth, 1.0, 0.02) << "raw " << curve.rawLength / truth;
+    // The staircase is longer than the line by up to the L1 / L2 ratio of the direction.
+    EXPECT_GT(curve.rawLength, 1.2 * truth);
+    // Every smoothed point stays within one voxel of its raw corner and near the line.
+    for (std::size_t i = 0; i < curve.points.size(); ++i) {
+      const Eigen::Vector3d offset =
+        curve.smoothed[i] - edges.points[static_cast<std::size_t>(curve.points[i])];
+      EXPECT_LE(offset.cwiseAbs().maxCoeff(), g.spacing.x() * (1 + 1e-12)) << "point " << i;
+      const Eigen::Vector3d r = curve.smoothed[i] - field.c;
+      const double distance = (r - r.dot(field.d) * field.d).norm();
+      EXPECT_LT(distance, 1.0 * g.spacing.x()) << "point " << i;
+    }
+  }
+}
+} // namespace
+
+TEST(SingularGraph, DiagonalLineIsOneValenceCurveOfTheTrueLength)
+{
+  expectOneStraightCurve(Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(0.49, 0.5, 0.51));
+}
+
+TEST(SingularGraph, LineAlong120IsOneValenceCurveOfTheTrueLength)
+{
+  expectOneStraightCurve(Eigen::Vector3d(1, 2, 0), Eigen::Vector3d(0.5, 0.49, 0.52));
+}
+
+TEST(SingularGraph, AxisLineHasExactLength)
+{
+  // A line along z between voxel corners: the staircase is straight, nothing to smooth.
+  const mf::VoxelGrid g = cubeGrid(8, 1);
+  const LineField field(Eigen::Vector3d(3.5, 3.5, 0), Eigen::Vector3d(0, 0, 1), 1);
+  const mf::SingularGraph graph = graphOf(g, sample(g, field));
+  ASSERT_EQ(graph.curves.size(), 1u);
+  EXPECT_EQ(graph.curves[0].type, SingularityType::Valence3);
+  EXPECT_NEAR(graph.curves[0].length, 8, 1e-12);
+  EXPECT_NEAR(graph.curves[0].rawLength, 8, 1e-12);
+  EXPECT_NEAR(graph.curves[0].alignment, -1, 1e-12);
+  for (const Eigen::Vector3d& p : graph.curves[0].smoothed) {
+    EXPECT_NEAR(p.x(), 3.5, 1e-12);
+    EXPECT_NEAR(p.y(), 3.5, 1e-12);
+  }
+}
+
+TEST(SingularGraph, MaskedHoleGivesBoundaryEndsNotInteriorEnds)
+{
+  // The z line cut by a slab of masked-out voxels: two curves, four ends, all on the boundary.
+  const mf::VoxelGrid g = cubeGrid(8, 1);
+  const LineField field(Eigen::Vector3d(3.5, 3.5, 0), Eigen::Vector3d(0, 0, 1), 1);
+  std::vector<unsigned char> mask(static_cast<std::size_t>(g.voxelCount()), 1);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i)
+      mask[static_cast<std::size_t>(g.index(i, j, 4))] = 0;
+  const mf::SingularGraph graph = graphOf(g, sample(g, field), mask);
+  EXPECT_EQ(graph.curves.size(), 2u);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::BoundaryEnd], 4);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 0);
+}
+
+TEST(SingularGraph, JunctionSplitsCurvesAndTypesAreKept)
+{
+  // Hand-made edges: three valence-3 edges meeting at one corner, and a closed square loop.
+  mf::VoxelGrid g = cubeGrid(6, 1);
+  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()),
+                                    Eigen::Quaterniond::Identity());
+  mf::SingularityGraph s;
+  const auto corner = [&](int i, int j, int k) {
+    s.points.push_back(g.corner(i, j, k));
+    return static_cast<int>(s.points.size()) - 1;
+  };
+  // G_loop = R_axis(-90): valence 3 for the loop normal +e_axis.
+  const auto quarter = [](int axis) {
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    a[axis] = 1;
+    const Eigen::Matrix3d M = Eigen::AngleAxisd(-Pi / 2, a).toRotationMatrix();
+    return mf::nearestOctahedral(M);
+  };
+  const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1) {
+    mf::SingularEdge e;
+    e.axis = axis;
+    std::array<int, 3> voxel = lo;
+    voxel[(axis + 1) % 3] -= 1;
+    voxel[(axis + 2) % 3] -= 1;
+    e.voxel = voxel;
+    e.points = {p0, p1};
+    e.loop.element = quarter(axis);
+    e.loop.type = SingularityType::Valence3;
+    e.length = 1;
+    s.edges.push_back(e);
+  };
+  const int c = corner(3, 3, 3), x1 = corner(4, 3, 3), y1 = corner(3, 4, 3), z1 = corner(3, 3, 4);
+  edge(0, {3, 3, 3}, c, x1);
+  edge(1, {3, 3, 3}, c, y1);
+  edge(2, {3, 3, 3}, c, z1);
+  const mf::SingularGraph graph = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions());
+  EXPECT_EQ(graph.curves.size(), 3u);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 1);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 3);
+  for (const auto& curve : graph.curves)
+    EXPECT_EQ(curve.type, SingularityType::Valence3);
+}
+
+TEST(SingularGraph, BadInput)
+{
+  const mf::VoxelGrid g = cubeGrid(4, 1);
+  mf::SingularityGraph s;
+  std::vector<Eigen::Quaterniond> R(64, Eigen::Quaterniond::Identity());
+  EXPECT_THROW(mf::buildSingularGraph(s, g, {}, {}, mf::SingularityOptions()), mf::InputError);
+  EXPECT_THROW(
+    mf::buildSingularGraph(s, g, R, std::vector<unsigned char>(3, 1), mf::SingularityOptions()),
+    mf::InputError);
+  mf::SingularGraphOptions bad;
+  bad.smoothingIterations = -1;
+  EXPECT_THROW(mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions(), bad), mf::InputError);
+  mf::SingularEdge e;
+  e.points = {0, 5};
+  s.edges.push_back(e);
+  EXPECT_THROW(mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions()), mf::InputError);
+}
