@@ -12,8 +12,9 @@ set(classes
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).
-set(private_sources vtkMFTetMeshConversion.cxx vtkMFFrameGridSampling.cxx vtkMFThreads.cxx)
-set(private_headers vtkMFTetMeshConversion.h vtkMFFrameGridSampling.h vtkMFThreads.h)
+set(private_sources
+  vtkMFArrays.cxx vtkMFTetMeshConversion.cxx vtkMFFrameGridSampling.cxx vtkMFThreads.cxx)
+set(private_headers vtkMFArrays.h vtkMFTetMeshConversion.h vtkMFFrameGridSampling.h vtkMFThreads.h)
 
 vtk_module_add_module(MetricFields::Filters
   CLASSES ${classes}

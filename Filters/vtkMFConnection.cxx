@@ -24,6 +24,12 @@
 
 vtkStandardNewMacro(vtkMFConnection);
 
+static_assert(vtkMFConnection::THESIS == static_cast<int>(mf::ConnectionScheme::Thesis) &&
+                vtkMFConnection::RECOVERED == static_cast<int>(mf::ConnectionScheme::Recovered) &&
+                vtkMFConnection::CONSTANT_METRIC ==
+                  static_cast<int>(mf::ConnectionScheme::ConstantMetric),
+              "vtkMFConnection::SchemeType must follow mf::ConnectionScheme");
+
 namespace {
 vtkSmartPointer<vtkDoubleArray> matrixArray(const char* name, const std::vector<Eigen::Matrix3d>& m)
 {
@@ -40,7 +46,7 @@ vtkSmartPointer<vtkDoubleArray> matrixArray(const char* name, const std::vector<
 }
 } // namespace
 
-vtkMFConnection::vtkMFConnection()
+vtkMFConnection::vtkMFConnection() : Scheme(static_cast<int>(mf::kDefaultConnectionScheme))
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MetricSqrt");
 }

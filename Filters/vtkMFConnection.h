@@ -16,12 +16,15 @@
  *  - field array `ConnectionScheme` (string): the scheme's name.
  *
  * Schemes: THESIS (linear A, per-tet curl, W solved pointwise), RECOVERED (vertex W interpolated
- * linearly), CONSTANT_METRIC (Fang et al.'s per-tet constant metric: W = solve(A(centroid),
- * curl_T), constant per tet). THESIS and CONSTANT_METRIC agree at the centroid.
+ * linearly; the default, mf::kDefaultConnectionScheme), CONSTANT_METRIC (Fang et al.'s per-tet
+ * constant metric: W = solve(A(centroid), curl_T), constant per tet). THESIS and CONSTANT_METRIC
+ * agree at the centroid.
  *
  * Bad input (non-tet cells, exactly degenerate tets, NaN coordinates, empty input, a missing or
  * malformed metric array, a non-SPD metric) is reported with an error naming the first bad cell or
  * point, and RequestData returns 0.
+ *
+ * @sa mf::Connection (mfConnection.h), the kernel this filter wraps
  */
 #ifndef vtkMFConnection_h
 #define vtkMFConnection_h
@@ -36,7 +39,7 @@ public:
   vtkTypeMacro(vtkMFConnection, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Same order as mf::ConnectionScheme.
+  /// The values of mf::ConnectionScheme (checked at compile time in the .cxx).
   enum SchemeType
   {
     THESIS = 0,
@@ -45,7 +48,7 @@ public:
   };
 
   ///@{
-  /// Discretisation of W; decides `ConnectionW`. Default THESIS.
+  /// Discretisation of W; decides `ConnectionW`. Default RECOVERED (mf::kDefaultConnectionScheme).
   vtkSetClampMacro(Scheme, int, THESIS, CONSTANT_METRIC);
   vtkGetMacro(Scheme, int);
   void SetSchemeToThesis() { this->SetScheme(THESIS); }
@@ -58,7 +61,7 @@ protected:
   ~vtkMFConnection() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Scheme = THESIS;
+  int Scheme; ///< set from mf::kDefaultConnectionScheme by the constructor
 
 private:
   vtkMFConnection(const vtkMFConnection&) = delete;

@@ -1,8 +1,10 @@
 #include "vtkMFFrameField.h"
 
+#include "vtkMFArrays.h"
 #include "vtkMFRotationCoefficients.h"
 #include "vtkMFThreads.h"
 
+#include "mfConnection.h"
 #include "mfError.h"
 #include "mfFrameOptimizer.h"
 #include "mfMetric.h"
@@ -30,15 +32,18 @@
 
 #include <vtksys/SystemInformation.hxx>
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <exception>
-#include <mutex>
+#include <new>
 #include <sstream>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMFFrameField);
+
+static_assert(vtkMFFrameField::INITIAL_IDENTITY == static_cast<int>(mf::InitialField::Identity) &&
+                vtkMFFrameField::INITIAL_RANDOM == static_cast<int>(mf::InitialField::Random),
+              "vtkMFFrameField::InitialFieldType must follow mf::InitialField");
 
 namespace {
 const char* const kRotationNames[3] = {"RotationXPlus", "RotationYPlus", "RotationZPlus"};
@@ -67,52 +72,96 @@ struct InnerFilterObserver
   }
 };
 
-// Reads a point array of the coefficients image with the expected number of components.
-vtkDataArray* requireArray(vtkImageData* image, const char* name, int components)
+double availableMemoryMiB()
 {
-  vtkDataArray* a = image->GetPointData()->GetArray(name);
-  if (!a) {
-    throw mf::InputError(std::string("the coefficients image has no point array '") + name +
-                         "' (expected the output of vtkMFRotationCoefficients)");
+  vtksys::SystemInformation info;
+  const double total = static_cast<double>(info.GetTotalPhysicalMemory());
+  return total > 0 ? 0.75 * total : 4096.0;
+}
+
+// ---- 1. validate (and, for a mesh input, compute the coefficients) ----------------------------
+
+// The coefficients of a mesh input from an internal vtkMFRotationCoefficients (progress 0 to
+// progressTo); nullptr when the user aborted. Throws mf::InputError.
+vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
+                                                  vtkUnstructuredGrid* mesh,
+                                                  double limit,
+                                                  double progressTo)
+{
+  const int depth = self->GetDepth();
+  if (depth < 0 || depth > 10) {
+    throw mf::InputError("Depth must be in [0, 10] (2^(Depth+1) voxels per axis); got " +
+                         std::to_string(depth) + ".");
   }
-  if (a->GetNumberOfComponents() != components ||
-      a->GetNumberOfTuples() != image->GetNumberOfPoints()) {
+  const double voxels = std::pow(8.0, depth + 1);
+  const double need = vtkMFFrameField::EstimateMemory(voxels, true);
+  if (need > limit) {
     std::ostringstream msg;
-    msg << "the point array '" << name << "' has " << a->GetNumberOfComponents()
-        << " components and " << a->GetNumberOfTuples() << " tuples; expected " << components
-        << " and " << image->GetNumberOfPoints();
+    msg << "depth " << depth << " means " << voxels << " voxels and needs about "
+        << std::lround(need) << " MiB, more than the limit of " << std::lround(limit)
+        << " MiB (MaximumMemory; 0 = 3/4 of the physical memory); refused before allocating. Use "
+           "a smaller Depth.";
     throw mf::InputError(msg.str());
   }
-  return a;
+  vtkNew<vtkMFRotationCoefficients> coef;
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->ShallowCopy(mesh);
+  coef->SetInputData(copy);
+  coef->SetDepth(depth);
+  coef->SetScheme(self->GetCoefficientScheme());
+  InnerFilterObserver observer;
+  observer.owner = self;
+  observer.from = 0.0;
+  observer.to = progressTo;
+  vtkNew<vtkCallbackCommand> cb;
+  cb->SetCallback(&InnerFilterObserver::callback);
+  cb->SetClientData(&observer);
+  coef->AddObserver(vtkCommand::ErrorEvent, cb);
+  coef->AddObserver(vtkCommand::ProgressEvent, cb);
+  // The executive's follow-up ("returned failure for request") adds nothing to the message.
+  vtkNew<vtkCallbackCommand> swallow;
+  swallow->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
+  coef->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
+  coef->Update();
+  if (!observer.errors.empty()) {
+    throw mf::InputError("rotation coefficients failed: " + observer.errors);
+  }
+  if (self->GetAbortExecute()) {
+    return nullptr;
+  }
+  return coef->GetOutput();
 }
+
+// Refuses a coefficients grid too large for the optimisation before anything is allocated.
+void checkOptimizationMemory(vtkImageData* coefficients, double limit)
+{
+  int dims[3];
+  coefficients->GetDimensions(dims);
+  const double voxels = static_cast<double>(dims[0]) * dims[1] * dims[2];
+  const double need = vtkMFFrameField::EstimateMemory(voxels, false);
+  if (need > limit) {
+    std::ostringstream msg;
+    msg << "the grid " << dims[0] << " x " << dims[1] << " x " << dims[2] << " needs about "
+        << std::lround(need) << " MiB for the optimisation, more than the limit of "
+        << std::lround(limit) << " MiB (MaximumMemory); refused before allocating";
+    throw mf::InputError(msg.str());
+  }
+}
+
+// ---- 2. convert the arrays -------------------------------------------------------------------
 
 mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
 {
+  const char* const kind = "coefficients";
+  const char* const producer = "vtkMFRotationCoefficients";
   mf::FrameFieldInput in;
-  int dims[3];
-  image->GetDimensions(dims);
-  if (image->GetNumberOfPoints() == 0) {
-    throw mf::InputError("the coefficients image is empty");
-  }
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  int extent[6];
-  image->GetExtent(extent);
-  for (int a = 0; a < 3; ++a) {
-    in.grid.dims[a] = dims[a];
-    in.grid.origin[a] = origin[a] + extent[2 * a] * spacing[a];
-    in.grid.spacing[a] = spacing[a];
-  }
+  in.grid = mfvtk::voxelGridOf(image, kind);
   vtkDataArray* rotation[3];
   for (int a = 0; a < 3; ++a)
-    rotation[a] = requireArray(image, kRotationNames[a], 4);
-  vtkDataArray* mask = requireArray(image, "Mask", 1);
-  vtkDataArray* metric = requireArray(image, "MetricSqrt", 9);
-  vtkDataArray* valid = image->GetPointData()->GetArray("PairValid");
-  if (valid) {
-    requireArray(image, "PairValid", 3);
-  }
+    rotation[a] = mfvtk::imagePointArray(image, kRotationNames[a], 4, kind, producer);
+  vtkDataArray* mask = mfvtk::imagePointArray(image, "Mask", 1, kind, producer);
+  vtkDataArray* metric = mfvtk::imagePointArray(image, "MetricSqrt", 9, kind, producer);
+  vtkDataArray* valid = mfvtk::imagePointArray(image, "PairValid", 3, kind, nullptr);
   const vtkIdType n = image->GetNumberOfPoints();
   in.mask.resize(static_cast<std::size_t>(n));
   in.metricSqrt.resize(static_cast<std::size_t>(n));
@@ -171,17 +220,146 @@ mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh)
   return mf::BoundarySurface(std::move(triangles));
 }
 
-double availableMemoryMiB()
+// The filter's settings for the kernel; progress is mapped to [progressFrom, 1].
+mf::FrameOptimizerOptions optimizerOptions(vtkMFFrameField* self, double progressFrom)
 {
-  vtksys::SystemInformation info;
-  const double total = static_cast<double>(info.GetTotalPhysicalMemory());
-  return total > 0 ? 0.75 * total : 4096.0;
+  mf::FrameOptimizerOptions opt;
+  opt.maxIterations = self->GetMaximumIterations();
+  opt.tauMult = self->GetTauMultiplier();
+  opt.tauExp = self->GetTauExponent();
+  opt.refineTau = self->GetRefineTau();
+  opt.relativeTolerance = self->GetRelativeTolerance();
+  opt.cgMaxIterations = self->GetCGMaximumIterations();
+  opt.cgTolerance = self->GetCGTolerance();
+  opt.coarseToFine = self->GetCoarseToFine();
+  opt.coarsestSize = self->GetCoarsestSize();
+  opt.maxCoarseHolonomy = self->GetMaximumCoarseHolonomy();
+  opt.initialField = static_cast<mf::InitialField>(self->GetInitialField());
+  opt.seed = static_cast<unsigned long long>(self->GetSeed());
+  opt.parallelFor = vtkMFSMPParallelFor(self->GetUseAllCores(), self->GetThreadNumber());
+  opt.progress = [self, progressFrom](double p) {
+    self->UpdateProgress(progressFrom + (1.0 - progressFrom) * p);
+    return !self->GetAbortExecute();
+  };
+  return opt;
+}
+
+// ---- 3. the kernel ---------------------------------------------------------------------------
+
+mf::FrameFieldResult optimize(const mf::FrameFieldInput& in, const mf::FrameOptimizerOptions& opt)
+{
+  try {
+    return mf::optimizeFrameField(in, opt);
+  } catch (const std::bad_alloc&) {
+    throw mf::InputError("out of memory while optimising the frame field");
+  }
+}
+
+// ---- 4. the output ---------------------------------------------------------------------------
+
+// Frame, Rotation, SH, Energy, Mask, Constraint, and the coefficients passed through.
+void fillPointData(vtkImageData* output,
+                   vtkImageData* coefficients,
+                   const mf::FrameFieldInput& in,
+                   const mf::FrameFieldResult& result)
+{
+  output->CopyStructure(coefficients);
+  const vtkIdType n = coefficients->GetNumberOfPoints();
+  auto make = [n](vtkDataArray* a, const char* name, int comps) {
+    a->SetName(name);
+    a->SetNumberOfComponents(comps);
+    a->SetNumberOfTuples(n);
+  };
+  vtkNew<vtkDoubleArray> frame, rotation, sh, energy;
+  vtkNew<vtkUnsignedCharArray> mask, constraint;
+  make(frame, "Frame", 9);
+  make(rotation, "Rotation", 9);
+  make(sh, "SH", 9);
+  make(energy, "Energy", 1);
+  make(mask, "Mask", 1);
+  make(constraint, "Constraint", 1);
+  for (vtkIdType v = 0; v < n; ++v) {
+    const bool inside = in.mask[v] != 0;
+    const Eigen::Matrix3d R = result.rotation[v].toRotationMatrix();
+    double r9[9], f9[9];
+    mf::matrixToRowMajor9(R, r9);
+    if (inside) {
+      mf::matrixToRowMajor9(Eigen::Matrix3d(in.metricSqrt[v].ldlt().solve(R)), f9);
+    } else {
+      std::fill(f9, f9 + 9, 0.0);
+    }
+    frame->SetTypedTuple(v, f9);
+    rotation->SetTypedTuple(v, r9);
+    sh->SetTypedTuple(v, result.sh[v].data());
+    energy->SetValue(v, result.localEnergy[v]);
+    mask->SetValue(v, in.mask[v]);
+    constraint->SetValue(v, static_cast<unsigned char>(result.kind[v]));
+  }
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(frame);
+  pd->AddArray(rotation);
+  pd->AddArray(sh);
+  pd->AddArray(energy);
+  pd->AddArray(mask);
+  pd->AddArray(constraint);
+  for (const char* name :
+       {kRotationNames[0], kRotationNames[1], kRotationNames[2], "PairValid", "MetricSqrt"}) {
+    if (vtkDataArray* a = coefficients->GetPointData()->GetArray(name))
+      pd->AddArray(a);
+  }
+  pd->SetActiveScalars("Energy");
+}
+
+// The optimisation report, after the input image's field data.
+void fillFieldData(vtkFieldData* fd,
+                   vtkFieldData* inputFieldData,
+                   const mf::FrameFieldResult& result)
+{
+  fd->PassData(inputFieldData);
+  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Iterations", result.totalIterations);
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "FinalEnergy", result.finalEnergy);
+  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Aborted", result.aborted ? 1 : 0);
+  vtkNew<vtkDoubleArray> history;
+  history->SetName("EnergyHistory");
+  history->SetNumberOfTuples(static_cast<vtkIdType>(result.energyHistory.size()));
+  for (std::size_t k = 0; k < result.energyHistory.size(); ++k)
+    history->SetValue(static_cast<vtkIdType>(k), result.energyHistory[k]);
+  fd->AddArray(history);
+  vtkNew<vtkIntArray> levelDims, levelIts;
+  vtkNew<vtkDoubleArray> levelSeconds;
+  levelDims->SetName("LevelDimensions");
+  levelDims->SetNumberOfComponents(3);
+  levelIts->SetName("LevelIterations");
+  levelSeconds->SetName("LevelSeconds");
+  for (const auto& l : result.levels) {
+    levelDims->InsertNextTypedTuple(l.dims.data());
+    levelIts->InsertNextValue(l.iterations);
+    levelSeconds->InsertNextValue(l.seconds);
+  }
+  fd->AddArray(levelDims);
+  fd->AddArray(levelIts);
+  fd->AddArray(levelSeconds);
 }
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
 vtkMFFrameField::vtkMFFrameField()
 {
+  // The kernel's defaults, so that the filter, the CLI and the kernel tests agree.
+  const mf::FrameOptimizerOptions defaults;
+  this->CoefficientScheme = static_cast<int>(mf::kDefaultConnectionScheme);
+  this->MaximumIterations = defaults.maxIterations;
+  this->TauMultiplier = defaults.tauMult;
+  this->TauExponent = defaults.tauExp;
+  this->RefineTau = defaults.refineTau;
+  this->RelativeTolerance = defaults.relativeTolerance;
+  this->CGMaximumIterations = defaults.cgMaxIterations;
+  this->CGTolerance = defaults.cgTolerance;
+  this->CoarseToFine = defaults.coarseToFine;
+  this->CoarsestSize = defaults.coarsestSize;
+  this->MaximumCoarseHolonomy = defaults.maxCoarseHolonomy;
+  this->InitialField = static_cast<int>(defaults.initialField);
+  this->Seed = static_cast<int>(defaults.seed);
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
 }
@@ -277,192 +455,28 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     vtkErrorMacro("input 0 must be a coefficients image or a tetrahedral mesh");
     return 0;
   }
-  if (mesh) {
-    boundaryMesh = mesh;
-  }
   const double limit = this->MaximumMemory > 0 ? this->MaximumMemory : availableMemoryMiB();
-
-  // ---- 1. the coefficients (computed here for a mesh input) ----------------------------------
   const double progressCoefficients = mesh ? 0.4 : 0.0;
-  if (mesh) {
-    if (this->Depth < 0 || this->Depth > 10) {
-      vtkErrorMacro("Depth must be in [0, 10] (2^(Depth+1) voxels per axis); got " << this->Depth
-                                                                                   << ".");
-      return 0;
-    }
-    const double voxels = std::pow(8.0, this->Depth + 1);
-    const double need = EstimateMemory(voxels, true);
-    if (need > limit) {
-      vtkErrorMacro("depth " << this->Depth << " means " << voxels << " voxels and needs about "
-                             << std::lround(need) << " MiB, more than the limit of "
-                             << std::lround(limit)
-                             << " MiB (MaximumMemory; 0 = 3/4 of the physical memory); refused "
-                                "before allocating. Use a smaller Depth.");
-      return 0;
-    }
-    vtkNew<vtkMFRotationCoefficients> coef;
-    vtkNew<vtkUnstructuredGrid> copy;
-    copy->ShallowCopy(mesh);
-    coef->SetInputData(copy);
-    coef->SetDepth(this->Depth);
-    coef->SetScheme(this->CoefficientScheme);
-    InnerFilterObserver observer;
-    observer.owner = this;
-    observer.from = 0.0;
-    observer.to = progressCoefficients;
-    vtkNew<vtkCallbackCommand> cb;
-    cb->SetCallback(&InnerFilterObserver::callback);
-    cb->SetClientData(&observer);
-    coef->AddObserver(vtkCommand::ErrorEvent, cb);
-    coef->AddObserver(vtkCommand::ProgressEvent, cb);
-    // The executive's follow-up ("returned failure for request") adds nothing to the message.
-    vtkNew<vtkCallbackCommand> swallow;
-    swallow->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
-    coef->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
-    coef->Update();
-    if (!observer.errors.empty()) {
-      vtkErrorMacro("rotation coefficients failed: " << observer.errors);
-      return 0;
-    }
-    if (this->GetAbortExecute()) {
-      return 1;
-    }
-    coefficients = coef->GetOutput();
-  }
-
-  // ---- 2. decode, check the memory, set up ----------------------------------------------------
-  mf::FrameFieldInput in;
   try {
-    int dims[3];
-    coefficients->GetDimensions(dims);
-    const double voxels = static_cast<double>(dims[0]) * dims[1] * dims[2];
-    const double need = EstimateMemory(voxels, false);
-    if (need > limit) {
-      std::ostringstream msg;
-      msg << "the grid " << dims[0] << " x " << dims[1] << " x " << dims[2] << " needs about "
-          << std::lround(need) << " MiB for the optimisation, more than the limit of "
-          << std::lround(limit) << " MiB (MaximumMemory); refused before allocating";
-      throw mf::InputError(msg.str());
+    if (mesh) {
+      boundaryMesh = mesh;
+      coefficients = computeCoefficients(this, mesh, limit, progressCoefficients);
+      if (!coefficients) {
+        return 1; // aborted
+      }
     }
-    in = decodeCoefficients(coefficients);
+    checkOptimizationMemory(coefficients, limit);
+    mf::FrameFieldInput in = decodeCoefficients(coefficients);
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
       in.surface = boundarySurface(boundaryMesh);
     }
+    const mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
+    fillPointData(output, coefficients, in, result);
+    fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;
   }
-
-  mf::FrameOptimizerOptions opt;
-  opt.maxIterations = this->MaximumIterations;
-  opt.tauMult = this->TauMultiplier;
-  opt.tauExp = this->TauExponent;
-  opt.refineTau = this->RefineTau;
-  opt.relativeTolerance = this->RelativeTolerance;
-  opt.cgMaxIterations = this->CGMaximumIterations;
-  opt.cgTolerance = this->CGTolerance;
-  opt.coarseToFine = this->CoarseToFine;
-  opt.coarsestSize = this->CoarsestSize;
-  opt.maxCoarseHolonomy = this->MaximumCoarseHolonomy;
-  opt.initialField =
-    this->InitialField == INITIAL_RANDOM ? mf::InitialField::Random : mf::InitialField::Identity;
-  opt.seed = static_cast<unsigned long long>(this->Seed);
-  opt.parallelFor = vtkMFSMPParallelFor(this->UseAllCores, this->ThreadNumber);
-  opt.progress = [this, progressCoefficients](double p) {
-    this->UpdateProgress(progressCoefficients + (1.0 - progressCoefficients) * p);
-    return !this->GetAbortExecute();
-  };
-
-  // ---- 3. optimise ------------------------------------------------------------------------------
-  mf::FrameFieldResult result;
-  try {
-    result = mf::optimizeFrameField(in, opt);
-  } catch (const mf::InputError& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  } catch (const std::bad_alloc&) {
-    vtkErrorMacro("out of memory while optimising the frame field");
-    return 0;
-  }
-
-  // ---- 4. output -----------------------------------------------------------------------------
-  output->CopyStructure(coefficients);
-  const vtkIdType n = coefficients->GetNumberOfPoints();
-  auto make = [n](vtkDataArray* a, const char* name, int comps) {
-    a->SetName(name);
-    a->SetNumberOfComponents(comps);
-    a->SetNumberOfTuples(n);
-  };
-  vtkNew<vtkDoubleArray> frame, rotation, sh, energy;
-  vtkNew<vtkUnsignedCharArray> mask, constraint;
-  make(frame, "Frame", 9);
-  make(rotation, "Rotation", 9);
-  make(sh, "SH", 9);
-  make(energy, "Energy", 1);
-  make(mask, "Mask", 1);
-  make(constraint, "Constraint", 1);
-  for (vtkIdType v = 0; v < n; ++v) {
-    const bool inside = in.mask[v] != 0;
-    const Eigen::Matrix3d R = result.rotation[v].toRotationMatrix();
-    double r9[9], f9[9];
-    mf::matrixToRowMajor9(R, r9);
-    if (inside) {
-      mf::matrixToRowMajor9(Eigen::Matrix3d(in.metricSqrt[v].ldlt().solve(R)), f9);
-    } else {
-      std::fill(f9, f9 + 9, 0.0);
-    }
-    frame->SetTypedTuple(v, f9);
-    rotation->SetTypedTuple(v, r9);
-    sh->SetTypedTuple(v, result.sh[v].data());
-    energy->SetValue(v, result.localEnergy[v]);
-    mask->SetValue(v, in.mask[v]);
-    constraint->SetValue(v, static_cast<unsigned char>(result.kind[v]));
-  }
-  vtkPointData* pd = output->GetPointData();
-  pd->AddArray(frame);
-  pd->AddArray(rotation);
-  pd->AddArray(sh);
-  pd->AddArray(energy);
-  pd->AddArray(mask);
-  pd->AddArray(constraint);
-  for (const char* name :
-       {kRotationNames[0], kRotationNames[1], kRotationNames[2], "PairValid", "MetricSqrt"}) {
-    if (vtkDataArray* a = coefficients->GetPointData()->GetArray(name))
-      pd->AddArray(a);
-  }
-  pd->SetActiveScalars("Energy");
-
-  vtkFieldData* fd = output->GetFieldData();
-  fd->PassData(coefficients->GetFieldData());
-  auto scalar = [fd](vtkDataArray* a, const char* name, double value) {
-    a->SetName(name);
-    a->SetNumberOfTuples(1);
-    a->SetTuple1(0, value);
-    fd->AddArray(a);
-  };
-  scalar(vtkNew<vtkIntArray>(), "Iterations", result.totalIterations);
-  scalar(vtkNew<vtkDoubleArray>(), "FinalEnergy", result.finalEnergy);
-  scalar(vtkNew<vtkIntArray>(), "Aborted", result.aborted ? 1 : 0);
-  vtkNew<vtkDoubleArray> history;
-  history->SetName("EnergyHistory");
-  history->SetNumberOfTuples(static_cast<vtkIdType>(result.energyHistory.size()));
-  for (std::size_t k = 0; k < result.energyHistory.size(); ++k)
-    history->SetValue(static_cast<vtkIdType>(k), result.energyHistory[k]);
-  fd->AddArray(history);
-  vtkNew<vtkIntArray> levelDims, levelIts;
-  vtkNew<vtkDoubleArray> levelSeconds;
-  levelDims->SetName("LevelDimensions");
-  levelDims->SetNumberOfComponents(3);
-  levelIts->SetName("LevelIterations");
-  levelSeconds->SetName("LevelSeconds");
-  for (const auto& l : result.levels) {
-    levelDims->InsertNextTypedTuple(l.dims.data());
-    levelIts->InsertNextValue(l.iterations);
-    levelSeconds->InsertNextValue(l.seconds);
-  }
-  fd->AddArray(levelDims);
-  fd->AddArray(levelIts);
-  fd->AddArray(levelSeconds);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -39,12 +39,18 @@
  * all-masked domain, invalid parameters, a grid whose memory estimate exceeds MaximumMemory) is
  * reported with an error naming the problem before anything large is allocated, and RequestData
  * returns 0.
+ *
+ * The defaults are the kernel's (mf::FrameOptimizerOptions, mf::kDefaultConnectionScheme).
+ *
+ * @sa mf::optimizeFrameField (mfFrameOptimizer.h), the kernel this filter wraps;
+ *     vtkMFRotationCoefficients, run internally for a mesh input
  */
 #ifndef vtkMFFrameField_h
 #define vtkMFFrameField_h
 
 #include "MetricFieldsFiltersModule.h"
 #include "vtkImageAlgorithm.h"
+#include "vtkMFConnection.h" // for the SchemeType values of CoefficientScheme
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
@@ -56,6 +62,7 @@ public:
   vtkTypeMacro(vtkMFFrameField, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The values of mf::InitialField (checked at compile time in the .cxx).
   enum InitialFieldType
   {
     INITIAL_IDENTITY = 0, ///< R = I projected onto the boundary constraints (deterministic)
@@ -76,13 +83,23 @@ public:
   ///@}
 
   ///@{
-  /// Connection scheme of the internal vtkMFRotationCoefficients (mesh input), in its numbering
-  /// (0 thesis, 1 recovered, 2 constant metric). Default 1 (recovered), as `metricfields run`:
-  /// the thesis scheme's per-tet constant curl makes W jump between the tets a voxel segment
-  /// crosses, and on a TetGen box mesh of the 2D-analogue layers the transports that should
-  /// vanish scatter by tenths of a radian; the field then breaks into many short singular pieces.
-  vtkSetClampMacro(CoefficientScheme, int, 0, 2);
+  /// Connection scheme of the internal vtkMFRotationCoefficients (mesh input), a
+  /// vtkMFConnection::SchemeType (the values of mf::ConnectionScheme). Default RECOVERED
+  /// (mf::kDefaultConnectionScheme): the thesis scheme's per-tet constant curl makes W jump
+  /// between the tets a voxel segment crosses, and on a TetGen box mesh of the 2D-analogue layers
+  /// the transports that should vanish scatter by tenths of a radian; the field then breaks into
+  /// many short singular pieces.
+  vtkSetClampMacro(CoefficientScheme,
+                   int,
+                   vtkMFConnection::THESIS,
+                   vtkMFConnection::CONSTANT_METRIC);
   vtkGetMacro(CoefficientScheme, int);
+  void SetCoefficientSchemeToThesis() { this->SetCoefficientScheme(vtkMFConnection::THESIS); }
+  void SetCoefficientSchemeToRecovered() { this->SetCoefficientScheme(vtkMFConnection::RECOVERED); }
+  void SetCoefficientSchemeToConstantMetric()
+  {
+    this->SetCoefficientScheme(vtkMFConnection::CONSTANT_METRIC);
+  }
   ///@}
 
   ///@{
@@ -169,19 +186,20 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Depth = 4;
-  int CoefficientScheme = 1;
-  int MaximumIterations = 300;
-  double TauMultiplier = 50.0;
-  double TauExponent = 3.0;
-  double RefineTau = 4.0;
-  double RelativeTolerance = 1e-4;
-  int CGMaximumIterations = 20;
-  double CGTolerance = 1e-2;
-  bool CoarseToFine = true;
-  int CoarsestSize = 8;
-  double MaximumCoarseHolonomy = 3.14159265358979323846;
-  int InitialField = INITIAL_IDENTITY;
-  int Seed = 1;
+  // The constructor sets these from the kernel's defaults.
+  int CoefficientScheme;
+  int MaximumIterations;
+  double TauMultiplier;
+  double TauExponent;
+  double RefineTau;
+  double RelativeTolerance;
+  int CGMaximumIterations;
+  double CGTolerance;
+  bool CoarseToFine;
+  int CoarsestSize;
+  double MaximumCoarseHolonomy;
+  int InitialField;
+  int Seed;
   double MaximumMemory = 0.0;
   bool UseAllCores = true;
   int ThreadNumber = 1;

@@ -2,8 +2,6 @@
 
 #include "vtkMFFrameGridSampling.h"
 
-#include "mfError.h"
-
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataObject.h"
@@ -39,18 +37,12 @@ int vtkMFFrameGlyphs::RequestData(vtkInformation*,
                                   vtkInformationVector** inputVector,
                                   vtkInformationVector* outputVector)
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* frameArray = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* frames = this->GetInputArrayToProcess(0, inputVector, association);
   mfvtk::FrameGrid grid;
-  try {
-    grid =
-      mfvtk::toFrameGrid(input, frameArray, association == vtkDataObject::FIELD_ASSOCIATION_CELLS);
-  } catch (const mf::InputError& e) {
-    vtkErrorMacro(<< e.what());
+  if (!mfvtk::frameGridFromInput(this, inputVector, frames, association, grid))
     return 0;
-  }
 
   double maxNorm = 0.0;
   for (std::size_t i = 0; i < grid.frames.size(); ++i) {

@@ -2,9 +2,12 @@
 
 #include "mfError.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkImageData.h"
+#include "vtkInformationVector.h"
 #include "vtkPointData.h"
 
 #include <algorithm>
@@ -77,5 +80,21 @@ FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssoci
     }
   }
   return grid;
+}
+
+bool frameGridFromInput(vtkAlgorithm* filter,
+                        vtkInformationVector** inputVector,
+                        vtkDataArray* frames,
+                        int association,
+                        FrameGrid& grid)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  try {
+    grid = toFrameGrid(input, frames, association == vtkDataObject::FIELD_ASSOCIATION_CELLS);
+  } catch (const mf::InputError& e) {
+    vtkErrorWithObjectMacro(filter, << e.what());
+    return false;
+  }
+  return true;
 }
 } // namespace mfvtk

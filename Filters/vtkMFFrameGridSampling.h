@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataArray;
 class vtkImageData;
+class vtkInformationVector;
 
 namespace mfvtk {
 struct FrameGrid
@@ -38,6 +40,15 @@ struct FrameGrid
 /// Mask whose size differs from the frame array's, or a spacing that is not positive and finite.
 /// Node positions include the image's extent offset (origin + extent start * spacing).
 FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation);
+
+/// The frames of a visualisation filter: toFrameGrid of the image on input port 0 with the frame
+/// array and association its GetInputArrayToProcess(0, ...) returned. On bad input the error is
+/// reported by `filter` and false returned (RequestData then returns 0).
+bool frameGridFromInput(vtkAlgorithm* filter,
+                        vtkInformationVector** inputVector,
+                        vtkDataArray* frames,
+                        int association,
+                        FrameGrid& grid);
 } // namespace mfvtk
 
 #endif

@@ -2,8 +2,6 @@
 
 #include "vtkMFFrameGridSampling.h"
 
-#include "mfError.h"
-
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSet.h"
@@ -156,20 +154,14 @@ int vtkMFFrameStreamlines::RequestData(vtkInformation*,
                                        vtkInformationVector** inputVector,
                                        vtkInformationVector* outputVector)
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkDataSet* seedsInput =
     this->GetNumberOfInputConnections(1) > 0 ? vtkDataSet::GetData(inputVector[1]) : nullptr;
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* frameArray = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* frames = this->GetInputArrayToProcess(0, inputVector, association);
   mfvtk::FrameGrid grid;
-  try {
-    grid =
-      mfvtk::toFrameGrid(input, frameArray, association == vtkDataObject::FIELD_ASSOCIATION_CELLS);
-  } catch (const mf::InputError& e) {
-    vtkErrorMacro(<< e.what());
+  if (!mfvtk::frameGridFromInput(this, inputVector, frames, association, grid))
     return 0;
-  }
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
 
   std::vector<Eigen::Vector3d> seeds;
   if (seedsInput) {

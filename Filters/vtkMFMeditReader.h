@@ -6,6 +6,8 @@
  * and the integer cell array `MeditReference` (the reference number the file gives each tet).
  * Tet orientation is kept as in the file (Medit files commonly contain negatively oriented tets;
  * MetricFields' filters accept both orientations).
+ *
+ * @sa mf::readMedit (mfMedit.h), the kernel's reader this filter wraps
  */
 #ifndef vtkMFMeditReader_h
 #define vtkMFMeditReader_h

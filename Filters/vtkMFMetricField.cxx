@@ -22,6 +22,14 @@
 
 vtkStandardNewMacro(vtkMFMetricField);
 
+static_assert(vtkMFMetricField::PRESET_CONSTANT == static_cast<int>(mf::MetricPreset::Constant) &&
+                vtkMFMetricField::PRESET_LAYERS_2D ==
+                  static_cast<int>(mf::MetricPreset::Layers2D) &&
+                vtkMFMetricField::PRESET_LAYERS_ISOTROPIC ==
+                  static_cast<int>(mf::MetricPreset::LayersIsotropic) &&
+                vtkMFMetricField::PRESET_RADIAL == static_cast<int>(mf::MetricPreset::Radial),
+              "vtkMFMetricField::PresetType must follow mf::MetricPreset");
+
 namespace {
 const char* sourceName(int source)
 {
@@ -109,7 +117,7 @@ Eigen::Matrix3d fromUserMatrix(const Eigen::Matrix3d& m,
 }
 } // namespace
 
-vtkMFMetricField::vtkMFMetricField() = default;
+vtkMFMetricField::vtkMFMetricField() : K(mf::kDefaultPresetK) {}
 
 int vtkMFMetricField::RequestData(vtkInformation*,
                                   vtkInformationVector** inputVector,

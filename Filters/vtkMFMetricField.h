@@ -21,6 +21,9 @@
  * definite is rejected with an error naming the first bad point and its value; so are non-tet
  * cells, exactly degenerate tets, NaN coordinates, empty input and a missing array (RequestData
  * returns 0).
+ *
+ * @sa mf::presetMetricSqrt, mf::sizeFieldMetricSqrt, mf::metricSqrt (mfMetric.h), the kernel
+ *     functions this filter evaluates per point
  */
 #ifndef vtkMFMetricField_h
 #define vtkMFMetricField_h
@@ -43,7 +46,8 @@ public:
     SIZE_FIELD = 3
   };
 
-  /// The thesis's experiments (same order as mf::MetricPreset).
+  /// The thesis's experiments: the values of mf::MetricPreset (checked at compile time in the
+  /// .cxx).
   enum PresetType
   {
     PRESET_CONSTANT = 0,
@@ -69,7 +73,8 @@ public:
   ///@}
 
   ///@{
-  /// Layer contrast k of the presets (A goes from I to k I, or diag(k, 1, k)); > 0. Default 10.
+  /// Layer contrast k of the presets (A goes from I to k I, or diag(k, 1, k)); > 0. Default 10
+  /// (mf::kDefaultPresetK).
   vtkSetMacro(K, double);
   vtkGetMacro(K, double);
   ///@}
@@ -95,7 +100,7 @@ protected:
 
   int Source = PRESET;
   int Preset = PRESET_LAYERS_2D;
-  double K = 10.0;
+  double K; ///< set from mf::kDefaultPresetK by the constructor
   double ConstantMatrix[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   bool IsMetric = false;
 

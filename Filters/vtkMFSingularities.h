@@ -28,6 +28,8 @@
  * `SingularEdges` (6 components: edge counts per Type, index 0 unused), `TotalLength`,
  * `LoopsTested`, `MaxHolonomyAngle`, `MaxResidualAngle` (radians; residuals near 45 degrees mean
  * the field is too coarse for the metric there).
+ *
+ * @sa mf::extractSingularities (mfSingularities.h), the kernel this filter wraps
  */
 #ifndef vtkMFSingularities_h
 #define vtkMFSingularities_h

@@ -8,6 +8,8 @@
  *
  * Output: a vtkUnstructuredGrid of positively oriented VTK_TETRA cells with double-precision
  * points. Parameters map to TetGen switches: RadiusEdgeRatio -> "q", MaxVolume -> "a".
+ *
+ * @sa tetrahedralize() of TetGen 1.5 (tetgen.h), the meshing kernel this filter wraps
  */
 #ifndef vtkMFTetrahedralize_h
 #define vtkMFTetrahedralize_h

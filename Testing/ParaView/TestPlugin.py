@@ -271,6 +271,8 @@ class TestPipeline(unittest.TestCase):
         # With the upstream updated, the array-list domain picks the 9-component MetricSqrt.
         connection = MetricConnection(Input=metric)
         self.assertEqual(list(connection.MetricArray), ["POINTS", "MetricSqrt"])
+        self.assertEqual(connection.Scheme, "Recovered")  # mf::kDefaultConnectionScheme
+        connection.Scheme = "Thesis"  # the hand values below are the thesis scheme's
         self.assertEqual(connection.Scheme, "Thesis")
         grid, (points, tets) = self.fetch_tets(connection)
         self.assertEqual(grid.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0),

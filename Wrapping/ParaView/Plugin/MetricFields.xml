@@ -302,7 +302,7 @@
       <IntVectorProperty name="Scheme"
                          command="SetScheme"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Thesis" />
           <Entry value="1" text="Recovered" />
@@ -310,9 +310,9 @@
         </EnumerationDomain>
         <Documentation>
           Discretisation of W written to ConnectionW. Thesis: linear A, per-tet curl, W solved
-          pointwise. Recovered: the vertex-recovered W interpolated linearly (O(h^2) in every
-          direction). Constant Metric: Fang et al.'s per-tet constant metric. Thesis and
-          Constant Metric agree at the centroid.
+          pointwise. Recovered (the default): the vertex-recovered W interpolated linearly
+          (O(h^2) in every direction). Constant Metric: Fang et al.'s per-tet constant metric.
+          Thesis and Constant Metric agree at the centroid.
         </Documentation>
       </IntVectorProperty>
       <Hints>
@@ -672,6 +672,32 @@
           machine's physical memory.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="UseAllCores"
+                         label="Use All Cores"
+                         command="SetUseAllCores"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Use every core the application's SMP backend offers (the frames do not depend on the
+          thread count). Off: Thread Number threads.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ThreadNumber"
+                         label="Thread Number"
+                         command="SetThreadNumber"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>
+          The number of threads when Use All Cores is off (1 to 1024; 1 runs on the calling
+          thread).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="UseAllCores" value="0" />
+        </Hints>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="MetricFields" />
       </Hints>
