@@ -42,7 +42,7 @@ add_subdirectory(Filters/Core)
 
 if(METRICFIELDS_KERNEL_ONLY)
   if(BUILD_TESTING)
-    add_subdirectory(Testing/Cxx/Core)
+    add_subdirectory(Testing) # the test support and the kernel tests only
   endif()
   return()
 endif()
@@ -110,5 +110,8 @@ if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
 if(METRICFIELDS_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/CMakeLists.txt")
+  if(NOT TARGET MetricFieldsTestSupport)
+    add_subdirectory(Testing/Support) # benchWalk shares the test meshes
+  endif()
   add_subdirectory(Benchmarks)
 endif()

@@ -17,8 +17,8 @@ endif()
 # column is skipped.
 find_package(CGAL QUIET)
 add_executable(benchWalk benchWalk.cxx)
-target_link_libraries(benchWalk PRIVATE MetricFieldsCore MetricFields::Filters
-  VTK::CommonCore VTK::CommonDataModel Threads::Threads)
+target_link_libraries(benchWalk PRIVATE MetricFieldsTestSupport MetricFieldsCore
+  MetricFields::Filters VTK::CommonCore VTK::CommonDataModel Threads::Threads)
 # The exact reference and the lattice / segment-class generators are shared with the tests.
 target_include_directories(benchWalk PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx/Core")
 target_compile_definitions(benchWalk PRIVATE METRICFIELDS_DATA_DIR="${METRICFIELDS_DATA_DIR}")

@@ -1,4 +1,9 @@
+# Shared test meshes and helpers first: every C++ test below links them.
+add_subdirectory(Support)
 add_subdirectory(Cxx/Core)
+if(METRICFIELDS_KERNEL_ONLY)
+  return()
+endif()
 add_subdirectory(Cxx/Filters)
 foreach(dir CLI Python ParaView Install Rendering Examples)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")

@@ -15,6 +15,7 @@
 #include "mfMedit.h"
 #include "mfPredicates.h"
 #include "mfSegmentWalk.h"
+#include "mfTestMeshes.h"
 #include "mfTetMesh.h"
 
 #include <Eigen/Core>
@@ -771,69 +772,53 @@ inline ScaleInfo scaleFor(const mf::TetMesh& mesh, const std::vector<Segment>& s
 // between neighbouring cubes so that faces match.
 inline mf::TetMesh latticeMesh(int n, int split, double jitter = 0.0, unsigned seed = 1)
 {
-  std::vector<Vector3d> points;
-  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> step(-static_cast<int>(jitter * 1024),
-                                          static_cast<int>(jitter * 1024));
-  for (int k = 0; k <= n; ++k) {
-    for (int j = 0; j <= n; ++j) {
-      for (int i = 0; i <= n; ++i) {
-        Vector3d x(i, j, k);
-        const bool interior = i > 0 && i < n && j > 0 && j < n && k > 0 && k < n;
-        if (jitter > 0.0 && interior) {
-          for (int a = 0; a < 3; ++a) {
-            x[a] += step(rng) / 1024.0; // exact dyadic offsets
-          }
-        }
-        points.push_back(x);
+  std::vector<Vector3d> points = mftest::latticePoints(n, Vector3d::Zero(), Vector3d::Constant(n));
+  if (jitter > 0.0) {
+    std::mt19937_64 rng(seed);
+    std::uniform_int_distribution<int> step(-static_cast<int>(jitter * 1024),
+                                            static_cast<int>(jitter * 1024));
+    mftest::moveInteriorPoints(points, n, [&] {
+      Vector3d offset;
+      for (int a = 0; a < 3; ++a) {
+        offset[a] = step(rng) / 1024.0; // exact dyadic offsets
       }
-    }
+      return offset;
+    });
   }
+  if (split == 6) {
+    return mf::TetMesh::create(std::move(points), mftest::kuhnTets(n));
+  }
+  auto id = [n](int i, int j, int k) { return mftest::latticeVertexId(n, i, j, k); };
   std::vector<std::array<int, 4>> tets;
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
-        if (split == 6) {
-          for (const auto& pm : perms) {
-            int c[3] = {i, j, k};
-            std::array<int, 4> t;
-            t[0] = id(c[0], c[1], c[2]);
-            for (int s = 0; s < 3; ++s) {
-              ++c[pm[s]];
-              t[s + 1] = id(c[0], c[1], c[2]);
-            }
-            tets.push_back(t);
-          }
-        } else {
-          // Corners v(a, b, c) of the cube; the central tet uses the corners of even parity
-          // (a + b + c even) in even cubes, odd ones in odd cubes.
-          auto v = [&](int a, int b, int c) { return id(i + a, j + b, k + c); };
-          const bool even = (i + j + k) % 2 == 0;
-          std::vector<std::array<int, 3>> keep;
-          for (int a = 0; a < 2; ++a) {
-            for (int b = 0; b < 2; ++b) {
-              for (int c = 0; c < 2; ++c) {
-                if (((a + b + c) % 2 == 0) == even) {
-                  keep.push_back({a, b, c});
-                }
+        // Corners v(a, b, c) of the cube; the central tet uses the corners of even parity
+        // (a + b + c even) in even cubes, odd ones in odd cubes.
+        auto v = [&](int a, int b, int c) { return id(i + a, j + b, k + c); };
+        const bool even = (i + j + k) % 2 == 0;
+        std::vector<std::array<int, 3>> keep;
+        for (int a = 0; a < 2; ++a) {
+          for (int b = 0; b < 2; ++b) {
+            for (int c = 0; c < 2; ++c) {
+              if (((a + b + c) % 2 == 0) == even) {
+                keep.push_back({a, b, c});
               }
             }
           }
-          tets.push_back({v(keep[0][0], keep[0][1], keep[0][2]),
-                          v(keep[1][0], keep[1][1], keep[1][2]),
-                          v(keep[2][0], keep[2][1], keep[2][2]),
-                          v(keep[3][0], keep[3][1], keep[3][2])});
-          // The four corner tets: each remaining corner with its three neighbours in `keep`.
-          for (int a = 0; a < 2; ++a) {
-            for (int b = 0; b < 2; ++b) {
-              for (int c = 0; c < 2; ++c) {
-                if (((a + b + c) % 2 == 0) == even) {
-                  continue;
-                }
-                tets.push_back({v(a, b, c), v(1 - a, b, c), v(a, 1 - b, c), v(a, b, 1 - c)});
+        }
+        tets.push_back({v(keep[0][0], keep[0][1], keep[0][2]),
+                        v(keep[1][0], keep[1][1], keep[1][2]),
+                        v(keep[2][0], keep[2][1], keep[2][2]),
+                        v(keep[3][0], keep[3][1], keep[3][2])});
+        // The four corner tets: each remaining corner with its three neighbours in `keep`.
+        for (int a = 0; a < 2; ++a) {
+          for (int b = 0; b < 2; ++b) {
+            for (int c = 0; c < 2; ++c) {
+              if (((a + b + c) % 2 == 0) == even) {
+                continue;
               }
+              tets.push_back({v(a, b, c), v(1 - a, b, c), v(a, 1 - b, c), v(a, b, 1 - c)});
             }
           }
         }

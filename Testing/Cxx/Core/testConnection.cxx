@@ -3,6 +3,7 @@
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfMetric.h"
+#include "mfTestMeshes.h"
 #include "mfTetMesh.h"
 
 #include <Eigen/Dense>
@@ -381,45 +382,10 @@ TEST(ConnectionFlat, SystemSolutionEqualsPolarRotationConnection)
 }
 
 // ------------------------------------------------------------------------------------------
-// Structured tet meshes: [0,1]^3 as an n^3 lattice of cubes, each split into 6 tets along its main
-// diagonal (Kuhn / Freudenthal). All cubes are split the same way, so the star of every interior
-// vertex is point-symmetric, the setting in which the vertex average of the tet curls is a
-// second-order gradient recovery.
-
-mf::TetMesh kuhnCube(int n, bool flipHalf = false)
-{
-  std::vector<Vector3d> points;
-  const auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
-  for (int k = 0; k <= n; ++k) {
-    for (int j = 0; j <= n; ++j) {
-      for (int i = 0; i <= n; ++i) {
-        points.emplace_back(double(i) / n, double(j) / n, double(k) / n);
-      }
-    }
-  }
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  std::vector<std::array<int, 4>> tets;
-  for (int k = 0; k < n; ++k) {
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[p[s]];
-            t[s + 1] = id(c[0], c[1], c[2]);
-          }
-          if (flipHalf && (tets.size() % 2)) {
-            std::swap(t[0], t[1]);
-          }
-          tets.push_back(t);
-        }
-      }
-    }
-  }
-  return mf::TetMesh::create(std::move(points), std::move(tets));
-}
+// Structured tet meshes: mftest::kuhnCube, the unit cube cut into Kuhn tets. All cubes are split
+// the same way, so the star of every interior vertex is point-symmetric, the setting in which the
+// vertex average of the tet curls is a second-order gradient recovery.
+using mftest::kuhnCube;
 
 // The tet of kuhnCube(n) containing x (any one, if x is on a shared face).
 int locate(const mf::TetMesh& mesh, int n, const Vector3d& x)

@@ -5,6 +5,7 @@
 #include "mfFrameFiles.h"
 #include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
+#include "mfTestMeshes.h"
 #include "mfTetMesh.h"
 
 #include <Eigen/Dense>
@@ -15,33 +16,6 @@
 #include <functional>
 
 namespace {
-// The unit cube as an n^3 lattice of cubes, 6 tets each (Kuhn split).
-mf::TetMesh latticeCube(int n)
-{
-  std::vector<Eigen::Vector3d> points;
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        points.emplace_back(double(i) / n, double(j) / n, double(k) / n);
-  auto id = [n](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
-  std::vector<std::array<int, 4>> tets;
-  static const int paths[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& p : paths) {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[p[s]];
-            t[s + 1] = id(c[0], c[1], c[2]);
-          }
-          tets.push_back(t);
-        }
-  return mf::TetMesh::create(points, tets);
-}
-
 mf::SHGrid gridOf(int n, const std::function<Eigen::Quaterniond(const Eigen::Vector3d&)>& R)
 {
   mf::SHGrid g;
@@ -69,7 +43,7 @@ double frameDistance(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B)
 
 TEST(FrameExport, ConstantFieldIsReproducedOnEveryTet)
 {
-  const mf::TetMesh mesh = latticeCube(3);
+  const mf::TetMesh mesh = mftest::kuhnCube(3);
   const Eigen::Quaterniond R0 =
     Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
   const mf::SHGrid grid = gridOf(6, [&](const Eigen::Vector3d&) { return R0; });
@@ -99,7 +73,7 @@ TEST(FrameExport, MatchingsFollowTheFieldAndRoundTripThroughFiles)
 {
   // A frame field turning about z by a quarter turn across the cube: R_z(pi/2 x). Tets sampled at
   // different x get genuinely different frames; the matchings connect them consistently.
-  const mf::TetMesh mesh = latticeCube(4);
+  const mf::TetMesh mesh = mftest::kuhnCube(4);
   const mf::SHGrid grid = gridOf(16, [](const Eigen::Vector3d& x) {
     return Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2 * x.x(), Eigen::Vector3d::UnitZ()));
   });
@@ -141,7 +115,7 @@ TEST(FrameExport, MatchingsFollowTheFieldAndRoundTripThroughFiles)
 
 TEST(FrameExport, RejectsInconsistentInput)
 {
-  const mf::TetMesh mesh = latticeCube(1);
+  const mf::TetMesh mesh = mftest::kuhnCube(1);
   mf::SHGrid grid =
     gridOf(2, [](const Eigen::Vector3d&) { return Eigen::Quaterniond::Identity(); });
   const std::vector<Eigen::Matrix3d> tooFew(3, Eigen::Matrix3d::Identity());

@@ -5,6 +5,7 @@
 #include "mfError.h"
 #include "mfMedit.h"
 #include "mfSegmentWalk.h"
+#include "mfTestMeshes.h"
 #include "mfTetMesh.h"
 #include "mfTransport.h"
 
@@ -460,40 +461,19 @@ TEST(Transport, NonFiniteWStopsImmediately)
 
 // ---- Transport through tet meshes -------------------------------------------------------------
 
-/// The box [0, 1]^3 as an n^3 lattice of cubes, each split into the 6 tets around its main
-/// diagonal. With jitter > 0 the interior vertices move by up to jitter * (1 / n) per axis, which
-/// removes the degeneracies (segments in faces and along edges) of the exact lattice.
+/// The unit cube cut into Kuhn tets (mftest::kuhnTets). With jitter > 0 the interior vertices
+/// move by up to jitter * (1 / n) per axis, which removes the degeneracies (segments in faces and
+/// along edges) of the exact lattice.
 mf::TetMesh latticeMesh(int n, double jitter = 0.0, unsigned seed = 11)
 {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<Vector3d> points;
-  auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) {
-        Vector3d x(double(i) / n, double(j) / n, double(k) / n);
-        const bool interior = i > 0 && i < n && j > 0 && j < n && k > 0 && k < n;
-        if (jitter > 0 && interior)
-          x += jitter / n * Vector3d(u(rng), u(rng), u(rng));
-        points.push_back(x);
-      }
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  std::vector<std::array<int, 4>> tets;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (const auto& pm : perms) {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[pm[s]];
-            t[s + 1] = id(c[0], c[1], c[2]);
-          }
-          tets.push_back(t);
-        }
-  return mf::TetMesh::create(std::move(points), std::move(tets));
+  std::vector<Vector3d> points = mftest::latticePoints(n);
+  if (jitter > 0) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    mftest::moveInteriorPoints(
+      points, n, [&] { return Vector3d(jitter / n * Vector3d(u(rng), u(rng), u(rng))); });
+  }
+  return mf::TetMesh::create(std::move(points), mftest::kuhnTets(n));
 }
 
 mf::TetMesh meditMesh(const std::string& name)
