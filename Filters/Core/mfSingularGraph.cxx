@@ -169,6 +169,79 @@ void classifyCurve(SingularGraphCurve& curve,
     curve.type = SingularityType::Other;
   }
 }
+bool isJunctionCore(const SingularGraphCurve& c,
+                    const std::vector<SingularNode>& nodes,
+                    double maxLength)
+{
+  return c.type == SingularityType::Other && !c.closed && c.nodes[0] >= 0 && c.nodes[1] >= 0 &&
+         c.nodes[0] != c.nodes[1] &&
+         nodes[static_cast<std::size_t>(c.nodes[0])].type == SingularNodeType::Junction &&
+         nodes[static_cast<std::size_t>(c.nodes[1])].type == SingularNodeType::Junction &&
+         c.rawLength <= maxLength * (1 + 1e-12);
+}
+
+// Contracts the junction cores (isJunctionCore): their junctions merge (union-find), the merged
+// node sits at the mean of its corners, and the curves that end there are re-ended at it.
+void contractJunctionCores(SingularGraph& graph, double maxLength)
+{
+  const int N = static_cast<int>(graph.nodes.size());
+  std::vector<int> parent(static_cast<std::size_t>(N));
+  for (int i = 0; i < N; ++i)
+    parent[static_cast<std::size_t>(i)] = i;
+  const auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i)
+      i = parent[static_cast<std::size_t>(i)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    return i;
+  };
+  std::vector<SingularGraphCurve> kept;
+  bool contracted = false;
+  for (SingularGraphCurve& c : graph.curves) {
+    if (isJunctionCore(c, graph.nodes, maxLength)) {
+      const int a = root(c.nodes[0]), b = root(c.nodes[1]);
+      parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      contracted = true;
+    } else {
+      kept.push_back(std::move(c));
+    }
+  }
+  graph.curves.swap(kept);
+  if (!contracted)
+    return;
+  // New node list: one per root, in the order of the first member.
+  std::vector<int> newIndex(static_cast<std::size_t>(N), -1);
+  std::vector<SingularNode> nodes;
+  std::vector<int> members;
+  for (int i = 0; i < N; ++i) {
+    const int r = root(i);
+    if (newIndex[static_cast<std::size_t>(r)] < 0) {
+      newIndex[static_cast<std::size_t>(r)] = static_cast<int>(nodes.size());
+      nodes.push_back(graph.nodes[static_cast<std::size_t>(i)]);
+      nodes.back().position.setZero();
+      nodes.back().degree = 0;
+      members.push_back(0);
+    }
+    const int n = newIndex[static_cast<std::size_t>(r)];
+    nodes[static_cast<std::size_t>(n)].position +=
+      graph.nodes[static_cast<std::size_t>(i)].position;
+    ++members[static_cast<std::size_t>(n)];
+  }
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    nodes[n].position /= members[n];
+  for (SingularGraphCurve& c : graph.curves) {
+    for (int end = 0; end < 2; ++end) {
+      if (c.nodes[end] < 0)
+        continue;
+      const int n = newIndex[static_cast<std::size_t>(root(c.nodes[end]))];
+      c.nodes[end] = n;
+      ++nodes[static_cast<std::size_t>(n)].degree;
+      (end == 0 ? c.smoothed.front() : c.smoothed.back()) =
+        nodes[static_cast<std::size_t>(n)].position;
+    }
+    c.length = polylineLength(c.smoothed);
+  }
+  graph.nodes.swap(nodes);
+}
 } // namespace
 
 const char* singularNodeTypeName(SingularNodeType type)
@@ -222,7 +295,6 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
                   : SingularNodeType::InteriorEnd;
     nodeOf[static_cast<std::size_t>(p)] = static_cast<int>(out.nodes.size());
     out.nodes.push_back(node);
-    ++out.nodeCounts[static_cast<int>(node.type)];
   }
 
   std::vector<char> used(g.edges.size(), 0);
@@ -256,10 +328,6 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
     curve.smoothed = smoothCurve(raw, grid.spacing, curve.closed, options.smoothingIterations);
     curve.length = polylineLength(curve.smoothed);
     classifyCurve(curve, g, grid, rotations, extraction, options.alignmentThreshold);
-    ++out.curveCounts[static_cast<int>(curve.type)];
-    out.curveLengths[static_cast<int>(curve.type)] += curve.length;
-    out.totalLength += curve.length;
-    out.totalRawLength += curve.rawLength;
     out.curves.push_back(std::move(curve));
   };
   for (const SingularNode& node : out.nodes)
@@ -269,6 +337,15 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
   for (int e = 0; e < static_cast<int>(g.edges.size()); ++e)
     if (!used[static_cast<std::size_t>(e)])
       walk(g.edges[static_cast<std::size_t>(e)].points[0], e);
+  contractJunctionCores(out, options.junctionCoreLength * grid.spacing.maxCoeff());
+  for (const SingularNode& node : out.nodes)
+    ++out.nodeCounts[static_cast<int>(node.type)];
+  for (const SingularGraphCurve& curve : out.curves) {
+    ++out.curveCounts[static_cast<int>(curve.type)];
+    out.curveLengths[static_cast<int>(curve.type)] += curve.length;
+    out.totalLength += curve.length;
+    out.totalRawLength += curve.rawLength;
+  }
   return out;
 }
 

@@ -46,10 +46,11 @@ const char* singularNodeTypeName(SingularNodeType type);
 
 struct SingularNode
 {
-  int point = -1; ///< index into SingularityGraph::points (a voxel corner)
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  int point = -1; ///< index into SingularityGraph::points (a voxel corner; of a contracted
+                  ///< junction core: its first corner)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< a contracted core: the mean corner
   SingularNodeType type = SingularNodeType::Junction;
-  int degree = 0; ///< singular edges at the corner
+  int degree = 0; ///< curve ends at the node
 };
 
 struct SingularGraphCurve
@@ -61,7 +62,7 @@ struct SingularGraphCurve
   bool closed = false;
   SingularityType type = SingularityType::Regular; ///< Valence3, Valence5, HalfTurn or Other
   double alignment = 0; ///< length-weighted mean of w.t over its quarter-turn edges, in [-1, 1]
-  double length = 0;    ///< geometric length (of the smoothed polyline)
+  double length = 0;    ///< geometric length (of the smoothed polyline, ends at its nodes)
   double rawLength = 0; ///< staircase length (sum of its edges)
 };
 
@@ -71,6 +72,12 @@ struct SingularGraphOptions
   double alignmentThreshold = 0.5;
   /// Taubin lambda|mu pairs (0: the raw staircase).
   int smoothingIterations = 20;
+  /// Junction cores: a curve of type Other between two junctions whose raw length is at most this
+  /// many voxels (of the largest spacing) is contracted, and its junctions become one. On a grid a
+  /// junction where curves of different axes meet can be resolved as two degree-3 corners joined
+  /// by one dual edge whose loop carries the product of two quarter turns (a 120-degree turn):
+  /// that edge is the junction itself, not a curve. 0 keeps every such link.
+  double junctionCoreLength = 2;
 };
 
 struct SingularGraph

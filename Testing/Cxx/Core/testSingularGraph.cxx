@@ -206,6 +206,58 @@ TEST(SingularGraph, JunctionSplitsCurvesAndTypesAreKept)
     EXPECT_EQ(curve.type, SingularityType::Valence3);
 }
 
+TEST(SingularGraph, JunctionCoreIsContracted)
+{
+  // Two degree-3 corners joined by one dual edge whose loop is a 120-degree turn (the product of
+  // two quarter turns): one junction of degree 4 at their midpoint, four curves.
+  mf::VoxelGrid g = cubeGrid(8, 1);
+  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()),
+                                    Eigen::Quaterniond::Identity());
+  mf::SingularityGraph s;
+  const auto corner = [&](int i, int j, int k) {
+    s.points.push_back(g.corner(i, j, k));
+    return static_cast<int>(s.points.size()) - 1;
+  };
+  const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1, int element) {
+    mf::SingularEdge e;
+    e.axis = axis;
+    e.voxel = lo;
+    e.voxel[(axis + 1) % 3] -= 1;
+    e.voxel[(axis + 2) % 3] -= 1;
+    e.points = {p0, p1};
+    e.loop.element = element;
+    e.length = 1;
+    s.edges.push_back(e);
+  };
+  const int quarterX =
+    mf::nearestOctahedral(Eigen::AngleAxisd(-Pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  const int third = mf::nearestOctahedral(
+    Eigen::AngleAxisd(2 * Pi / 3, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix());
+  ASSERT_EQ(mf::octahedralAngleDegrees(third), 120);
+  const int a = corner(4, 4, 4), b = corner(4, 4, 5);
+  edge(2, {4, 4, 4}, a, b, third);
+  edge(0, {4, 4, 4}, a, corner(5, 4, 4), quarterX);
+  edge(0, {3, 4, 4}, corner(3, 4, 4), a, quarterX);
+  edge(0, {4, 4, 5}, b, corner(5, 4, 5), quarterX);
+  edge(0, {3, 4, 5}, corner(3, 4, 5), b, quarterX);
+  const mf::SingularGraph graph = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions());
+  EXPECT_EQ(graph.curves.size(), 4u);
+  ASSERT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 1);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 4);
+  EXPECT_EQ(graph.curveCounts[(int)SingularityType::Other], 0);
+  for (const mf::SingularNode& node : graph.nodes)
+    if (node.type == mf::SingularNodeType::Junction) {
+      EXPECT_EQ(node.degree, 4);
+      EXPECT_NEAR((node.position - 0.5 * (g.corner(4, 4, 4) + g.corner(4, 4, 5))).norm(), 0, 1e-15);
+    }
+  // Without contraction: two degree-3 junctions and the link, typed Other.
+  mf::SingularGraphOptions keep;
+  keep.junctionCoreLength = 0;
+  const mf::SingularGraph raw = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions(), keep);
+  EXPECT_EQ(raw.nodeCounts[(int)mf::SingularNodeType::Junction], 2);
+  EXPECT_EQ(raw.curveCounts[(int)SingularityType::Other], 1);
+}
+
 TEST(SingularGraph, BadInput)
 {
   const mf::VoxelGrid g = cubeGrid(4, 1);
