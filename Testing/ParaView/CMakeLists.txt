@@ -8,7 +8,7 @@ find_program(METRICFIELDS_PVBATCH NAMES pvbatch DOC "ParaView's batch Python int
 
 set(mf_env
   "METRICFIELDS_PLUGIN=${METRICFIELDS_PARAVIEW_PLUGIN_FILE}"
-  "METRICFIELDS_PLUGIN_XML=${PROJECT_SOURCE_DIR}/Wrapping/ParaView/Plugin/MetricFields.xml"
+  "METRICFIELDS_PLUGIN_XML_DIR=${PROJECT_SOURCE_DIR}/Wrapping/ParaView/Plugin/proxies"
   "METRICFIELDS_DATA_DIR=${METRICFIELDS_DATA_DIR}"
   # The metricfields package (import check from pvpython) and the shared numpy references.
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${METRICFIELDS_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Testing/Python"

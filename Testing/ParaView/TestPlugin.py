@@ -1,17 +1,22 @@
 """The MetricFields ParaView plugin, run by pvpython and by pvbatch (Testing/ParaView/CMakeLists.txt).
 
-1. Every proxy of the plugin's XML is checked against the C++ class it wraps: each property is
-   documented, its XML default equals the C++ default, its range / enumeration is accepted
-   unchanged by the class (vtkSetClampMacro would silently move an out-of-range value), every
-   Set/Get parameter of the class is exposed, filters show in the MetricFields menu, inputs
-   declare their data type and array selections use the array-list widgets.
+1. Every proxy of the plugin's XML (one file per proxy, with the property sets of Shared.xml that
+   proxies inherit through base_proxyname) is checked against the C++ class it wraps: each
+   property is documented, its XML default equals the C++ default, its range / enumeration is
+   accepted unchanged by the class (vtkSetClampMacro would silently move an out-of-range value),
+   every Set/Get parameter of the class is exposed, filters show in the MetricFields menu, inputs
+   declare their data type and array selections use the array-list widgets. Every shown property
+   is in a property group; threaded filters show Use All Cores and Thread Number (the latter
+   only when the former is off); no property is defined twice (shared ones are inherited).
 2. The filters run in ParaView's pipeline, outputs are fetched and checked with numpy.
 3. Progress: ParaView's progress handler (what the GUI progress bar listens to) observes the
    filters, and their progress events increase to 1.
 
-Environment: METRICFIELDS_PLUGIN (the plugin .so), METRICFIELDS_PLUGIN_XML (its server-manager
-XML), METRICFIELDS_DATA_DIR; PYTHONPATH holds the metricfields package and Testing/Python.
+Environment: METRICFIELDS_PLUGIN (the plugin .so), METRICFIELDS_PLUGIN_XML_DIR (the folder of its
+server-manager XML files), METRICFIELDS_DATA_DIR; PYTHONPATH holds the metricfields package and
+Testing/Python.
 """
+import glob
 import os
 import sys
 import unittest
@@ -25,7 +30,8 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
 from paraview.simple import *  # noqa: F401,F403
 
 PLUGIN = os.environ["METRICFIELDS_PLUGIN"]
-PLUGIN_XML = os.environ["METRICFIELDS_PLUGIN_XML"]
+PLUGIN_XML_FILES = sorted(glob.glob(os.path.join(os.environ["METRICFIELDS_PLUGIN_XML_DIR"],
+                                                "*.xml")))
 LoadPlugin(PLUGIN, remote=False, ns=globals())
 
 import metricfields  # noqa: E402  (from pvpython: the same library the plugin loaded)
@@ -36,13 +42,32 @@ VECTOR_PROPERTIES = ("IntVectorProperty", "IdTypeVectorProperty", "DoubleVectorP
 ARRAY_COMMAND = "SetInputArrayToProcess"
 
 
+def all_proxy_elements():
+    """{(group, name): proxy element} over every XML file of the plugin."""
+    proxies = {}
+    for path in PLUGIN_XML_FILES:
+        for group in ET.parse(path).getroot().findall("ProxyGroup"):
+            for proxy in group:
+                if proxy.tag.endswith("Proxy"):
+                    proxies[(group.get("name"), proxy.get("name"))] = proxy
+    return proxies
+
+
+def flattened(proxies, element):
+    """The children of a proxy after ParaView's inheritance: the base's first, then its own."""
+    base = (element.get("base_proxygroup"), element.get("base_proxyname"))
+    if base == (None, None):
+        return list(element)
+    return flattened(proxies, proxies[base]) + list(element)
+
+
 def xml_proxies():
-    """(group, proxy element) for every proxy defined in the plugin's XML."""
-    root = ET.parse(PLUGIN_XML).getroot()
-    for group in root.findall("ProxyGroup"):
-        for proxy in group:
-            if proxy.tag.endswith("Proxy"):
-                yield group.get("name"), proxy
+    """(group, proxy element, children with the inherited ones) for every proxy ParaView offers
+    (the internal groups only hold the shared property sets)."""
+    proxies = all_proxy_elements()
+    for (group, _), proxy in sorted(proxies.items()):
+        if not group.startswith("internal_"):
+            yield group, proxy, flattened(proxies, proxy)
 
 
 def documentation(element):
@@ -75,12 +100,12 @@ class TestProxyDefinitions(unittest.TestCase):
         # The wrapped package lists every class of the MetricFields::Filters module.
         classes = {name for name in dir(metricfields) if name.startswith("vtkMF")}
         self.assertGreaterEqual(len(classes), 6)
-        wrapped = {p.get("class") for _, p in xml_proxies()}
+        wrapped = {p.get("class") for _, p, _ in xml_proxies()}
         self.assertEqual(classes - wrapped, set(), "classes without a ParaView proxy")
 
     def test_every_proxy_matches_its_class(self):
         exposed = {}  # class -> set of parameter names some proxy exposes
-        for group, element in xml_proxies():
+        for group, element, children in xml_proxies():
             name, class_name = element.get("name"), element.get("class")
             with self.subTest(proxy=name):
                 self.assertTrue(hasattr(metricfields, class_name), class_name)
@@ -90,12 +115,12 @@ class TestProxyDefinitions(unittest.TestCase):
                 self.assertIsNotNone(proxy, "ParaView cannot create %s/%s" % (group, name))
                 self.check_hints(element)
                 properties = exposed.setdefault(class_name, set())
-                properties.update(p.get("command")[3:] for p in element
+                properties.update(p.get("command")[3:] for p in children
                                   if p.tag in VECTOR_PROPERTIES
                                   and p.get("command", "").startswith("Set")
                                   and p.get("command") != ARRAY_COMMAND)
                 input_domains = {}
-                for prop in element:
+                for prop in children:
                     if prop.tag == "InputProperty":
                         self.assertIsNotNone(prop.find("DataTypeDomain"), "input data type")
                         for domain in prop.findall("InputArrayDomain"):
@@ -114,6 +139,61 @@ class TestProxyDefinitions(unittest.TestCase):
             with self.subTest(cls=class_name):
                 missing = own_parameters(getattr(metricfields, class_name)) - names
                 self.assertFalse(missing, "parameters without a proxy property")
+
+    def test_properties_are_grouped(self):
+        # Every property the panel shows sits in one PropertyGroup, and groups name only
+        # properties the proxy has.
+        for _, element, children in xml_proxies():
+            with self.subTest(proxy=element.get("name")):
+                names = {p.get("name") for p in children if p.tag in VECTOR_PROPERTIES}
+                grouped = [q.get("name") for g in children if g.tag == "PropertyGroup"
+                           for q in g.findall("Property")]
+                self.assertEqual(len(grouped), len(set(grouped)), "a property in two groups")
+                self.assertLessEqual(set(grouped), names, "group of an unknown property")
+                shown = {p.get("name") for p in children if p.tag in VECTOR_PROPERTIES
+                         and p.get("panel_visibility") != "never"}
+                self.assertLessEqual(shown, set(grouped), "properties outside any group")
+
+    def test_threaded_filters_show_the_thread_properties(self):
+        # The threading policy (vtkMFThreads.h): every class with UseAllCores has it as the
+        # checkbox "Use All Cores" and ThreadNumber as "Thread Number", shown only when Use All
+        # Cores is off.
+        threaded = 0
+        for group, element, children in xml_proxies():
+            cls = getattr(metricfields, element.get("class"))
+            if not hasattr(cls, "SetUseAllCores"):
+                continue
+            threaded += 1
+            with self.subTest(proxy=element.get("name")):
+                props = {p.get("name"): p for p in children if p.tag in VECTOR_PROPERTIES}
+                use_all, number = props.get("UseAllCores"), props.get("ThreadNumber")
+                self.assertIsNotNone(use_all)
+                self.assertIsNotNone(number)
+                self.assertEqual(use_all.get("label"), "Use All Cores")
+                self.assertIsNotNone(use_all.find("BooleanDomain"))
+                self.assertEqual(use_all.get("default_values"), "1")
+                self.assertEqual(number.get("label"), "Thread Number")
+                decorator = number.find("Hints/PropertyWidgetDecorator")
+                self.assertIsNotNone(decorator, "Thread Number needs a visibility decorator")
+                self.assertEqual((decorator.get("type"), decorator.get("mode"),
+                                  decorator.get("property"), decorator.get("value")),
+                                 ("GenericDecorator", "visibility", "UseAllCores", "0"))
+                proxy = sm.CreateProxy(group, element.get("name"))
+                self.assertIsNotNone(proxy.GetProperty("UseAllCores"))
+        self.assertGreaterEqual(threaded, 1)
+
+    def test_no_property_is_defined_twice(self):
+        # Shared properties live once in Shared.xml and are inherited: the same definition
+        # written into two proxies is a copy to keep in sync by hand.
+        seen = {}
+        for (group, name), element in sorted(all_proxy_elements().items()):
+            for prop in element:
+                if prop.tag not in VECTOR_PROPERTIES:
+                    continue
+                text = " ".join(ET.tostring(prop, encoding="unicode").split())
+                with self.subTest(proxy=name, property=prop.get("name")):
+                    self.assertNotIn(text, seen, "also defined in %s" % seen.get(text))
+                seen[text] = name
 
     def check_hints(self, element):
         hints = element.find("Hints")

@@ -1,4 +1,4 @@
-# The MetricFields ParaView plugin: server-manager XML proxies (Plugin/MetricFields.xml) for the
+# The MetricFields ParaView plugin: server-manager XML proxies (Plugin/proxies/*.xml) for the
 # filters of the MetricFields::Filters module, which the top level has already built; the plugin
 # adds only ParaView's client-server wrapping of that module and the XML.
 #
