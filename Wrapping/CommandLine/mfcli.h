@@ -17,6 +17,7 @@
 
 class vtkAlgorithm;
 class vtkDataObject;
+class vtkImageData;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -97,6 +98,8 @@ vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
 void write(vtkDataObject* data, const std::string& path);
 /// Reads any VTK XML file (.vtu, .vti, .vtp).
 vtkSmartPointer<vtkDataObject> readXML(const std::string& path);
+/// A VTK XML image (.vti); Failure if the file holds something else.
+vtkSmartPointer<vtkImageData> readImage(const std::string& path);
 
 /// Runs algorithm->Update() with a progress bar (unless --quiet) labelled `stage`. Error
 /// messages the algorithm reports are collected; throws Failure with them if it failed.

@@ -1,46 +1,35 @@
 // metricfields coefficients: rotation coefficients between neighbouring voxels
 // (vtkMFRotationCoefficients).
 #include "mfcli.h"
+#include "mfcliOptions.h"
+#include "mfcliSteps.h"
+#include "mfcliSummary.h"
 
 #include "vtkMFRotationCoefficients.h"
 
 #include "mfConnection.h"
-#include "mfError.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <sstream>
 
-namespace {
-int runCoefficients(const mfcli::Arguments& args)
+namespace mfcli {
+void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* filter)
 {
-  const std::string output = args.required("-o");
-  args.expectPositional(1, "an input mesh with the point array MetricSqrt");
   if (args.has("--depth") && args.has("--dimensions")) {
-    throw mfcli::UsageError("give either --depth or --dimensions, not both");
+    throw UsageError("give either --depth or --dimensions, not both");
   }
-  mf::ConnectionScheme scheme;
-  try {
-    scheme = mf::connectionSchemeFromName(args.string("--scheme", "thesis"));
-  } catch (const mf::InputError& e) {
-    throw mfcli::UsageError(e.what());
-  }
-  vtkNew<vtkMFRotationCoefficients> filter;
-  const long long depth = args.integer("--depth", filter->GetDepth());
-  if (depth < 0 || depth > 10) {
-    throw mfcli::UsageError("--depth must be between 0 and 10 (2^(D+1) voxels per axis)");
-  }
-  filter->SetDepth(static_cast<int>(depth));
+  const mf::ConnectionScheme connection = scheme(args);
+  filter->SetDepth(depth(args, kDefaultDepth));
   if (args.has("--dimensions")) {
     const std::vector<double> d = args.reals("--dimensions");
     for (double v : d) {
       if (!(v >= 1.0 && v <= 1e5) || v != static_cast<int>(v)) {
-        throw mfcli::UsageError("--dimensions expects three positive integers");
+        throw UsageError("--dimensions expects three positive integers");
       }
     }
     filter->SetDimensions(static_cast<int>(d[0]), static_cast<int>(d[1]), static_cast<int>(d[2]));
@@ -50,27 +39,48 @@ int runCoefficients(const mfcli::Arguments& args)
     filter->SetUseCustomBounds(true);
     filter->SetBounds(b[0], b[3], b[1], b[4], b[2], b[5]);
   }
-  filter->SetEpsilon(args.real("--eps", filter->GetEpsilon()));
-  filter->SetScheme(static_cast<int>(scheme));
+  filter->SetEpsilon(epsilon(args));
+  filter->SetScheme(static_cast<int>(connection));
+}
+} // namespace mfcli
+
+namespace {
+int runCoefficients(const mfcli::Arguments& args)
+{
+  const std::string output = args.required("-o");
+  args.expectPositional(1, "an input mesh with the point array MetricSqrt");
+  vtkNew<vtkMFRotationCoefficients> filter;
+  mfcli::configureCoefficients(args, filter);
   filter->SetInputData(mfcli::readMesh(args.positional[0]));
   mfcli::update(filter, "coefficients");
 
   vtkImageData* image = filter->GetOutput();
   mfcli::write(image, output);
-  int dims[3];
-  image->GetDimensions(dims);
-  vtkDataArray* mask = image->GetPointData()->GetArray("Mask");
-  long long inside = 0;
-  for (vtkIdType i = 0; i < mask->GetNumberOfTuples(); ++i) {
-    inside += mask->GetTuple1(i) != 0.0 ? 1 : 0;
-  }
   std::ostringstream summary;
-  summary << "coefficients: " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels, "
-          << inside << " inside, " << image->GetFieldData()->GetArray("InvalidPairs")->GetTuple1(0)
-          << " invalid neighbour pairs; scheme " << mf::connectionSchemeName(scheme) << ", eps "
-          << filter->GetEpsilon() << " -> " << output;
+  summary << "coefficients: " << mfcli::gridSize(image) << " voxels, "
+          << mfcli::insideVoxels(image) << " inside, "
+          << image->GetFieldData()->GetArray("InvalidPairs")->GetTuple1(0)
+          << " invalid neighbour pairs; scheme "
+          << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(filter->GetScheme()))
+          << ", eps " << filter->GetEpsilon() << " -> " << output;
   mfcli::info(summary.str());
   return mfcli::ExitOk;
+}
+
+std::vector<mfcli::Option> options()
+{
+  return {
+    {"--depth",
+     1,
+     "D",
+     "2^(D+1) voxels per axis over the mesh's bounding box (default " +
+       std::to_string(mfcli::kDefaultDepth) + ")"},
+    {"--dimensions", 3, "NX NY NZ", "explicit voxel counts instead of --depth"},
+    {"--bounds", 6, "X0 Y0 Z0 X1 Y1 Z1", "voxel box corners (default: the mesh's bounding box)"},
+    mfcli::epsilonOption(),
+    mfcli::schemeOption(),
+    {"-o", 1, "OUT", "output image (.vti)"},
+  };
 }
 
 mfcli::Registrar registrar(
@@ -79,16 +89,6 @@ mfcli::Registrar registrar(
    "  metricfields coefficients MESH.vtu [--depth D | --dimensions NX NY NZ]\n"
    "                            [--bounds X0 Y0 Z0 X1 Y1 Z1] [--eps E]\n"
    "                            [--scheme thesis|recovered|constant] -o COEFFS.vti",
-   {
-     {"--depth", 1, "D", "2^(D+1) voxels per axis over the mesh's bounding box (default 4)"},
-     {"--dimensions", 3, "NX NY NZ", "explicit voxel counts instead of --depth"},
-     {"--bounds", 6, "X0 Y0 Z0 X1 Y1 Z1", "voxel box corners (default: the mesh's bounding box)"},
-     {"--eps", 1, "E", "subdivision tolerance (default 1e-6)"},
-     {"--scheme",
-      1,
-      "NAME",
-      "connection: thesis (default), recovered (vertex-recovered W) or constant (per-tet metric)"},
-     {"-o", 1, "OUT", "output image (.vti)"},
-   },
+   options(),
    runCoefficients});
 } // namespace

@@ -1,10 +1,10 @@
 // metricfields connection: per-tet curl of A and the connection W (vtkMFConnection).
 #include "mfcli.h"
+#include "mfcliOptions.h"
 
 #include "vtkMFConnection.h"
 
 #include "mfConnection.h"
-#include "mfError.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -33,12 +33,7 @@ int runConnection(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
-  mf::ConnectionScheme scheme;
-  try {
-    scheme = mf::connectionSchemeFromName(args.string("--scheme", "thesis"));
-  } catch (const mf::InputError& e) {
-    throw mfcli::UsageError(e.what());
-  }
+  const mf::ConnectionScheme scheme = mfcli::scheme(args);
   vtkNew<vtkMFConnection> filter;
   filter->SetScheme(static_cast<int>(scheme));
   filter->SetInputData(mfcli::readMesh(args.positional[0]));
@@ -63,11 +58,7 @@ mfcli::Registrar registrar(
    "ConnectionWRecovered",
    "  metricfields connection IN.vtu [--scheme thesis|recovered|constant] -o OUT.vtu",
    {
-     {"--scheme",
-      1,
-      "NAME",
-      "thesis (linear A, per-tet curl; default), recovered (vertex-recovered W) or constant "
-      "(per-tet constant metric, Fang et al.)"},
+     mfcli::schemeOption(),
      {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
    },
    runConnection});

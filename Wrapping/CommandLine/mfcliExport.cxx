@@ -10,10 +10,13 @@
 #include "mfFrameFiles.h"
 #include "mfMedit.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVariant.h"
 
 #include <cmath>
 #include <iostream>
@@ -54,6 +57,22 @@ mf::SHGrid shGridFromImage(vtkImageData* image)
   return grid;
 }
 
+// The connection the frames were made with: the field array ConnectionScheme that the
+// coefficients put on their image and the frames pass on; the default scheme without one.
+mf::ConnectionScheme schemeOfFrames(vtkImageData* image)
+{
+  vtkAbstractArray* name = image->GetFieldData()->GetAbstractArray("ConnectionScheme");
+  if (!name || name->GetNumberOfValues() < 1) {
+    return mf::kDefaultConnectionScheme;
+  }
+  try {
+    return mf::connectionSchemeFromName(name->GetVariantValue(0).ToString());
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure("the frames image's field array ConnectionScheme: " +
+                         std::string(e.what()));
+  }
+}
+
 std::string stem(const std::string& path)
 {
   const std::string ext = mfcli::extension(path);
@@ -67,12 +86,7 @@ int runExport(const mfcli::Arguments& args)
   if (mfcli::extension(output) != ".fra") {
     throw mfcli::UsageError("the output must be a .fra file");
   }
-  // Keep the reader's output alive: SafeDownCast returns a raw pointer.
-  const vtkSmartPointer<vtkDataObject> data = mfcli::readXML(args.positional[0]);
-  auto image = vtkImageData::SafeDownCast(data);
-  if (!image) {
-    throw mfcli::Failure("'" + args.positional[0] + "' is not an image (.vti)");
-  }
+  const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
   auto grid = mfcli::readMesh(args.positional[1]);
   try {
     const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
@@ -87,7 +101,7 @@ int runExport(const mfcli::Arguments& args)
     const bool perm = args.has("--perm");
     std::unique_ptr<mf::Connection> connection;
     if (perm) {
-      connection = std::make_unique<mf::Connection>(mesh, vertexA, mf::ConnectionScheme::Thesis);
+      connection = std::make_unique<mf::Connection>(mesh, vertexA, schemeOfFrames(image));
     }
     const mf::TetFrameField field =
       mf::resampleOntoTets(mesh, vertexA, shGridFromImage(image), connection.get());

@@ -208,6 +208,20 @@ vtkSmartPointer<vtkDataObject> runReader(const std::string& path)
   vtkSmartPointer<vtkDataObject> output = reader->GetOutputDataObject(0);
   return output;
 }
+
+// The data read from `path` as a T (the smart pointer keeps the reader's output alive), or a
+// Failure saying the file does not hold `what`.
+template<typename T>
+vtkSmartPointer<T> holding(const vtkSmartPointer<vtkDataObject>& data,
+                           const std::string& path,
+                           const char* what)
+{
+  vtkSmartPointer<T> result = T::SafeDownCast(data);
+  if (!result) {
+    throw Failure("'" + path + "' does not hold " + what);
+  }
+  return result;
+}
 } // namespace
 
 std::string extension(const std::string& path)
@@ -278,21 +292,16 @@ vtkSmartPointer<vtkUnstructuredGrid> readMesh(const std::string& path)
   requireReadable(path);
   const std::string ext = extension(path);
   vtkSmartPointer<vtkDataObject> data;
-  if (ext == ".vtu") {
+  if (ext == ".vtu")
     data = runReader<vtkXMLUnstructuredGridReader>(path);
-  } else if (ext == ".vtk") {
+  else if (ext == ".vtk")
     data = runReader<vtkUnstructuredGridReader>(path);
-  } else if (ext == ".mesh") {
+  else if (ext == ".mesh")
     data = runReader<vtkMFMeditReader>(path);
-  } else {
+  else
     throw Failure("unsupported mesh format '" + ext + "' for '" + path +
                   "' (expected .vtu, .vtk or .mesh)");
-  }
-  auto grid = vtkUnstructuredGrid::SafeDownCast(data);
-  if (!grid) {
-    throw Failure("'" + path + "' does not hold an unstructured grid");
-  }
-  return grid;
+  return holding<vtkUnstructuredGrid>(data, path, "an unstructured grid");
 }
 
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
@@ -313,17 +322,18 @@ vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
   else
     throw Failure("unsupported surface format '" + ext + "' for '" + path +
                   "' (expected .stl, .obj, .ply, .off or .vtp)");
-  auto surface = vtkPolyData::SafeDownCast(data);
-  if (!surface) {
-    throw Failure("'" + path + "' does not hold a surface");
-  }
-  return surface;
+  return holding<vtkPolyData>(data, path, "a surface");
 }
 
 vtkSmartPointer<vtkDataObject> readXML(const std::string& path)
 {
   requireReadable(path);
   return runReader<vtkXMLGenericDataObjectReader>(path);
+}
+
+vtkSmartPointer<vtkImageData> readImage(const std::string& path)
+{
+  return holding<vtkImageData>(readXML(path), path, "an image");
 }
 
 void write(vtkDataObject* data, const std::string& path)

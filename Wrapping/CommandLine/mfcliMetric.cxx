@@ -1,5 +1,7 @@
 // metricfields metric: assigns the metric square root A = g^(1/2) to a mesh (vtkMFMetricField).
 #include "mfcli.h"
+#include "mfcliOptions.h"
+#include "mfcliSteps.h"
 
 #include "vtkMFMetricField.h"
 
@@ -18,32 +20,23 @@
 #include <limits>
 #include <sstream>
 
-namespace {
-int runMetric(const mfcli::Arguments& args)
+namespace mfcli {
+std::string configureMetric(const Arguments& args, vtkMFMetricField* filter)
 {
-  const std::string output = args.required("-o");
-  args.expectPositional(1, "an input mesh");
   const int sources = int(args.has("--preset")) + int(args.has("--from-array")) +
                       int(args.has("--matrix")) + int(args.has("--size-field"));
   if (sources != 1) {
-    throw mfcli::UsageError("give exactly one of --preset, --from-array, --matrix or --size-field");
+    throw UsageError("give exactly one of --preset, --from-array, --matrix or --size-field");
   }
   if (args.has("--k") && !args.has("--preset")) {
-    throw mfcli::UsageError("--k only applies to --preset");
+    throw UsageError("--k only applies to --preset");
   }
   if (args.has("--is-metric") && !(args.has("--from-array") || args.has("--matrix"))) {
-    throw mfcli::UsageError("--is-metric only applies to --from-array and --matrix");
+    throw UsageError("--is-metric only applies to --from-array and --matrix");
   }
-
-  vtkNew<vtkMFMetricField> filter;
   std::ostringstream what;
   if (args.has("--preset")) {
-    mf::MetricPreset preset;
-    try {
-      preset = mf::metricPresetFromName(args.string("--preset"));
-    } catch (const mf::InputError& e) {
-      throw mfcli::UsageError(e.what());
-    }
+    const mf::MetricPreset preset = mfcli::preset(args);
     filter->SetSourceToPreset();
     filter->SetPreset(static_cast<int>(preset));
     filter->SetK(args.real("--k", mf::kDefaultPresetK));
@@ -71,6 +64,17 @@ int runMetric(const mfcli::Arguments& args)
     }
   }
   filter->SetIsMetric(args.has("--is-metric"));
+  return what.str();
+}
+} // namespace mfcli
+
+namespace {
+int runMetric(const mfcli::Arguments& args)
+{
+  const std::string output = args.required("-o");
+  args.expectPositional(1, "an input mesh");
+  vtkNew<vtkMFMetricField> filter;
+  const std::string what = mfcli::configureMetric(args, filter);
   filter->SetInputData(mfcli::readMesh(args.positional[0]));
   mfcli::update(filter, "metric");
 
@@ -90,10 +94,28 @@ int runMetric(const mfcli::Arguments& args)
     hi = std::max(hi, eig[2]);
   }
   std::ostringstream summary;
-  summary << "metric: " << what.str() << " on " << result->GetNumberOfPoints()
+  summary << "metric: " << what << " on " << result->GetNumberOfPoints()
           << " points; eigenvalues of A in [" << lo << ", " << hi << "] -> " << output;
   mfcli::info(summary.str());
   return mfcli::ExitOk;
+}
+
+std::vector<mfcli::Option> options()
+{
+  std::vector<mfcli::Option> o = mfcli::presetOptions();
+  mfcli::append(
+    o,
+    {
+      {"--from-array",
+       1,
+       "NAME",
+       "point array with A (or g with --is-metric): 6 comps XX YY ZZ XY YZ XZ, or 9 row-major"},
+      {"--matrix", 9, "M11 .. M33", "constant matrix A (or g with --is-metric), row-major"},
+      {"--is-metric", 0, "", "the array or matrix holds g; its square root is taken"},
+      {"--size-field", 1, "NAME", "point array with a target edge length h; A = I / h"},
+      {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
+    });
+  return o;
 }
 
 mfcli::Registrar registrar(
@@ -105,20 +127,6 @@ mfcli::Registrar registrar(
    "  metricfields metric IN.vtu --matrix M11 M12 M13 M21 M22 M23 M31 M32 M33 [--is-metric] "
    "-o OUT.vtu\n"
    "  metricfields metric IN.vtu --size-field NAME -o OUT.vtu",
-   {
-     {"--preset",
-      1,
-      "NAME",
-      "thesis experiment: constant, layers2d, layers-iso or radial (unit cube = bounding box)"},
-     {"--k", 1, "K", "layer contrast of the presets (default 10)"},
-     {"--from-array",
-      1,
-      "NAME",
-      "point array with A (or g with --is-metric): 6 comps XX YY ZZ XY YZ XZ, or 9 row-major"},
-     {"--matrix", 9, "M11 .. M33", "constant matrix A (or g with --is-metric), row-major"},
-     {"--is-metric", 0, "", "the array or matrix holds g; its square root is taken"},
-     {"--size-field", 1, "NAME", "point array with a target edge length h; A = I / h"},
-     {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
-   },
+   options(),
    runMetric});
 } // namespace

@@ -1,5 +1,6 @@
 // metricfields transport: rotation coefficients R_qp along given segments (mf::MeshTransporter).
 #include "mfcli.h"
+#include "mfcliOptions.h"
 #include "mfcliSegments.h"
 
 #include "vtkMFTetMeshConversion.h"
@@ -30,14 +31,9 @@ int runTransport(const mfcli::Arguments& args)
   const std::string output = args.required("-o");
   const std::string segmentsPath = args.required("--segments");
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
-  mf::ConnectionScheme scheme;
-  try {
-    scheme = mf::connectionSchemeFromName(args.string("--scheme", "thesis"));
-  } catch (const mf::InputError& e) {
-    throw mfcli::UsageError(e.what());
-  }
+  const mf::ConnectionScheme scheme = mfcli::scheme(args);
   mf::TransportSettings settings;
-  settings.epsilon = args.real("--eps", mf::kDefaultTransportEpsilon);
+  settings.epsilon = mfcli::epsilon(args);
   if (!(settings.epsilon > 0.0) || !std::isfinite(settings.epsilon)) {
     throw mfcli::UsageError("--eps must be finite and > 0");
   }
@@ -109,11 +105,8 @@ mfcli::Registrar registrar(
    "  where the segment is not entirely inside the domain (the transport is undefined there).",
    {
      {"--segments", 1, "SEGS", "segments file (see above)"},
-     {"--eps", 1, "E", "subdivision tolerance (default 1e-6; error ~ 0.1 sqrt(E) per unit length)"},
-     {"--scheme",
-      1,
-      "NAME",
-      "connection: thesis (default), recovered (vertex-recovered W) or constant (per-tet metric)"},
+     mfcli::epsilonOption(),
+     mfcli::schemeOption(),
      {"-o", 1, "OUT", "output text file"},
    },
    runTransport});

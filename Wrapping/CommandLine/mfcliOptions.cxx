@@ -1,0 +1,86 @@
+// Options shared by several subcommands (mfcliOptions.h).
+#include "mfcliOptions.h"
+
+#include "mfError.h"
+#include "mfTransport.h"
+
+#include <sstream>
+
+namespace mfcli {
+std::string number(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+void append(std::vector<Option>& options, const std::vector<Option>& more)
+{
+  options.insert(options.end(), more.begin(), more.end());
+}
+
+Option schemeOption(const std::string& scope)
+{
+  std::string help = scope.empty() ? "" : scope + ": ";
+  help += "connection thesis, recovered or constant (default ";
+  help += mf::connectionSchemeName(mf::kDefaultConnectionScheme);
+  help += ")";
+  return {"--scheme", 1, "NAME", help};
+}
+
+mf::ConnectionScheme scheme(const Arguments& args)
+{
+  if (!args.has("--scheme")) {
+    return mf::kDefaultConnectionScheme;
+  }
+  try {
+    return mf::connectionSchemeFromName(args.string("--scheme"));
+  } catch (const mf::InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+std::vector<Option> presetOptions()
+{
+  return {
+    {"--preset",
+     1,
+     "NAME",
+     "thesis experiment: constant, layers2d, layers-iso or radial (unit cube = bounding box)"},
+    {"--k", 1, "K", "contrast of the layered / radial presets (default " +
+                      number(mf::kDefaultPresetK) + ")"},
+  };
+}
+
+mf::MetricPreset preset(const Arguments& args)
+{
+  try {
+    return mf::metricPresetFromName(args.required("--preset"));
+  } catch (const mf::InputError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+int depth(const Arguments& args, int fallback)
+{
+  const long long d = args.integer("--depth", fallback);
+  if (d < 0 || d > 10) {
+    throw UsageError("--depth must be between 0 and 10 (2^(D+1) voxels per axis)");
+  }
+  return static_cast<int>(d);
+}
+
+Option epsilonOption()
+{
+  return {"--eps",
+          1,
+          "E",
+          "transport subdivision tolerance (default " + number(mf::kDefaultTransportEpsilon) +
+            "; error ~ 0.1 sqrt(E) per unit length)"};
+}
+
+double epsilon(const Arguments& args)
+{
+  return args.real("--eps", mf::kDefaultTransportEpsilon);
+}
+} // namespace mfcli

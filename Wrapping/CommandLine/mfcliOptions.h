@@ -1,0 +1,56 @@
+#ifndef mfcliOptions_h
+#define mfcliOptions_h
+// Options that several subcommands take: one parser and one help text each, the help printing
+// the default from the constant the parser uses, so that `run` and the stage commands cannot
+// disagree about a default again.
+#include "mfcli.h"
+
+#include "mfConnection.h"
+#include "mfMetric.h"
+
+#include <string>
+#include <vector>
+
+namespace mfcli {
+/// 2^(D+1) voxels per axis: the default --depth of `coefficients` and of `frames` on a mesh
+/// (`run` requires --depth).
+constexpr int kDefaultDepth = 4;
+
+/// A number as the help texts print it ("0.001", "1e-06").
+std::string number(double value);
+
+/// Appends `more` to `options` (an option block shared by several subcommands).
+void append(std::vector<Option>& options, const std::vector<Option>& more);
+
+/// --scheme NAME (default mf::kDefaultConnectionScheme); `scope` prefixes the help ("mesh input").
+Option schemeOption(const std::string& scope = "");
+/// The --scheme value, mf::kDefaultConnectionScheme without one; UsageError on an unknown name.
+mf::ConnectionScheme scheme(const Arguments& args);
+
+/// --preset NAME and --k K (default mf::kDefaultPresetK).
+std::vector<Option> presetOptions();
+/// The --preset value (required); UsageError on an unknown name.
+mf::MetricPreset preset(const Arguments& args);
+
+/// --depth D between 0 and 10, `fallback` without one; UsageError otherwise.
+int depth(const Arguments& args, int fallback);
+
+/// --eps E, the transport subdivision tolerance (default mf::kDefaultTransportEpsilon).
+Option epsilonOption();
+/// The --eps value, unchecked (the filter or the caller says what is wrong with it).
+double epsilon(const Arguments& args);
+
+/// Maps the common option --threads onto a filter's thread properties (vtkMFThreads.h): 0 (the
+/// default) is all cores, N > 0 is N threads.
+template<typename Filter>
+void applyThreads(Filter* filter)
+{
+  const int threads = settings().threads;
+  filter->SetUseAllCores(threads == 0);
+  if (threads > 0) {
+    filter->SetThreadNumber(threads);
+  }
+}
+} // namespace mfcli
+
+#endif

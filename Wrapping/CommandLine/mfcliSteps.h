@@ -1,0 +1,53 @@
+#ifndef mfcliSteps_h
+#define mfcliSteps_h
+// The pipeline steps that `run` shares with the stage subcommands (mesh, metric, coefficients,
+// frames, singularities). Each step's options and the setup of its filter from them are defined
+// once, beside the step's own subcommand (mfcli<Step>.cxx), and `run` calls the same functions,
+// so that `run` and the stage commands compute the same field from the same options.
+//
+// A configure function only parses and validates (UsageError), so that `run` refuses a bad
+// option before it meshes anything; the caller connects the inputs and runs mfcli::update.
+#include "mfcli.h"
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkMFFrameField;
+class vtkMFMetricField;
+class vtkMFRotationCoefficients;
+class vtkMFSingularities;
+class vtkMFTetrahedralize;
+class vtkPolyData;
+
+namespace mfcli {
+// ---- mesh (mfcliMesh.cxx) --------------------------------------------------------------------
+/// --box, --max-volume, --quality.
+std::vector<Option> meshOptions();
+/// The box (with --box: bounds, and by default tets of at most 1e-4 of its volume) and the
+/// TetGen bounds. Without --box the caller sets the surface input.
+void configureMesher(const Arguments& args, vtkMFTetrahedralize* mesher);
+
+// ---- metric (mfcliMetric.cxx) ----------------------------------------------------------------
+/// The source of A (--preset with --k, --matrix, --from-array, --size-field; --is-metric);
+/// returns the words the summary uses for it ("preset layers2d (k = 10)").
+std::string configureMetric(const Arguments& args, vtkMFMetricField* filter);
+
+// ---- coefficients (mfcliCoefficients.cxx) ------------------------------------------------------
+/// --depth (default kDefaultDepth), --dimensions, --bounds, --eps, --scheme.
+void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* filter);
+
+// ---- frames (mfcliFrames.cxx) ----------------------------------------------------------------
+/// The optimiser options: --steps, --tau-mult, --tau-exp, --refine-tau, --tolerance,
+/// --single-level, --random-start, --max-memory.
+std::vector<Option> frameOptions();
+/// The optimiser options and the common --threads.
+void configureFrames(const Arguments& args, vtkMFFrameField* filter);
+
+// ---- singularities (mfcliSingularities.cxx) ----------------------------------------------------
+/// --alignment.
+Option alignmentOption();
+void configureSingularities(const Arguments& args, vtkMFSingularities* filter);
+} // namespace mfcli
+
+#endif
