@@ -93,3 +93,19 @@ mf_cli_test(export.not-frames CODE 1 STDERR "has no 9-component point array 'SH'
   DEPENDS run.box ARGS export run-l2d/coefficients.vti run-l2d/mesh.vtu -o x.fra)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
+
+# One set of defaults: the stage commands take run's connection scheme (the frames arrays of the
+# stage-by-stage commands and of run are compared in Testing/Cxx/Filters/TestStagesMatchRun), and
+# export matches faces with the connection the frames were made with.
+mf_cli_test(coefficients.default-scheme CODE 0 STDOUT "scheme recovered, eps 1e-06"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 1 -o coeff-default.vti)
+mf_cli_test(connection.default-scheme CODE 0 STDOUT "connection: scheme recovered"
+  DEPENDS coefficients.metric ARGS connection coeff-cube-l2d.vtu -o conn-default.vtu)
+mf_cli_test(help.default-scheme CODE 0 STDOUT "--scheme NAME +connection thesis, recovered or constant \\(default recovered\\)"
+  ARGS transport --help)
+mf_cli_test(export.run-scheme CODE 0 STDOUT "face matchings \\(connection recovered\\)"
+  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --perm -o run-l2d-scheme.fra)
+mf_cli_test(run.thesis CODE 0 STDOUT "run: 64 voxels"
+  ARGS run --box 0 0 0 1 1 1 --max-volume 0.01 --preset layers2d --depth 1 --scheme thesis -o run-thesis)
+mf_cli_test(export.thesis-scheme CODE 0 STDOUT "face matchings \\(connection thesis\\)"
+  DEPENDS run.thesis ARGS export run-thesis/frames.vti run-thesis/mesh.vtu --perm -o run-thesis.fra)

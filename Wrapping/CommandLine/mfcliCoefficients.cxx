@@ -52,14 +52,10 @@ int runCoefficients(const mfcli::Arguments& args)
   vtkNew<vtkMFRotationCoefficients> filter;
   mfcli::configureCoefficients(args, filter);
   filter->SetInputData(mfcli::readMesh(args.positional[0]));
-  mfcli::update(filter, "coefficients");
-
-  vtkImageData* image = filter->GetOutput();
-  mfcli::write(image, output);
+  vtkImageData* image = mfcli::runStep<vtkImageData>(filter, "coefficients", output);
   std::ostringstream summary;
-  summary << "coefficients: " << mfcli::gridSize(image) << " voxels, "
-          << mfcli::insideVoxels(image) << " inside, "
-          << image->GetFieldData()->GetArray("InvalidPairs")->GetTuple1(0)
+  summary << "coefficients: " << mfcli::gridSize(image) << " voxels, " << mfcli::insideVoxels(image)
+          << " inside, " << image->GetFieldData()->GetArray("InvalidPairs")->GetTuple1(0)
           << " invalid neighbour pairs; scheme "
           << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(filter->GetScheme()))
           << ", eps " << filter->GetEpsilon() << " -> " << output;

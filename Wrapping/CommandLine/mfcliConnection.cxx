@@ -1,6 +1,7 @@
 // metricfields connection: per-tet curl of A and the connection W (vtkMFConnection).
 #include "mfcli.h"
 #include "mfcliOptions.h"
+#include "mfcliSteps.h"
 
 #include "vtkMFConnection.h"
 
@@ -37,10 +38,7 @@ int runConnection(const mfcli::Arguments& args)
   vtkNew<vtkMFConnection> filter;
   filter->SetScheme(static_cast<int>(scheme));
   filter->SetInputData(mfcli::readMesh(args.positional[0]));
-  mfcli::update(filter, "connection");
-
-  vtkUnstructuredGrid* result = filter->GetOutput();
-  mfcli::write(result, output);
+  vtkUnstructuredGrid* result = mfcli::runStep<vtkUnstructuredGrid>(filter, "connection", output);
   std::ostringstream summary;
   summary << "connection: scheme " << mf::connectionSchemeName(scheme) << " on "
           << result->GetNumberOfCells()

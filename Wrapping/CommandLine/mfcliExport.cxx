@@ -116,7 +116,8 @@ int runExport(const mfcli::Arguments& args)
     if (perm) {
       mf::writePerm(stem(output) + ".perm", mesh.numberOfTets(), field.matchings);
       summary << ", " << stem(output) << ".perm with " << field.matchings.size()
-              << " non-identity face matchings";
+              << " non-identity face matchings (connection "
+              << mf::connectionSchemeName(connection->scheme()) << ")";
       if (field.invalidTransports > 0)
         summary << "; " << field.invalidTransports << " faces left unmatched";
     }

@@ -108,9 +108,7 @@ int runFrames(const mfcli::Arguments& args)
     filter->SetCoefficientScheme(static_cast<int>(mfcli::scheme(args)));
     filter->SetInputData(mfcli::readMesh(input));
   }
-  mfcli::update(filter, "frames");
-  vtkImageData* frames = filter->GetOutput();
-  mfcli::write(frames, output);
+  vtkImageData* frames = mfcli::runStep<vtkImageData>(filter, "frames", output);
   mfcli::info("frames: " + mfcli::frameSummary(frames) + " -> " + output);
   return mfcli::ExitOk;
 }

@@ -151,7 +151,7 @@ void requireReadable(const std::string& path)
   }
 }
 
-vtkSmartPointer<vtkPolyData> readOFF(const std::string& path)
+vtkSmartPointer<vtkDataObject> readOFF(const std::string& path)
 {
   std::ifstream in(path);
   std::string header;
@@ -222,6 +222,48 @@ vtkSmartPointer<T> holding(const vtkSmartPointer<vtkDataObject>& data,
   }
   return result;
 }
+
+// The readers by file extension: tet meshes, then closed surfaces.
+struct Format
+{
+  const char* extension;
+  bool surface;
+  vtkSmartPointer<vtkDataObject> (*read)(const std::string& path);
+};
+const Format kFormats[] = {
+  {".vtu", false, runReader<vtkXMLUnstructuredGridReader>},
+  {".vtk", false, runReader<vtkUnstructuredGridReader>},
+  {".mesh", false, runReader<vtkMFMeditReader>},
+  {".stl", true, runReader<vtkSTLReader>},
+  {".obj", true, runReader<vtkOBJReader>},
+  {".ply", true, runReader<vtkPLYReader>},
+  {".off", true, readOFF},
+  {".vtp", true, runReader<vtkXMLPolyDataReader>},
+};
+
+// Reads a mesh (surface = false) or a surface with the reader of the file's extension; Failure
+// naming the expected extensions if it has none of them, or if the file holds no T.
+template<typename T>
+vtkSmartPointer<T> readByExtension(const std::string& path, bool surface, const char* what)
+{
+  requireReadable(path);
+  const std::string ext = extension(path);
+  std::vector<std::string> expected;
+  for (const Format& f : kFormats) {
+    if (f.surface == surface && ext == f.extension) {
+      return holding<T>(f.read(path), path, what);
+    }
+    if (f.surface == surface) {
+      expected.emplace_back(f.extension);
+    }
+  }
+  std::string list;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == expected.size() ? " or " : ", ") + expected[i];
+  }
+  throw Failure("unsupported " + std::string(surface ? "surface" : "mesh") + " format '" + ext +
+                "' for '" + path + "' (expected " + list + ")");
+}
 } // namespace
 
 std::string extension(const std::string& path)
@@ -289,40 +331,12 @@ void update(vtkAlgorithm* algorithm, const std::string& stage)
 
 vtkSmartPointer<vtkUnstructuredGrid> readMesh(const std::string& path)
 {
-  requireReadable(path);
-  const std::string ext = extension(path);
-  vtkSmartPointer<vtkDataObject> data;
-  if (ext == ".vtu")
-    data = runReader<vtkXMLUnstructuredGridReader>(path);
-  else if (ext == ".vtk")
-    data = runReader<vtkUnstructuredGridReader>(path);
-  else if (ext == ".mesh")
-    data = runReader<vtkMFMeditReader>(path);
-  else
-    throw Failure("unsupported mesh format '" + ext + "' for '" + path +
-                  "' (expected .vtu, .vtk or .mesh)");
-  return holding<vtkUnstructuredGrid>(data, path, "an unstructured grid");
+  return readByExtension<vtkUnstructuredGrid>(path, false, "an unstructured grid");
 }
 
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
 {
-  requireReadable(path);
-  const std::string ext = extension(path);
-  vtkSmartPointer<vtkDataObject> data;
-  if (ext == ".stl")
-    data = runReader<vtkSTLReader>(path);
-  else if (ext == ".obj")
-    data = runReader<vtkOBJReader>(path);
-  else if (ext == ".ply")
-    data = runReader<vtkPLYReader>(path);
-  else if (ext == ".vtp")
-    data = runReader<vtkXMLPolyDataReader>(path);
-  else if (ext == ".off")
-    return readOFF(path);
-  else
-    throw Failure("unsupported surface format '" + ext + "' for '" + path +
-                  "' (expected .stl, .obj, .ply, .off or .vtp)");
-  return holding<vtkPolyData>(data, path, "a surface");
+  return readByExtension<vtkPolyData>(path, true, "a surface");
 }
 
 vtkSmartPointer<vtkDataObject> readXML(const std::string& path)

@@ -34,8 +34,7 @@ std::vector<Option> meshOptions()
     {"--quality",
      1,
      "Q",
-     "radius-edge ratio bound (default " + number(defaults->GetRadiusEdgeRatio()) +
-       "; <= 0: off)"},
+     "radius-edge ratio bound (default " + number(defaults->GetRadiusEdgeRatio()) + "; <= 0: off)"},
   };
 }
 
@@ -67,9 +66,7 @@ int runMesh(const mfcli::Arguments& args)
     args.expectPositional(1, "a surface file or --box");
     mesher->SetInputData(mfcli::readSurface(args.positional[0]));
   }
-  mfcli::update(mesher, "meshing");
-  vtkUnstructuredGrid* mesh = mesher->GetOutput();
-  mfcli::write(mesh, output);
+  vtkUnstructuredGrid* mesh = mfcli::runStep<vtkUnstructuredGrid>(mesher, "meshing", output);
   std::ostringstream summary;
   summary << "mesh: " << mesh->GetNumberOfPoints() << " points, " << mesh->GetNumberOfCells()
           << " tets -> " << output;

@@ -76,10 +76,7 @@ int runMetric(const mfcli::Arguments& args)
   vtkNew<vtkMFMetricField> filter;
   const std::string what = mfcli::configureMetric(args, filter);
   filter->SetInputData(mfcli::readMesh(args.positional[0]));
-  mfcli::update(filter, "metric");
-
-  vtkUnstructuredGrid* result = filter->GetOutput();
-  mfcli::write(result, output);
+  vtkUnstructuredGrid* result = mfcli::runStep<vtkUnstructuredGrid>(filter, "metric", output);
 
   // Summary: the range of the eigenvalues of A (the local scale factors of the metric).
   vtkDataArray* a = result->GetPointData()->GetArray("MetricSqrt");

@@ -47,8 +47,10 @@ std::vector<Option> presetOptions()
      1,
      "NAME",
      "thesis experiment: constant, layers2d, layers-iso or radial (unit cube = bounding box)"},
-    {"--k", 1, "K", "contrast of the layered / radial presets (default " +
-                      number(mf::kDefaultPresetK) + ")"},
+    {"--k",
+     1,
+     "K",
+     "contrast of the layered / radial presets (default " + number(mf::kDefaultPresetK) + ")"},
   };
 }
 

@@ -116,29 +116,24 @@ int runPipeline(const mfcli::Arguments& args)
 
   // 2. metric
   p.metric->SetInputData(mesh);
-  mfcli::update(p.metric, "metric");
-  vtkUnstructuredGrid* withMetric = p.metric->GetOutput();
-  mfcli::write(withMetric, dir + "mesh.vtu");
+  vtkUnstructuredGrid* withMetric =
+    mfcli::runStep<vtkUnstructuredGrid>(p.metric, "metric", dir + "mesh.vtu");
 
   // 3. coefficients
   checkMemory(p);
   p.coefficients->SetInputData(withMetric);
-  mfcli::update(p.coefficients, "coefficients");
-  vtkImageData* coefficients = p.coefficients->GetOutput();
-  mfcli::write(coefficients, dir + "coefficients.vti");
+  vtkImageData* coefficients =
+    mfcli::runStep<vtkImageData>(p.coefficients, "coefficients", dir + "coefficients.vti");
 
   // 4. frames (boundary normals from the mesh's boundary faces)
   p.frames->SetInputData(coefficients);
   p.frames->SetBoundaryMeshData(withMetric);
-  mfcli::update(p.frames, "frames");
-  vtkImageData* field = p.frames->GetOutput();
-  mfcli::write(field, dir + "frames.vti");
+  vtkImageData* field = mfcli::runStep<vtkImageData>(p.frames, "frames", dir + "frames.vti");
 
   // 5. singularities
   p.singularities->SetInputData(field);
-  mfcli::update(p.singularities, "singularities");
-  vtkPolyData* curves = p.singularities->GetOutput();
-  mfcli::write(curves, dir + "singularities.vtp");
+  vtkPolyData* curves =
+    mfcli::runStep<vtkPolyData>(p.singularities, "singularities", dir + "singularities.vtp");
 
   const double wall =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

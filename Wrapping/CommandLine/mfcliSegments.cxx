@@ -1,6 +1,9 @@
 // Segment files shared by `walk` and `transport`.
 #include "mfcliSegments.h"
 
+#include "vtkUnstructuredGrid.h"
+
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -46,4 +49,36 @@ std::vector<Segment> readSegments(const std::string& path)
   return segments;
 }
 
+SegmentInput readSegmentInput(const Arguments& args)
+{
+  SegmentInput input;
+  input.grid = readMesh(args.positional.at(0));
+  input.segments = readSegments(args.required("--segments"));
+  return input;
+}
+
+TextOutput::TextOutput(const std::string& path) : Path(path), File(std::fopen(path.c_str(), "w"))
+{
+  if (!this->File) {
+    throw Failure("cannot write '" + path + "'");
+  }
+}
+
+TextOutput::~TextOutput()
+{
+  if (this->File) {
+    std::fclose(this->File);
+    std::remove(this->Path.c_str());
+  }
+}
+
+void TextOutput::close()
+{
+  const bool ok = std::fclose(this->File) == 0;
+  this->File = nullptr;
+  if (!ok) {
+    std::remove(this->Path.c_str());
+    throw Failure("cannot write '" + this->Path + "'");
+  }
+}
 } // namespace mfcli

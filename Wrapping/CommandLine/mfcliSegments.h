@@ -1,10 +1,11 @@
 #ifndef mfcliSegments_h
 #define mfcliSegments_h
-// Segment files of the `walk` and `transport` subcommands.
+// Segment files of the `walk` and `transport` subcommands, and their text output.
 #include "mfcli.h"
 
 #include <Eigen/Core>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,33 @@ struct Segment
 /// SEGS.txt: one segment per line, "x0 y0 z0 x1 y1 z1"; blank lines and lines starting with '#'
 /// are skipped. Anything else (or a non-finite coordinate) is a Failure naming the line.
 std::vector<Segment> readSegments(const std::string& path);
+
+/// The inputs of `walk` and `transport`: the mesh (the one positional argument) and the segments
+/// of --segments.
+struct SegmentInput
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  std::vector<Segment> segments;
+};
+SegmentInput readSegmentInput(const Arguments& args);
+
+/// A text result file: opened by the constructor (Failure if it cannot be), removed by the
+/// destructor unless close() finished it, so that a failed command leaves no half-written result.
+class TextOutput
+{
+public:
+  explicit TextOutput(const std::string& path);
+  ~TextOutput();
+  TextOutput(const TextOutput&) = delete;
+  TextOutput& operator=(const TextOutput&) = delete;
+  std::FILE* get() const { return this->File; }
+  /// Closes the file; Failure if the data did not all reach it.
+  void close();
+
+private:
+  std::string Path;
+  std::FILE* File = nullptr;
+};
 } // namespace mfcli
 
 #endif

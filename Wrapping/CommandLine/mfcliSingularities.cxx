@@ -40,9 +40,7 @@ int runSingularities(const mfcli::Arguments& args)
   vtkNew<vtkMFSingularities> filter;
   mfcli::configureSingularities(args, filter);
   filter->SetInputData(image);
-  mfcli::update(filter, "singularities");
-  vtkPolyData* curves = filter->GetOutput();
-  mfcli::write(curves, output);
+  vtkPolyData* curves = mfcli::runStep<vtkPolyData>(filter, "singularities", output);
   mfcli::info("singularities: " + mfcli::singularitySummary(curves) + " -> " + output);
   return mfcli::ExitOk;
 }

@@ -9,6 +9,8 @@
 // option before it meshes anything; the caller connects the inputs and runs mfcli::update.
 #include "mfcli.h"
 
+#include "vtkAlgorithm.h"
+
 #include <string>
 #include <vector>
 
@@ -21,6 +23,17 @@ class vtkMFTetrahedralize;
 class vtkPolyData;
 
 namespace mfcli {
+/// Runs a step's filter (its inputs set) with a progress bar labelled `stage` (mfcli::update),
+/// writes its output to `path` and returns it as a T (the filter keeps it alive).
+template<typename T>
+T* runStep(vtkAlgorithm* filter, const std::string& stage, const std::string& path)
+{
+  update(filter, stage);
+  T* output = T::SafeDownCast(filter->GetOutputDataObject(0));
+  write(output, path);
+  return output;
+}
+
 // ---- mesh (mfcliMesh.cxx) --------------------------------------------------------------------
 /// --box, --max-volume, --quality.
 std::vector<Option> meshOptions();

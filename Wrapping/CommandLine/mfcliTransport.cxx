@@ -23,13 +23,10 @@
 #include <vector>
 
 namespace {
-using mfcli::readSegments;
-using mfcli::Segment;
-
 int runTransport(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
-  const std::string segmentsPath = args.required("--segments");
+  args.required("--segments");
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
   const mf::ConnectionScheme scheme = mfcli::scheme(args);
   mf::TransportSettings settings;
@@ -38,10 +35,10 @@ int runTransport(const mfcli::Arguments& args)
     throw mfcli::UsageError("--eps must be finite and > 0");
   }
 
-  vtkSmartPointer<vtkUnstructuredGrid> grid = mfcli::readMesh(args.positional[0]);
-  const std::vector<Segment> segments = readSegments(segmentsPath);
+  const mfcli::SegmentInput input = mfcli::readSegmentInput(args);
+  vtkUnstructuredGrid* grid = input.grid;
   std::vector<mf::SegmentTransport> results;
-  results.reserve(segments.size());
+  results.reserve(input.segments.size());
   try {
     vtkDataArray* metric = grid->GetPointData()->GetArray("MetricSqrt");
     if (!metric) {
@@ -53,7 +50,7 @@ int runTransport(const mfcli::Arguments& args)
       mesh, mfvtk::toMatrices(metric, grid->GetNumberOfPoints(), "MetricSqrt"), scheme);
     mf::MeshTransporter transporter(mesh, connection, settings);
     int hint = -1;
-    for (const Segment& s : segments) {
+    for (const mfcli::Segment& s : input.segments) {
       results.push_back(transporter.transport(s.q, s.p, hint));
       // consecutive segments often continue one another: p of one is q of the next
       hint = results.back().endTet;
@@ -67,10 +64,8 @@ int runTransport(const mfcli::Arguments& args)
     throw mfcli::Failure(e.what());
   }
 
-  std::FILE* out = std::fopen(output.c_str(), "w");
-  if (!out) {
-    throw mfcli::Failure("cannot write '" + output + "'");
-  }
+  mfcli::TextOutput file(output);
+  std::FILE* out = file.get();
   std::size_t outside = 0;
   for (const mf::SegmentTransport& r : results) {
     for (int k = 0; k < 9; ++k) {
@@ -84,9 +79,7 @@ int runTransport(const mfcli::Arguments& args)
     std::fputc('\n', out);
     outside += r.valid ? 0 : 1;
   }
-  if (std::fclose(out) != 0) {
-    throw mfcli::Failure("cannot write '" + output + "'");
-  }
+  file.close();
   std::ostringstream summary;
   summary << "transport: " << results.size() << " segments, " << outside
           << " leaving the domain (written as nan); scheme " << mf::connectionSchemeName(scheme)

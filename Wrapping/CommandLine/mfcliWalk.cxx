@@ -17,30 +17,22 @@
 #include <vector>
 
 namespace {
-using mfcli::readSegments;
-using mfcli::Segment;
-
 int runWalk(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
-  const std::string segmentsPath = args.required("--segments");
+  args.required("--segments");
   args.expectPositional(1, "an input tetrahedral mesh");
   const bool withPieces = args.has("--pieces");
-
-  vtkSmartPointer<vtkUnstructuredGrid> grid = mfcli::readMesh(args.positional[0]);
-  const std::vector<Segment> segments = readSegments(segmentsPath);
-
-  std::FILE* out = std::fopen(output.c_str(), "w");
-  if (!out) {
-    throw mfcli::Failure("cannot write '" + output + "'");
-  }
+  const mfcli::SegmentInput input = mfcli::readSegmentInput(args);
+  mfcli::TextOutput file(output);
+  std::FILE* out = file.get();
   long long pieceCount = 0, degenerate = 0, outside = 0;
   try {
-    const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+    const mf::TetMesh mesh = mfvtk::toTetMesh(input.grid);
     mf::SegmentWalker walker(mesh);
     std::vector<mf::WalkPiece> pieces;
     int hint = -1;
-    for (const Segment& s : segments) {
+    for (const mfcli::Segment& s : input.segments) {
       // Consecutive segments often continue one another (p of one is q of the next).
       hint = walker.walk(s.q, s.p, pieces, hint);
       std::fprintf(out, "%zu", pieces.size());
@@ -57,16 +49,13 @@ int runWalk(const mfcli::Arguments& args)
       pieceCount += static_cast<long long>(pieces.size());
     }
   } catch (const mf::InputError& e) {
-    std::fclose(out);
-    std::remove(output.c_str()); // no half-written result
-    throw mfcli::Failure(e.what());
+    throw mfcli::Failure(e.what()); // the TextOutput removes the half-written result
   }
-  if (std::fclose(out) != 0) {
-    throw mfcli::Failure("cannot write '" + output + "'");
-  }
+  file.close();
   std::ostringstream summary;
-  summary << "walk: " << segments.size() << " segments, " << pieceCount << " pieces (" << degenerate
-          << " on a face or an edge, " << outside << " outside the domain) -> " << output;
+  summary << "walk: " << input.segments.size() << " segments, " << pieceCount << " pieces ("
+          << degenerate << " on a face or an edge, " << outside << " outside the domain) -> "
+          << output;
   mfcli::info(summary.str());
   return mfcli::ExitOk;
 }

@@ -668,8 +668,9 @@ TEST(RotationCoefficients, CoefficientsCommandWritesTheImage)
   writer->SetFileName(meshPath.c_str());
   writer->SetDataModeToBinary();
   ASSERT_EQ(writer->Write(), 1);
+  // The closed form below is the thesis scheme's (the default is the recovered connection).
   const mftest::CliResult r =
-    mftest::runCli("coefficients " + meshPath + " --depth 1 -o " + outPath);
+    mftest::runCli("coefficients " + meshPath + " --depth 1 --scheme thesis -o " + outPath);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("4 x 4 x 4 voxels, 64 inside"), std::string::npos) << r.output;
   vtkNew<vtkXMLImageDataReader> reader;
