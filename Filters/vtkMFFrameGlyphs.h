@@ -11,6 +11,8 @@
  * (Stride * spacing) / max |F_i|, so that the longest frame vector of the field spans
  * ScaleFactor of the sample distance and relative sizes (the metric's hex sizes) stay visible.
  * Cell data `FrameAxis` (0, 1, 2): the frame vector normal to each face, for colouring.
+ *
+ * @sa mf::frameGlyphs (mfFrameGlyphs.h), the kernel this filter wraps
  */
 #ifndef vtkMFFrameGlyphs_h
 #define vtkMFFrameGlyphs_h

@@ -15,7 +15,7 @@
 #include <string>
 
 namespace mfvtk {
-FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation)
+mf::FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation)
 {
   if (!image) {
     throw mf::InputError("no input image");
@@ -28,11 +28,12 @@ FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssoci
       std::string("frame array '") + (frames->GetName() ? frames->GetName() : "") + "' has " +
       std::to_string(frames->GetNumberOfComponents()) + " components; 9 expected");
   }
-  FrameGrid grid;
+  mf::FrameGrid result;
+  mf::VoxelGrid& grid = result.grid;
   int imageDims[3];
   image->GetDimensions(imageDims);
-  image->GetSpacing(grid.spacing);
-  image->GetOrigin(grid.origin);
+  image->GetSpacing(grid.spacing.data());
+  image->GetOrigin(grid.origin.data());
   // The origin is the position of index (0, 0, 0), which need not be the first point: a sub-extent
   // (vtkExtractVOI, a streamed piece) starts at extent[0], extent[2], extent[4].
   const int* extent = image->GetExtent();
@@ -65,28 +66,28 @@ FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssoci
     throw mf::InputError("array 'Mask' has " + std::to_string(mask->GetNumberOfTuples()) +
                          " tuples; the frame array has " + std::to_string(n));
   }
-  grid.frames.resize(static_cast<std::size_t>(n));
-  grid.mask.assign(static_cast<std::size_t>(n), 1);
+  result.frames.resize(static_cast<std::size_t>(n));
+  result.mask.assign(static_cast<std::size_t>(n), 1);
   double tuple[9];
   for (vtkIdType i = 0; i < n; ++i) {
     frames->GetTuple(i, tuple);
     bool finite = true;
     for (int c = 0; c < 9; ++c) {
       finite = finite && std::isfinite(tuple[c]);
-      grid.frames[i](c / 3, c % 3) = tuple[c];
+      result.frames[i](c / 3, c % 3) = tuple[c];
     }
     if (!finite || (mask && mask->GetComponent(i, 0) == 0.0)) {
-      grid.mask[i] = 0;
+      result.mask[i] = 0;
     }
   }
-  return grid;
+  return result;
 }
 
 bool frameGridFromInput(vtkAlgorithm* filter,
                         vtkInformationVector** inputVector,
                         vtkDataArray* frames,
                         int association,
-                        FrameGrid& grid)
+                        mf::FrameGrid& grid)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   try {

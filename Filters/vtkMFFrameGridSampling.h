@@ -1,13 +1,8 @@
 #ifndef vtkMFFrameGridSampling_h
 #define vtkMFFrameGridSampling_h
-// Internal (not wrapped): the voxel-centre lattice of a frames image, whether the frames live on
-// the image's points or on its cells, with the frame and mask of each lattice node.
-#include "vtkType.h"
-
-#include <Eigen/Core>
-
-#include <string>
-#include <vector>
+// Internal (not wrapped): the frames of a frames image as the kernel's mf::FrameGrid, whether the
+// frames live on the image's points or on its cells (the lattice is then the cell centres).
+#include "mfFrameGrid.h"
 
 class vtkAlgorithm;
 class vtkDataArray;
@@ -15,31 +10,12 @@ class vtkImageData;
 class vtkInformationVector;
 
 namespace mfvtk {
-struct FrameGrid
-{
-  int dims[3] = {0, 0, 0};
-  double origin[3] = {0, 0, 0}; ///< position of lattice node (0, 0, 0)
-  double spacing[3] = {1, 1, 1};
-  std::vector<Eigen::Matrix3d> frames; ///< F per node (columns = frame vectors)
-  std::vector<unsigned char> mask;     ///< 1 where the node holds a valid frame
-
-  vtkIdType index(int i, int j, int k) const
-  {
-    return i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
-  }
-  Eigen::Vector3d position(int i, int j, int k) const
-  {
-    return Eigen::Vector3d(
-      origin[0] + i * spacing[0], origin[1] + j * spacing[1], origin[2] + k * spacing[2]);
-  }
-};
-
 /// Reads the frame array (9 components; point or cell association decides whether the lattice is
 /// the image's points or its cell centres) and the optional `Mask` of the same association.
 /// Non-finite frames are masked out. Throws mf::InputError on a missing or malformed array, a
 /// Mask whose size differs from the frame array's, or a spacing that is not positive and finite.
 /// Node positions include the image's extent offset (origin + extent start * spacing).
-FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation);
+mf::FrameGrid toFrameGrid(vtkImageData* image, vtkDataArray* frames, bool cellAssociation);
 
 /// The frames of a visualisation filter: toFrameGrid of the image on input port 0 with the frame
 /// array and association its GetInputArrayToProcess(0, ...) returned. On bad input the error is
@@ -48,7 +24,7 @@ bool frameGridFromInput(vtkAlgorithm* filter,
                         vtkInformationVector** inputVector,
                         vtkDataArray* frames,
                         int association,
-                        FrameGrid& grid);
+                        mf::FrameGrid& grid);
 } // namespace mfvtk
 
 #endif

@@ -15,6 +15,8 @@
  * Input 1 (optional): seed points (any vtkDataSet); without it, every SeedStride-th valid voxel
  * along each axis seeds a line.
  * Output: vtkPolyData polylines with cell data `SeedId` and `Length`.
+ *
+ * @sa mf::frameStreamlines, mf::gridSeeds (mfFrameStreamlines.h), the kernel this filter wraps
  */
 #ifndef vtkMFFrameStreamlines_h
 #define vtkMFFrameStreamlines_h
