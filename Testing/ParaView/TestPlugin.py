@@ -376,12 +376,16 @@ class TestPipeline(unittest.TestCase):
         for proxy in (connection, metric, box):
             Delete(proxy)
 
+    def constant_metric_coefficients(self, max_volume, depth):
+        """TetGen box -> Metric Field (A = I) -> Rotation Coefficients at `depth`."""
+        box = TetGenBox(MaxVolume=max_volume)
+        metric = MetricField(Input=box, Source="Preset", Preset="Constant (A = I)")
+        metric.UpdatePipeline()  # so that the array list of the next filter sees MetricSqrt
+        return box, metric, RotationCoefficients(Input=metric, Depth=depth)
+
     def test_rotation_coefficients(self):
         # A = I: W = 0, so every transport is exactly the identity quaternion (1, 0, 0, 0).
-        box = TetGenBox(MaxVolume=0.01)
-        metric = MetricField(Input=box, Source="Preset", Preset="Constant (A = I)")
-        metric.UpdatePipeline()
-        coefficients = RotationCoefficients(Input=metric, Depth=1)
+        box, metric, coefficients = self.constant_metric_coefficients(0.01, depth=1)
         self.assertEqual(list(coefficients.MetricArray), ["POINTS", "MetricSqrt"])
         coefficients.UpdatePipeline()
         info = coefficients.GetDataInformation()
@@ -401,10 +405,7 @@ class TestPipeline(unittest.TestCase):
         # The thesis's first experiment: A = I on the unit cube gives constant boundary-aligned
         # frames, energy 0 and no singularities (MATH.md 7). Box -> metric -> coefficients ->
         # frames (with the mesh on the optional BoundaryMesh port) -> singularities.
-        box = TetGenBox(MaxVolume=0.005)
-        metric = MetricField(Input=box, Source="Preset", Preset="Constant (A = I)")
-        metric.UpdatePipeline()
-        coefficients = RotationCoefficients(Input=metric, Depth=2)
+        box, metric, coefficients = self.constant_metric_coefficients(0.005, depth=2)
         frames = FrameField(Input=coefficients, BoundaryMesh=metric, MaximumIterations=50)
         singularities = Singularities(Input=frames)
         singularities.UpdatePipeline()
