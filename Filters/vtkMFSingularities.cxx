@@ -4,6 +4,7 @@
 
 #include "mfError.h"
 #include "mfMetric.h"
+#include "mfSingularGraph.h"
 #include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
 
@@ -23,6 +24,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -114,7 +116,7 @@ FramesInput decodeFrames(vtkImageData* image, mf::VoxelGrid grid, const FrameArr
   return in;
 }
 
-mf::SingularityGraph extract(const FramesInput& in, double alignmentThreshold)
+mf::SingularityOptions extractionOptions(const FramesInput& in, double alignmentThreshold)
 {
   mf::SingularityOptions options;
   options.alignmentThreshold = alignmentThreshold;
@@ -126,72 +128,149 @@ mf::SingularityGraph extract(const FramesInput& in, double alignmentThreshold)
       return Eigen::Vector3d(metric[static_cast<std::size_t>(v)] * d);
     };
   }
-  return mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
+  return options;
 }
 
-// Curve counts by valence, for the field data.
-struct CurveCounts
+// The cell arrays of the output, appended cell by cell (nodes first, then curves or edges).
+struct CellArrays
 {
-  int valence3 = 0, valence5 = 0, other = 0;
+  vtkNew<vtkIntArray> curveId, valence, type, nodeType, degree;
+  vtkNew<vtkDoubleArray> length, rawLength;
+  vtkNew<vtkUnsignedCharArray> closed;
+
+  CellArrays()
+  {
+    curveId->SetName("CurveId");
+    valence->SetName("Valence");
+    type->SetName("Type");
+    nodeType->SetName("NodeType");
+    degree->SetName("Degree");
+    length->SetName("Length");
+    rawLength->SetName("RawLength");
+    closed->SetName("Closed");
+  }
+  void addNode(const mf::SingularNode& node)
+  {
+    this->add(-1, 0, -1, 0, 0, false, static_cast<int>(node.type), node.degree);
+  }
+  void addLine(int curve, mf::SingularityType t, double len, double raw, bool isClosed)
+  {
+    this->add(curve, mf::singularityValence(t), static_cast<int>(t), len, raw, isClosed, -1, 0);
+  }
+  void attach(vtkCellData* cd)
+  {
+    for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
+           curveId, valence, type, length, rawLength, closed, nodeType, degree})
+      cd->AddArray(a);
+    cd->SetActiveScalars("Valence");
+  }
+
+private:
+  void add(int c, int val, int t, double len, double raw, bool isClosed, int nt, int deg)
+  {
+    curveId->InsertNextValue(c);
+    valence->InsertNextValue(val);
+    type->InsertNextValue(t);
+    length->InsertNextValue(len);
+    rawLength->InsertNextValue(raw);
+    closed->InsertNextValue(isClosed ? 1 : 0);
+    nodeType->InsertNextValue(nt);
+    degree->InsertNextValue(deg);
+  }
 };
 
-// One polyline per curve with the cell arrays Valence, Type, Length, Closed.
-CurveCounts fillCurves(vtkPolyData* output, const mf::SingularityGraph& graph)
+// Nodes as vertex cells (point i = node i), then one polyline per curve through its smoothed
+// points, or (rawEdges) one line per singular dual edge.
+void fillGraph(vtkPolyData* output,
+               const mf::SingularityGraph& edges,
+               const mf::SingularGraph& graph,
+               bool rawEdges)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(graph.points.size()));
-  for (std::size_t k = 0; k < graph.points.size(); ++k)
-    points->SetPoint(static_cast<vtkIdType>(k), graph.points[k].data());
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> valence, type;
-  vtkNew<vtkDoubleArray> length;
-  vtkNew<vtkUnsignedCharArray> closed;
-  valence->SetName("Valence");
-  type->SetName("Type");
-  length->SetName("Length");
-  closed->SetName("Closed");
-  CurveCounts counts;
-  for (const mf::SingularCurve& c : graph.curves) {
-    lines->InsertNextCell(static_cast<vtkIdType>(c.points.size()));
-    for (int p : c.points)
-      lines->InsertCellPoint(p);
-    const int val = mf::singularityValence(c.type);
-    valence->InsertNextValue(val);
-    type->InsertNextValue(static_cast<int>(c.type));
-    length->InsertNextValue(c.length);
-    closed->InsertNextValue(c.closed ? 1 : 0);
-    (val == 3 ? counts.valence3 : val == 5 ? counts.valence5 : counts.other) += 1;
+  vtkNew<vtkCellArray> verts, lines;
+  CellArrays arrays;
+  for (const mf::SingularNode& node : graph.nodes) {
+    verts->InsertNextCell(1);
+    verts->InsertCellPoint(points->InsertNextPoint(node.position.data()));
+    arrays.addNode(node);
+  }
+  for (int c = 0; c < static_cast<int>(graph.curves.size()); ++c) {
+    const mf::SingularGraphCurve& curve = graph.curves[static_cast<std::size_t>(c)];
+    if (rawEdges) {
+      for (int e : curve.edges) {
+        const mf::SingularEdge& edge = edges.edges[static_cast<std::size_t>(e)];
+        lines->InsertNextCell(2);
+        for (int p : edge.points)
+          lines->InsertCellPoint(
+            points->InsertNextPoint(edges.points[static_cast<std::size_t>(p)].data()));
+        arrays.addLine(c, edge.loop.type, edge.length, edge.length, false);
+      }
+      continue;
+    }
+    const std::size_t n = curve.smoothed.size();
+    lines->InsertNextCell(static_cast<vtkIdType>(n));
+    const vtkIdType first = curve.nodes[0] >= 0 ? curve.nodes[0] : -1;
+    const vtkIdType last = curve.nodes[1] >= 0 ? curve.nodes[1] : -1;
+    vtkIdType start = -1;
+    for (std::size_t i = 0; i < n; ++i) {
+      vtkIdType id;
+      if (i == 0 && first >= 0)
+        id = first;
+      else if (i + 1 == n && last >= 0)
+        id = last;
+      else if (i + 1 == n && curve.closed)
+        id = start;
+      else
+        id = points->InsertNextPoint(curve.smoothed[i].data());
+      if (i == 0)
+        start = id;
+      lines->InsertCellPoint(id);
+    }
+    arrays.addLine(c, curve.type, curve.length, curve.rawLength, curve.closed);
   }
   output->SetPoints(points);
+  output->SetVerts(verts);
   output->SetLines(lines);
-  output->GetCellData()->AddArray(valence);
-  output->GetCellData()->AddArray(type);
-  output->GetCellData()->AddArray(length);
-  output->GetCellData()->AddArray(closed);
-  output->GetCellData()->SetActiveScalars("Valence");
-  return counts;
+  arrays.attach(output->GetCellData());
 }
 
-void fillFieldData(vtkFieldData* fd, const mf::SingularityGraph& graph, const CurveCounts& counts)
+void fillFieldData(vtkFieldData* fd,
+                   const mf::SingularityGraph& edges,
+                   const mf::SingularGraph& graph)
 {
-  const double curves = static_cast<double>(graph.curves.size());
-  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "NumberOfCurves", curves);
-  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Valence3Curves", counts.valence3);
-  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Valence5Curves", counts.valence5);
-  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "OtherCurves", counts.other);
-  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "TotalLength", graph.totalLength);
-  mfvtk::addFieldValue(
-    fd, vtkNew<vtkDoubleArray>(), "LoopsTested", static_cast<double>(graph.loopsTested));
-  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "MaxHolonomyAngle", graph.maxHolonomyAngle);
-  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "MaxResidualAngle", graph.maxResidualAngle);
-  vtkNew<vtkIntArray> edges;
-  edges->SetName("SingularEdges");
-  edges->SetNumberOfComponents(mf::SingularityTypeCount);
-  edges->SetNumberOfTuples(1);
+  using T = mf::SingularityType;
+  using N = mf::SingularNodeType;
+  const auto curves = [&](T t) { return graph.curveCounts[static_cast<int>(t)]; };
+  const auto nodes = [&](N t) { return graph.nodeCounts[static_cast<int>(t)]; };
+  const auto count = [&](const char* name, double value) {
+    mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), name, value);
+  };
+  const auto real = [&](const char* name, double value) {
+    mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), name, value);
+  };
+  count("NumberOfCurves", static_cast<double>(graph.curves.size()));
+  count("Valence3Curves", curves(T::Valence3));
+  count("Valence5Curves", curves(T::Valence5));
+  count("HalfTurnCurves", curves(T::HalfTurn));
+  count("OtherCurves", curves(T::Other));
+  count("Junctions", nodes(N::Junction));
+  count("BoundaryEnds", nodes(N::BoundaryEnd));
+  count("InteriorEnds", nodes(N::InteriorEnd));
+  real("TotalLength", graph.totalLength);
+  real("TotalRawLength", graph.totalRawLength);
+  real("Valence3Length", graph.curveLengths[static_cast<int>(T::Valence3)]);
+  real("Valence5Length", graph.curveLengths[static_cast<int>(T::Valence5)]);
+  real("LoopsTested", static_cast<double>(edges.loopsTested));
+  real("MaxHolonomyAngle", edges.maxHolonomyAngle);
+  real("MaxResidualAngle", edges.maxResidualAngle);
+  vtkNew<vtkIntArray> edgeCounts;
+  edgeCounts->SetName("SingularEdges");
+  edgeCounts->SetNumberOfComponents(mf::SingularityTypeCount);
+  edgeCounts->SetNumberOfTuples(1);
   for (int t = 0; t < mf::SingularityTypeCount; ++t)
-    edges->SetTypedComponent(0, t, graph.edgeCounts[t]);
-  fd->AddArray(edges);
+    edgeCounts->SetTypedComponent(0, t, edges.edgeCounts[t]);
+  fd->AddArray(edgeCounts);
 }
 } // namespace
 
@@ -208,7 +287,8 @@ int vtkMFSingularities::RequestData(vtkInformation*,
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
-  mf::SingularityGraph graph;
+  mf::SingularityGraph edges;
+  mf::SingularGraph graph;
   try {
     const mf::VoxelGrid grid = mfvtk::voxelGridOf(image, kKind);
     const FrameArrays arrays = frameArrays(image);
@@ -216,18 +296,29 @@ int vtkMFSingularities::RequestData(vtkInformation*,
       vtkWarningMacro("the frames image has no transports (RotationXPlus/YPlus/ZPlus): the grid is "
                       "taken as flat (R_qp = I)");
     }
-    graph = extract(decodeFrames(image, grid, arrays), this->AlignmentThreshold);
+    const FramesInput in = decodeFrames(image, grid, arrays);
+    const mf::SingularityOptions options = extractionOptions(in, this->AlignmentThreshold);
+    edges = mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
+    this->UpdateProgress(0.5);
+    mf::SingularGraphOptions graphOptions;
+    graphOptions.alignmentThreshold = this->AlignmentThreshold;
+    graphOptions.smoothingIterations = this->SmoothingIterations;
+    graphOptions.junctionCoreLength = this->JunctionCoreLength;
+    graph = mf::buildSingularGraph(edges, in.grid, in.rotations, in.mask, options, graphOptions);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  const CurveCounts counts = fillCurves(output, graph);
-  fillFieldData(output->GetFieldData(), graph, counts);
+  fillGraph(output, edges, graph, this->OutputRawEdges);
+  fillFieldData(output->GetFieldData(), edges, graph);
   return 1;
 }
 
 void vtkMFSingularities::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "AlignmentThreshold: " << this->AlignmentThreshold << "\n";
+  os << indent << "AlignmentThreshold: " << this->AlignmentThreshold << "\n"
+     << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n"
+     << indent << "JunctionCoreLength: " << this->JunctionCoreLength << "\n"
+     << indent << "OutputRawEdges: " << this->OutputRawEdges << "\n";
 }

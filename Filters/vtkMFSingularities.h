@@ -13,23 +13,34 @@
  * Around every interior grid edge (a loop of 4 voxels a -> b -> c -> d -> a, all inside)
  * consecutive frames are matched after transport, G_ab = nearest octahedral element to
  * R_a^T R_ab^T R_b, and G_loop = G_ab G_bc G_cd G_da classifies the edge (MATH.md section 6,
- * SH-FACTS section 7, mfSingularities.h). Singular edges are chained into polylines of one type.
+ * SH-FACTS section 7, mfSingularities.h). The singular edges then form the singular graph
+ * (mfSingularGraph.h): nodes where the number of singular edges is not 2, and whole curves
+ * between them, each with ONE type (its quarter-turn edges classified against the curve's
+ * smoothed tangent, so a line running diagonally through the grid keeps its valence), drawn at
+ * sub-voxel accuracy (the staircase smoothed inside the voxels it touches).
  *
- * Output: vtkPolyData, one polyline per singular curve (points on the voxel-corner lattice).
- * Cell data:
- *  - `Valence` (int): 3 (index +1/4) or 5 (index -1/4) for edge singularities; 0 for the other
- *    types, see `Type`;
+ * Output: vtkPolyData. Points: the nodes first (point i = node i), then the curves' inner points.
+ * Cells: one vertex per node, then one polyline per curve (closed curves repeat their first
+ * point); with OutputRawEdges, one line per singular dual edge instead of the curves.
+ * Cell data (on every cell; -1 where it does not apply):
+ *  - `CurveId` (int): the curve (for raw edges: the curve the edge belongs to); -1 on nodes;
+ *  - `Valence` (int): 3 (index +1/4) or 5 (index -1/4), 0 for the other types;
  *  - `Type` (int): mf::SingularityType, 1 valence 3, 2 valence 5, 3 half turn (index +-1/2,
- *    valence 2 or 6), 4 misaligned (quarter turn about an axis not along the edge), 5 other
- *    (120-degree loop, not an edge singularity);
- *  - `Length` (double): the curve's length;
- *  - `Closed` (unsigned char): 1 for closed loops.
- * Field data: `NumberOfCurves`, `Valence3Curves`, `Valence5Curves`, `OtherCurves`,
- * `SingularEdges` (6 components: edge counts per Type, index 0 unused), `TotalLength`,
- * `LoopsTested`, `MaxHolonomyAngle`, `MaxResidualAngle` (radians; residuals near 45 degrees mean
- * the field is too coarse for the metric there).
+ *    valence 2 or 6), 5 other (holonomy that is not a quarter turn along the curve); raw edges
+ *    carry their own loop's type, where 4 (misaligned) also occurs; -1 on nodes;
+ *  - `Length` (double): geometric length (of the smoothed curve), `RawLength` (double): length
+ *    of its dual edges (the staircase); 0 on nodes;
+ *  - `Closed` (unsigned char): 1 for closed loops;
+ *  - `NodeType` (int): mf::SingularNodeType, 0 junction, 1 boundary end, 2 interior end (a defect:
+ *    a correct field has none); -1 on curves; `Degree` (int): curve ends at the node.
+ * Field data: `NumberOfCurves`, `Valence3Curves`, `Valence5Curves`, `HalfTurnCurves`,
+ * `OtherCurves`, `Junctions`, `BoundaryEnds`, `InteriorEnds`, `TotalLength` (geometric),
+ * `TotalRawLength`, `Valence3Length`, `Valence5Length`, `SingularEdges` (6 components: edge counts
+ * per loop type, index 0 unused), `LoopsTested`, `MaxHolonomyAngle`, `MaxResidualAngle` (radians;
+ * residuals near 45 degrees mean the field is too coarse for the metric there).
  *
- * @sa mf::extractSingularities (mfSingularities.h), the kernel this filter wraps
+ * @sa mf::extractSingularities (mfSingularities.h) and mf::buildSingularGraph
+ * (mfSingularGraph.h), the kernel functions this filter wraps
  */
 #ifndef vtkMFSingularities_h
 #define vtkMFSingularities_h
@@ -45,10 +56,32 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// A quarter-turn loop whose rotation axis makes |cos| < AlignmentThreshold with the edge is
-  /// "misaligned" (Type 4) instead of valence 3 or 5. Default 0.5 (more than 60 degrees off).
+  /// A curve whose quarter turns have a rotation axis at |mean cos| < AlignmentThreshold with its
+  /// tangent is typed other (5); a raw edge likewise against its own axis, misaligned (4).
+  /// Default 0.5 (more than 60 degrees off).
   vtkSetClampMacro(AlignmentThreshold, double, 0.0, 1.0);
   vtkGetMacro(AlignmentThreshold, double);
+  ///@}
+
+  ///@{
+  /// Taubin smoothing pairs for the curves' geometry (0: the raw staircase). Default 20.
+  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /// Junction cores up to this many voxels long are contracted into one junction
+  /// (mf::SingularGraphOptions::junctionCoreLength). Default 2; 0 keeps them as curves.
+  vtkSetClampMacro(JunctionCoreLength, double, 0.0, 1000.0);
+  vtkGetMacro(JunctionCoreLength, double);
+  ///@}
+
+  ///@{
+  /// Output the singular dual edges (one line each, on the voxel-corner lattice, with their own
+  /// loop's type) instead of the curves, for debugging. Default off.
+  vtkSetMacro(OutputRawEdges, bool);
+  vtkGetMacro(OutputRawEdges, bool);
+  vtkBooleanMacro(OutputRawEdges, bool);
   ///@}
 
 protected:
@@ -58,6 +91,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double AlignmentThreshold = 0.5;
+  int SmoothingIterations = 20;
+  double JunctionCoreLength = 2.0;
+  bool OutputRawEdges = false;
 
 private:
   vtkMFSingularities(const vtkMFSingularities&) = delete;

@@ -376,12 +376,19 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
     check("Iterations equals the history's length", field(frames, "Iterations") == len(history),
           "%g vs %d" % (field(frames, "Iterations"), len(history)))
 
-    # The singularity graph: consistent counts, lengths and valences.
-    ncurves = curves.GetNumberOfCells()
-    valence = vtk_to_numpy(curves.GetCellData().GetArray("Valence")) if ncurves else np.zeros(0)
-    types = vtk_to_numpy(curves.GetCellData().GetArray("Type")) if ncurves else np.zeros(0)
-    lengths = vtk_to_numpy(curves.GetCellData().GetArray("Length")) if ncurves else np.zeros(0)
+    # The singularity graph: node vertices first, then one polyline per curve; consistent
+    # counts, lengths and valences.
+    nnodes = curves.GetNumberOfVerts()
+    ncurves = curves.GetNumberOfLines()
+    cells = curves.GetNumberOfCells()
+
+    def cell_array(name):
+        return vtk_to_numpy(curves.GetCellData().GetArray(name))[nnodes:] if cells else np.zeros(0)
+
+    valence, types, lengths = cell_array("Valence"), cell_array("Type"), cell_array("Length")
     check("NumberOfCurves is the number of polylines", field(curves, "NumberOfCurves") == ncurves)
+    check("one vertex per node", nnodes == field(curves, "Junctions") +
+          field(curves, "BoundaryEnds") + field(curves, "InteriorEnds"))
     check("valence-3 count", field(curves, "Valence3Curves") == np.sum(valence == 3))
     check("valence-5 count", field(curves, "Valence5Curves") == np.sum(valence == 5))
     check("Valence is 3 for Type 1, 5 for Type 2, 0 otherwise",
@@ -392,7 +399,7 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
         # Each polyline's Length is the sum of its segment lengths.
         xyz = vtk_to_numpy(curves.GetPoints().GetData()).astype(float)
         measured = []
-        for c in range(ncurves):
+        for c in range(nnodes, nnodes + ncurves):
             ids = [curves.GetCell(c).GetPointId(i)
                    for i in range(curves.GetCell(c).GetNumberOfPoints())]
             measured.append(np.linalg.norm(np.diff(xyz[ids], axis=0), axis=1).sum())

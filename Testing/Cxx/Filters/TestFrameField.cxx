@@ -214,77 +214,38 @@ TEST(FrameField, FramesAreMetricOrthonormalAndAbortable)
 // continuous and gives the clean lines.)
 struct LineSet
 {
-  int valence3 = 0, valence5 = 0;     // distinct lines, by type
-  bool allAlongY = true;              // every valence-3/5 edge is parallel to y
-  bool allSpan = true;                // every line covers y in [0, 1]
-  std::set<std::pair<long, long>> xz; // line positions (x, z) in voxel units, doubled
+  int valence3 = 0, valence5 = 0, others = 0; // curves, by type
+  bool allAlongY = true; // every valence-3/5 curve stays within a one-voxel jog of a y line
+  bool allSpan = true;   // every curve runs from y = 0 to y = 1 (boundary to boundary)
 };
 
-// Groups the valence-3/5 curves into lines along y: a line may jog by one voxel in x or z
-// (the tet mesh is not y-invariant); jogs are the short "misaligned" pieces between them.
+// The singular graph's curves (cells after the node vertices) read as lines along y: a line may
+// jog by one voxel in x or z (the tet mesh is not y-invariant), which the smoothed geometry
+// keeps within a voxel of the line, and must keep its one type across the jog.
 LineSet linesAlongY(vtkPolyData* curves, double h)
 {
   LineSet s;
   vtkDataArray* type = curves->GetCellData()->GetArray("Type");
-  struct Piece
-  {
-    double x, z, y0, y1;
-    int type;
-  };
-  std::vector<Piece> pieces;
-  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c) {
+  for (vtkIdType c = curves->GetNumberOfVerts(); c < curves->GetNumberOfCells(); ++c) {
     const int t = static_cast<int>(type->GetTuple1(c));
-    vtkIdList* ids = curves->GetCell(c)->GetPointIds();
-    double p0[3], p1[3];
-    curves->GetPoint(ids->GetId(0), p0);
-    curves->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), p1);
     if (t != 1 && t != 2) {
-      EXPECT_LT(std::abs(p1[1] - p0[1]) + std::abs(p1[0] - p0[0]) + std::abs(p1[2] - p0[2]),
-                1.5 * h)
-        << "a non-valence piece longer than one voxel step";
+      ++s.others;
       continue;
     }
+    (t == 1 ? s.valence3 : s.valence5) += 1;
+    vtkIdList* ids = curves->GetCell(c)->GetPointIds();
+    double first[3], y0 = 1e300, y1 = -1e300;
+    curves->GetPoint(ids->GetId(0), first);
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
       double q[3];
       curves->GetPoint(ids->GetId(k), q);
-      if (std::abs(q[0] - p0[0]) > 1e-12 || std::abs(q[2] - p0[2]) > 1e-12)
+      if (std::abs(q[0] - first[0]) > 1.5 * h || std::abs(q[2] - first[2]) > 1.5 * h)
         s.allAlongY = false;
+      y0 = std::min(y0, q[1]);
+      y1 = std::max(y1, q[1]);
     }
-    pieces.push_back({p0[0], p0[2], std::min(p0[1], p1[1]), std::max(p0[1], p1[1]), t});
-  }
-  // Union-find over pieces of one type that touch (y ranges meet) within one voxel in x and z.
-  std::vector<int> parent(pieces.size());
-  for (std::size_t i = 0; i < parent.size(); ++i)
-    parent[i] = static_cast<int>(i);
-  auto find = [&](int i) {
-    while (parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    for (std::size_t j = i + 1; j < pieces.size(); ++j) {
-      const Piece &a = pieces[i], &b = pieces[j];
-      if (a.type == b.type && std::abs(a.x - b.x) < 1.5 * h && std::abs(a.z - b.z) < 1.5 * h &&
-          a.y0 <= b.y1 + 1e-9 && b.y0 <= a.y1 + 1e-9)
-        parent[find(static_cast<int>(i))] = find(static_cast<int>(j));
-    }
-  std::map<int, std::pair<double, double>> span;
-  std::map<int, int> typeOf;
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const int r = find(static_cast<int>(i));
-    auto it = span.find(r);
-    if (it == span.end())
-      span[r] = {pieces[i].y0, pieces[i].y1};
-    else
-      it->second = {std::min(it->second.first, pieces[i].y0),
-                    std::max(it->second.second, pieces[i].y1)};
-    typeOf[r] = pieces[i].type;
-    s.xz.insert({std::lround(2 * pieces[i].x / h), std::lround(2 * pieces[i].z / h)});
-  }
-  for (const auto& [r, yy] : span) {
-    if (yy.first > 1e-9 || yy.second < 1 - 1e-9)
+    if (y0 > 1e-9 || y1 < 1 - 1e-9)
       s.allSpan = false;
-    (typeOf[r] == 1 ? s.valence3 : s.valence5) += 1;
   }
   return s;
 }
@@ -305,7 +266,12 @@ TEST(FrameField, Layers2DSingularitiesAreLinesAlongY)
     EXPECT_EQ(s.valence3, s.valence5) << "k = " << k;
     EXPECT_GT(s.valence3, 0) << "k = " << k;
     lines[idx++] = s.valence3 + s.valence5;
-    // No singular edge along x or z other than the one-voxel jogs.
+    // One curve per line: no other curves, no junctions, every end on the boundary.
+    EXPECT_EQ(s.others, 0) << "k = " << k;
+    EXPECT_EQ(field(p.curves, "Junctions"), 0) << "k = " << k;
+    EXPECT_EQ(field(p.curves, "InteriorEnds"), 0) << "k = " << k;
+    EXPECT_EQ(field(p.curves, "BoundaryEnds"), 2 * (s.valence3 + s.valence5)) << "k = " << k;
+    // No singular edge whose loop is a half turn or a 120-degree turn.
     vtkDataArray* edges = p.curves->GetFieldData()->GetArray("SingularEdges");
     EXPECT_EQ(edges->GetComponent(0, 3) + edges->GetComponent(0, 5), 0) << "k = " << k;
   }
