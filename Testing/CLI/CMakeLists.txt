@@ -63,7 +63,7 @@ mf_cli_test(frames.help CODE 0 STDOUT "--steps" ARGS frames --help)
 mf_cli_test(singularities.help CODE 0 STDOUT "SING.vtp" ARGS singularities --help)
 mf_cli_test(run.help CODE 0 STDOUT "--preset" ARGS run --help)
 mf_cli_test(run.box CODE 0
-  STDOUT "run: 512 voxels \\(512 inside\\), [0-9]+ iterations, final energy [-0-9.e+]+, [0-9]+ singular curves .*, total length [0-9.]+, wall [0-9.]+ s"
+  STDOUT "run: 512 voxels \\(512 inside\\), [0-9]+ iterations, final energy [-0-9.e+]+, [0-9]+ singular curves .*, total length [0-9.]+ \\(staircase [0-9.]+\\), wall [0-9.]+ s"
   ARGS run --box 0 0 0 1 1 1 --preset layers2d --k 10 --depth 2 -o run-l2d)
 mf_cli_test(frames.coefficients CODE 0 STDOUT "frames: 8 x 8 x 8 voxels \\(512 inside\\)"
   DEPENDS run.box ARGS frames run-l2d/coefficients.vti --mesh run-l2d/mesh.vtu -o frames-l2d.vti)

@@ -157,7 +157,7 @@ std::vector<mfcli::Option> options()
                   mfcli::epsilonOption(),
                 });
   mfcli::append(o, mfcli::frameOptions());
-  o.push_back(mfcli::alignmentOption());
+  mfcli::append(o, mfcli::singularityOptions());
   o.push_back({"-o",
                1,
                "OUTDIR",

@@ -1,4 +1,4 @@
-// metricfields singularities: singular curves of a frame field (vtkMFSingularities).
+// metricfields singularities: the singular graph of a frame field (vtkMFSingularities).
 #include "mfcli.h"
 #include "mfcliOptions.h"
 #include "mfcliSteps.h"
@@ -11,14 +11,27 @@
 #include "vtkPolyData.h"
 
 namespace mfcli {
-Option alignmentOption()
+std::vector<Option> singularityOptions()
 {
   vtkNew<vtkMFSingularities> defaults;
-  return {"--alignment",
-          1,
-          "A",
-          "quarter turns with |cos(axis, edge)| < A are 'misaligned' (default " +
-            number(defaults->GetAlignmentThreshold()) + ")"};
+  return {
+    {"--alignment",
+     1,
+     "A",
+     "curves whose quarter turns have |cos(axis, tangent)| < A are 'other' (default " +
+       number(defaults->GetAlignmentThreshold()) + ")"},
+    {"--smoothing",
+     1,
+     "N",
+     "smoothing passes for the curves' geometry, 0 = the voxel staircase (default " +
+       number(defaults->GetSmoothingIterations()) + ")"},
+    {"--junction-core",
+     1,
+     "V",
+     "contract 'other' links of at most V voxels between two junctions (default " +
+       number(defaults->GetJunctionCoreLength()) + ")"},
+    {"--raw-edges", 0, "", "write the singular dual edges instead of the curves (debugging)"},
+  };
 }
 
 void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
@@ -27,7 +40,18 @@ void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
   if (!(alignment >= 0 && alignment <= 1)) {
     throw UsageError("--alignment must be in [0, 1]");
   }
+  const long long smoothing = args.integer("--smoothing", filter->GetSmoothingIterations());
+  if (smoothing < 0 || smoothing > 10000) {
+    throw UsageError("--smoothing must be in [0, 10000]");
+  }
+  const double core = args.real("--junction-core", filter->GetJunctionCoreLength());
+  if (!(core >= 0 && core <= 1000)) {
+    throw UsageError("--junction-core must be in [0, 1000]");
+  }
   filter->SetAlignmentThreshold(alignment);
+  filter->SetSmoothingIterations(static_cast<int>(smoothing));
+  filter->SetJunctionCoreLength(core);
+  filter->SetOutputRawEdges(args.has("--raw-edges"));
 }
 } // namespace mfcli
 
@@ -45,9 +69,18 @@ int runSingularities(const mfcli::Arguments& args)
   return mfcli::ExitOk;
 }
 
-mfcli::Registrar registrar({"singularities",
-                            "singular curves of a frame field (polylines with Valence and Length)",
-                            "  metricfields singularities FRAMES.vti [--alignment A] -o SING.vtp",
-                            {mfcli::alignmentOption(), {"-o", 1, "SING.vtp", "output polylines"}},
-                            runSingularities});
+std::vector<mfcli::Option> options()
+{
+  std::vector<mfcli::Option> o = mfcli::singularityOptions();
+  o.push_back({"-o", 1, "SING.vtp", "output: node vertices and one polyline per curve"});
+  return o;
+}
+
+mfcli::Registrar registrar(
+  {"singularities",
+   "the singular graph of a frame field (junctions, ends, whole curves)",
+   "  metricfields singularities FRAMES.vti [--alignment A] [--smoothing N] "
+   "-o SING.vtp",
+   options(),
+   runSingularities});
 } // namespace

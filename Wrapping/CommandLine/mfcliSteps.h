@@ -58,8 +58,8 @@ std::vector<Option> frameOptions();
 void configureFrames(const Arguments& args, vtkMFFrameField* filter);
 
 // ---- singularities (mfcliSingularities.cxx) ----------------------------------------------------
-/// --alignment.
-Option alignmentOption();
+/// --alignment, --smoothing, --junction-core, --raw-edges.
+std::vector<Option> singularityOptions();
 void configureSingularities(const Arguments& args, vtkMFSingularities* filter);
 } // namespace mfcli
 

@@ -64,8 +64,13 @@ std::string curveSummary(vtkPolyData* curves)
   std::ostringstream s;
   s << fieldValue(curves, "NumberOfCurves") << " singular curves ("
     << fieldValue(curves, "Valence3Curves") << " valence 3, "
-    << fieldValue(curves, "Valence5Curves") << " valence 5, " << fieldValue(curves, "OtherCurves")
-    << " other), total length " << fieldValue(curves, "TotalLength");
+    << fieldValue(curves, "Valence5Curves") << " valence 5, "
+    << fieldValue(curves, "HalfTurnCurves") << " half turn, " << fieldValue(curves, "OtherCurves")
+    << " other), " << fieldValue(curves, "Junctions") << " junctions, "
+    << fieldValue(curves, "BoundaryEnds") << " boundary ends, "
+    << fieldValue(curves, "InteriorEnds") << " interior ends, total length "
+    << fieldValue(curves, "TotalLength") << " (staircase " << fieldValue(curves, "TotalRawLength")
+    << ")";
   return s.str();
 }
 

@@ -346,6 +346,45 @@ TEST(FrameField, UnitBallSingularNetworkIsStableUnderRefinement)
   EXPECT_LT(std::abs(finerMesh.length - fine.length), 0.05 * fine.length);
 }
 
+// The singular graph of the ball (recovered connection, the default of every entry point): the
+// cube-shaped graph, 8 junctions where 3 cube edges and one ray meet, 12 cube edges and 8 rays to
+// the boundary, all valence 3, at every depth; the junctions near the cube corners (+-1/2)^3.
+TEST(FrameField, UnitBallSingularGraphIsTheCubeGraphAtEveryDepth)
+{
+  double lengths[2] = {0, 0};
+  for (int depth : {3, 4}) {
+    auto mesh = meshWithMetric("sphere_r0.17.mesh", vtkMFMetricField::PRESET_CONSTANT, 1);
+    const Pipeline p = run(coefficients(mesh, depth, vtkMFRotationCoefficients::RECOVERED), mesh);
+    EXPECT_EQ(field(p.curves, "Junctions"), 8) << "depth " << depth;
+    EXPECT_EQ(field(p.curves, "BoundaryEnds"), 8) << "depth " << depth;
+    EXPECT_EQ(field(p.curves, "InteriorEnds"), 0) << "depth " << depth;
+    EXPECT_EQ(field(p.curves, "NumberOfCurves"), 20) << "depth " << depth;
+    EXPECT_EQ(field(p.curves, "Valence3Curves"), 20) << "depth " << depth;
+    vtkDataArray* nodeType = p.curves->GetCellData()->GetArray("NodeType");
+    vtkDataArray* degree = p.curves->GetCellData()->GetArray("Degree");
+    vtkDataArray* valence = p.curves->GetCellData()->GetArray("Valence");
+    std::set<int> octants;
+    for (vtkIdType c = 0; c < p.curves->GetNumberOfCells(); ++c) {
+      if (c >= p.curves->GetNumberOfVerts()) {
+        EXPECT_EQ(valence->GetTuple1(c), 3) << "curve cell " << c;
+        continue;
+      }
+      if (nodeType->GetTuple1(c) != 0)
+        continue;
+      EXPECT_EQ(degree->GetTuple1(c), 4) << "junction cell " << c;
+      double x[3];
+      p.curves->GetPoint(p.curves->GetCell(c)->GetPointId(0), x);
+      for (int a = 0; a < 3; ++a)
+        EXPECT_NEAR(std::abs(x[a]), 0.5, 0.1) << "junction cell " << c << ", depth " << depth;
+      octants.insert((x[0] > 0) + 2 * (x[1] > 0) + 4 * (x[2] > 0));
+    }
+    EXPECT_EQ(octants.size(), 8u) << "depth " << depth;
+    lengths[depth - 3] = field(p.curves, "TotalLength");
+  }
+  // Geometric length, measured 12.96 and 13.28 at depths 3 and 4 (13.30 and 13.45 at 5 and 6).
+  EXPECT_LT(std::abs(lengths[1] - lengths[0]), 0.04 * lengths[1]);
+}
+
 // ---------------------------------------------------------------------------------------------
 TEST(FrameField, BadInputIsRefusedWithAClearMessage)
 {
