@@ -109,6 +109,8 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
   coef->SetInputData(copy);
   coef->SetDepth(depth);
   coef->SetScheme(self->GetCoefficientScheme());
+  coef->SetUseAllCores(self->GetUseAllCores());
+  coef->SetThreadNumber(self->GetThreadNumber());
   InnerFilterObserver observer;
   observer.owner = self;
   observer.from = 0.0;

@@ -1,12 +1,13 @@
 #include "vtkMFRotationCoefficients.h"
 
+#include "vtkMFArrays.h"
 #include "vtkMFTetMeshConversion.h"
+#include "vtkMFThreads.h"
 
 #include "mfConnection.h"
 #include "mfError.h"
-#include "mfMetric.h"
+#include "mfRotationCoefficients.h"
 #include "mfTetMesh.h"
-#include "mfTransport.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -20,8 +21,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -29,13 +29,11 @@
 #include "vtkVersionMacros.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstring>
-#include <limits>
 #include <memory>
-#include <mutex>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMFRotationCoefficients);
@@ -44,44 +42,90 @@ namespace {
 constexpr int kMaximumDepth = 10; // 2048^3 voxels: far beyond any machine; refuse, don't clamp
 const char* const kRotationNames[3] = {"RotationXPlus", "RotationYPlus", "RotationZPlus"};
 
-std::vector<Eigen::Matrix3d> readMetric(vtkInformation* info,
-                                        vtkDataArray* array,
-                                        int association,
-                                        vtkDataSet* input)
+static_assert(vtkMFRotationCoefficients::THESIS == static_cast<int>(mf::ConnectionScheme::Thesis) &&
+                vtkMFRotationCoefficients::RECOVERED ==
+                  static_cast<int>(mf::ConnectionScheme::Recovered) &&
+                vtkMFRotationCoefficients::CONSTANT_METRIC ==
+                  static_cast<int>(mf::ConnectionScheme::ConstantMetric),
+              "vtkMFRotationCoefficients::SchemeType follows mf::ConnectionScheme");
+
+/// A point-data array holding `values` (copied; the vector is freed right after, so that the
+/// kernel's result and the output never both hold the whole grid).
+template<class ArrayT, class T>
+vtkSmartPointer<ArrayT> takeArray(const char* name, int components, std::vector<T>& values)
 {
-  const std::string name = info && info->Has(vtkDataObject::FIELD_NAME())
-                             ? info->Get(vtkDataObject::FIELD_NAME())
-                             : "MetricSqrt";
-  if (!array) {
-    throw mf::InputError(
-      "missing point array '" + name +
-      "' (the metric square root A, 9 components; run vtkMFMetricField / `metricfields metric` "
-      "first)");
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS) {
-    throw mf::InputError("array '" + name + "' is not a point array");
-  }
-  // toMatrices checks components, tuples and finiteness (naming the tuple); mf::Connection then
-  // checks symmetry and definiteness (naming the point and the matrix).
-  return mfvtk::toMatrices(array, input->GetNumberOfPoints(), name.c_str());
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()) / components);
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  std::vector<T>().swap(values);
+  return array;
 }
 
-/// Stops the worker threads early once an error or an abort was seen.
-struct SharedState
+/// The kernel's options from the filter's properties; progress and abort go through the filter.
+mf::RotationCoefficientOptions kernelOptions(vtkMFRotationCoefficients* self)
 {
-  std::mutex mutex;
-  std::string error;
-  bool failed = false;
+  mf::RotationCoefficientOptions options;
+  options.epsilon = self->GetEpsilon();
+  options.maximumSubdivisionDepth = self->GetMaximumSubdivisionDepth();
+  options.parallelFor = vtkMFSMPParallelFor(self->GetUseAllCores(), self->GetThreadNumber());
+  options.progress = [self](double p) {
+    self->UpdateProgress(0.02 + 0.98 * p);
+#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
+    return !self->CheckAbort();
+#else
+    return !self->GetAbortExecute();
+#endif
+  };
+  return options;
+}
 
-  void fail(const std::string& message)
-  {
-    std::lock_guard<std::mutex> lock(this->mutex);
-    if (!this->failed) {
-      this->failed = true;
-      this->error = message;
-    }
+/// The image: the grid's geometry, the kernel's arrays (moved out of `result`), the field data.
+void fillOutput(vtkMFRotationCoefficients* self,
+                const mf::VoxelGrid& grid,
+                const std::array<double, 6>& box,
+                mf::RotationCoefficients& result,
+                vtkImageData* output)
+{
+  output->SetExtent(0, grid.dims[0] - 1, 0, grid.dims[1] - 1, 0, grid.dims[2] - 1);
+  output->SetOrigin(grid.origin.data());
+  output->SetSpacing(grid.spacing.data());
+  vtkPointData* pd = output->GetPointData();
+  for (int a = 0; a < 3; ++a) {
+    pd->AddArray(takeArray<vtkDoubleArray>(kRotationNames[a], 4, result.rotations[a]));
   }
-};
+  pd->AddArray(takeArray<vtkUnsignedCharArray>("PairValid", 3, result.pairValid));
+  pd->AddArray(takeArray<vtkUnsignedCharArray>("Mask", 1, result.mask));
+  pd->AddArray(takeArray<vtkDoubleArray>("MetricSqrt", 9, result.metricSqrt));
+  pd->SetActiveScalars("Mask");
+
+  vtkFieldData* fd = output->GetFieldData();
+  vtkNew<vtkDoubleArray> boundsArray;
+  boundsArray->SetName("VoxelBounds");
+  boundsArray->SetNumberOfTuples(6);
+  for (int c = 0; c < 6; ++c) {
+    boundsArray->SetValue(c, box[c]);
+  }
+  fd->AddArray(boundsArray);
+  const int* d = self->GetDimensions();
+  const bool explicitDims = d[0] > 0 && d[1] > 0 && d[2] > 0;
+  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Depth", explicitDims ? -1 : self->GetDepth());
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "Epsilon", self->GetEpsilon());
+  vtkNew<vtkStringArray> scheme;
+  scheme->SetName("ConnectionScheme");
+  scheme->InsertNextValue(
+    mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(self->GetScheme())));
+  fd->AddArray(scheme);
+  const std::pair<const char*, long long> counts[] = {
+    {"InvalidPairs", result.invalidPairs},
+    {"SubdivisionCapHits", result.statistics.depthCapHits},
+    {"WEvaluations", result.statistics.evaluations},
+    {"TetsVisited", result.tetsVisited}};
+  for (const auto& c : counts) {
+    mfvtk::addFieldValue(fd, vtkNew<vtkIdTypeArray>(), c.first, static_cast<double>(c.second));
+  }
+}
 } // namespace
 
 vtkMFRotationCoefficients::vtkMFRotationCoefficients()
@@ -89,6 +133,7 @@ vtkMFRotationCoefficients::vtkMFRotationCoefficients()
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MetricSqrt");
+  this->Scheme = static_cast<int>(mf::kDefaultConnectionScheme);
 }
 
 void vtkMFRotationCoefficients::PrintSelf(ostream& os, vtkIndent indent)
@@ -106,6 +151,8 @@ void vtkMFRotationCoefficients::PrintSelf(ostream& os, vtkIndent indent)
      << "Scheme: " << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(this->Scheme))
      << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
+  os << indent << "UseAllCores: " << this->UseAllCores << "\n";
+  os << indent << "ThreadNumber: " << this->ThreadNumber << "\n";
 }
 
 int vtkMFRotationCoefficients::FillInputPortInformation(int, vtkInformation* info)
@@ -170,26 +217,16 @@ int vtkMFRotationCoefficients::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int vtkMFRotationCoefficients::RequestData(vtkInformation*,
-                                           vtkInformationVector** inputVector,
-                                           vtkInformationVector* outputVector)
+bool vtkMFRotationCoefficients::ValidateParameters(int dims[3])
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-
-  // ---- parameters (before anything large is allocated) --------------------------------------
-  int dims[3];
   if (!this->ComputeGridDimensions(dims)) {
-    return 0;
+    return false;
   }
-  if (!(this->Epsilon > 0.0) || !std::isfinite(this->Epsilon)) {
-    vtkErrorMacro("Epsilon must be finite and > 0; got " << this->Epsilon << ".");
-    return 0;
-  }
-  if (this->MaximumSubdivisionDepth < 1 || this->MaximumSubdivisionDepth > 40) {
-    vtkErrorMacro("MaximumSubdivisionDepth must be in [1, 40]; got "
-                  << this->MaximumSubdivisionDepth << ".");
-    return 0;
+  try {
+    kernelOptions(this).validate();
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< e.what());
+    return false;
   }
   if (this->UseCustomBounds) {
     for (int a = 0; a < 3; ++a) {
@@ -197,265 +234,66 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
       if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
         vtkErrorMacro("Bounds must satisfy min < max on every axis; axis " << a << " has [" << lo
                                                                            << ", " << hi << "].");
-        return 0;
+        return false;
       }
     }
   }
+  return true;
+}
 
-  // ---- kernel objects --------------------------------------------------------------------------
-  const auto scheme = static_cast<mf::ConnectionScheme>(this->Scheme);
+int vtkMFRotationCoefficients::RequestData(vtkInformation*,
+                                           vtkInformationVector** inputVector,
+                                           vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  output->Initialize();
+  int dims[3];
+  if (!this->ValidateParameters(dims)) { // before anything large is allocated
+    return 0;
+  }
+
   mf::TetMesh mesh;
   std::unique_ptr<mf::Connection> connection;
   try {
     mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-    std::vector<Eigen::Matrix3d> metric =
-      readMetric(this->GetInputArrayInformation(0), array, association, input);
-    connection.reset(new mf::Connection(mesh, std::move(metric), scheme));
+    connection.reset(new mf::Connection(
+      mesh,
+      mfvtk::metricSqrtFromArray(
+        this->GetInputArrayInformation(0), array, association, input->GetNumberOfPoints()),
+      static_cast<mf::ConnectionScheme>(this->Scheme)));
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;
   }
   this->UpdateProgress(0.02);
 
-  double box[6];
+  std::array<double, 6> box;
   if (this->UseCustomBounds) {
-    std::copy(this->Bounds, this->Bounds + 6, box);
+    std::copy(this->Bounds, this->Bounds + 6, box.begin());
   } else {
-    for (int a = 0; a < 3; ++a) {
-      box[2 * a] = std::numeric_limits<double>::infinity();
-      box[2 * a + 1] = -std::numeric_limits<double>::infinity();
-    }
-    for (const Eigen::Vector3d& x : mesh.points) {
-      for (int a = 0; a < 3; ++a) {
-        box[2 * a] = std::min(box[2 * a], x[a]);
-        box[2 * a + 1] = std::max(box[2 * a + 1], x[a]);
-      }
-    }
+    box = mf::meshBounds(mesh);
   }
-  double spacing[3], origin[3];
-  for (int a = 0; a < 3; ++a) {
-    spacing[a] = (box[2 * a + 1] - box[2 * a]) / dims[a];
-    origin[a] = box[2 * a] + 0.5 * spacing[a];
-  }
-
-  // ---- output arrays --------------------------------------------------------------------------
-  output->Initialize();
-  output->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
-  output->SetOrigin(origin);
-  output->SetSpacing(spacing);
-  const vtkIdType n = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
-  vtkNew<vtkDoubleArray> rotations[3];
-  for (int a = 0; a < 3; ++a) {
-    rotations[a]->SetName(kRotationNames[a]);
-    rotations[a]->SetNumberOfComponents(4);
-    rotations[a]->SetNumberOfTuples(n);
-  }
-  vtkNew<vtkUnsignedCharArray> valid;
-  valid->SetName("PairValid");
-  valid->SetNumberOfComponents(3);
-  valid->SetNumberOfTuples(n);
-  vtkNew<vtkUnsignedCharArray> mask;
-  mask->SetName("Mask");
-  mask->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> metricOut;
-  metricOut->SetName("MetricSqrt");
-  metricOut->SetNumberOfComponents(9);
-  metricOut->SetNumberOfTuples(n);
-  std::vector<int> centreTet(static_cast<std::size_t>(n), -1);
-  // Raw pointers: the worker threads write disjoint tuples of pre-sized arrays.
-  double* rotationData[3] = {
-    rotations[0]->GetPointer(0), rotations[1]->GetPointer(0), rotations[2]->GetPointer(0)};
-  unsigned char* validData = valid->GetPointer(0);
-  unsigned char* maskData = mask->GetPointer(0);
-  double* metricData = metricOut->GetPointer(0);
-
-  // ParaView 5.11's VTK defaults to the sequential backend; STDThread is always compiled in.
-  if (std::strcmp(vtkSMPTools::GetBackend(), "Sequential") == 0) {
-    vtkSMPTools::SetBackend("STDThread");
-  }
-
-  const int nx = dims[0], ny = dims[1];
-  auto centre = [&](vtkIdType v, int& i, int& j, int& k) {
-    i = static_cast<int>(v % nx);
-    j = static_cast<int>((v / nx) % ny);
-    k = static_cast<int>(v / (static_cast<vtkIdType>(nx) * ny));
-    return Eigen::Vector3d(
-      origin[0] + i * spacing[0], origin[1] + j * spacing[1], origin[2] + k * spacing[2]);
-  };
-  SharedState shared;
-  const mf::Connection& conn = *connection;
-  const mf::TetMesh& tetMesh = mesh;
-
-  // Work in batches so that progress and abort are handled on this thread between them.
-  const vtkIdType batch = std::max<vtkIdType>(4096, n / 64);
-  auto runBatches = [&](double progressFrom, double progressTo, auto&& work) -> bool {
-    for (vtkIdType b0 = 0; b0 < n; b0 += batch) {
-      const vtkIdType b1 = std::min(n, b0 + batch);
-      vtkSMPTools::For(b0, b1, [&](vtkIdType begin, vtkIdType end) {
-        if (shared.failed) {
-          return;
-        }
-        try {
-          work(begin, end);
-        } catch (const std::exception& e) {
-          shared.fail(e.what());
-        }
-      });
-      if (shared.failed) {
-        return false;
-      }
-      this->UpdateProgress(progressFrom + (progressTo - progressFrom) * double(b1) / double(n));
-#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
-      if (this->CheckAbort()) {
-        return false;
-      }
-#else
-      if (this->GetAbortExecute()) {
-        return false;
-      }
-#endif
-    }
-    return true;
-  };
-
-  // ---- 1. locate the voxel centres (exact; the tie-break rule makes it cell-order independent)
-  bool ok = runBatches(0.02, 0.1, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v) {
-      int i, j, k;
-      const Eigen::Vector3d x = centre(v, i, j, k);
-      const int tet = tetMesh.findTet(x);
-      centreTet[static_cast<std::size_t>(v)] = tet;
-      maskData[v] = tet >= 0 ? 1 : 0;
-      double* a9 = metricData + 9 * v;
-      if (tet >= 0) {
-        mf::matrixToRowMajor9(conn.metricSqrt(tet, x), a9);
-      } else {
-        std::fill(a9, a9 + 9, 0.0);
-      }
-    }
-  });
-
-  // ---- 2. transports to the +x, +y, +z neighbours
-  mf::TransportSettings settings;
-  settings.epsilon = this->Epsilon;
-  settings.maxDepth = this->MaximumSubdivisionDepth;
-  // vtkSMPThreadLocal copies an exemplar into every thread's slot, so the element must be
-  // copyable: a (null) shared_ptr is, a unique_ptr is not.
-  vtkSMPThreadLocal<std::shared_ptr<mf::MeshTransporter>> transporters;
-  const vtkIdType stride[3] = {1, nx, static_cast<vtkIdType>(nx) * ny};
-  if (ok) {
-    ok = runBatches(0.1, 1.0, [&](vtkIdType begin, vtkIdType end) {
-      std::shared_ptr<mf::MeshTransporter>& transporter = transporters.Local();
-      if (!transporter) {
-        transporter.reset(new mf::MeshTransporter(tetMesh, conn, settings));
-      }
-      for (vtkIdType v = begin; v < end; ++v) {
-        int c[3];
-        const Eigen::Vector3d q = centre(v, c[0], c[1], c[2]);
-        const int qTet = centreTet[static_cast<std::size_t>(v)];
-        for (int a = 0; a < 3; ++a) {
-          const vtkIdType w = v + stride[a];
-          double* quatOut = rotationData[a] + 4 * v;
-          validData[3 * v + a] = 0;
-          quatOut[0] = 1.0; // identity unless the pair is valid
-          quatOut[1] = quatOut[2] = quatOut[3] = 0.0;
-          if (qTet >= 0 && c[a] + 1 < dims[a] && centreTet[static_cast<std::size_t>(w)] >= 0) {
-            Eigen::Vector3d p = q;
-            p[a] = origin[a] + (c[a] + 1) * spacing[a];
-            const mf::SegmentTransport t = transporter->transport(q, p, qTet);
-            if (t.valid) {
-              const Eigen::Vector4d quat = mf::quaternionFromRotation(t.rotation);
-              std::copy(quat.data(), quat.data() + 4, quatOut);
-              validData[3 * v + a] = 1;
-            }
-          }
-        }
-      }
-    });
-  }
-  if (shared.failed) {
-    vtkErrorMacro(<< "rotation coefficients failed: " << shared.error);
-    output->Initialize();
+  const mf::VoxelGrid grid = mf::voxelGridOverBox(box, {{dims[0], dims[1], dims[2]}});
+  mf::RotationCoefficients result;
+  try {
+    result = mf::computeRotationCoefficients(mesh, *connection, grid, kernelOptions(this));
+  } catch (const std::exception& e) {
+    vtkErrorMacro(<< "rotation coefficients failed: " << e.what());
     return 0;
   }
-  if (!ok) { // aborted: no partial result
-    output->Initialize();
+  if (result.aborted) { // no partial result
     return 1;
   }
-
-  mf::TransportStats stats;
-  long long tetsVisited = 0;
-  for (auto& t : transporters) {
-    if (t) {
-      stats += t->statistics();
-      tetsVisited += static_cast<long long>(t->tetsVisited());
-    }
-  }
-  vtkIdType invalidPairs = 0;
-  for (vtkIdType v = 0; v < n; ++v) {
-    int c[3];
-    centre(v, c[0], c[1], c[2]);
-    for (int a = 0; a < 3; ++a) {
-      if (c[a] + 1 < dims[a] && !validData[3 * v + a]) {
-        ++invalidPairs;
-      }
-    }
-  }
-  if (stats.depthCapHits > 0) {
-    vtkWarningMacro(<< stats.depthCapHits << " transport sub-steps reached the subdivision cap "
+  if (result.statistics.depthCapHits > 0) {
+    vtkWarningMacro(<< result.statistics.depthCapHits
+                    << " transport sub-steps reached the subdivision cap "
                     << this->MaximumSubdivisionDepth << " without meeting Epsilon = "
                     << this->Epsilon << " (W is rough at this scale, or Epsilon is too small).");
   }
-
-  vtkPointData* pd = output->GetPointData();
-  for (int a = 0; a < 3; ++a) {
-    pd->AddArray(rotations[a]);
-  }
-  pd->AddArray(valid);
-  pd->AddArray(mask);
-  pd->AddArray(metricOut);
-  pd->SetActiveScalars("Mask");
-
-  vtkFieldData* fd = output->GetFieldData();
-  vtkNew<vtkDoubleArray> boundsArray;
-  boundsArray->SetName("VoxelBounds");
-  boundsArray->SetNumberOfTuples(6);
-  for (int c = 0; c < 6; ++c) {
-    boundsArray->SetValue(c, box[c]);
-  }
-  fd->AddArray(boundsArray);
-  vtkNew<vtkIntArray> depthArray;
-  depthArray->SetName("Depth");
-  const bool explicitDims =
-    this->Dimensions[0] > 0 && this->Dimensions[1] > 0 && this->Dimensions[2] > 0;
-  depthArray->InsertNextValue(explicitDims ? -1 : this->Depth);
-  fd->AddArray(depthArray);
-  vtkNew<vtkDoubleArray> epsArray;
-  epsArray->SetName("Epsilon");
-  epsArray->InsertNextValue(this->Epsilon);
-  fd->AddArray(epsArray);
-  vtkNew<vtkStringArray> schemeArray;
-  schemeArray->SetName("ConnectionScheme");
-  schemeArray->InsertNextValue(mf::connectionSchemeName(scheme));
-  fd->AddArray(schemeArray);
-  vtkNew<vtkIdTypeArray> invalidArray;
-  invalidArray->SetName("InvalidPairs");
-  invalidArray->InsertNextValue(invalidPairs);
-  fd->AddArray(invalidArray);
-  vtkNew<vtkIdTypeArray> capArray;
-  capArray->SetName("SubdivisionCapHits");
-  capArray->InsertNextValue(static_cast<vtkIdType>(stats.depthCapHits));
-  fd->AddArray(capArray);
-  vtkNew<vtkIdTypeArray> evalArray;
-  evalArray->SetName("WEvaluations");
-  evalArray->InsertNextValue(static_cast<vtkIdType>(stats.evaluations));
-  fd->AddArray(evalArray);
-  vtkNew<vtkIdTypeArray> visitedArray;
-  visitedArray->SetName("TetsVisited");
-  visitedArray->InsertNextValue(static_cast<vtkIdType>(tetsVisited));
-  fd->AddArray(visitedArray);
+  fillOutput(this, grid, box, result, output);
   this->UpdateProgress(1.0);
   return 1;
 }

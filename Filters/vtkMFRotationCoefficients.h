@@ -29,13 +29,15 @@
  *
  * Each transport runs the exact segment walk through the mesh and integrates every piece with
  * the trapezoid + Rodrigues rule and recursive midpoint subdivision to tolerance Epsilon
- * (mfTransport.h; later pieces compose on the left). Multi-threaded with vtkSMPTools: if the
- * current backend is "Sequential" (ParaView 5.11's default) the filter switches it to
- * "STDThread". Progress is reported and the filter can be aborted (the output is then empty).
+ * (mfTransport.h; later pieces compose on the left). Multi-threaded through vtkMFThreads.h
+ * (UseAllCores, ThreadNumber; the result does not depend on the thread count). Progress is
+ * reported and the filter can be aborted (the output is then empty).
  *
  * Bad input (non-tet cells, degenerate tets, NaN coordinates, a missing, malformed, non-finite or
  * non-SPD metric, Epsilon <= 0, an absurd Depth or voxel count) is reported with an error naming
  * the problem, before anything large is allocated, and RequestData returns 0.
+ *
+ * @sa mfRotationCoefficients.h (mf::computeRotationCoefficients, the kernel this filter wraps)
  */
 #ifndef vtkMFRotationCoefficients_h
 #define vtkMFRotationCoefficients_h
@@ -50,7 +52,7 @@ public:
   vtkTypeMacro(vtkMFRotationCoefficients, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Same order as mf::ConnectionScheme (and vtkMFConnection::SchemeType).
+  /// The values of mf::ConnectionScheme (static_asserts in the .cxx).
   enum SchemeType
   {
     THESIS = 0,
@@ -98,7 +100,7 @@ public:
   ///@}
 
   ///@{
-  /// Discretisation of the connection W. Default THESIS.
+  /// Discretisation of the connection W. Default mf::kDefaultConnectionScheme (RECOVERED).
   vtkSetClampMacro(Scheme, int, THESIS, CONSTANT_METRIC);
   vtkGetMacro(Scheme, int);
   void SetSchemeToThesis() { this->SetScheme(THESIS); }
@@ -113,6 +115,16 @@ public:
   vtkGetMacro(MaximumNumberOfVoxels, vtkIdType);
   ///@}
 
+  ///@{
+  /// Threads (vtkMFThreads.h): all cores (default), or ThreadNumber when UseAllCores is off. The
+  /// result does not depend on the thread count. The process-wide vtkSMPTools state is not changed.
+  vtkSetMacro(UseAllCores, bool);
+  vtkGetMacro(UseAllCores, bool);
+  vtkBooleanMacro(UseAllCores, bool);
+  vtkSetClampMacro(ThreadNumber, int, 1, 1024);
+  vtkGetMacro(ThreadNumber, int);
+  ///@}
+
 protected:
   vtkMFRotationCoefficients();
   ~vtkMFRotationCoefficients() override = default;
@@ -122,6 +134,9 @@ protected:
 
   /// Voxels per axis from Depth / Dimensions; false (with an error) if they are unusable.
   bool ComputeGridDimensions(int dims[3]);
+  /// The grid dimensions, Epsilon, MaximumSubdivisionDepth and Bounds; false (with an error) if
+  /// any is unusable.
+  bool ValidateParameters(int dims[3]);
 
   int Depth = 4;
   int Dimensions[3] = {0, 0, 0};
@@ -129,8 +144,10 @@ protected:
   double Bounds[6] = {0.0, 1.0, 0.0, 1.0, 0.0, 1.0};
   double Epsilon = 1e-6;
   int MaximumSubdivisionDepth = 16;
-  int Scheme = THESIS;
+  int Scheme = RECOVERED; // mf::kDefaultConnectionScheme, set in the constructor
   vtkIdType MaximumNumberOfVoxels = 16777216;
+  bool UseAllCores = true;
+  int ThreadNumber = 1;
 
 private:
   vtkMFRotationCoefficients(const vtkMFRotationCoefficients&) = delete;

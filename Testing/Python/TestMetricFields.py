@@ -341,6 +341,7 @@ class TestRotationCoefficients(unittest.TestCase):
         coefficients = metricfields.vtkMFRotationCoefficients()
         coefficients.SetInputConnection(metric.GetOutputPort())
         coefficients.SetDepth(2)  # 8^3 voxels, centres at (i + 1/2) / 8
+        coefficients.SetSchemeToThesis()  # the exact linear A above is the thesis scheme's W
         coefficients.Update()
         image = coefficients.GetOutput()
         self.assertEqual(image.GetDimensions(), (8, 8, 8))

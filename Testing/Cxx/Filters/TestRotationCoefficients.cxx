@@ -156,6 +156,7 @@ TEST(RotationCoefficients, Layers2DOnAlignedLatticeIsExact)
   filter->SetInputData(mesh);
   filter->SetDepth(2);
   filter->SetEpsilon(1e-10);
+  filter->SetSchemeToThesis(); // the exactness argument above is the thesis scheme's
   const auto r = mftest::update(filter);
   ASSERT_TRUE(r.succeeded) << r.all();
   vtkImageData* image = filter->GetOutput();
@@ -477,14 +478,33 @@ TEST(RotationCoefficients, CustomBoundsAndDimensions)
 
 TEST(RotationCoefficients, UsesThreadsAndCanBeAborted)
 {
-  // ParaView's VTK starts with the sequential backend; the filter must switch to threads.
+  // ParaView's VTK starts with the sequential backend; the filter uses threads for its own loops
+  // (vtkMFThreads.h) but leaves the application's backend alone, and the result does not depend
+  // on the thread count, bit for bit.
   vtkSMPTools::SetBackend("Sequential");
   vtkNew<vtkMFRotationCoefficients> filter;
   filter->SetInputData(withLayers2D(mftest::latticeGrid(4)));
   filter->SetDepth(3);
   ASSERT_TRUE(mftest::update(filter).succeeded);
-  EXPECT_STREQ(vtkSMPTools::GetBackend(), "STDThread");
+  EXPECT_STREQ(vtkSMPTools::GetBackend(), "Sequential");
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 16 * 16 * 16);
+  {
+    auto threaded = vtkSmartPointer<vtkImageData>::New();
+    threaded->DeepCopy(filter->GetOutput());
+    filter->UseAllCoresOff();
+    filter->SetThreadNumber(1);
+    ASSERT_TRUE(mftest::update(filter).succeeded);
+    vtkPointData* one = filter->GetOutput()->GetPointData();
+    for (const char* name : {"RotationXPlus", "RotationYPlus", "RotationZPlus", "MetricSqrt"}) {
+      vtkDataArray* a = threaded->GetPointData()->GetArray(name);
+      vtkDataArray* b = one->GetArray(name);
+      ASSERT_TRUE(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples()) << name;
+      for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+        for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+          ASSERT_EQ(a->GetComponent(i, c), b->GetComponent(i, c)) << name;
+    }
+    filter->UseAllCoresOn();
+  }
 
   // Abort from a progress observer: the filter stops between batches and leaves an empty output.
   vtkNew<vtkCallbackCommand> abort;
@@ -527,7 +547,7 @@ TEST(RotationCoefficients, BadInputIsRefusedWithAClearMessage)
     auto m = vtkSmartPointer<vtkUnstructuredGrid>::New();
     m->DeepCopy(good);
     m->GetPointData()->GetArray("MetricSqrt")->SetComponent(5, 4, std::nan(""));
-    expectError(m, none, "non-finite value at tuple 5");
+    expectError(m, none, "point 5: MetricSqrt has a non-finite entry");
   }
   // non-SPD metric
   {
@@ -613,7 +633,7 @@ TEST(RotationCoefficients, TransportCommandWritesClosedFormRotations)
          << "0.5 0.5 0.5 1.5 0.5 0.5\n";
   }
   const mftest::CliResult r = mftest::runCli("transport " + meshPath + " --segments " + segPath +
-                                             " --eps 1e-10 -o " + outPath);
+                                             " --eps 1e-10 --scheme thesis -o " + outPath);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("4 segments, 1 leaving the domain"), std::string::npos) << r.output;
   std::ifstream in(outPath);

@@ -1,7 +1,8 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="RotationCoefficients" class="vtkMFRotationCoefficients"
-                 label="Rotation Coefficients">
+                 label="Rotation Coefficients"
+                 base_proxygroup="internal_filters" base_proxyname="ThreadOptions">
       <Documentation
         long_help="Parallel transport of frames between neighbouring voxels of a grid over the mesh."
         short_help="Rotation coefficients between voxels.">
@@ -108,7 +109,7 @@
       <IntVectorProperty name="Scheme"
                          command="SetScheme"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Thesis" />
           <Entry value="1" text="Recovered" />

@@ -1,0 +1,248 @@
+#include "mfRotationCoefficients.h"
+
+#include "mfError.h"
+#include "mfMetric.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+namespace mf {
+namespace {
+// Voxels per block handed to the ParallelFor: small enough to balance three transports per voxel
+// over many threads, large enough that taking a transporter from the pool is free.
+constexpr long long kVoxelsPerBlock = 256;
+
+/// One MeshTransporter per concurrently running block (a transporter holds a walker and scratch
+/// buffers and must not be shared). Which transporter a block gets never changes its results.
+class TransporterPool
+{
+public:
+  TransporterPool(const TetMesh& mesh, const Connection& connection, TransportSettings settings)
+    : Mesh(mesh), Conn(connection), Settings(settings)
+  {
+  }
+
+  std::unique_ptr<MeshTransporter> take()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      if (!this->Free.empty()) {
+        std::unique_ptr<MeshTransporter> t = std::move(this->Free.back());
+        this->Free.pop_back();
+        return t;
+      }
+    }
+    return std::unique_ptr<MeshTransporter>(
+      new MeshTransporter(this->Mesh, this->Conn, this->Settings));
+  }
+
+  void give(std::unique_ptr<MeshTransporter> t)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Free.push_back(std::move(t));
+  }
+
+  /// Counters summed over every transporter made (all are back in the pool after a loop).
+  void addStatistics(TransportStats& stats, long long& tetsVisited) const
+  {
+    for (const auto& t : this->Free) {
+      stats += t->statistics();
+      tetsVisited += static_cast<long long>(t->tetsVisited());
+    }
+  }
+
+private:
+  const TetMesh& Mesh;
+  const Connection& Conn;
+  TransportSettings Settings;
+  std::mutex Mutex;
+  std::vector<std::unique_ptr<MeshTransporter>> Free;
+};
+
+/// Runs work(begin, end) over [0, n) in batches; between batches (on this thread) reports
+/// progress from..to and stops if the callback says so. Returns false when stopped.
+template<class Work>
+bool runBatches(long long n,
+                const ParallelFor& parallelFor,
+                const std::function<bool(double)>& progress,
+                double from,
+                double to,
+                const Work& work)
+{
+  const long long batch = std::max<long long>(4096, n / 64);
+  for (long long b0 = 0; b0 < n; b0 += batch) {
+    const long long b1 = std::min(n, b0 + batch);
+    const long long blocks = (b1 - b0 + kVoxelsPerBlock - 1) / kVoxelsPerBlock;
+    parallelFor(blocks, [&](long long b) {
+      const long long begin = b0 + b * kVoxelsPerBlock;
+      work(begin, std::min(b1, begin + kVoxelsPerBlock));
+    });
+    if (progress && !progress(from + (to - from) * double(b1) / double(n))) {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+std::array<double, 6> meshBounds(const TetMesh& mesh)
+{
+  std::array<double, 6> box;
+  for (int a = 0; a < 3; ++a) {
+    box[2 * a] = std::numeric_limits<double>::infinity();
+    box[2 * a + 1] = -std::numeric_limits<double>::infinity();
+  }
+  for (const Eigen::Vector3d& x : mesh.points) {
+    for (int a = 0; a < 3; ++a) {
+      box[2 * a] = std::min(box[2 * a], x[a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], x[a]);
+    }
+  }
+  return box;
+}
+
+VoxelGrid voxelGridOverBox(const std::array<double, 6>& box, const std::array<int, 3>& dims)
+{
+  VoxelGrid grid;
+  grid.dims = dims;
+  for (int a = 0; a < 3; ++a) {
+    grid.spacing[a] = (box[2 * a + 1] - box[2 * a]) / dims[a];
+    grid.origin[a] = box[2 * a] + 0.5 * grid.spacing[a];
+  }
+  return grid;
+}
+
+void RotationCoefficientOptions::validate() const
+{
+  if (!(this->epsilon > 0.0) || !std::isfinite(this->epsilon)) {
+    std::ostringstream msg;
+    msg << "Epsilon must be finite and > 0; got " << this->epsilon << ".";
+    throw InputError(msg.str());
+  }
+  if (this->maximumSubdivisionDepth < 1 || this->maximumSubdivisionDepth > 40) {
+    std::ostringstream msg;
+    msg << "MaximumSubdivisionDepth must be in [1, 40]; got " << this->maximumSubdivisionDepth
+        << ".";
+    throw InputError(msg.str());
+  }
+}
+
+RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
+                                                 const Connection& connection,
+                                                 const VoxelGrid& grid,
+                                                 const RotationCoefficientOptions& options)
+{
+  options.validate();
+  for (int a = 0; a < 3; ++a) {
+    if (grid.dims[a] < 1 || !std::isfinite(grid.origin[a]) || !std::isfinite(grid.spacing[a]) ||
+        !(grid.spacing[a] > 0.0)) {
+      std::ostringstream msg;
+      msg << "the voxel grid needs at least one voxel and a finite spacing > 0 on every axis; axis "
+          << a << " has " << grid.dims[a] << " voxels, spacing " << grid.spacing[a];
+      throw InputError(msg.str());
+    }
+  }
+  const ParallelFor parallelFor =
+    options.parallelFor ? options.parallelFor : threadParallelFor(options.threads);
+  const long long n = grid.voxelCount();
+  const auto size = static_cast<std::size_t>(n);
+  RotationCoefficients result;
+  for (auto& r : result.rotations) {
+    r.resize(4 * size);
+  }
+  result.pairValid.resize(3 * size);
+  result.mask.resize(size);
+  result.metricSqrt.resize(9 * size);
+  std::vector<int> centreTet(size, -1);
+
+  const std::array<int, 3>& dims = grid.dims;
+  const Eigen::Vector3d& origin = grid.origin;
+  const Eigen::Vector3d& spacing = grid.spacing;
+  const int nx = dims[0], ny = dims[1];
+  auto centre = [&](long long v, int c[3]) {
+    c[0] = static_cast<int>(v % nx);
+    c[1] = static_cast<int>((v / nx) % ny);
+    c[2] = static_cast<int>(v / (static_cast<long long>(nx) * ny));
+    return Eigen::Vector3d(
+      origin[0] + c[0] * spacing[0], origin[1] + c[1] * spacing[1], origin[2] + c[2] * spacing[2]);
+  };
+
+  // 1. Locate the voxel centres (exact; the tie rule makes it independent of the cell order).
+  const bool located =
+    runBatches(n, parallelFor, options.progress, 0.0, 0.1, [&](long long begin, long long end) {
+      for (long long v = begin; v < end; ++v) {
+        int c[3];
+        const Eigen::Vector3d x = centre(v, c);
+        const int tet = mesh.findTet(x);
+        centreTet[static_cast<std::size_t>(v)] = tet;
+        result.mask[static_cast<std::size_t>(v)] = tet >= 0 ? 1 : 0;
+        double* a9 = result.metricSqrt.data() + 9 * v;
+        if (tet >= 0) {
+          matrixToRowMajor9(connection.metricSqrt(tet, x), a9);
+        } else {
+          std::fill(a9, a9 + 9, 0.0);
+        }
+      }
+    });
+  if (!located) {
+    result.aborted = true;
+    return result;
+  }
+
+  // 2. Transports to the +x, +y, +z neighbours.
+  TransportSettings settings;
+  settings.epsilon = options.epsilon;
+  settings.maxDepth = options.maximumSubdivisionDepth;
+  TransporterPool pool(mesh, connection, settings);
+  const long long stride[3] = {1, nx, static_cast<long long>(nx) * ny};
+  const bool transported =
+    runBatches(n, parallelFor, options.progress, 0.1, 1.0, [&](long long begin, long long end) {
+      std::unique_ptr<MeshTransporter> transporter = pool.take();
+      for (long long v = begin; v < end; ++v) {
+        int c[3];
+        const Eigen::Vector3d q = centre(v, c);
+        const int qTet = centreTet[static_cast<std::size_t>(v)];
+        for (int a = 0; a < 3; ++a) {
+          double* quatOut = result.rotations[a].data() + 4 * v;
+          unsigned char& valid = result.pairValid[static_cast<std::size_t>(3 * v + a)];
+          valid = 0;
+          quatOut[0] = 1.0; // identity unless the pair is valid
+          quatOut[1] = quatOut[2] = quatOut[3] = 0.0;
+          if (qTet >= 0 && c[a] + 1 < dims[a] &&
+              centreTet[static_cast<std::size_t>(v + stride[a])] >= 0) {
+            Eigen::Vector3d p = q;
+            p[a] = origin[a] + (c[a] + 1) * spacing[a];
+            const SegmentTransport t = transporter->transport(q, p, qTet);
+            if (t.valid) {
+              const Eigen::Vector4d quat = quaternionFromRotation(t.rotation);
+              std::copy(quat.data(), quat.data() + 4, quatOut);
+              valid = 1;
+            }
+          }
+        }
+      }
+      // Not returned on an exception: the loop is abandoned then, and so are its counters.
+      pool.give(std::move(transporter));
+    });
+  if (!transported) {
+    result.aborted = true;
+    return result;
+  }
+  pool.addStatistics(result.statistics, result.tetsVisited);
+
+  for (long long v = 0; v < n; ++v) {
+    int c[3];
+    centre(v, c);
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] + 1 < dims[a] && !result.pairValid[static_cast<std::size_t>(3 * v + a)]) {
+        ++result.invalidPairs;
+      }
+    }
+  }
+  return result;
+}
+} // namespace mf
