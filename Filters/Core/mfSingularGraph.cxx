@@ -180,8 +180,9 @@ bool isJunctionCore(const SingularGraphCurve& c,
          c.rawLength <= maxLength * (1 + 1e-12);
 }
 
-// Contracts the junction cores (isJunctionCore): their junctions merge (union-find), the merged
-// node sits at the mean of its corners, and the curves that end there are re-ended at it.
+// Contracts the junction cores (isJunctionCore): their junctions merge (union-find) into clusters
+// at most maxLength wide, the merged node sits at the mean of its corners, and the curves that
+// end there are re-ended at it.
 void contractJunctionCores(SingularGraph& graph, double maxLength)
 {
   const int N = static_cast<int>(graph.nodes.size());
@@ -194,16 +195,26 @@ void contractJunctionCores(SingularGraph& graph, double maxLength)
         parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
     return i;
   };
+  // Each cluster's bounding box: a merge that would make a cluster wider than maxLength is
+  // refused, so chains of links (fields with many junctions) cannot snowball into one node.
+  std::vector<Eigen::AlignedBox3d> box(static_cast<std::size_t>(N));
+  for (int i = 0; i < N; ++i)
+    box[static_cast<std::size_t>(i)].extend(graph.nodes[static_cast<std::size_t>(i)].position);
   std::vector<SingularGraphCurve> kept;
   bool contracted = false;
   for (SingularGraphCurve& c : graph.curves) {
     if (isJunctionCore(c, graph.nodes, maxLength)) {
       const int a = root(c.nodes[0]), b = root(c.nodes[1]);
-      parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-      contracted = true;
-    } else {
-      kept.push_back(std::move(c));
+      Eigen::AlignedBox3d merged = box[static_cast<std::size_t>(a)];
+      merged.extend(box[static_cast<std::size_t>(b)]);
+      if (a == b || merged.sizes().maxCoeff() <= maxLength * (1 + 1e-12)) {
+        parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+        box[static_cast<std::size_t>(std::min(a, b))] = merged;
+        contracted = true;
+        continue;
+      }
     }
+    kept.push_back(std::move(c));
   }
   graph.curves.swap(kept);
   if (!contracted)

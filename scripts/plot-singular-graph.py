@@ -1,0 +1,61 @@
+"""Renders a singular graph (the output of `metricfields singularities` / `run`): curves as tubes
+coloured by valence (3 red, 5 blue, half turn green, other yellow), junctions as black spheres,
+boundary ends white, interior ends (defects) magenta, and the domain's boundary translucent.
+
+    pvbatch scripts/plot-singular-graph.py SING.vtp OUT.png [--mesh MESH.vtu] [--title TEXT]
+"""
+import argparse
+
+from paraview.simple import (CellDatatoPointData, ColorBy, CreateView, ExtractSurface, Glyph, GetColorTransferFunction,
+                             OpenDataFile, SaveScreenshot, Show, Text, Threshold, Tube)
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("curves")
+parser.add_argument("png")
+parser.add_argument("--mesh", help="the tet mesh (mesh.vtu of a run) to draw translucent")
+parser.add_argument("--title", default="")
+args = parser.parse_args()
+
+view = CreateView("RenderView")
+view.ViewSize = [900, 800]
+view.UseColorPaletteForBackground = 0
+view.Background = [1, 1, 1]
+view.OrientationAxesVisibility = 0
+
+graph = OpenDataFile(args.curves)
+lines = Threshold(Input=graph, Scalars=["CELLS", "NodeType"])
+lines.LowerThreshold, lines.UpperThreshold = -1, -1
+tubes = Tube(Input=ExtractSurface(Input=lines), Radius=0.012, NumberofSides=12)
+display = Show(tubes, view)
+ColorBy(display, ("CELLS", "Type"))
+lut = GetColorTransferFunction("Type")
+lut.InterpretValuesAsCategories = 1
+lut.Annotations = ["1", "valence 3", "2", "valence 5", "3", "half turn", "5", "other"]
+lut.IndexedColors = [0.85, 0.15, 0.15, 0.15, 0.3, 0.85, 0.1, 0.6, 0.2, 0.95, 0.8, 0.1]
+
+nodes = Threshold(Input=graph, Scalars=["CELLS", "NodeType"])
+nodes.LowerThreshold, nodes.UpperThreshold = 0, 2
+spheres = Glyph(Input=CellDatatoPointData(Input=nodes), GlyphType="Sphere", ScaleArray=["POINTS", "No scale array"],
+                ScaleFactor=0.05, GlyphMode="All Points")
+nodeDisplay = Show(spheres, view)
+ColorBy(nodeDisplay, ("POINTS", "NodeType"))
+nodeLut = GetColorTransferFunction("NodeType")
+nodeLut.InterpretValuesAsCategories = 1
+nodeLut.Annotations = ["0", "junction", "1", "boundary end", "2", "interior end"]
+nodeLut.IndexedColors = [0.1, 0.1, 0.1, 0.75, 0.75, 0.75, 0.9, 0.1, 0.9]
+
+if args.mesh:
+    surface = Show(ExtractSurface(Input=OpenDataFile(args.mesh)), view)
+    surface.Opacity = 0.12
+    surface.DiffuseColor = [0.5, 0.6, 0.7]
+    surface.AmbientColor = [0.5, 0.6, 0.7]
+if args.title:
+    title = Show(Text(Text=args.title), view)
+    title.FontSize = 18
+    title.Color = [0, 0, 0]
+view.ResetCamera()
+camera = view.GetActiveCamera()
+camera.Azimuth(30)
+camera.Elevation(20)
+view.ResetCamera()
+SaveScreenshot(args.png, view, ImageResolution=[900, 800])
