@@ -115,9 +115,110 @@ Eigen::Matrix3d fromUserMatrix(const Eigen::Matrix3d& m,
   }
   return mf::checkSymmetricPositiveDefinite(m, point, label + " (A = g^(1/2))");
 }
+
+// Progress of a loop over the points, in 20 steps.
+struct PointProgress
+{
+  vtkAlgorithm* filter;
+  vtkIdType n;
+  vtkIdType step;
+  PointProgress(vtkAlgorithm* f, vtkIdType count) : filter(f), n(count), step(count / 20 + 1) {}
+  void operator()(vtkIdType i) const
+  {
+    if (i % step == 0) {
+      filter->UpdateProgress(static_cast<double>(i) / n);
+    }
+  }
+};
+
+// ---- the sources: A at every point, written into `result` (n tuples of 9) --------------------
+
+void presetMetric(vtkUnstructuredGrid* input,
+                  const mf::TetMesh& mesh,
+                  mf::MetricPreset preset,
+                  double k,
+                  const PointProgress& progress,
+                  vtkDoubleArray* result)
+{
+  double b[6];
+  input->GetBounds(b);
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(b[0], b[2], b[4]),
+                                Eigen::Vector3d(b[1], b[3], b[5]));
+  double out[9];
+  for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
+    mf::matrixToRowMajor9(mf::presetMetricSqrt(preset, k, mesh.points[i], box), out);
+    result->SetTypedTuple(i, out);
+    progress(i);
+  }
+}
+
+void constantMetric(const double matrix[9], bool isMetric, vtkDoubleArray* result)
+{
+  // Validated once; a negative point id makes the message name the parameter instead.
+  const Eigen::Matrix3d a =
+    fromUserMatrix(mf::matrixFromRowMajor9(matrix), isMetric, -1, "ConstantMatrix");
+  double out[9];
+  mf::matrixToRowMajor9(a, out);
+  for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
+    result->SetTypedTuple(i, out);
+  }
+}
+
+void arrayMetric(vtkDataArray* array,
+                 bool isMetric,
+                 const PointProgress& progress,
+                 vtkDoubleArray* result)
+{
+  const int nc = array->GetNumberOfComponents();
+  if (nc != 6 && nc != 9) {
+    std::ostringstream msg;
+    msg << arrayLabel(array) << " has " << nc
+        << " components; the metric array needs 6 (XX, YY, ZZ, XY, YZ, XZ) or 9 (row-major)";
+    throw mf::InputError(msg.str());
+  }
+  const std::string label = arrayLabel(array);
+  double tuple[9], out[9];
+  for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
+    array->GetTuple(i, tuple);
+    for (int k = 0; k < nc; ++k) {
+      if (!std::isfinite(tuple[k])) {
+        throwNonFinite(array, i, tuple, nc);
+      }
+    }
+    const Eigen::Matrix3d m =
+      nc == 6 ? mf::symmetricFromVtk6(tuple) : mf::matrixFromRowMajor9(tuple);
+    mf::matrixToRowMajor9(fromUserMatrix(m, isMetric, i, label), out);
+    result->SetTypedTuple(i, out);
+    progress(i);
+  }
+}
+
+void sizeFieldMetric(vtkDataArray* array, vtkDoubleArray* result)
+{
+  if (array->GetNumberOfComponents() != 1) {
+    std::ostringstream msg;
+    msg << arrayLabel(array) << " has " << array->GetNumberOfComponents()
+        << " components; a size field has 1";
+    throw mf::InputError(msg.str());
+  }
+  double out[9];
+  for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
+    mf::matrixToRowMajor9(mf::sizeFieldMetricSqrt(array->GetComponent(i, 0), i), out);
+    result->SetTypedTuple(i, out);
+  }
+}
 } // namespace
 
 vtkMFMetricField::vtkMFMetricField() : K(mf::kDefaultPresetK) {}
+
+vtkDataArray* vtkMFMetricField::ChosenPointArray(vtkDataSet* input, const char* use)
+{
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  requireArrayChosen(info, use);
+  int association = -1;
+  vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
+  return checkedPointArray(info, found, association, input->GetNumberOfPoints(), use);
+}
 
 int vtkMFMetricField::RequestData(vtkInformation*,
                                   vtkInformationVector** inputVector,
@@ -129,93 +230,28 @@ int vtkMFMetricField::RequestData(vtkInformation*,
     // Validates the cells, the coordinates and the tets' volumes; the mesh itself is not needed.
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     const vtkIdType n = input->GetNumberOfPoints();
-
     vtkNew<vtkDoubleArray> result;
     result->SetName("MetricSqrt");
     result->SetNumberOfComponents(9);
     result->SetNumberOfTuples(n);
-    const vtkIdType progressStep = n / 20 + 1;
-    int association = -1;
-    double out[9];
-
+    const PointProgress progress(this, n);
     switch (this->Source) {
-      case PRESET: {
-        const auto preset = static_cast<mf::MetricPreset>(this->Preset);
-        double b[6];
-        input->GetBounds(b);
-        const Eigen::AlignedBox3d box(Eigen::Vector3d(b[0], b[2], b[4]),
-                                      Eigen::Vector3d(b[1], b[3], b[5]));
-        for (vtkIdType i = 0; i < n; ++i) {
-          mf::matrixToRowMajor9(mf::presetMetricSqrt(preset, this->K, mesh.points[i], box), out);
-          result->SetTypedTuple(i, out);
-          if (i % progressStep == 0) {
-            this->UpdateProgress(static_cast<double>(i) / n);
-          }
-        }
+      case PRESET:
+        presetMetric(
+          input, mesh, static_cast<mf::MetricPreset>(this->Preset), this->K, progress, result);
         break;
-      }
-      case CONSTANT: {
-        // Validated once; a negative point id makes the message name the parameter instead.
-        const Eigen::Matrix3d a = fromUserMatrix(
-          mf::matrixFromRowMajor9(this->ConstantMatrix), this->IsMetric, -1, "ConstantMatrix");
-        mf::matrixToRowMajor9(a, out);
-        for (vtkIdType i = 0; i < n; ++i) {
-          result->SetTypedTuple(i, out);
-        }
+      case CONSTANT:
+        constantMetric(this->ConstantMatrix, this->IsMetric, result);
         break;
-      }
-      case ARRAY: {
-        requireArrayChosen(this->GetInputArrayInformation(0), "metric");
-        vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
-        vtkDataArray* array =
-          checkedPointArray(this->GetInputArrayInformation(0), found, association, n, "metric");
-        const int nc = array->GetNumberOfComponents();
-        if (nc != 6 && nc != 9) {
-          std::ostringstream msg;
-          msg << arrayLabel(array) << " has " << nc
-              << " components; the metric array needs 6 (XX, YY, ZZ, XY, YZ, XZ) or 9 (row-major)";
-          throw mf::InputError(msg.str());
-        }
-        const std::string label = arrayLabel(array);
-        double tuple[9];
-        for (vtkIdType i = 0; i < n; ++i) {
-          array->GetTuple(i, tuple);
-          for (int k = 0; k < nc; ++k) {
-            if (!std::isfinite(tuple[k])) {
-              throwNonFinite(array, i, tuple, nc);
-            }
-          }
-          const Eigen::Matrix3d m =
-            nc == 6 ? mf::symmetricFromVtk6(tuple) : mf::matrixFromRowMajor9(tuple);
-          mf::matrixToRowMajor9(fromUserMatrix(m, this->IsMetric, i, label), out);
-          result->SetTypedTuple(i, out);
-          if (i % progressStep == 0) {
-            this->UpdateProgress(static_cast<double>(i) / n);
-          }
-        }
+      case ARRAY:
+        arrayMetric(this->ChosenPointArray(input, "metric"), this->IsMetric, progress, result);
         break;
-      }
-      case SIZE_FIELD: {
-        requireArrayChosen(this->GetInputArrayInformation(0), "size field");
-        vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
-        vtkDataArray* array =
-          checkedPointArray(this->GetInputArrayInformation(0), found, association, n, "size field");
-        if (array->GetNumberOfComponents() != 1) {
-          std::ostringstream msg;
-          msg << arrayLabel(array) << " has " << array->GetNumberOfComponents()
-              << " components; a size field has 1";
-          throw mf::InputError(msg.str());
-        }
-        for (vtkIdType i = 0; i < n; ++i) {
-          mf::matrixToRowMajor9(mf::sizeFieldMetricSqrt(array->GetComponent(i, 0), i), out);
-          result->SetTypedTuple(i, out);
-        }
+      case SIZE_FIELD:
+        sizeFieldMetric(this->ChosenPointArray(input, "size field"), result);
         break;
-      }
       default:
         throw mf::InputError("unknown metric source");
     }
-
     output->ShallowCopy(input);
     output->GetPointData()->AddArray(result);
   } catch (const mf::InputError& e) {

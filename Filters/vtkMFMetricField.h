@@ -31,6 +31,9 @@
 #include "MetricFieldsFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
+class vtkDataArray;
+class vtkDataSet;
+
 class METRICFIELDSFILTERS_EXPORT vtkMFMetricField : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -97,6 +100,10 @@ protected:
   vtkMFMetricField();
   ~vtkMFMetricField() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The point array chosen with SetInputArrayToProcess(0, ...), checked to exist and to have one
+  /// tuple per point; mf::InputError naming `use` (the metric, the size field) otherwise.
+  vtkDataArray* ChosenPointArray(vtkDataSet* input, const char* use);
 
   int Source = PRESET;
   int Preset = PRESET_LAYERS_2D;
