@@ -13,7 +13,8 @@
         segment exactly through the tets and integrates the connection with recursive midpoint
         subdivision to tolerance Epsilon. PairValid marks pairs whose segment lies in the
         domain, Mask the voxel centres inside it, MetricSqrt the metric at the centres. Runs on
-        all cores (vtkSMPTools, STDThread backend) and can be aborted.
+        all cores (or Thread Number threads; ParaView's own threading settings are not changed)
+        and can be aborted.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
