@@ -5,6 +5,7 @@
 //
 //   static mfcli::Registrar reg({"name", "one-line summary", "usage line(s)", {options...}, run});
 //
+// run(args) does the work and returns the line the tool prints on success (unless --quiet).
 // Exit codes: 0 success, 1 the input data or the computation failed (message on stderr),
 // 2 usage error (unknown option, missing or malformed value).
 #include "vtkSmartPointer.h"
@@ -71,7 +72,9 @@ struct Command
   std::string summary;
   std::string usage;
   std::vector<Option> options;
-  std::function<int(const Arguments&)> run;
+  /// Runs the subcommand and returns its one-line summary (printed unless --quiet); errors are
+  /// thrown (UsageError, Failure).
+  std::function<std::string(const Arguments&)> run;
 };
 
 std::vector<Command>& commands();

@@ -45,7 +45,7 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
 } // namespace mfcli
 
 namespace {
-int runCoefficients(const mfcli::Arguments& args)
+std::string runCoefficients(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
@@ -59,8 +59,7 @@ int runCoefficients(const mfcli::Arguments& args)
           << " invalid neighbour pairs; scheme "
           << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(filter->GetScheme()))
           << ", eps " << filter->GetEpsilon() << " -> " << output;
-  mfcli::info(summary.str());
-  return mfcli::ExitOk;
+  return summary.str();
 }
 
 std::vector<mfcli::Option> options()

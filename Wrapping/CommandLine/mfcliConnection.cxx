@@ -30,7 +30,7 @@ double maxAbs(vtkDataArray* array)
   return m;
 }
 
-int runConnection(const mfcli::Arguments& args)
+std::string runConnection(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
@@ -46,8 +46,7 @@ int runConnection(const mfcli::Arguments& args)
           << ", max |W| at centroids = " << maxAbs(result->GetCellData()->GetArray("ConnectionW"))
           << ", at vertices (recovered) = "
           << maxAbs(result->GetPointData()->GetArray("ConnectionWRecovered")) << " -> " << output;
-  mfcli::info(summary.str());
-  return mfcli::ExitOk;
+  return summary.str();
 }
 
 mfcli::Registrar registrar(

@@ -79,7 +79,7 @@ std::string stem(const std::string& path)
   return ext.empty() ? path : path.substr(0, path.size() - ext.size());
 }
 
-int runExport(const mfcli::Arguments& args)
+std::string runExport(const mfcli::Arguments& args)
 {
   args.expectPositional(2, "a frames image and a tet mesh");
   const std::string output = args.required("-o");
@@ -122,11 +122,10 @@ int runExport(const mfcli::Arguments& args)
         summary << "; " << field.invalidTransports << " faces left unmatched";
     }
     summary << ")";
-    mfcli::info(summary.str());
+    return summary.str();
   } catch (const mf::InputError& e) {
     throw mfcli::Failure(e.what());
   }
-  return mfcli::ExitOk;
 }
 
 mfcli::Registrar registrar(

@@ -84,13 +84,13 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
 } // namespace mfcli
 
 namespace {
-int runFrames(const mfcli::Arguments& args)
+std::string runFrames(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "a coefficients image (.vti) or a tet mesh with MetricSqrt");
+  const std::string& input = args.positional[0];
   vtkNew<vtkMFFrameField> filter;
   mfcli::configureFrames(args, filter);
-  const std::string& input = args.positional[0];
   if (mfcli::extension(input) == ".vti") {
     if (args.has("--depth") || args.has("--scheme")) {
       throw mfcli::UsageError(
@@ -109,13 +109,12 @@ int runFrames(const mfcli::Arguments& args)
     filter->SetInputData(mfcli::readMesh(input));
   }
   vtkImageData* frames = mfcli::runStep<vtkImageData>(filter, "frames", output);
-  mfcli::info("frames: " + mfcli::frameSummary(frames) + " -> " + output);
-  return mfcli::ExitOk;
+  return "frames: " + mfcli::frameSummary(frames) + " -> " + output;
 }
 
 std::vector<mfcli::Option> options()
 {
-  std::vector<mfcli::Option> o = {
+  const std::vector<mfcli::Option> meshInput = {
     {"--depth",
      1,
      "D",
@@ -123,9 +122,7 @@ std::vector<mfcli::Option> options()
     mfcli::schemeOption("mesh input"),
     {"--mesh", 1, "MESH", ".vti input: tet mesh whose boundary gives the normals"},
   };
-  mfcli::append(o, mfcli::frameOptions());
-  o.push_back({"-o", 1, "FRAMES.vti", "output image"});
-  return o;
+  return mfcli::join({meshInput, mfcli::frameOptions(), {{"-o", 1, "FRAMES.vti", "output image"}}});
 }
 
 mfcli::Registrar registrar(

@@ -269,7 +269,8 @@ int main(int argc, char* argv[])
       return mfcli::ExitOk;
     }
     applyGlobalOptions(args);
-    return command->run(args);
+    mfcli::info(command->run(args));
+    return mfcli::ExitOk;
   } catch (const mfcli::UsageError& e) {
     std::cerr << "metricfields " << name << ": " << e.what() << "\n\nUsage:\n"
               << command->usage << "\n(see metricfields " << name << " --help)\n";

@@ -53,7 +53,7 @@ void configureMesher(const Arguments& args, vtkMFTetrahedralize* mesher)
 } // namespace mfcli
 
 namespace {
-int runMesh(const mfcli::Arguments& args)
+std::string runMesh(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   vtkNew<vtkMFTetrahedralize> mesher;
@@ -70,15 +70,7 @@ int runMesh(const mfcli::Arguments& args)
   std::ostringstream summary;
   summary << "mesh: " << mesh->GetNumberOfPoints() << " points, " << mesh->GetNumberOfCells()
           << " tets -> " << output;
-  mfcli::info(summary.str());
-  return mfcli::ExitOk;
-}
-
-std::vector<mfcli::Option> options()
-{
-  std::vector<mfcli::Option> o = mfcli::meshOptions();
-  o.push_back({"-o", 1, "OUT", "output mesh (.vtu, .vtk or .mesh)"});
-  return o;
+  return summary.str();
 }
 
 mfcli::Registrar registrar(
@@ -86,6 +78,6 @@ mfcli::Registrar registrar(
    "tetrahedral mesh of a box or a closed surface (TetGen)",
    "  metricfields mesh --box X0 Y0 Z0 X1 Y1 Z1 [--max-volume V] [--quality Q] -o OUT.vtu\n"
    "  metricfields mesh SURFACE.(stl|obj|ply|off|vtp) [--max-volume V] [--quality Q] -o OUT.vtu",
-   options(),
+   mfcli::join({mfcli::meshOptions(), {{"-o", 1, "OUT", "output mesh (.vtu, .vtk or .mesh)"}}}),
    runMesh});
 } // namespace

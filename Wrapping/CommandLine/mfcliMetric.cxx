@@ -69,7 +69,7 @@ std::string configureMetric(const Arguments& args, vtkMFMetricField* filter)
 } // namespace mfcli
 
 namespace {
-int runMetric(const mfcli::Arguments& args)
+std::string runMetric(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "an input mesh");
@@ -93,26 +93,23 @@ int runMetric(const mfcli::Arguments& args)
   std::ostringstream summary;
   summary << "metric: " << what << " on " << result->GetNumberOfPoints()
           << " points; eigenvalues of A in [" << lo << ", " << hi << "] -> " << output;
-  mfcli::info(summary.str());
-  return mfcli::ExitOk;
+  return summary.str();
 }
 
 std::vector<mfcli::Option> options()
 {
-  std::vector<mfcli::Option> o = mfcli::presetOptions();
-  mfcli::append(
-    o,
-    {
-      {"--from-array",
-       1,
-       "NAME",
-       "point array with A (or g with --is-metric): 6 comps XX YY ZZ XY YZ XZ, or 9 row-major"},
-      {"--matrix", 9, "M11 .. M33", "constant matrix A (or g with --is-metric), row-major"},
-      {"--is-metric", 0, "", "the array or matrix holds g; its square root is taken"},
-      {"--size-field", 1, "NAME", "point array with a target edge length h; A = I / h"},
-      {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
-    });
-  return o;
+  return mfcli::join(
+    {mfcli::presetOptions(),
+     {
+       {"--from-array",
+        1,
+        "NAME",
+        "point array with A (or g with --is-metric): 6 comps XX YY ZZ XY YZ XZ, or 9 row-major"},
+       {"--matrix", 9, "M11 .. M33", "constant matrix A (or g with --is-metric), row-major"},
+       {"--is-metric", 0, "", "the array or matrix holds g; its square root is taken"},
+       {"--size-field", 1, "NAME", "point array with a target edge length h; A = I / h"},
+       {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},
+     }});
 }
 
 mfcli::Registrar registrar(

@@ -14,9 +14,13 @@ std::string number(double value)
   return s.str();
 }
 
-void append(std::vector<Option>& options, const std::vector<Option>& more)
+std::vector<Option> join(std::initializer_list<std::vector<Option>> blocks)
 {
-  options.insert(options.end(), more.begin(), more.end());
+  std::vector<Option> options;
+  for (const std::vector<Option>& block : blocks) {
+    options.insert(options.end(), block.begin(), block.end());
+  }
+  return options;
 }
 
 Option schemeOption(const std::string& scope)

@@ -8,6 +8,7 @@
 #include "mfConnection.h"
 #include "mfMetric.h"
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,8 @@ constexpr int kDefaultDepth = 4;
 /// A number as the help texts print it ("0.001", "1e-06").
 std::string number(double value);
 
-/// Appends `more` to `options` (an option block shared by several subcommands).
-void append(std::vector<Option>& options, const std::vector<Option>& more);
+/// The option blocks one after the other (blocks shared by several subcommands and their own).
+std::vector<Option> join(std::initializer_list<std::vector<Option>> blocks);
 
 /// --scheme NAME (default mf::kDefaultConnectionScheme); `scope` prefixes the help ("mesh input").
 Option schemeOption(const std::string& scope = "");

@@ -103,7 +103,7 @@ void checkMemory(Pipeline& p)
   }
 }
 
-int runPipeline(const mfcli::Arguments& args)
+std::string runPipeline(const mfcli::Arguments& args)
 {
   const auto start = std::chrono::steady_clock::now();
   args.required("-o");
@@ -142,28 +142,23 @@ int runPipeline(const mfcli::Arguments& args)
     << " inside), " << mfcli::fieldValue(field, "Iterations") << " iterations, final energy "
     << mfcli::fieldValue(field, "FinalEnergy") << ", " << mfcli::curveSummary(curves) << ", wall "
     << std::fixed << std::setprecision(2) << wall << " s -> " << outdir;
-  mfcli::info(s.str());
-  return mfcli::ExitOk;
+  return s.str();
 }
 
 std::vector<mfcli::Option> options()
 {
-  std::vector<mfcli::Option> o = mfcli::meshOptions();
-  mfcli::append(o, mfcli::presetOptions());
-  mfcli::append(o,
-                {
-                  {"--depth", 1, "D", "2^(D+1) voxels per axis (required)"},
-                  mfcli::schemeOption(),
-                  mfcli::epsilonOption(),
-                });
-  mfcli::append(o, mfcli::frameOptions());
-  mfcli::append(o, mfcli::singularityOptions());
-  o.push_back({"-o",
-               1,
-               "OUTDIR",
-               "folder for mesh.vtu, coefficients.vti, frames.vti, "
-               "singularities.vtp"});
-  return o;
+  return mfcli::join({
+    mfcli::meshOptions(),
+    mfcli::presetOptions(),
+    {
+      {"--depth", 1, "D", "2^(D+1) voxels per axis (required)"},
+      mfcli::schemeOption(),
+      mfcli::epsilonOption(),
+    },
+    mfcli::frameOptions(),
+    mfcli::singularityOptions(),
+    {{"-o", 1, "OUTDIR", "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp"}},
+  });
 }
 
 mfcli::Registrar registrar(

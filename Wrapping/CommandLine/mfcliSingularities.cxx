@@ -56,7 +56,7 @@ void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
 } // namespace mfcli
 
 namespace {
-int runSingularities(const mfcli::Arguments& args)
+std::string runSingularities(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "a frames image (.vti, from `metricfields frames`)");
@@ -65,15 +65,7 @@ int runSingularities(const mfcli::Arguments& args)
   mfcli::configureSingularities(args, filter);
   filter->SetInputData(image);
   vtkPolyData* curves = mfcli::runStep<vtkPolyData>(filter, "singularities", output);
-  mfcli::info("singularities: " + mfcli::singularitySummary(curves) + " -> " + output);
-  return mfcli::ExitOk;
-}
-
-std::vector<mfcli::Option> options()
-{
-  std::vector<mfcli::Option> o = mfcli::singularityOptions();
-  o.push_back({"-o", 1, "SING.vtp", "output: node vertices and one polyline per curve"});
-  return o;
+  return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;
 }
 
 mfcli::Registrar registrar(
@@ -81,6 +73,7 @@ mfcli::Registrar registrar(
    "the singular graph of a frame field (junctions, ends, whole curves)",
    "  metricfields singularities FRAMES.vti [--alignment A] [--smoothing N] "
    "-o SING.vtp",
-   options(),
+   mfcli::join({mfcli::singularityOptions(),
+                {{"-o", 1, "SING.vtp", "output: node vertices and one polyline per curve"}}}),
    runSingularities});
 } // namespace

@@ -23,7 +23,7 @@
 #include <vector>
 
 namespace {
-int runTransport(const mfcli::Arguments& args)
+std::string runTransport(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.required("--segments");
@@ -84,8 +84,7 @@ int runTransport(const mfcli::Arguments& args)
   summary << "transport: " << results.size() << " segments, " << outside
           << " leaving the domain (written as nan); scheme " << mf::connectionSchemeName(scheme)
           << ", eps " << settings.epsilon << " -> " << output;
-  mfcli::info(summary.str());
-  return mfcli::ExitOk;
+  return summary.str();
 }
 
 mfcli::Registrar registrar(

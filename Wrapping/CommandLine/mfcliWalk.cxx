@@ -17,7 +17,7 @@
 #include <vector>
 
 namespace {
-int runWalk(const mfcli::Arguments& args)
+std::string runWalk(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.required("--segments");
@@ -56,8 +56,7 @@ int runWalk(const mfcli::Arguments& args)
   summary << "walk: " << input.segments.size() << " segments, " << pieceCount << " pieces ("
           << degenerate << " on a face or an edge, " << outside << " outside the domain) -> "
           << output;
-  mfcli::info(summary.str());
-  return mfcli::ExitOk;
+  return summary.str();
 }
 
 mfcli::Registrar registrar(
