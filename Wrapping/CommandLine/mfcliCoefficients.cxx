@@ -41,6 +41,7 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
   }
   filter->SetEpsilon(epsilon(args));
   filter->SetScheme(static_cast<int>(connection));
+  applyThreads(filter);
 }
 } // namespace mfcli
 

@@ -47,7 +47,8 @@ void configureMesher(const Arguments& args, vtkMFTetrahedralize* mesher);
 std::string configureMetric(const Arguments& args, vtkMFMetricField* filter);
 
 // ---- coefficients (mfcliCoefficients.cxx) ------------------------------------------------------
-/// --depth (default kDefaultDepth), --dimensions, --bounds, --eps, --scheme.
+/// --depth (default kDefaultDepth), --dimensions, --bounds, --eps, --scheme and the common
+/// --threads.
 void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* filter);
 
 // ---- frames (mfcliFrames.cxx) ----------------------------------------------------------------

@@ -82,11 +82,12 @@ TEST(StageCommands, GiveTheFramesOfRun)
   ASSERT_EQ(r.code, 0) << r.output;
   r = mftest::runCli("metric " + dir + "/cube.vtu --preset radial -o " + dir + "/cube-metric.vtu");
   ASSERT_EQ(r.code, 0) << r.output;
-  r = mftest::runCli("coefficients " + dir + "/cube-metric.vtu --depth 3 -o " + dir +
+  // --threads 1 (mapped onto the filters' ThreadNumber): the result does not depend on it.
+  r = mftest::runCli("--threads 1 coefficients " + dir + "/cube-metric.vtu --depth 3 -o " + dir +
                      "/coefficients.vti");
   ASSERT_EQ(r.code, 0) << r.output;
-  r = mftest::runCli("frames " + dir + "/coefficients.vti --mesh " + dir + "/cube-metric.vtu -o " +
-                     dir + "/frames.vti");
+  r = mftest::runCli("--threads 1 frames " + dir + "/coefficients.vti --mesh " + dir +
+                     "/cube-metric.vtu -o " + dir + "/frames.vti");
   ASSERT_EQ(r.code, 0) << r.output;
   // frames straight from the mesh (the filter computes the coefficients itself)
   r = mftest::runCli("frames " + dir + "/cube-metric.vtu --depth 3 -o " + dir +
