@@ -2,7 +2,9 @@
 # tree, e.g. <build>/bin/benchWalk, <build>/bin/benchCoefficients (each file's header says what it
 # measures and prints). One program per bench*.cxx.
 
-# benchCoefficients: rotation coefficients through vtkMFRotationCoefficients (issue 3 target).
+# benchCoefficients: rotation coefficients through vtkMFRotationCoefficients.
+# benchCommon.h (the command line, threads, mesh input, clocks, peak memory) is shared by the
+# coefficients and pipeline benchmarks.
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchCoefficients.cxx")
   add_executable(benchCoefficients benchCoefficients.cxx)
   target_link_libraries(benchCoefficients PRIVATE MetricFields::Filters MetricFieldsCore
@@ -32,7 +34,7 @@ else()
 endif()
 
 add_executable(benchPipeline benchPipeline.cxx)
-target_link_libraries(benchPipeline PRIVATE MetricFields::Filters
+target_link_libraries(benchPipeline PRIVATE MetricFields::Filters MetricFieldsCore
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 target_compile_definitions(benchPipeline PRIVATE
   METRICFIELDS_DATA_DIR="${METRICFIELDS_DATA_DIR}")

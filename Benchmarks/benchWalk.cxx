@@ -301,7 +301,7 @@ void cgalCells(const Tr& tr,
 void benchClasses(const char* name,
                   const mf::TetMesh& mesh,
                   const std::vector<mfref::SegmentClass>& classes,
-                  bool convex)
+                  [[maybe_unused]] bool convex) // read only with CGAL
 {
   std::vector<Segment> all;
   for (const auto& c : classes) {
