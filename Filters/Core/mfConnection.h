@@ -121,8 +121,6 @@ public:
   const std::vector<Eigen::Matrix3d>& centroidW() const { return this->CentroidW; }
   /// Per point: the vertex-recovered W (computed for every scheme; zero at points no tet uses).
   const std::vector<Eigen::Matrix3d>& recoveredVertexW() const { return this->VertexW; }
-  /// Per point: the symmetrised A.
-  const std::vector<Eigen::Matrix3d>& vertexMetricSqrt() const { return this->VertexA; }
 
 private:
   struct TetData

@@ -11,13 +11,6 @@
 #include <limits>
 
 namespace mf {
-namespace {
-long long nodeIndex(const SHGrid& g, int i, int j, int k)
-{
-  return i + static_cast<long long>(g.dims[0]) * (j + static_cast<long long>(g.dims[1]) * k);
-}
-} // namespace
-
 Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d& x)
 {
   int base[3];
@@ -38,7 +31,7 @@ Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d
       ijk[a] = std::min(base[a] + d[a], grid.dims[a] - 1);
       w *= d[a] ? frac[a] : 1.0 - frac[a];
     }
-    const long long id = nodeIndex(grid, ijk[0], ijk[1], ijk[2]);
+    const long long id = voxelIndex(grid, ijk[0], ijk[1], ijk[2]);
     if (w > 0.0 && grid.mask[id]) {
       sum += w * grid.sh[id];
       weights += w;
@@ -50,11 +43,10 @@ Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d
     for (int k = 0; k < grid.dims[2]; ++k)
       for (int j = 0; j < grid.dims[1]; ++j)
         for (int i = 0; i < grid.dims[0]; ++i) {
-          const long long id = nodeIndex(grid, i, j, k);
+          const long long id = voxelIndex(grid, i, j, k);
           if (!grid.mask[id])
             continue;
-          const Eigen::Vector3d node =
-            grid.origin + Eigen::Vector3d(i, j, k).cwiseProduct(grid.spacing);
+          const Eigen::Vector3d node = grid.centre(i, j, k);
           const double dist = (node - x).squaredNorm();
           if (dist < best) {
             best = dist;
@@ -78,7 +70,7 @@ TetFrameField resampleOntoTets(const TetMesh& mesh,
     throw InputError("the metric has " + std::to_string(vertexA.size()) + " values for " +
                      std::to_string(mesh.numberOfPoints()) + " mesh points");
   }
-  const long long nodes = static_cast<long long>(grid.dims[0]) * grid.dims[1] * grid.dims[2];
+  const long long nodes = grid.voxelCount();
   if (nodes <= 0 || static_cast<long long>(grid.sh.size()) != nodes ||
       static_cast<long long>(grid.mask.size()) != nodes) {
     throw InputError("the frame grid's arrays do not match its dimensions");

@@ -7,6 +7,7 @@
 #include "mfSphericalHarmonics.h"
 #include "mfTetMesh.h"
 #include "mfTransport.h"
+#include "mfVoxelGrid.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -17,13 +18,10 @@
 namespace mf {
 class Connection;
 
-/// A frame field on a voxel lattice (node (i, j, k) at origin + (i, j, k) * spacing), as SH
-/// 9-vectors with a validity mask.
-struct SHGrid
+/// A frame field on a voxel grid (the frames image: node (i, j, k) at the voxel centre
+/// origin + (i, j, k) * spacing), as SH 9-vectors with a validity mask, one per voxel.
+struct SHGrid : VoxelGrid
 {
-  std::array<int, 3> dims{{0, 0, 0}};
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
   std::vector<SH9> sh;
   std::vector<unsigned char> mask;
 };

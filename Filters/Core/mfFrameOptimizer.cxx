@@ -1,176 +1,25 @@
 #include "mfFrameOptimizer.h"
 
 #include "mfError.h"
+#include "mfFrameLevels.h"
+#include "mfLaplacianSpectrum.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <limits>
-#include <memory>
 #include <sstream>
+#include <string>
 
 namespace mf {
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// ---- link bits of a voxel ------------------------------------------------------------------
-// bit a (0..2): coupled to v + e_a; bit 3 + a: coupled to v - e_a (that voxel's bit a).
-inline bool plusLink(std::uint8_t l, int a)
-{
-  return (l >> a) & 1u;
-}
-inline bool minusLink(std::uint8_t l, int a)
-{
-  return (l >> (3 + a)) & 1u;
-}
-
-inline bool isIdentity(const Eigen::Quaterniond& q)
-{
-  return q.x() == 0 && q.y() == 0 && q.z() == 0;
-}
-
-// Whether voxels v and v + e_a (both inside, v not on the last layer) are coupled.
-inline bool pairCoupled(const FrameFieldInput& in, int a, long long v)
-{
-  return in.pairValid[a].empty() || in.pairValid[a][static_cast<std::size_t>(v)] != 0;
-}
-
-std::string voxelName(const VoxelGrid& g, long long v)
-{
-  const auto c = voxelIjk(g, v);
-  std::ostringstream s;
-  s << "voxel " << v << " (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
-  return s.str();
-}
-
-// ---- geometry of the boundary surface ---------------------------------------------------------
-// Closest point of triangle (a, b, c) to p, by the Voronoi regions of its vertices, edges and face
-// (barycentric tests; exact enough for a distance, which is all it is used for).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p,
-                                  const Eigen::Vector3d& a,
-                                  const Eigen::Vector3d& b,
-                                  const Eigen::Vector3d& c)
-{
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0)
-    return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3)
-    return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0)
-    return a + (d1 / (d1 - d3)) * ab;
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6)
-    return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0)
-    return a + (d2 / (d2 - d6)) * ac;
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
-  const double denom = 1 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  for (int k = 0; k < 3; ++k) {
-    if (a[k] != b[k])
-      return a[k] < b[k];
-  }
-  return false;
-}
-
-// Sign-normalised normal: the first nonzero component positive (a line, not a direction).
-Eigen::Vector3d canonicalLine(Eigen::Vector3d n)
-{
-  for (int k = 0; k < 3; ++k) {
-    if (n[k] != 0) {
-      if (n[k] < 0)
-        n = -n;
-      break;
-    }
-  }
-  return n;
-}
-
-// ---- uniform random rotations (Shoemake), reproducible across platforms -----------------------
-class SplitMix
-{
-public:
-  explicit SplitMix(unsigned long long s) : State(s) {}
-  unsigned long long next()
-  {
-    unsigned long long z = (this->State += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(this->next() >> 11) * 0x1.0p-53; }
-
-private:
-  unsigned long long State;
-};
-
-Eigen::Quaterniond randomRotation(SplitMix& rng)
-{
-  const double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
-  const double twoPi = 6.283185307179586476925286766559;
-  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return canonicalQuaternion(Eigen::Quaterniond(b * std::cos(twoPi * u3),
-                                                a * std::sin(twoPi * u2),
-                                                a * std::cos(twoPi * u2),
-                                                b * std::sin(twoPi * u3)));
-}
-
-// ---- one level of the solver ----------------------------------------------------------------
-struct Level
-{
-  const FrameFieldInput* in = nullptr; // the finest input, or owned (coarse levels)
-  FrameFieldInput owned;
-  std::vector<std::uint8_t> links;
-  std::vector<VoxelKind> kind;
-  std::array<double, 3> weight{{1, 1, 1}};
-  std::vector<double> degree; // sum of the weights of the voxel's links
-  // Non-identity transports: dIndex[a][v] >= 0 indexes dTable (D of T_a[v]); -1 = identity/none.
-  std::array<std::vector<int>, 3> dIndex;
-  std::vector<WignerD> dTable;
-  // Constraints: cIndex[v] indexes aligned (Aligned) or fixed (Fixed).
-  std::vector<int> cIndex;
-  std::vector<AlignedProjector> aligned;
-  std::vector<Eigen::Quaterniond> fixedRotation;
-  std::vector<SH9> fixedSH;
-  long long linkCount = 0;
-  long long boundaryCount = 0;
-
-  const VoxelGrid& grid() const { return this->in->grid; }
-  long long size() const { return this->in->grid.voxelCount(); }
-  /// Frees the solver data (the input, links and kinds stay: prolongation reads them).
-  void release()
-  {
-    this->dTable = {};
-    this->aligned = {};
-    this->fixedRotation = {};
-    this->fixedSH = {};
-    this->degree = {};
-    for (auto& d : this->dIndex)
-      d = {};
-  }
-  bool inside(long long v) const { return this->in->mask[static_cast<std::size_t>(v)] != 0; }
-};
-
+// ---- the MBO iteration on one level (the hot loops) -------------------------------------------
 // Restricts the tangent space of a constrained voxel: aligned frames move in span(b0, b1), fixed
 // ones not at all.
-inline void constrain(const Level& L, long long v, SH9& u)
+inline void constrain(const FrameLevel& L, long long v, SH9& u)
 {
   switch (L.kind[static_cast<std::size_t>(v)]) {
     case VoxelKind::Interior:
@@ -188,7 +37,10 @@ inline void constrain(const Level& L, long long v, SH9& u)
 // Calls f(weight, transported neighbour value) for every link of v: the neighbour's vector moved to
 // v by D(R_qp) (q the neighbour, p = v).
 template<class F>
-inline void forEachTransported(const Level& L, const std::vector<SH9>& x, long long v, const F& f)
+inline void forEachTransported(const FrameLevel& L,
+                               const std::vector<SH9>& x,
+                               long long v,
+                               const F& f)
 {
   const std::uint8_t l = L.links[static_cast<std::size_t>(v)];
   const VoxelGrid& g = L.grid();
@@ -216,290 +68,11 @@ inline void forEachTransported(const Level& L, const std::vector<SH9>& x, long l
 }
 
 // (L x)_v = degree_v x_v - sum_links w D(R_qp) x_q.
-inline SH9 laplacian(const Level& L, const std::vector<SH9>& x, long long v)
+inline SH9 laplacian(const FrameLevel& L, const std::vector<SH9>& x, long long v)
 {
   SH9 out = L.degree[static_cast<std::size_t>(v)] * x[static_cast<std::size_t>(v)];
   forEachTransported(L, x, v, [&](double w, const SH9& t) { out -= w * t; });
   return out;
-}
-
-// Frame of a voxel with two or three distinct normals: axes m1 and m2 orthogonalised, in the
-// metric.
-Eigen::Quaterniond fixedFrame(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2)
-{
-  Eigen::Matrix3d R;
-  const Eigen::Vector3d e1 = m1.normalized();
-  const Eigen::Vector3d e2 = (m2 - e1 * e1.dot(m2)).normalized();
-  R.col(0) = e1;
-  R.col(1) = e2;
-  R.col(2) = e1.cross(e2);
-  return canonicalQuaternion(quaternionFromMatrix(R));
-}
-
-// Links (both voxels inside, transport finite), weights, degrees and the cached D(R) of the
-// non-identity transports. Sequential: cheap next to one MBO step, and the table order must be
-// deterministic.
-void setupLinks(Level& L)
-{
-  const FrameFieldInput& in = *L.in;
-  const VoxelGrid& g = in.grid;
-  const long long n = g.voxelCount();
-  const double hmin = g.spacing.minCoeff();
-  for (int a = 0; a < 3; ++a)
-    L.weight[a] = (hmin / g.spacing[a]) * (hmin / g.spacing[a]);
-  L.links.assign(static_cast<std::size_t>(n), 0);
-  L.degree.assign(static_cast<std::size_t>(n), 0.0);
-  L.dTable.clear();
-  L.dTable.reserve(static_cast<std::size_t>(3 * n));
-  L.linkCount = 0;
-  for (int a = 0; a < 3; ++a)
-    L.dIndex[a].assign(static_cast<std::size_t>(n), -1);
-  for (long long v = 0; v < n; ++v) {
-    if (!L.inside(v))
-      continue;
-    const auto c = voxelIjk(g, v);
-    for (int a = 0; a < 3; ++a) {
-      if (c[a] + 1 >= g.dims[a])
-        continue;
-      const long long u = v + voxelStride(g, a);
-      const Eigen::Quaterniond& q = in.transport[a][static_cast<std::size_t>(v)];
-      if (!L.inside(u) || !pairCoupled(in, a, v) || !q.coeffs().allFinite())
-        continue;
-      L.links[static_cast<std::size_t>(v)] |= std::uint8_t(1u << a);
-      L.links[static_cast<std::size_t>(u)] |= std::uint8_t(1u << (3 + a));
-      L.degree[static_cast<std::size_t>(v)] += L.weight[a];
-      L.degree[static_cast<std::size_t>(u)] += L.weight[a];
-      ++L.linkCount;
-      if (!isIdentity(q)) {
-        L.dIndex[a][static_cast<std::size_t>(v)] = static_cast<int>(L.dTable.size());
-        L.dTable.emplace_back(q);
-      }
-    }
-  }
-}
-
-// Kinds and boundary constraints from the voxels' normals.
-void setupConstraints(Level& L, const std::vector<BoundaryNormals>& normals)
-{
-  const FrameFieldInput& in = *L.in;
-  const long long n = in.grid.voxelCount();
-  L.kind.assign(static_cast<std::size_t>(n), VoxelKind::Masked);
-  L.cIndex.assign(static_cast<std::size_t>(n), -1);
-  L.aligned.clear();
-  L.fixedRotation.clear();
-  L.fixedSH.clear();
-  L.boundaryCount = 0;
-  for (long long v = 0; v < n; ++v) {
-    if (!L.inside(v))
-      continue;
-    const BoundaryNormals& bn = normals[static_cast<std::size_t>(v)];
-    if (bn.count == 0) {
-      L.kind[static_cast<std::size_t>(v)] = VoxelKind::Interior;
-      continue;
-    }
-    ++L.boundaryCount;
-    // Metric directions m = A^-1 n: R_i parallel to m makes g F_i parallel to n (MATH.md 5).
-    const Eigen::Matrix3d& A = in.metricSqrt[static_cast<std::size_t>(v)];
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
-    Eigen::Vector3d m[3];
-    for (int k = 0; k < bn.count; ++k)
-      m[k] = ldlt.solve(bn.n[k]).normalized();
-    int second = -1;
-    for (int k = 1; k < bn.count && second < 0; ++k) {
-      if (std::abs(m[0].dot(m[k])) < 0.5) // at least 60 degrees apart
-        second = k;
-    }
-    if (second > 0) {
-      L.kind[static_cast<std::size_t>(v)] = VoxelKind::Fixed;
-      L.cIndex[static_cast<std::size_t>(v)] = static_cast<int>(L.fixedRotation.size());
-      const Eigen::Quaterniond q = fixedFrame(m[0], m[second]);
-      L.fixedRotation.push_back(q);
-      L.fixedSH.push_back(frameSH(q));
-    } else {
-      L.kind[static_cast<std::size_t>(v)] = VoxelKind::Aligned;
-      L.cIndex[static_cast<std::size_t>(v)] = static_cast<int>(L.aligned.size());
-      L.aligned.emplace_back(m[0]);
-    }
-  }
-}
-
-// The frame of voxel v after the constraints: aligned projection or the fixed frame.
-void applyConstraint(const Level& L, long long v, Eigen::Quaterniond& rot, SH9& x)
-{
-  const VoxelKind k = L.kind[static_cast<std::size_t>(v)];
-  if (k == VoxelKind::Aligned) {
-    const AlignedProjection p = L.aligned[static_cast<std::size_t>(L.cIndex[v])].project(x);
-    rot = p.rotation;
-    x = p.sh;
-  } else if (k == VoxelKind::Fixed) {
-    rot = L.fixedRotation[static_cast<std::size_t>(L.cIndex[v])];
-    x = L.fixedSH[static_cast<std::size_t>(L.cIndex[v])];
-  }
-}
-
-// Smallest nonzero eigenvalue of the weighted scalar grid Laplacian, by inverse iteration with CG,
-// deflating the constant of every connected component (its null space).
-double smallestLaplacianEigenvalue(const Level& L)
-{
-  const VoxelGrid& g = L.grid();
-  const long long n = g.voxelCount();
-  std::vector<int> component(static_cast<std::size_t>(n), -1);
-  int components = 0;
-  std::vector<long long> stack;
-  for (long long s = 0; s < n; ++s) {
-    if (!L.inside(s) || component[s] >= 0)
-      continue;
-    component[s] = components;
-    stack.assign(1, s);
-    while (!stack.empty()) {
-      const long long v = stack.back();
-      stack.pop_back();
-      const std::uint8_t l = L.links[v];
-      for (int a = 0; a < 3; ++a) {
-        const long long s2 = voxelStride(g, a);
-        if (plusLink(l, a) && component[v + s2] < 0) {
-          component[v + s2] = components;
-          stack.push_back(v + s2);
-        }
-        if (minusLink(l, a) && component[v - s2] < 0) {
-          component[v - s2] = components;
-          stack.push_back(v - s2);
-        }
-      }
-    }
-    ++components;
-  }
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {
-    for (long long v = 0; v < n; ++v) {
-      if (component[v] < 0) {
-        y[v] = 0;
-        continue;
-      }
-      double s = L.degree[v] * x[v];
-      const std::uint8_t l = L.links[v];
-      for (int a = 0; a < 3; ++a) {
-        if (plusLink(l, a))
-          s -= L.weight[a] * x[v + voxelStride(g, a)];
-        if (minusLink(l, a))
-          s -= L.weight[a] * x[v - voxelStride(g, a)];
-      }
-      y[v] = s;
-    }
-  };
-  auto deflate = [&](std::vector<double>& x) {
-    std::vector<double> sum(static_cast<std::size_t>(components), 0.0);
-    std::vector<long long> count(static_cast<std::size_t>(components), 0);
-    for (long long v = 0; v < n; ++v) {
-      if (component[v] >= 0) {
-        sum[component[v]] += x[v];
-        ++count[component[v]];
-      }
-    }
-    for (long long v = 0; v < n; ++v) {
-      if (component[v] >= 0)
-        x[v] -= sum[component[v]] / static_cast<double>(count[component[v]]);
-      else
-        x[v] = 0;
-    }
-  };
-  auto dot = [&](const std::vector<double>& a, const std::vector<double>& b) {
-    double s = 0;
-    for (long long v = 0; v < n; ++v)
-      s += a[v] * b[v];
-    return s;
-  };
-  std::vector<double> x(static_cast<std::size_t>(n)), y(x.size()), r(x.size()), p(x.size()),
-    q(x.size());
-  SplitMix rng(12345);
-  for (auto& e : x)
-    e = rng.uniform() - 0.5;
-  deflate(x);
-  double nx = std::sqrt(dot(x, x));
-  if (!(nx > 0))
-    return 1.0; // no non-constant vector (every component a single voxel): no diffusion scale
-  for (auto& e : x)
-    e /= nx;
-  double lambda = 0;
-  for (int outer = 0; outer < 60; ++outer) {
-    // CG for L y = x on the deflated space (L is SPD there).
-    std::fill(y.begin(), y.end(), 0.0);
-    r = x;
-    p = r;
-    double rr = dot(r, r);
-    const double rr0 = rr;
-    for (int it = 0; it < 4000 && rr > 1e-24 * rr0; ++it) {
-      apply(p, q);
-      const double alpha = rr / dot(p, q);
-      for (long long v = 0; v < n; ++v) {
-        y[v] += alpha * p[v];
-        r[v] -= alpha * q[v];
-      }
-      const double rrn = dot(r, r);
-      for (long long v = 0; v < n; ++v)
-        p[v] = r[v] + (rrn / rr) * p[v];
-      rr = rrn;
-    }
-    deflate(y);
-    const double ny = std::sqrt(dot(y, y));
-    if (!(ny > 0))
-      break;
-    for (long long v = 0; v < n; ++v)
-      x[v] = y[v] / ny;
-    apply(x, q);
-    const double next = dot(x, q);
-    if (outer > 2 && std::abs(next - lambda) <= 1e-9 * next) {
-      lambda = next;
-      break;
-    }
-    lambda = next;
-  }
-  return lambda > 0 ? lambda : 1.0;
-}
-
-// Prolongation: fine voxel f from its parent P, moved by the half-steps of the fine transports
-// from the parent centre to the child centre along each axis (sqrt(T) or its inverse).
-void prolongate(const Level& coarse,
-                const std::vector<Eigen::Quaterniond>& coarseRot,
-                const Level& fine,
-                std::vector<Eigen::Quaterniond>& rot,
-                std::vector<SH9>& x,
-                const BlockLoop& blocks)
-{
-  const VoxelGrid& fg = fine.grid();
-  const VoxelGrid& cg = coarse.grid();
-  const FrameFieldInput& in = *fine.in;
-  blocks.run([&](long long b, long long e) {
-    for (long long f = b; f < e; ++f) {
-      if (!fine.inside(f)) {
-        rot[f] = Eigen::Quaterniond::Identity();
-        x[f].setZero();
-        continue;
-      }
-      const auto c = voxelIjk(fg, f);
-      const long long P = voxelIndex(cg, c[0] / 2, c[1] / 2, c[2] / 2);
-      // Half-steps along the three axes; they do not commute, so the product is averaged over
-      // the 6 axis orders (any fixed order breaks the symmetries of the input between axes).
-      Eigen::Quaterniond H[3];
-      for (int a = 0; a < 3; ++a) {
-        // The fine link between the two children along a in f's row.
-        const long long first = (c[a] % 2 == 0) ? f : f - voxelStride(fg, a);
-        H[a] = Eigen::Quaterniond::Identity();
-        if (plusLink(fine.links[first], a)) {
-          const Eigen::Quaterniond h = quaternionSqrt(in.transport[a][first]);
-          H[a] = c[a] % 2 == 1 ? h : h.conjugate();
-        }
-      }
-      static const int orders[6][3] = {
-        {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-      Eigen::Quaterniond products[6];
-      for (int o = 0; o < 6; ++o)
-        products[o] = H[orders[o][2]] * H[orders[o][1]] * H[orders[o][0]];
-      const Eigen::Quaterniond R = quaternionMean(products, 6) * coarseRot[P];
-      rot[f] = canonicalQuaternion(R.normalized());
-      x[f] = frameSH(rot[f]);
-      applyConstraint(fine, f, rot[f], x[f]);
-    }
-  });
 }
 
 struct Workspace
@@ -509,7 +82,7 @@ struct Workspace
 };
 
 // Energy of x (direct sum of squared differences) and optionally the local energies.
-double levelEnergy(const Level& L,
+double levelEnergy(const FrameLevel& L,
                    const std::vector<SH9>& x,
                    const BlockLoop& blocks,
                    std::vector<double>* local)
@@ -543,7 +116,7 @@ struct StepStats
 // Start of an MBO iteration: warm start y = x of the heat step (I + tau L) y = x, residual
 // r = -tau P L x, p = z = r / (1 + tau deg) (Jacobi). The same pass gives the energy of x (direct
 // sum of squared differences, robust near 0), returned; *rz = r . z.
-double startStep(const Level& L, Workspace& w, double tau, const BlockLoop& blocks, double* rz)
+double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop& blocks, double* rz)
 {
   const auto a0 = blocks.sum<2>([&](long long b, long long e, double* acc) {
     for (long long v = b; v < e; ++v) {
@@ -573,7 +146,7 @@ double startStep(const Level& L, Workspace& w, double tau, const BlockLoop& bloc
 }
 
 // Rest of the iteration: PCG on the constrained space, then projection of every voxel.
-StepStats finishStep(const Level& L,
+StepStats finishStep(const FrameLevel& L,
                      Workspace& w,
                      double tau,
                      double rz,
@@ -666,219 +239,121 @@ void checkFiniteOption(double v, const char* name, bool positive)
     throw InputError(msg.str());
   }
 }
-} // namespace
 
-std::array<int, 3> voxelIjk(const VoxelGrid& g, long long v)
+// ---- the steps of optimizeFrameField ---------------------------------------------------------
+// The starting field of the first level solved: the given rotations, random ones or the
+// identity, then the boundary constraints.
+void initialField(const FrameLevel& L,
+                  const FrameOptimizerOptions& opt,
+                  std::vector<Eigen::Quaterniond>& rot,
+                  std::vector<SH9>& x)
 {
-  const long long nx = g.dims[0], ny = g.dims[1];
-  return {
-    {static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny))}};
-}
-
-Eigen::Vector3d voxelCentre(const VoxelGrid& g, long long v)
-{
-  const auto c = voxelIjk(g, v);
-  return g.origin + Eigen::Vector3d(c[0] * g.spacing[0], c[1] * g.spacing[1], c[2] * g.spacing[2]);
-}
-
-long long voxelStride(const VoxelGrid& g, int a)
-{
-  return a == 0 ? 1 : a == 1 ? g.dims[0] : static_cast<long long>(g.dims[0]) * g.dims[1];
-}
-
-bool isBoundaryVoxel(const VoxelGrid& g, const std::vector<unsigned char>& mask, long long v)
-{
-  if (!mask[static_cast<std::size_t>(v)])
-    return false;
-  const auto c = voxelIjk(g, v);
-  for (int a = 0; a < 3; ++a) {
-    if (c[a] == 0 || c[a] + 1 == g.dims[a] || !mask[v - voxelStride(g, a)] ||
-        !mask[v + voxelStride(g, a)])
-      return true;
-  }
-  return false;
-}
-
-std::vector<BoundaryNormals> maskBoundaryNormals(const VoxelGrid& g,
-                                                 const std::vector<unsigned char>& mask)
-{
-  std::vector<BoundaryNormals> out(static_cast<std::size_t>(g.voxelCount()));
-  for (long long v = 0; v < g.voxelCount(); ++v) {
-    if (!mask[v])
+  const bool given = !opt.initialRotation.empty();
+  SplitMix rng(opt.seed);
+  for (long long v = 0; v < L.size(); ++v) {
+    if (!L.inside(v))
       continue;
-    const auto c = voxelIjk(g, v);
-    BoundaryNormals& bn = out[v];
-    for (int a = 0; a < 3; ++a) {
-      const bool lo = c[a] == 0 || !mask[v - voxelStride(g, a)];
-      const bool hi = c[a] + 1 == g.dims[a] || !mask[v + voxelStride(g, a)];
-      if (lo || hi)
-        bn.n[bn.count++] = Eigen::Vector3d::Unit(a);
-    }
+    if (given) {
+      const Eigen::Quaterniond& q = opt.initialRotation[static_cast<std::size_t>(v)];
+      if (!q.coeffs().allFinite() || !(q.norm() > 0))
+        throw InputError("frame optimiser: initialRotation at voxel " + std::to_string(v) +
+                         " is zero or not finite");
+      rot[v] = canonicalQuaternion(q.normalized());
+    } else if (opt.initialField == InitialField::Random)
+      rot[v] = randomRotation(rng);
+    x[v] = frameSH(rot[v]);
+    applyConstraint(L, v, rot[v], x[v]);
   }
-  return out;
 }
 
-// ---------------------------------------------------------------------------------------------
-BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles)
-  : Triangles(std::move(triangles))
+// Links and boundary constraints of a level about to be solved (normals from the surface, or
+// from the mask without one).
+void setupLevel(FrameLevel& L, const ParallelFor& pf)
 {
-  Eigen::AlignedBox3d box;
-  this->Normals.resize(this->Triangles.size());
-  double meanEdge = 0;
-  for (std::size_t t = 0; t < this->Triangles.size(); ++t) {
-    const auto& T = this->Triangles[t];
-    const Eigen::Vector3d c = (T[1] - T[0]).cross(T[2] - T[0]);
-    const double len = c.norm();
-    if (!(T[0].allFinite() && T[1].allFinite() && T[2].allFinite()) || !(len > 0)) {
-      std::ostringstream msg;
-      msg << "boundary surface: triangle " << t << " (" << T[0].transpose() << "; "
-          << T[1].transpose() << "; " << T[2].transpose() << ") is "
-          << (len > 0 ? "not finite" : "degenerate (zero area)");
-      throw InputError(msg.str());
-    }
-    this->Normals[t] = canonicalLine(c / len);
-    for (const auto& p : T)
-      box.extend(p);
-    meanEdge += (T[1] - T[0]).norm() + (T[2] - T[1]).norm() + (T[0] - T[2]).norm();
-  }
-  if (this->Triangles.empty())
-    return;
-  meanEdge /= 3.0 * static_cast<double>(this->Triangles.size());
-  // Cells about two mean edges wide, at most 64 per axis.
-  const Eigen::Vector3d ext = box.sizes();
-  this->Cell = std::max(2 * meanEdge, ext.maxCoeff() / 64);
-  if (!(this->Cell > 0))
-    this->Cell = 1;
-  this->Lower = box.min();
-  for (int a = 0; a < 3; ++a)
-    this->Cells[a] = std::max(1, static_cast<int>(std::ceil(ext[a] / this->Cell)) + 1);
-  const long long nc = static_cast<long long>(this->Cells[0]) * this->Cells[1] * this->Cells[2];
-  std::vector<std::vector<int>> lists(static_cast<std::size_t>(nc));
-  for (std::size_t t = 0; t < this->Triangles.size(); ++t) {
-    Eigen::AlignedBox3d tb;
-    for (const auto& p : this->Triangles[t])
-      tb.extend(p);
-    int lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::clamp(
-        static_cast<int>((tb.min()[a] - this->Lower[a]) / this->Cell), 0, this->Cells[a] - 1);
-      hi[a] = std::clamp(
-        static_cast<int>((tb.max()[a] - this->Lower[a]) / this->Cell), 0, this->Cells[a] - 1);
-    }
-    for (int k = lo[2]; k <= hi[2]; ++k)
-      for (int j = lo[1]; j <= hi[1]; ++j)
-        for (int i = lo[0]; i <= hi[0]; ++i)
-          lists[i + this->Cells[0] * (j + static_cast<long long>(this->Cells[1]) * k)].push_back(
-            static_cast<int>(t));
-  }
-  this->CellStart.assign(static_cast<std::size_t>(nc + 1), 0);
-  for (long long c = 0; c < nc; ++c)
-    this->CellStart[c + 1] = this->CellStart[c] + static_cast<int>(lists[c].size());
-  this->CellItems.reserve(static_cast<std::size_t>(this->CellStart[nc]));
-  for (const auto& l : lists)
-    this->CellItems.insert(this->CellItems.end(), l.begin(), l.end());
+  setupLinks(L);
+  setupConstraints(L,
+                   L.in->surface.empty()
+                     ? maskBoundaryNormals(L.grid(), L.in->mask)
+                     : surfaceBoundaryNormals(L.grid(), L.in->mask, L.in->surface, pf));
 }
 
-BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
-                                                double tieTolerance,
-                                                double* distance) const
+// How one level's iterations are scheduled and counted in the overall progress.
+struct LevelSchedule
 {
-  BoundaryNormals out;
-  if (this->Triangles.empty())
-    return out;
-  // Search shells of cells around x's (clamped) cell. After shell k, every unvisited triangle
-  // lies entirely in cells at Chebyshev index > k, hence farther than k * Cell - (distance from x
-  // to its cell, which is 0 inside the grid or measured by `outside`).
-  int home[3];
-  double outside = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double u = (x[a] - this->Lower[a]) / this->Cell;
-    const int c = static_cast<int>(std::floor(u));
-    home[a] = std::clamp(c, 0, this->Cells[a] - 1);
-    if (u < 0)
-      outside = std::max(outside, -u * this->Cell);
-    if (u > this->Cells[a])
-      outside = std::max(outside, (u - this->Cells[a]) * this->Cell);
-  }
-  struct Hit
-  {
-    double d;
-    int t;
-  };
-  std::vector<Hit> hits;
-  double best = std::numeric_limits<double>::infinity();
-  const int maxShell = std::max({this->Cells[0], this->Cells[1], this->Cells[2]});
-  for (int k = 0; k <= maxShell; ++k) {
-    for (int dk = -k; dk <= k; ++dk)
-      for (int dj = -k; dj <= k; ++dj)
-        for (int di = -k; di <= k; ++di) {
-          if (std::max({std::abs(di), std::abs(dj), std::abs(dk)}) != k)
-            continue;
-          const int i = home[0] + di, j = home[1] + dj, l = home[2] + dk;
-          if (i < 0 || j < 0 || l < 0 || i >= this->Cells[0] || j >= this->Cells[1] ||
-              l >= this->Cells[2])
-            continue;
-          const long long c = i + this->Cells[0] * (j + static_cast<long long>(this->Cells[1]) * l);
-          for (int s = this->CellStart[c]; s < this->CellStart[c + 1]; ++s) {
-            const int t = this->CellItems[s];
-            const auto& T = this->Triangles[t];
-            const double d = (closestOnTriangle(x, T[0], T[1], T[2]) - x).norm();
-            if (d <= best + tieTolerance) {
-              hits.push_back({d, t});
-              best = std::min(best, d);
-            }
-          }
-        }
-    if (best + tieTolerance < k * this->Cell - outside)
+  bool palmer = false; ///< Palmer's tauMult / (lambda_1 s^tauExp), else refineTau / s^tauExp
+  double lambda1 = 0;
+  double doneWork = 0, totalWork = 1; ///< voxels of the levels before this one, of all levels
+};
+
+// MBO iterations on one level until convergence, maxIterations or an abort (result.aborted),
+// appending to result.energyHistory. The report's dims, iteration counts and energies.
+FrameFieldLevelReport iterateLevel(const FrameLevel& L,
+                                   Workspace& w,
+                                   const FrameOptimizerOptions& opt,
+                                   const LevelSchedule& schedule,
+                                   const BlockLoop& blocks,
+                                   FrameFieldResult& result)
+{
+  const long long n = L.size();
+  FrameFieldLevelReport rep;
+  rep.dims = L.grid().dims;
+  rep.lambda1 = schedule.lambda1;
+  const double energyFloor = 1e-14 * static_cast<double>(std::max<long long>(L.linkCount, 1));
+  double prevEnergy = 0, prevChange = 0;
+  for (int it = 1;; ++it) {
+    // Coarsest level: Palmer's schedule in the level's own lambda_1. Refinement levels start
+    // from the prolongated (2x2x2-blocky) field: refineTau / it^tauExp in fine grid units.
+    const double tau =
+      schedule.palmer ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
+                      : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
+    // E of the field after iteration it - 1 (the same pass starts the heat step's CG).
+    double rz = 0;
+    const double E = startStep(L, w, tau, blocks, &rz);
+    if (it == 1) {
+      rep.initialEnergy = E;
+    } else {
+      result.energyHistory.push_back(E);
+      rep.converged = std::abs(E - prevEnergy) <= opt.relativeTolerance * prevEnergy ||
+                      prevChange <= opt.relativeTolerance || E <= energyFloor;
+    }
+    rep.finalEnergy = E;
+    if (rep.converged || it > opt.maxIterations || result.aborted)
       break;
+    const StepStats st = finishStep(L, w, tau, rz, opt, blocks);
+    ++rep.iterations;
+    rep.cgIterations += st.cgIterations;
+    rep.coldProjections += st.cold;
+    rep.projectionSeconds += st.projectionSeconds;
+    prevEnergy = E;
+    prevChange = st.norm2 > 0 ? std::sqrt(st.change2 / st.norm2) : 0;
+    const double progress =
+      (schedule.doneWork + static_cast<double>(n) * it / opt.maxIterations) / schedule.totalWork;
+    if (opt.progress && !opt.progress(std::min(progress, 1.0)))
+      result.aborted = true; // the energy of the current field is still recorded
   }
-  // Keep ties, order them independently of the triangle order, merge near-parallel normals.
-  std::vector<Hit> ties;
-  for (const Hit& h : hits) {
-    if (h.d <= best + tieTolerance)
-      ties.push_back(h);
-  }
-  std::sort(ties.begin(), ties.end(), [&](const Hit& a, const Hit& b) {
-    if (a.d != b.d)
-      return a.d < b.d;
-    return lexLess(this->Normals[a.t], this->Normals[b.t]);
-  });
-  const double cos30 = 0.86602540378443864676;
-  for (const Hit& h : ties) {
-    const Eigen::Vector3d& n = this->Normals[h.t];
-    bool merged = false;
-    for (int k = 0; k < out.count; ++k)
-      merged = merged || std::abs(out.n[k].dot(n)) > cos30;
-    if (!merged && out.count < 3)
-      out.n[out.count++] = n;
-  }
-  if (distance)
-    *distance = best;
-  return out;
+  return rep;
 }
 
-std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
-                                                    const std::vector<unsigned char>& mask,
-                                                    const BoundarySurface& surface,
-                                                    const ParallelFor& parallelFor)
+// The finest level's field, kinds and energies into the result (identity / zero where masked).
+void finishResult(const FrameLevel& F,
+                  Workspace& w,
+                  const ParallelFor& pf,
+                  FrameFieldResult& result)
 {
-  std::vector<BoundaryNormals> out(static_cast<std::size_t>(g.voxelCount()));
-  const double tie = 1e-6 * g.spacing.minCoeff();
-  const ParallelFor pf = parallelFor ? parallelFor : threadParallelFor();
-  BlockLoop blocks(pf, g.voxelCount());
-  blocks.run([&](long long b, long long e) {
-    for (long long v = b; v < e; ++v) {
-      if (isBoundaryVoxel(g, mask, v))
-        out[v] = surface.nearestNormals(voxelCentre(g, v), tie);
+  BlockLoop blocks(pf, F.size());
+  result.kind = F.kind;
+  result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
+  result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
+  result.rotation = std::move(w.rot);
+  result.sh = std::move(w.x);
+  for (long long v = 0; v < F.size(); ++v) {
+    if (!F.inside(v)) {
+      result.rotation[v] = Eigen::Quaterniond::Identity();
+      result.sh[v].setZero();
     }
-  });
-  // A boundary voxel must get a normal even if the surface is degenerate around it.
-  for (long long v = 0; v < g.voxelCount(); ++v) {
-    if (isBoundaryVoxel(g, mask, v) && out[v].count == 0)
-      throw InputError("boundary surface: no triangle found near boundary " + voxelName(g, v));
   }
-  return out;
 }
+} // namespace
 
 // ---------------------------------------------------------------------------------------------
 void FrameFieldInput::validate() const
@@ -935,7 +410,7 @@ void FrameFieldInput::validate() const
     }
     const auto c = voxelIjk(g, v);
     for (int a = 0; a < 3; ++a) {
-      if (c[a] + 1 >= g.dims[a] || !this->mask[v + voxelStride(g, a)] || !pairCoupled(*this, a, v))
+      if (c[a] + 1 >= g.dims[a] || !this->mask[v + voxelStride(g, a)] || !this->coupled(a, v))
         continue;
       const Eigen::Quaterniond& q = this->transport[a][v];
       if (!q.coeffs().allFinite() || std::abs(q.norm() - 1) > 1e-6) {
@@ -975,109 +450,6 @@ void FrameOptimizerOptions::validate() const
   }
 }
 
-// ---------------------------------------------------------------------------------------------
-Eigen::Quaterniond quaternionMean(const Eigen::Quaterniond* q, int n)
-{
-  Eigen::Vector4d s = Eigen::Vector4d::Zero();
-  for (int k = 0; k < n; ++k) {
-    const Eigen::Vector4d c = q[k].coeffs();
-    s += (c.dot(q[0].coeffs()) < 0 ? -c : c);
-  }
-  const double len = s.norm();
-  if (!(len > 0))
-    return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::Vector4d(s / len));
-}
-
-Eigen::Quaterniond quaternionSqrt(const Eigen::Quaterniond& q)
-{
-  // With w >= 0, (1 + q) / |1 + q| halves the angle about the same axis (never zero).
-  const Eigen::Quaterniond c = canonicalQuaternion(q.normalized());
-  Eigen::Vector4d s = c.coeffs();
-  s[3] += 1; // Eigen stores (x, y, z, w)
-  return Eigen::Quaterniond(Eigen::Vector4d(s / s.norm()));
-}
-
-FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& f)
-{
-  const VoxelGrid& fg = f.grid;
-  for (int a = 0; a < 3; ++a) {
-    if (fg.dims[a] < 2 || fg.dims[a] % 2 != 0) {
-      throw InputError("frame optimiser: cannot coarsen a grid with dimension " +
-                       std::to_string(fg.dims[a]) + " (must be even)");
-    }
-  }
-  FrameFieldInput c;
-  c.grid.dims = {{fg.dims[0] / 2, fg.dims[1] / 2, fg.dims[2] / 2}};
-  c.grid.spacing = 2 * fg.spacing;
-  c.grid.origin = fg.origin + 0.5 * fg.spacing;
-  c.surface = f.surface;
-  const long long n = c.grid.voxelCount();
-  c.mask.assign(static_cast<std::size_t>(n), 0);
-  c.metricSqrt.assign(static_cast<std::size_t>(n), Eigen::Matrix3d::Identity());
-  for (int a = 0; a < 3; ++a) {
-    c.transport[a].assign(static_cast<std::size_t>(n), Eigen::Quaterniond(kNaN, kNaN, kNaN, kNaN));
-    c.pairValid[a].assign(static_cast<std::size_t>(n), 0);
-  }
-  auto fineInside = [&](int i, int j, int k) { return f.mask[voxelIndex(fg, i, j, k)] != 0; };
-  for (long long V = 0; V < n; ++V) {
-    const auto C = voxelIjk(c.grid, V);
-    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-    int count = 0;
-    for (int dk = 0; dk < 2; ++dk)
-      for (int dj = 0; dj < 2; ++dj)
-        for (int di = 0; di < 2; ++di) {
-          const long long u = voxelIndex(fg, 2 * C[0] + di, 2 * C[1] + dj, 2 * C[2] + dk);
-          if (f.mask[u]) {
-            sum += f.metricSqrt[u];
-            ++count;
-          }
-        }
-    if (count > 0) {
-      c.mask[V] = 1;
-      c.metricSqrt[V] = sum / count;
-    }
-  }
-  for (long long V = 0; V < n; ++V) {
-    if (!c.mask[V])
-      continue;
-    const auto C = voxelIjk(c.grid, V);
-    for (int a = 0; a < 3; ++a) {
-      if (C[a] + 1 >= c.grid.dims[a] || !c.mask[V + voxelStride(c.grid, a)])
-        continue;
-      const int b = (a + 1) % 3, d = (a + 2) % 3;
-      Eigen::Quaterniond rows[4];
-      int used = 0;
-      for (int sb = 0; sb < 2; ++sb)
-        for (int sd = 0; sd < 2; ++sd) {
-          std::array<int, 3> idx;
-          idx[b] = 2 * C[b] + sb;
-          idx[d] = 2 * C[d] + sd;
-          bool in[4];
-          long long id[4];
-          for (int t = 0; t < 4; ++t) {
-            idx[a] = 2 * C[a] + t;
-            id[t] = voxelIndex(fg, idx[0], idx[1], idx[2]);
-            in[t] = fineInside(idx[0], idx[1], idx[2]);
-          }
-          if (!in[1] || !in[2] || !pairCoupled(f, a, id[1]))
-            continue; // the middle link is missing: this row does not connect the coarse voxels
-          Eigen::Quaterniond R = f.transport[a][id[1]];
-          if (in[0] && pairCoupled(f, a, id[0]))
-            R = R * quaternionSqrt(f.transport[a][id[0]]);
-          if (in[3] && pairCoupled(f, a, id[2]))
-            R = quaternionSqrt(f.transport[a][id[2]]) * R;
-          rows[used++] = R.normalized();
-        }
-      if (used > 0) {
-        c.transport[a][V] = quaternionMean(rows, used);
-        c.pairValid[a][V] = 1;
-      }
-    }
-  }
-  return c;
-}
-
 double frameOptimizerBytes(long long voxels)
 {
   // Per voxel of a level: 5 SH work vectors (360), rotation (32), kind/links/indices (~22), the
@@ -1087,31 +459,6 @@ double frameOptimizerBytes(long long voxels)
   const double perVoxel = 360 + 32 + 22 + 576 + 8 + 46 + 113;
   const double v = static_cast<double>(voxels);
   return v * perVoxel * (8.0 / 7.0) + v / 7.0 * 210.0 + (1 << 20);
-}
-
-double maxLoopHolonomy(const FrameFieldInput& input)
-{
-  const VoxelGrid& g = input.grid;
-  auto linked = [&](long long v, int a) {
-    const auto c = voxelIjk(g, v);
-    return c[a] + 1 < g.dims[a] && input.mask[v] && input.mask[v + voxelStride(g, a)] &&
-           pairCoupled(input, a, v) && input.transport[a][v].coeffs().allFinite();
-  };
-  double worst = 0;
-  for (long long v = 0; v < g.voxelCount(); ++v) {
-    for (int a = 0; a < 3; ++a) {
-      const int b = (a + 1) % 3;
-      if (!linked(v, a) || !linked(v, b) || !linked(v + voxelStride(g, a), b) ||
-          !linked(v + voxelStride(g, b), a))
-        continue;
-      // a -> b: v -> v+e_a -> v+e_a+e_b -> v+e_b -> v, later factors on the left.
-      const Eigen::Quaterniond H =
-        input.transport[b][v].conjugate() * input.transport[a][v + voxelStride(g, b)].conjugate() *
-        input.transport[b][v + voxelStride(g, a)] * input.transport[a][v];
-      worst = std::max(worst, rotationAngle(H));
-    }
-  }
-  return worst;
 }
 
 double frameFieldEnergy(const FrameFieldInput& input,
@@ -1129,8 +476,7 @@ double frameFieldEnergy(const FrameFieldInput& input,
       if (c[a] + 1 >= g.dims[a])
         continue;
       const long long u = v + voxelStride(g, a);
-      if (!input.mask[u] || !pairCoupled(input, a, v) ||
-          !input.transport[a][v].coeffs().allFinite())
+      if (!input.mask[u] || !input.coupled(a, v) || !input.transport[a][v].coeffs().allFinite())
         continue;
       const double w = (hmin / g.spacing[a]) * (hmin / g.spacing[a]);
       // q = v, p = u: ||D(R_qp) x_q - x_p||^2.
@@ -1145,87 +491,43 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
 {
   input.validate();
   opt.validate();
-  const ParallelFor pf = opt.parallelFor ? opt.parallelFor : threadParallelFor(opt.threads);
-
-  // The hierarchy, coarse first. Built even without coarse-to-fine: the coarsest level gives
-  // lambda_1 cheaply (its transports are then never used).
-  std::vector<std::unique_ptr<Level>> levels;
-  levels.push_back(std::make_unique<Level>());
-  levels.back()->in = &input;
-  auto canCoarsen = [&](const VoxelGrid& g) {
-    for (int a = 0; a < 3; ++a) {
-      if (g.dims[a] % 2 != 0 || g.dims[a] < 2 * opt.coarsestSize)
-        return false;
-    }
-    return true;
-  };
-  // Levels up to `resolved` (counted from the finest) resolve the connection; coarser ones only
-  // serve lambda_1.
-  int resolvedDepth = 0;
-  bool resolved = true;
-  while (canCoarsen(levels.back()->grid())) {
-    auto L = std::make_unique<Level>();
-    L->owned = restrictFrameFieldInput(*levels.back()->in);
-    L->in = &L->owned;
-    // (Holonomy angles are at most pi: no need to compute them for the default limit.)
-    if (resolved && opt.coarseToFine &&
-        (opt.maxCoarseHolonomy >= 3.14159265358979323846 ||
-         maxLoopHolonomy(L->owned) <= opt.maxCoarseHolonomy))
-      ++resolvedDepth;
-    else
-      resolved = false;
-    levels.push_back(std::move(L));
-  }
-  std::reverse(levels.begin(), levels.end());
-  const int finest = static_cast<int>(levels.size()) - 1;
   const bool given = !opt.initialRotation.empty();
   if (given && opt.initialRotation.size() != static_cast<std::size_t>(input.grid.voxelCount())) {
     throw InputError("frame optimiser: initialRotation has " +
                      std::to_string(opt.initialRotation.size()) + " entries, the grid has " +
                      std::to_string(input.grid.voxelCount()) + " voxels");
   }
-  const int first = given ? finest : finest - resolvedDepth;
+  const ParallelFor pf = opt.parallelFor ? opt.parallelFor : threadParallelFor(opt.threads);
+
+  FrameHierarchy hierarchy = buildFrameHierarchy(input, opt);
+  auto& levels = hierarchy.levels;
+  const int finest = static_cast<int>(levels.size()) - 1;
+  const int first = given ? finest : finest - hierarchy.resolvedDepth;
 
   // lambda_1 on the coarsest level, scaled by 1/4 per refinement (the spacing halves).
-  setupLinks(*levels[0]);
-  const double lambdaCoarsest = smallestLaplacianEigenvalue(*levels[0]);
+  FrameLevel& coarsest = *levels[0];
+  setupLinks(coarsest);
+  const double lambdaCoarsest = smallestLaplacianEigenvalue(
+    coarsest.grid(), coarsest.in->mask, coarsest.links, coarsest.weight, coarsest.degree);
 
   FrameFieldResult result;
-  double totalWork = 0, doneWork = 0;
+  LevelSchedule schedule;
+  schedule.totalWork = 0;
   for (int l = first; l <= finest; ++l)
-    totalWork += static_cast<double>(levels[l]->size());
+    schedule.totalWork += static_cast<double>(levels[l]->size());
 
   Workspace w;
   for (int l = first; l <= finest; ++l) {
     const auto levelStart = std::chrono::steady_clock::now();
-    Level& L = *levels[l];
-    const VoxelGrid& g = L.grid();
-    const long long n = g.voxelCount();
+    FrameLevel& L = *levels[l];
+    const long long n = L.size();
     BlockLoop blocks(pf, n);
-    setupLinks(L);
-    setupConstraints(L,
-                     L.in->surface.empty()
-                       ? maskBoundaryNormals(g, L.in->mask)
-                       : surfaceBoundaryNormals(g, L.in->mask, L.in->surface, pf));
+    setupLevel(L, pf);
     std::vector<Eigen::Quaterniond> rot(static_cast<std::size_t>(n),
                                         Eigen::Quaterniond::Identity());
     w.x.assign(static_cast<std::size_t>(n), SH9::Zero());
     if (l == first) {
-      SplitMix rng(opt.seed);
-      for (long long v = 0; v < n; ++v) {
-        if (!L.inside(v))
-          continue;
-        if (given) {
-          const Eigen::Quaterniond& q = opt.initialRotation[static_cast<std::size_t>(v)];
-          if (!q.coeffs().allFinite() || !(q.norm() > 0))
-            throw InputError("frame optimiser: initialRotation at voxel " + std::to_string(v) +
-                             " is zero or not finite");
-          rot[v] = canonicalQuaternion(q.normalized());
-        } else if (opt.initialField == InitialField::Random)
-          rot[v] = randomRotation(rng);
-        w.x[v] = frameSH(rot[v]);
-        applyConstraint(L, v, rot[v], w.x[v]);
-      }
+      initialField(L, opt, rot, w.x);
     } else {
       prolongate(*levels[l - 1], w.rot, L, rot, w.x, blocks);
       levels[l - 1]->release();
@@ -1237,64 +539,16 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     w.p.assign(w.x.size(), SH9::Zero());
     w.q.assign(w.x.size(), SH9::Zero());
 
-    FrameFieldLevelReport rep;
-    rep.dims = g.dims;
-    rep.lambda1 = lambdaCoarsest / std::pow(4.0, l);
-    const double energyFloor = 1e-14 * static_cast<double>(std::max<long long>(L.linkCount, 1));
-    double prevEnergy = 0, prevChange = 0;
-    for (int it = 1;; ++it) {
-      // Coarsest level: Palmer's schedule in the level's own lambda_1. Refinement levels start
-      // from the prolongated (2x2x2-blocky) field: refineTau / it^tauExp in fine grid units.
-      const double tau =
-        l == first && !given
-          ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
-          : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
-      // E of the field after iteration it - 1 (the same pass starts the heat step's CG).
-      double rz = 0;
-      const double E = startStep(L, w, tau, blocks, &rz);
-      if (it == 1) {
-        rep.initialEnergy = E;
-      } else {
-        result.energyHistory.push_back(E);
-        rep.converged = std::abs(E - prevEnergy) <= opt.relativeTolerance * prevEnergy ||
-                        prevChange <= opt.relativeTolerance || E <= energyFloor;
-      }
-      rep.finalEnergy = E;
-      if (rep.converged || it > opt.maxIterations || result.aborted)
-        break;
-      const StepStats st = finishStep(L, w, tau, rz, opt, blocks);
-      ++rep.iterations;
-      rep.cgIterations += st.cgIterations;
-      rep.coldProjections += st.cold;
-      rep.projectionSeconds += st.projectionSeconds;
-      prevEnergy = E;
-      prevChange = st.norm2 > 0 ? std::sqrt(st.change2 / st.norm2) : 0;
-      const double progress =
-        (doneWork + static_cast<double>(n) * it / opt.maxIterations) / totalWork;
-      if (opt.progress && !opt.progress(std::min(progress, 1.0)))
-        result.aborted = true; // the energy of the current field is still recorded
-    }
+    schedule.palmer = l == first && !given;
+    schedule.lambda1 = lambdaCoarsest / std::pow(4.0, l);
+    FrameFieldLevelReport rep = iterateLevel(L, w, opt, schedule, blocks, result);
     rep.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
     result.totalIterations += rep.iterations;
     result.levels.push_back(rep);
-    doneWork += static_cast<double>(n);
+    schedule.doneWork += static_cast<double>(n);
   }
-
-  // Output on the finest grid.
-  Level& F = *levels[finest];
-  BlockLoop blocks(pf, F.size());
-  result.kind = F.kind;
-  result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
-  result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
-  result.rotation = std::move(w.rot);
-  result.sh = std::move(w.x);
-  for (long long v = 0; v < F.size(); ++v) {
-    if (!F.inside(v)) {
-      result.rotation[v] = Eigen::Quaterniond::Identity();
-      result.sh[v].setZero();
-    }
-  }
+  finishResult(*levels[finest], w, pf, result);
   return result;
 }
 } // namespace mf

@@ -29,8 +29,9 @@
 //    single-level energy at a quarter of the time.
 //  * Coarse to fine: the grid is coarsened by 2 per axis while every dimension is even and at
 //    least 2 * coarsestSize (and the coarse loop holonomy is at most maxCoarseHolonomy);
-//    transports are restricted by composing the fine ones (restrictFrameFieldInput). The coarsest
-//    level starts from the identity frame (or a seeded random field).
+//    transports are restricted by composing the fine ones (restrictFrameFieldInput,
+//    mfFrameLevels.h). The coarsest level starts from the identity frame (or a seeded random
+//    field).
 //  * Boundary alignment in the metric (MATH.md section 5): on a boundary voxel one frame axis is
 //    parallel to m = A^(-1) n (so that g F_i is parallel to the normal n). A voxel with two
 //    boundary normals whose metric directions are at least 60 degrees apart (box edges and
@@ -38,9 +39,10 @@
 //
 // VTK-free; threads through the ParallelFor hook (std::thread by default). Deterministic: every
 // reduction sums fixed blocks in a fixed order, so results do not depend on the thread count.
+#include "mfBoundarySurface.h"
 #include "mfParallel.h"
-#include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
+#include "mfVoxelGrid.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -51,27 +53,6 @@
 #include <vector>
 
 namespace mf {
-// ---------------------------------------------------------------------------------------------
-// The grid
-
-// mf::VoxelGrid (mfSingularities.h): voxel (i, j, k) has index i + nx (j + ny k) (VTK image
-// order) and centre origin + (i, j, k) * spacing. 64-bit helpers:
-inline long long voxelIndex(const VoxelGrid& g, int i, int j, int k)
-{
-  return i + static_cast<long long>(g.dims[0]) * (j + static_cast<long long>(g.dims[1]) * k);
-}
-std::array<int, 3> voxelIjk(const VoxelGrid& g, long long v);
-Eigen::Vector3d voxelCentre(const VoxelGrid& g, long long v);
-/// Index offset of a step +1 along axis a.
-long long voxelStride(const VoxelGrid& g, int a);
-
-/// Unit boundary normals (Euclidean, either sign) of one voxel: count 0 (interior), 1, 2 or 3.
-struct BoundaryNormals
-{
-  int count = 0;
-  Eigen::Vector3d n[3];
-};
-
 /// How a voxel is treated by the optimiser.
 enum class VoxelKind : unsigned char
 {
@@ -80,52 +61,6 @@ enum class VoxelKind : unsigned char
   Aligned = 2,  ///< boundary: one axis along A^-1 n, free rotation about it
   Fixed = 3     ///< boundary with two distinct normals: the frame is determined
 };
-
-/// A voxel is on the boundary when it is inside and one of its 6 neighbours is masked or outside
-/// the grid.
-bool isBoundaryVoxel(const VoxelGrid& grid, const std::vector<unsigned char>& mask, long long v);
-
-/// Normals from the mask alone: the axis directions in which the voxel's neighbour is missing
-/// (exact for an axis-aligned box, a staircase for anything else). Empty normals elsewhere.
-std::vector<BoundaryNormals> maskBoundaryNormals(const VoxelGrid& grid,
-                                                 const std::vector<unsigned char>& mask);
-
-/// Nearest-triangle queries on a triangulated boundary surface (the boundary faces of a tet mesh).
-/// Triangle orientation does not matter (a frame is aligned with a line, not a direction).
-class BoundarySurface
-{
-public:
-  BoundarySurface() = default;
-  /// Throws mf::InputError on a non-finite or degenerate (zero-area) triangle, naming it.
-  explicit BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles);
-
-  bool empty() const { return this->Triangles.empty(); }
-  int numberOfTriangles() const { return static_cast<int>(this->Triangles.size()); }
-  /// Unit normals of the triangles nearest to x: every triangle within `tieTolerance` of the
-  /// smallest distance counts, normals closer than 30 degrees to an earlier one are merged, and
-  /// the result (at most 3, nearest first, ties in lexicographic normal order) is independent of
-  /// the triangle order. *distance receives the smallest distance.
-  BoundaryNormals nearestNormals(const Eigen::Vector3d& x,
-                                 double tieTolerance,
-                                 double* distance = nullptr) const;
-
-private:
-  std::vector<std::array<Eigen::Vector3d, 3>> Triangles;
-  std::vector<Eigen::Vector3d> Normals;
-  // Uniform bucket grid over the triangles' bounding boxes.
-  Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
-  double Cell = 1;
-  std::array<int, 3> Cells{{0, 0, 0}};
-  std::vector<int> CellStart; // CSR: triangles of cell c at CellItems[CellStart[c] .. c+1]
-  std::vector<int> CellItems;
-};
-
-/// Normals of the boundary voxels from the nearest triangles of `surface` (ties within 1e-6 of the
-/// smallest voxel spacing), empty normals elsewhere.
-std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& grid,
-                                                    const std::vector<unsigned char>& mask,
-                                                    const BoundarySurface& surface,
-                                                    const ParallelFor& parallelFor = ParallelFor());
 
 // ---------------------------------------------------------------------------------------------
 // Input and options
@@ -151,6 +86,11 @@ struct FrameFieldInput
   /// when it is empty, maskBoundaryNormals() at every level.
   BoundarySurface surface;
 
+  /// Whether voxels v and v + e_a (both inside, v not on the last layer) are coupled.
+  bool coupled(int a, long long v) const
+  {
+    return this->pairValid[a].empty() || this->pairValid[a][static_cast<std::size_t>(v)] != 0;
+  }
   /// Throws mf::InputError naming the first inconsistent size, non-finite or non-unit quaternion
   /// (|1 - |q|| > 1e-6), non-finite or non-SPD metric, or an empty domain (no voxel inside).
   void validate() const;
@@ -245,10 +185,6 @@ struct FrameFieldResult
 FrameFieldResult optimizeFrameField(const FrameFieldInput& input,
                                     const FrameOptimizerOptions& options = FrameOptimizerOptions());
 
-/// The largest rotation angle (radians, in [0, pi]) of the transport around one grid square
-/// a -> b -> c -> d -> a with all four pairs coupled: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
-double maxLoopHolonomy(const FrameFieldInput& input);
-
 /// The energy sum_edges w_a ||D(R_qp) x_q - x_p||^2 of given rotations (x = D(R) x_ref), computed
 /// independently of the optimiser (for tests and the filter).
 double frameFieldEnergy(const FrameFieldInput& input,
@@ -257,22 +193,6 @@ double frameFieldEnergy(const FrameFieldInput& input,
 /// Bytes the optimiser allocates for a grid of `voxels` voxels (all levels, an upper bound within
 /// ~10 %), so that callers can refuse too large grids before allocating anything.
 double frameOptimizerBytes(long long voxels);
-
-// ---------------------------------------------------------------------------------------------
-// Building blocks, exposed for tests
-
-/// The chordal mean of unit quaternions (signs aligned to the first, normalised sum).
-Eigen::Quaterniond quaternionMean(const Eigen::Quaterniond* q, int n);
-/// The half rotation sqrt(R(q)) (same axis, half the angle in [0, pi]).
-Eigen::Quaterniond quaternionSqrt(const Eigen::Quaterniond& q);
-
-/// One level coarser: dims / 2 (all must be even), mask = any child inside, A = mean over the
-/// inside children, transports composed along the fine grid (sqrt(T_2I+2) T_2I+1 sqrt(T_2I) for
-/// the coarse centres 2I+1/2 -> 2I+5/2 in fine units, averaged over the 4 fine rows that surround
-/// the coarse centre line; rows with a missing fine voxel are skipped, and a coarse edge with no
-/// usable row gets no coupling: its transport is set to NaN and pairValid to 0). The surface is
-/// shared.
-FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
 } // namespace mf
 
 #endif

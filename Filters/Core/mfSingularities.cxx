@@ -117,15 +117,6 @@ bool usableQuaternion(const Eigen::Quaterniond& q)
   const double n = q.coeffs().squaredNorm();
   return n > 0 && n < std::numeric_limits<double>::infinity();
 }
-
-std::string voxelName(const VoxelGrid& grid, int v)
-{
-  const int i = v % grid.dims[0], j = (v / grid.dims[0]) % grid.dims[1],
-            k = v / (grid.dims[0] * grid.dims[1]);
-  std::ostringstream s;
-  s << "voxel (" << i << ", " << j << ", " << k << ")";
-  return s.str();
-}
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -176,25 +167,6 @@ int loopElement(int gab, int gbc, int gcd, int gda)
   for (int k : {gab, gbc, gcd, gda})
     checkElement(k, "loopElement");
   return G.product[G.product[G.product[gab][gbc]][gcd]][gda];
-}
-
-const char* singularityTypeName(SingularityType type)
-{
-  switch (type) {
-    case SingularityType::Regular:
-      return "regular";
-    case SingularityType::Valence3:
-      return "valence 3";
-    case SingularityType::Valence5:
-      return "valence 5";
-    case SingularityType::HalfTurn:
-      return "half turn";
-    case SingularityType::Misaligned:
-      return "misaligned";
-    case SingularityType::Other:
-      return "other";
-  }
-  return "unknown";
 }
 
 int singularityValence(SingularityType type)
@@ -297,13 +269,21 @@ void chainSingularEdges(SingularityGraph& graph)
       walk(graph.edges[e].points[0], e);
 }
 
-SingularityGraph extractSingularities(const VoxelGrid& grid,
-                                      const std::vector<Eigen::Quaterniond>& rotations,
-                                      const std::vector<unsigned char>& mask,
-                                      const std::vector<Eigen::Quaterniond>& transports,
-                                      const SingularityOptions& options)
+namespace {
+// The arguments of extractSingularities, for its steps.
+struct FieldOnGrid
 {
-  // ---- validation
+  const VoxelGrid& grid;
+  const std::vector<Eigen::Quaterniond>& rotations;
+  const std::vector<unsigned char>& mask;
+  const std::vector<Eigen::Quaterniond>& transports; // empty = flat
+  bool inside(int v) const { return mask.empty() || mask[v] != 0; }
+};
+
+// Throws mf::InputError on inconsistent sizes, bad spacing or options, or an unusable rotation.
+void validateField(const FieldOnGrid& f, const SingularityOptions& options)
+{
+  const VoxelGrid& grid = f.grid;
   for (int a = 0; a < 3; ++a) {
     if (grid.dims[a] < 1) {
       std::ostringstream msg;
@@ -321,146 +301,190 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
   const long long count = grid.voxelCount();
   if (count > std::numeric_limits<int>::max() / 4)
     throw InputError("singularities: the grid has too many voxels (" + std::to_string(count) + ")");
-  const int N = (int)count;
-  if ((long long)rotations.size() != count) {
+  if ((long long)f.rotations.size() != count) {
     std::ostringstream msg;
-    msg << "singularities: " << rotations.size() << " rotations for " << count << " voxels";
+    msg << "singularities: " << f.rotations.size() << " rotations for " << count << " voxels";
     throw InputError(msg.str());
   }
-  if (!mask.empty() && (long long)mask.size() != count) {
+  if (!f.mask.empty() && (long long)f.mask.size() != count) {
     std::ostringstream msg;
-    msg << "singularities: mask has " << mask.size() << " entries for " << count << " voxels";
+    msg << "singularities: mask has " << f.mask.size() << " entries for " << count << " voxels";
     throw InputError(msg.str());
   }
-  if (!transports.empty() && (long long)transports.size() != 3 * count) {
+  if (!f.transports.empty() && (long long)f.transports.size() != 3 * count) {
     std::ostringstream msg;
-    msg << "singularities: " << transports.size() << " transports for " << count
+    msg << "singularities: " << f.transports.size() << " transports for " << count
         << " voxels (need 0 or 3 per voxel)";
     throw InputError(msg.str());
   }
   if (!(options.alignmentThreshold >= 0 && options.alignmentThreshold <= 1))
     throw InputError("singularities: alignmentThreshold " +
                      std::to_string(options.alignmentThreshold) + " is outside [0, 1]");
-  const auto inside = [&](int v) { return mask.empty() || mask[v] != 0; };
-  for (int v = 0; v < N; ++v)
-    if (inside(v) && !usableQuaternion(rotations[v]))
-      throw InputError("singularities: the rotation of " + voxelName(grid, v) +
+  for (int v = 0; v < (int)count; ++v)
+    if (f.inside(v) && !usableQuaternion(f.rotations[v]))
+      throw InputError("singularities: the rotation of " + voxelName(grid, v, false) +
                        " is zero or not finite");
+}
 
+// The matchings of every pair (v, v + e_axis) with both voxels inside: G index at [3 v + axis],
+// or -1. Done once per pair (each pair lies on 4 loops), from quaternions:
+// M = R_v^T T^T R_w  <->  conj(q_v) conj(t) q_w.
+// rotationMatrix() divides by |q|^2, so the quaternions need no normalisation here.
+// *minTrace: the smallest maximal trace (<-> the largest matching residual).
+std::vector<signed char> matchPairs(const FieldOnGrid& f, double* minTrace)
+{
+  const VoxelGrid& grid = f.grid;
   const int nx = grid.dims[0], ny = grid.dims[1], nz = grid.dims[2];
   const int stride[3] = {1, nx, nx * ny};
   const Group& G = group();
-  const bool transported = !transports.empty();
-
-  // ---- matchings of every pair (v, v + e_axis) with both voxels inside: G index, or -1.
-  // Done once per pair (each pair lies on 4 loops), from quaternions:
-  // M = R_v^T T^T R_w  <->  conj(q_v) conj(t) q_w.
-  // rotationMatrix() divides by |q|^2, so the quaternions need no normalisation here.
-  std::vector<signed char> match(3 * (size_t)N, -1);
-  double minTrace = 3; // largest residual <-> smallest maximal trace
+  std::vector<signed char> match(3 * (size_t)grid.voxelCount(), -1);
+  *minTrace = 3;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const int v = grid.index(i, j, k);
-        if (!inside(v))
+        if (!f.inside(v))
           continue;
         const int ijk[3] = {i, j, k};
         for (int a = 0; a < 3; ++a) {
           if (ijk[a] + 1 >= grid.dims[a])
             continue;
           const int w = v + stride[a];
-          if (!inside(w))
+          if (!f.inside(w))
             continue;
-          Eigen::Quaterniond m = rotations[v].conjugate();
-          if (transported) {
-            const Eigen::Quaterniond& t = transports[3 * (size_t)v + a];
+          Eigen::Quaterniond m = f.rotations[v].conjugate();
+          if (!f.transports.empty()) {
+            const Eigen::Quaterniond& t = f.transports[3 * (size_t)v + a];
             if (!usableQuaternion(t)) {
-              throw InputError("singularities: the transport from " + voxelName(grid, v) +
+              throw InputError("singularities: the transport from " + voxelName(grid, v, false) +
                                " along axis " + std::to_string(a) + " is zero or not finite");
             }
             m = m * t.conjugate();
           }
-          m = m * rotations[w];
+          m = m * f.rotations[w];
           double tr;
           match[3 * (size_t)v + a] = (signed char)nearest(G, rotationMatrix(m), &tr);
-          minTrace = std::min(minTrace, tr);
+          *minTrace = std::min(*minTrace, tr);
         }
       }
+  return match;
+}
 
+// Point indices of the voxel corners used by singular edges, created on first use.
+class CornerPoints
+{
+public:
+  CornerPoints(const VoxelGrid& grid, std::vector<Eigen::Vector3d>& points)
+    : Grid(grid), Points(points)
+  {
+  }
+  int operator()(const int c[3])
+  {
+    const size_t nx = Grid.dims[0] + 1, ny = Grid.dims[1] + 1, nz = Grid.dims[2] + 1;
+    if (this->Index.empty())
+      this->Index.assign(nx * ny * nz, -1);
+    const size_t id = c[0] + nx * (c[1] + ny * c[2]);
+    if (this->Index[id] < 0) {
+      this->Index[id] = (int)this->Points.size();
+      this->Points.push_back(Grid.corner(c[0], c[1], c[2]));
+    }
+    return this->Index[id];
+  }
+
+private:
+  const VoxelGrid& Grid;
+  std::vector<Eigen::Vector3d>& Points;
+  std::vector<int> Index; // corner linear index -> point index, -1 if unused
+};
+
+// Tests every loop around edges along axis a and adds its singular edges to out. With
+// (b, c) = (a + 1, a + 2) mod 3 the loop is v0 -> v0 + e_b -> v0 + e_b + e_c -> v0 + e_c -> v0,
+// whose right-hand normal is e_b x e_c = e_a. The largest holonomy is tracked as
+// sin^2(angle/2) = |vec|^2 / |H|^2 in *maxHolonomySin2 (monotone in the angle), so that the loop
+// needs no trigonometry; the angle itself only for singular edges.
+void testLoops(const FieldOnGrid& f,
+               const std::vector<signed char>& match,
+               const SingularityOptions& options,
+               int a,
+               CornerPoints& pointOf,
+               double* maxHolonomySin2,
+               SingularityGraph& out)
+{
+  const VoxelGrid& grid = f.grid;
+  const int nx = grid.dims[0], ny = grid.dims[1], nz = grid.dims[2];
+  const int stride[3] = {1, nx, nx * ny};
+  const Group& G = group();
+  const std::vector<Eigen::Quaterniond>& transports = f.transports;
+  const int b = (a + 1) % 3, c = (a + 2) % 3;
+  Eigen::Vector3d nuWorld = Eigen::Vector3d::Zero();
+  nuWorld[a] = 1;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const int ijk[3] = {i, j, k};
+        if (ijk[b] + 1 >= grid.dims[b] || ijk[c] + 1 >= grid.dims[c])
+          continue;
+        const int v0 = grid.index(i, j, k);
+        const int v1 = v0 + stride[b], v3 = v0 + stride[c], v2 = v1 + stride[c];
+        if (!f.inside(v0) || !f.inside(v1) || !f.inside(v2) || !f.inside(v3))
+          continue;
+        ++out.loopsTested;
+        const int g01 = match[3 * (size_t)v0 + b], g12 = match[3 * (size_t)v1 + c];
+        const int g32 = match[3 * (size_t)v3 + b], g03 = match[3 * (size_t)v0 + c];
+        const int gl = G.product[G.product[G.product[g01][g12]][G.inverse[g32]]][G.inverse[g03]];
+        double holonomy = 0;
+        if (!transports.empty()) {
+          // H = R_30 R_23 R_12 R_01 with R_23 = T(v3, b)^T, R_30 = T(v0, c)^T.
+          const Eigen::Quaterniond H = transports[3 * (size_t)v0 + c].conjugate() *
+                                       transports[3 * (size_t)v3 + b].conjugate() *
+                                       transports[3 * (size_t)v1 + c] *
+                                       transports[3 * (size_t)v0 + b];
+          const double n2 = H.coeffs().squaredNorm();
+          if (n2 > 0)
+            *maxHolonomySin2 = std::max(*maxHolonomySin2, H.vec().squaredNorm() / n2);
+          if (gl != 0)
+            holonomy = rotationAngle(H);
+        }
+        if (gl == 0)
+          continue;
+        const Eigen::Vector3d nu =
+          options.localDirection ? options.localDirection(v0, nuWorld) : nuWorld;
+        SingularEdge e;
+        e.axis = a;
+        e.voxel = {i, j, k};
+        e.loop = classifyLoop(gl, rotationMatrix(f.rotations[v0]), nu, options.alignmentThreshold);
+        e.holonomyAngle = holonomy;
+        e.length = grid.spacing[a];
+        int lo[3] = {i, j, k};
+        lo[b] += 1;
+        lo[c] += 1;
+        int hi[3] = {lo[0], lo[1], lo[2]};
+        hi[a] += 1;
+        e.points = {pointOf(lo), pointOf(hi)};
+        out.edges.push_back(e);
+        ++out.edgeCounts[(int)e.loop.type];
+        out.totalLength += e.length;
+      }
+}
+} // namespace
+
+SingularityGraph extractSingularities(const VoxelGrid& grid,
+                                      const std::vector<Eigen::Quaterniond>& rotations,
+                                      const std::vector<unsigned char>& mask,
+                                      const std::vector<Eigen::Quaterniond>& transports,
+                                      const SingularityOptions& options)
+{
+  const FieldOnGrid field{grid, rotations, mask, transports};
+  validateField(field, options);
+  double minTrace;
+  const std::vector<signed char> match = matchPairs(field, &minTrace);
   SingularityGraph out;
   out.maxResidualAngle = std::acos(std::max(-1.0, std::min(1.0, 0.5 * (minTrace - 1))));
-
-  // ---- loops. For edge axis a, with (b, c) = (a + 1, a + 2) mod 3, the loop is
-  // v0 -> v0 + e_b -> v0 + e_b + e_c -> v0 + e_c -> v0, whose right-hand normal is e_b x e_c = e_a.
-  const int cornerDims[3] = {nx + 1, ny + 1, nz + 1};
-  std::vector<int> cornerPoint; // corner linear index -> point index, -1 if unused (lazy)
-  const auto pointOf = [&](const int c[3]) {
-    if (cornerPoint.empty())
-      cornerPoint.assign((size_t)cornerDims[0] * cornerDims[1] * cornerDims[2], -1);
-    const size_t id = c[0] + (size_t)cornerDims[0] * (c[1] + (size_t)cornerDims[1] * c[2]);
-    if (cornerPoint[id] < 0) {
-      cornerPoint[id] = (int)out.points.size();
-      out.points.push_back(grid.corner(c[0], c[1], c[2]));
-    }
-    return cornerPoint[id];
-  };
-  // Largest holonomy tracked as sin^2(angle/2) = |vec|^2 / |H|^2 (monotone in the angle), so
-  // that the loop needs no trigonometry; the angle itself only for singular edges.
+  CornerPoints pointOf(grid, out.points);
   double maxHolonomySin2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
-    Eigen::Vector3d nuWorld = Eigen::Vector3d::Zero();
-    nuWorld[a] = 1;
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const int ijk[3] = {i, j, k};
-          if (ijk[b] + 1 >= grid.dims[b] || ijk[c] + 1 >= grid.dims[c])
-            continue;
-          const int v0 = grid.index(i, j, k);
-          const int v1 = v0 + stride[b], v3 = v0 + stride[c], v2 = v1 + stride[c];
-          if (!inside(v0) || !inside(v1) || !inside(v2) || !inside(v3))
-            continue;
-          ++out.loopsTested;
-          const int g01 = match[3 * (size_t)v0 + b], g12 = match[3 * (size_t)v1 + c];
-          const int g32 = match[3 * (size_t)v3 + b], g03 = match[3 * (size_t)v0 + c];
-          const int gl = G.product[G.product[G.product[g01][g12]][G.inverse[g32]]][G.inverse[g03]];
-          double holonomy = 0;
-          if (transported) {
-            // H = R_30 R_23 R_12 R_01 with R_23 = T(v3, b)^T, R_30 = T(v0, c)^T.
-            const Eigen::Quaterniond H = transports[3 * (size_t)v0 + c].conjugate() *
-                                         transports[3 * (size_t)v3 + b].conjugate() *
-                                         transports[3 * (size_t)v1 + c] *
-                                         transports[3 * (size_t)v0 + b];
-            const double n2 = H.coeffs().squaredNorm();
-            if (n2 > 0)
-              maxHolonomySin2 = std::max(maxHolonomySin2, H.vec().squaredNorm() / n2);
-            if (gl != 0)
-              holonomy = rotationAngle(H);
-          }
-          if (gl == 0)
-            continue;
-          const Eigen::Vector3d nu =
-            options.localDirection ? options.localDirection(v0, nuWorld) : nuWorld;
-          SingularEdge e;
-          e.axis = a;
-          e.voxel = {i, j, k};
-          e.loop = classifyLoop(gl, rotationMatrix(rotations[v0]), nu, options.alignmentThreshold);
-          e.holonomyAngle = holonomy;
-          e.length = grid.spacing[a];
-          int lo[3] = {i, j, k};
-          lo[b] += 1;
-          lo[c] += 1;
-          int hi[3] = {lo[0], lo[1], lo[2]};
-          hi[a] += 1;
-          e.points = {pointOf(lo), pointOf(hi)};
-          out.edges.push_back(e);
-          ++out.edgeCounts[(int)e.loop.type];
-          out.totalLength += e.length;
-        }
-  }
+  for (int a = 0; a < 3; ++a)
+    testLoops(field, match, options, a, pointOf, &maxHolonomySin2, out);
   out.maxHolonomyAngle = 2 * std::asin(std::sqrt(std::min(1.0, maxHolonomySin2)));
-
   chainSingularEdges(out);
   return out;
 }

@@ -22,6 +22,8 @@
 // every residual stays inside its matching cell (< 45 degrees is always safe). The extraction
 // reports the largest holonomy angle and the largest matching residual so that callers can check
 // this; the tests cover a synthetic field with nonzero holonomy.
+#include "mfVoxelGrid.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -65,7 +67,6 @@ enum class SingularityType : int
   Other = 5       ///< 120 degrees (cube-diagonal axis): not an edge singularity
 };
 constexpr int SingularityTypeCount = 6;
-const char* singularityTypeName(SingularityType type);
 /// 3 or 5 for the two edge valences, 0 for every other type.
 int singularityValence(SingularityType type);
 
@@ -85,31 +86,10 @@ LoopClassification classifyLoop(int loopElement,
                                 double alignmentThreshold = 0.5);
 
 // ---------------------------------------------------------------------------------------------
-// Voxel grids: voxel (i, j, k) has linear index i + nx (j + ny k) (VTK order) and centre
-// origin + (i, j, k) * spacing. The loops are the squares of 4 neighbouring voxel centres; the
-// edge dual to the square (i,j,k), (i+1,j,k), (i+1,j+1,k), (i,j+1,k) is the piece of the grid
-// line x = i + 1/2, y = j + 1/2 (index units) from z = k - 1/2 to k + 1/2, i.e. between two
-// voxel corners, of length spacing_z (and cyclically for the other axes). Corner (ci, cj, ck),
-// 0 <= ci <= nx etc., lies at origin + (ci - 1/2, cj - 1/2, ck - 1/2) * spacing.
-
-struct VoxelGrid
-{
-  std::array<int, 3> dims{{0, 0, 0}};
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero(); ///< centre of voxel (0, 0, 0)
-  Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
-
-  long long voxelCount() const { return (long long)dims[0] * dims[1] * dims[2]; }
-  int index(int i, int j, int k) const { return i + dims[0] * (j + dims[1] * k); }
-  Eigen::Vector3d centre(int i, int j, int k) const
-  {
-    return origin + Eigen::Vector3d(i, j, k).cwiseProduct(spacing);
-  }
-  /// Position of voxel corner (ci, cj, ck).
-  Eigen::Vector3d corner(int ci, int cj, int ck) const
-  {
-    return origin + Eigen::Vector3d(ci - 0.5, cj - 0.5, ck - 0.5).cwiseProduct(spacing);
-  }
-};
+// Loops on a voxel grid (mfVoxelGrid.h): the loops are the squares of 4 neighbouring voxel
+// centres; the edge dual to the square (i,j,k), (i+1,j,k), (i+1,j+1,k), (i,j+1,k) is the piece of
+// the grid line x = i + 1/2, y = j + 1/2 (index units) from z = k - 1/2 to k + 1/2, i.e. between
+// two voxel corners, of length spacing_z (and cyclically for the other axes).
 
 struct SingularityOptions
 {

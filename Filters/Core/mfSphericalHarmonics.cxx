@@ -222,13 +222,6 @@ inline void generatorColumns(const double* v, Matrix93& out)
   lzMul(v, out.col(2).data());
 }
 
-// ---- quaternion update -----------------------------------------------------------------------
-inline Eigen::Quaterniond normalized(const Eigen::Quaterniond& q)
-{
-  const double n = std::sqrt(q.coeffs().squaredNorm());
-  return Eigen::Quaterniond(q.coeffs() / n);
-}
-
 // ---- seeds -----------------------------------------------------------------------------------
 struct SeedTable
 {
@@ -312,7 +305,7 @@ NewtonResult newton(const ProjectionProblem& P,
                     double gradientTolerance)
 {
   NewtonResult r;
-  r.rotation = normalized(start);
+  r.rotation = normalizedQuaternion(start);
   r.y = frameSH(r.rotation);
   r.F = P.q.dot(r.y);
   r.iterations = 0;
@@ -373,7 +366,7 @@ NewtonResult newton(const ProjectionProblem& P,
       break; // no ascent left at round-off level: r is as good as it gets
     }
   }
-  r.rotation = normalized(r.rotation);
+  r.rotation = normalizedQuaternion(r.rotation);
   return r;
 }
 
@@ -446,88 +439,6 @@ void checkNewtonOptions(const NewtonOptions& options)
   }
 }
 } // namespace
-
-// ---------------------------------------------------------------------------------------------
-Eigen::Matrix3d rotationMatrix(const Eigen::Quaterniond& q)
-{
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  const double s = 2 / (w * w + x * x + y * y + z * z);
-  Eigen::Matrix3d R;
-  R(0, 0) = 1 - s * (y * y + z * z);
-  R(0, 1) = s * (x * y - w * z);
-  R(0, 2) = s * (x * z + w * y);
-  R(1, 0) = s * (x * y + w * z);
-  R(1, 1) = 1 - s * (x * x + z * z);
-  R(1, 2) = s * (y * z - w * x);
-  R(2, 0) = s * (x * z - w * y);
-  R(2, 1) = s * (y * z + w * x);
-  R(2, 2) = 1 - s * (x * x + y * y);
-  return R;
-}
-
-Eigen::Quaterniond quaternionFromMatrix(const Eigen::Matrix3d& R)
-{
-  // Shepperd (1978): of 4w^2 = 1 + tr, 4x^2 = 1 + R00 - R11 - R22, ... take the largest, so the
-  // divisor is at least 1/2 and no cancellation loses digits.
-  const double tr = R(0, 0) + R(1, 1) + R(2, 2);
-  double w, x, y, z;
-  if (tr >= R(0, 0) && tr >= R(1, 1) && tr >= R(2, 2)) {
-    w = 0.5 * std::sqrt(1 + tr);
-    const double f = 0.25 / w;
-    x = (R(2, 1) - R(1, 2)) * f;
-    y = (R(0, 2) - R(2, 0)) * f;
-    z = (R(1, 0) - R(0, 1)) * f;
-  } else if (R(0, 0) >= R(1, 1) && R(0, 0) >= R(2, 2)) {
-    x = 0.5 * std::sqrt(1 + R(0, 0) - R(1, 1) - R(2, 2));
-    const double f = 0.25 / x;
-    w = (R(2, 1) - R(1, 2)) * f;
-    y = (R(0, 1) + R(1, 0)) * f;
-    z = (R(0, 2) + R(2, 0)) * f;
-  } else if (R(1, 1) >= R(2, 2)) {
-    y = 0.5 * std::sqrt(1 - R(0, 0) + R(1, 1) - R(2, 2));
-    const double f = 0.25 / y;
-    w = (R(0, 2) - R(2, 0)) * f;
-    x = (R(0, 1) + R(1, 0)) * f;
-    z = (R(1, 2) + R(2, 1)) * f;
-  } else {
-    z = 0.5 * std::sqrt(1 - R(0, 0) - R(1, 1) + R(2, 2));
-    const double f = 0.25 / z;
-    w = (R(1, 0) - R(0, 1)) * f;
-    x = (R(0, 2) + R(2, 0)) * f;
-    y = (R(1, 2) + R(2, 1)) * f;
-  }
-  return canonicalQuaternion(normalized(Eigen::Quaterniond(w, x, y, z)));
-}
-
-Eigen::Quaterniond quaternionExp(const Eigen::Vector3d& w)
-{
-  const double theta2 = w.squaredNorm();
-  double c, k; // q = (cos(theta/2), k w) with k = sin(theta/2)/theta
-  if (theta2 < 0.01) {
-    // Taylor series in x = theta^2/4 up to x^4: for theta < 0.1 the truncation error
-    // (x^5/10! resp. x^5/11!) is below 1e-19, and Newton's late steps are all this small, so
-    // most steps need no sin/cos.
-    const double x = 0.25 * theta2;
-    c = 1 - x / 2 * (1 - x / 12 * (1 - x / 30 * (1 - x / 56)));
-    k = 0.5 * (1 - x / 6 * (1 - x / 20 * (1 - x / 42 * (1 - x / 72))));
-  } else {
-    const double theta = std::sqrt(theta2);
-    c = std::cos(0.5 * theta);
-    k = std::sin(0.5 * theta) / theta;
-  }
-  return Eigen::Quaterniond(c, k * w.x(), k * w.y(), k * w.z());
-}
-
-double rotationAngle(const Eigen::Quaterniond& q)
-{
-  // atan2 of |vector| and |w| instead of acos(w): accurate near 0 and pi.
-  return 2 * std::atan2(q.vec().norm(), std::abs(q.w()));
-}
-
-Eigen::Quaterniond canonicalQuaternion(const Eigen::Quaterniond& q)
-{
-  return q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q;
-}
 
 // ---------------------------------------------------------------------------------------------
 SH9 shBasis(const Eigen::Vector3d& v)
@@ -796,7 +707,7 @@ OctahedralProjection projectOctahedralWarm(const SH9& q,
   const ProjectionProblem P(q);
   if (P.qnorm == 0) {
     OctahedralProjection p;
-    p.rotation = canonicalQuaternion(normalized(previous));
+    p.rotation = canonicalQuaternion(normalizedQuaternion(previous));
     p.sh = frameSH(p.rotation);
     p.warmAccepted = true;
     return p;
@@ -889,7 +800,7 @@ SH9 AlignedProjector::frameSH(double t) const
 Eigen::Quaterniond AlignedProjector::rotation(double t) const
 {
   const Eigen::Quaterniond qz(std::cos(0.5 * t), 0, 0, std::sin(0.5 * t));
-  return canonicalQuaternion(normalized(this->Qn * qz));
+  return canonicalQuaternion(normalizedQuaternion(this->Qn * qz));
 }
 
 AlignedProjection projectAligned(const SH9& q, const Eigen::Vector3d& n)

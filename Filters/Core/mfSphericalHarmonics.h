@@ -1,7 +1,7 @@
 #ifndef mfSphericalHarmonics_h
 #define mfSphericalHarmonics_h
 // Degree-4 real spherical harmonics for octahedral frames (Huang et al. 2011), with the verified
-// conventions of shared/SH-FACTS.md (read it before changing anything here):
+// conventions of docs/SH-FACTS.md (read it before changing anything here):
 //  * a frame is a rotation R (axes = columns, frame symmetry R ~ R G on the right, G in the
 //    chiral octahedral group O); its 9-vector is SH(R) = D(R) x_ref;
 //  * D(R) acts on functions by (D(R) f)(v) = f(R^T v), so D(R1 R2) = D(R1) D(R2), D(R^T) = D(R)^T;
@@ -9,28 +9,14 @@
 //  * quaternions are Eigen::Quaterniond, i.e. (w, x, y, z), Hamilton product, active rotation.
 // Everything is VTK-free, allocation-free and thread-safe (the constant tables are function-local
 // statics, initialised once). Cost figures are flop counts of the closed forms, see SH-FACTS s3.
+#include "mfRotation.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 namespace mf {
 using SH9 = Eigen::Matrix<double, 9, 1>;
 using Matrix9d = Eigen::Matrix<double, 9, 9>;
-
-// ---------------------------------------------------------------------------------------------
-// Rotation helpers (quaternion (w, x, y, z), Hamilton product, R01 = 2(xy - wz), ...)
-
-/// Rotation matrix of a quaternion; q need not be normalised (the factor 2/|q|^2 absorbs it).
-Eigen::Matrix3d rotationMatrix(const Eigen::Quaterniond& q);
-/// Shepperd's method: branches on the largest of trace, R00, R11, R22, so it keeps full accuracy
-/// for every rotation (including 180-degree turns). Returns a unit quaternion with w >= 0.
-/// R should be a rotation; for a slightly non-orthogonal input the result is normalised.
-Eigen::Quaterniond quaternionFromMatrix(const Eigen::Matrix3d& R);
-/// exp of a rotation vector: rotation by |w| radians about w / |w| (identity for w = 0).
-Eigen::Quaterniond quaternionExp(const Eigen::Vector3d& w);
-/// Rotation angle in [0, pi] of a (not necessarily unit) quaternion, accurate for small angles.
-double rotationAngle(const Eigen::Quaterniond& q);
-/// q with w >= 0 (q and -q are the same rotation and give the same D).
-Eigen::Quaterniond canonicalQuaternion(const Eigen::Quaterniond& q);
 
 // ---------------------------------------------------------------------------------------------
 // Basis, reference vector, generators
@@ -74,10 +60,6 @@ public:
   SH9 frameSH() const;
   /// The full 9x9 matrix (9 applications, ~1.3 kflop).
   Matrix9d matrix() const;
-
-  /// cos(m * angle), sin(m * angle), m = 1..4 at [m - 1]; angle 0 = alpha, 1 = beta, 2 = gamma.
-  double cosMultiple(int angle, int m) const { return this->C[angle][m - 1]; }
-  double sinMultiple(int angle, int m) const { return this->S[angle][m - 1]; }
 
 private:
   double C[3][4];

@@ -21,6 +21,7 @@
 // Eigen::Matrix3d(const Eigen::Vector3d&)), so that it can be tested with analytic connections;
 // MeshTransporter applies it piecewise along the exact walk through a tet mesh.
 #include "mfConnection.h"
+#include "mfRotation.h"
 #include "mfSegmentWalk.h"
 #include "mfTetMesh.h"
 
@@ -31,10 +32,6 @@
 #include <vector>
 
 namespace mf {
-/// exp([w]_x): the rotation by the angle |w| about w / |w| (Rodrigues' formula; a Taylor series
-/// below |w| = 1e-3 where the closed form loses digits to cancellation).
-Eigen::Matrix3d rotationExp(const Eigen::Vector3d& w);
-
 /// One trapezoid step a -> b given W at both ends: exp([1/2 (Wa + Wb)^T (b - a)]_x).
 inline Eigen::Matrix3d trapezoidStep(const Eigen::Matrix3d& Wa,
                                      const Eigen::Matrix3d& Wb,
@@ -238,10 +235,6 @@ public:
   }
   const TransportSettings& settings() const { return this->Settings; }
 
-  /// W on a piece at x: W of the piece's tet, or the mean over the tets containing the piece
-  /// (the tie rule above). Exposed for tests.
-  Eigen::Matrix3d pieceW(const WalkPiece& piece, const Eigen::Vector3d& x);
-
 private:
   const TetMesh* Mesh;
   const Connection* Conn;
@@ -260,12 +253,6 @@ SegmentTransport transportSegment(const TetMesh& mesh,
                                   const Eigen::Vector3d& q,
                                   const Eigen::Vector3d& p,
                                   const TransportSettings& settings = TransportSettings());
-
-/// Unit quaternion (w, x, y, z) of a rotation matrix, with w >= 0 (the sign that makes the
-/// encoding unique up to the w = 0 half-turns), and its inverse. Used to store coefficients
-/// compactly; the round trip is exact to a few ulps.
-Eigen::Vector4d quaternionFromRotation(const Eigen::Matrix3d& R);
-Eigen::Matrix3d rotationFromQuaternion(const Eigen::Vector4d& q);
 } // namespace mf
 
 #endif

@@ -1,8 +1,9 @@
 // Tests of the MBO frame optimiser on voxel grids with analytic transports (no tet mesh): constant
 // metrics (exact answer: the constant axis-aligned field, energy 0), the thesis's layered and
 // radial metrics (invariants: straight singular lines along y, index balance, symmetry of the
-// input), the unit ball (boundary alignment from the mesh's boundary triangles), the building
-// blocks (restriction, prolongation helpers, holonomy, nearest-triangle normals) and bad input.
+// input), the unit ball (boundary alignment from the mesh's boundary triangles), uncoupled pairs,
+// aborts and bad input. The building blocks have their own tests (testFrameLevels,
+// testBoundarySurface, testRotation).
 #include "mfError.h"
 #include "mfFrameOptimizer.h"
 #include "mfMedit.h"
@@ -494,71 +495,6 @@ TEST(FrameOptimizer, UnitBallHasSingularCurvesOfStableLength)
 }
 
 // ---------------------------------------------------------------------------------------------
-TEST(FrameOptimizer, RestrictionOfAFlatConnectionIsNearlyFlat)
-{
-  // A flat connection in a smooth gauge: T_qp = Q(p) Q(q)^T (loop holonomy exactly I).
-  auto Q = [](const Vector3d& x) {
-    return Quaterniond(Eigen::AngleAxisd(0.7 * std::sin(2 * x.x()) + x.y() * x.z(),
-                                         Vector3d(1, 2 * x.z(), 0.5 + x.x()).normalized()));
-  };
-  for (const int n : {16, 32}) {
-    mf::FrameFieldInput in = cubeInput(n);
-    for (long long v = 0; v < in.grid.voxelCount(); ++v) {
-      const auto c = mf::voxelIjk(in.grid, v);
-      for (int a = 0; a < 3; ++a) {
-        if (c[a] + 1 < n) {
-          const Vector3d p = mf::voxelCentre(in.grid, v);
-          in.transport[a][v] = Q(p + in.grid.spacing[a] * Vector3d::Unit(a)) * Q(p).conjugate();
-        }
-      }
-    }
-    EXPECT_LT(mf::maxLoopHolonomy(in), 1e-12);
-    const mf::FrameFieldInput c = mf::restrictFrameFieldInput(in);
-    EXPECT_EQ(c.grid.dims[0], n / 2);
-    EXPECT_NEAR(c.grid.spacing[0], 2.0 / n, 1e-15);
-    EXPECT_NEAR(c.grid.origin[0], 1.0 / n, 1e-15);
-    // Second order: the coarse transports are the flat ones between the coarse centres up to
-    // O(h^2), and the coarse loops close up to O(h^3) per loop.
-    double err = 0;
-    for (long long V = 0; V < c.grid.voxelCount(); ++V) {
-      const auto C = mf::voxelIjk(c.grid, V);
-      for (int a = 0; a < 3; ++a) {
-        if (C[a] + 1 >= c.grid.dims[a])
-          continue;
-        const Vector3d p = mf::voxelCentre(c.grid, V);
-        const Quaterniond exact = Q(p + c.grid.spacing[a] * Vector3d::Unit(a)) * Q(p).conjugate();
-        err = std::max(err, mf::rotationAngle(exact.conjugate() * c.transport[a][V]));
-      }
-    }
-    const double h = 1.0 / n;
-    EXPECT_LT(err, 2.0 * h * h) << n;
-    EXPECT_LT(mf::maxLoopHolonomy(c), 2.0 * h * h) << n;
-  }
-}
-
-TEST(FrameOptimizer, RestrictionMasksAndMissingRows)
-{
-  mf::FrameFieldInput in = cubeInput(8);
-  // Mask out the fine slab x in {2, 3}: coarse column 1 keeps no fine voxel -> masked; the coarse
-  // pair (0, 1) along x is therefore not coupled, (1, 2) neither.
-  for (long long v = 0; v < in.grid.voxelCount(); ++v) {
-    const auto c = mf::voxelIjk(in.grid, v);
-    if (c[0] == 2 || c[0] == 3)
-      in.mask[v] = 0;
-  }
-  // Fine voxel (4, 0, 0) masked too: coarse voxel (2, 0, 0) stays in (7 children left).
-  in.mask[mf::voxelIndex(in.grid, 4, 0, 0)] = 0;
-  const mf::FrameFieldInput c = mf::restrictFrameFieldInput(in);
-  EXPECT_EQ(c.mask[mf::voxelIndex(c.grid, 1, 0, 0)], 0);
-  EXPECT_EQ(c.mask[mf::voxelIndex(c.grid, 2, 0, 0)], 1);
-  EXPECT_EQ(c.mask[mf::voxelIndex(c.grid, 0, 0, 0)], 1);
-  // Coupled pairs along y inside the remaining columns are identity; no coupling into the slab.
-  EXPECT_TRUE(c.transport[1][mf::voxelIndex(c.grid, 2, 0, 0)].coeffs().isApprox(
-    Quaterniond::Identity().coeffs()));
-  EXPECT_TRUE(std::isnan(c.transport[0][mf::voxelIndex(c.grid, 0, 0, 0)].w()));
-  EXPECT_THROW(mf::restrictFrameFieldInput(cubeInput(5)), mf::InputError);
-}
-
 TEST(FrameOptimizer, UncoupledPairsAreIgnored)
 {
   // The pairs across the plane between x-layers 3 and 4 are not coupled (a segment leaving a
@@ -621,70 +557,6 @@ TEST(FrameOptimizer, ThesisFourLineStructureIsAHigherLocalMinimumAtK10)
   EXPECT_EQ(singularities(k10, again).curves.size(), 8u);
   from10.initialRotation.pop_back();
   EXPECT_THROW(mf::optimizeFrameField(k10, from10), mf::InputError);
-}
-
-TEST(FrameOptimizer, QuaternionHelpers)
-{
-  std::mt19937 rng(7);
-  std::normal_distribution<double> N(0, 1);
-  for (int t = 0; t < 100; ++t) {
-    const Quaterniond q = Quaterniond(N(rng), N(rng), N(rng), N(rng)).normalized();
-    const Quaterniond s = mf::quaternionSqrt(q);
-    EXPECT_LT(mf::rotationAngle((s * s).conjugate() * q), 1e-12);
-    EXPECT_NEAR(mf::rotationAngle(s), 0.5 * mf::rotationAngle(q), 1e-12);
-    // The mean of q and -q (the same rotation) is q; of a rotation and its square, close to the
-    // 1.5-power for small angles.
-    const Quaterniond pair[2] = {q, Quaterniond(-q.coeffs())};
-    EXPECT_LT(mf::rotationAngle(mf::quaternionMean(pair, 2).conjugate() * q), 1e-12);
-  }
-}
-
-TEST(FrameOptimizer, NearestBoundaryNormalsOfACubeSurface)
-{
-  // The 12 triangles of the unit cube, in two different orders.
-  std::vector<std::array<Vector3d, 3>> tris;
-  for (int a = 0; a < 3; ++a)
-    for (int side = 0; side < 2; ++side) {
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      Vector3d p[4];
-      for (int k = 0; k < 4; ++k) {
-        p[k] = Vector3d::Zero();
-        p[k][a] = side;
-        p[k][b] = (k == 1 || k == 2) ? 1 : 0;
-        p[k][c] = (k >= 2) ? 1 : 0;
-      }
-      tris.push_back({{p[0], p[1], p[2]}});
-      tris.push_back({{p[0], p[2], p[3]}});
-    }
-  std::vector<std::array<Vector3d, 3>> shuffled = tris;
-  std::reverse(shuffled.begin(), shuffled.end());
-  std::swap(shuffled[0][0], shuffled[0][2]);
-  const mf::BoundarySurface s1(tris), s2(shuffled);
-  const double tie = 1e-9;
-  for (const auto* s : {&s1, &s2}) {
-    double d = 0;
-    mf::BoundaryNormals face = s->nearestNormals(Vector3d(0.5, 0.45, 0.1), tie, &d);
-    EXPECT_NEAR(d, 0.1, 1e-15);
-    ASSERT_EQ(face.count, 1);
-    EXPECT_NEAR(std::abs(face.n[0].z()), 1, 1e-15);
-    mf::BoundaryNormals edge = s->nearestNormals(Vector3d(0.1, 0.5, 0.1), tie);
-    EXPECT_EQ(edge.count, 2);
-    mf::BoundaryNormals corner = s->nearestNormals(Vector3d(0.1, 0.1, 0.1), tie);
-    EXPECT_EQ(corner.count, 3);
-    // Far outside: still the nearest face.
-    mf::BoundaryNormals out = s->nearestNormals(Vector3d(5, 0.5, 0.5), tie, &d);
-    EXPECT_NEAR(d, 4, 1e-12);
-    ASSERT_EQ(out.count, 1);
-    EXPECT_NEAR(std::abs(out.n[0].x()), 1, 1e-15);
-  }
-  // Same normals, same order, whatever the triangle order.
-  const mf::BoundaryNormals a = s1.nearestNormals(Vector3d(0.1, 0.5, 0.1), tie);
-  const mf::BoundaryNormals b = s2.nearestNormals(Vector3d(0.1, 0.5, 0.1), tie);
-  for (int k = 0; k < a.count; ++k)
-    EXPECT_EQ(a.n[k], b.n[k]);
-  std::vector<std::array<Vector3d, 3>> degenerate(1);
-  degenerate[0] = {{Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitX()}};
-  EXPECT_THROW(mf::BoundarySurface{degenerate}, mf::InputError);
 }
 
 TEST(FrameOptimizer, AbortStopsEarly)

@@ -147,57 +147,6 @@ SH9 randomSH(std::mt19937& rng, double sigma)
   return v;
 }
 
-// ---- rotation helpers ------------------------------------------------------------------------
-TEST(SphericalHarmonics, QuaternionMatrixRoundTrip)
-{
-  std::mt19937 rng(1);
-  std::vector<Eigen::Quaterniond> qs;
-  for (int i = 0; i < 500; ++i)
-    qs.push_back(randomQuaternion(rng));
-  // 180-degree turns (w = 0) and turns close to them: the cases where acos/trace formulas fail.
-  qs.emplace_back(0, 1, 0, 0);
-  qs.emplace_back(0, 0, 1, 0);
-  qs.emplace_back(0, 0, 0, 1);
-  qs.emplace_back(0, 0.6, 0, 0.8);
-  qs.emplace_back(1e-9, 0.6, -0.8, 0);
-  qs.emplace_back(1, 0, 0, 0);
-  for (auto q : qs) {
-    q.normalize();
-    const Eigen::Matrix3d R = mf::rotationMatrix(q);
-    EXPECT_LT((R - q.toRotationMatrix()).norm(), 4e-15);
-    const Eigen::Quaterniond p = mf::quaternionFromMatrix(R);
-    EXPECT_GE(p.w(), 0);
-    EXPECT_NEAR(p.norm(), 1, 1e-15);
-    const double d = std::min((p.coeffs() - q.coeffs()).norm(), (p.coeffs() + q.coeffs()).norm());
-    EXPECT_LT(d, 1e-15) << q.coeffs().transpose();
-  }
-  // A non-unit quaternion gives the same rotation.
-  const Eigen::Quaterniond q = randomQuaternion(rng);
-  EXPECT_LT((mf::rotationMatrix(Eigen::Quaterniond(3 * q.coeffs())) - mf::rotationMatrix(q)).norm(),
-            1e-15);
-}
-
-TEST(SphericalHarmonics, QuaternionExpAndAngle)
-{
-  std::mt19937 rng(2);
-  std::uniform_real_distribution<double> u(-2, 2);
-  for (int i = 0; i < 200; ++i) {
-    Eigen::Vector3d w(u(rng), u(rng), u(rng));
-    if (i % 4 == 0)
-      w *= 1e-5; // the Taylor branch
-    if (i % 4 == 1)
-      w *= 1e-9;
-    const Eigen::Quaterniond q = mf::quaternionExp(w);
-    EXPECT_NEAR(q.norm(), 1, 1e-15);
-    EXPECT_LT((mf::rotationMatrix(q) - rodrigues(w)).norm(), 2e-15);
-    if (w.norm() <= Pi) {
-      EXPECT_NEAR(mf::rotationAngle(q), w.norm(), 2e-15 * std::max(1.0, w.norm()));
-    }
-  }
-  EXPECT_EQ(mf::rotationAngle(mf::quaternionExp(Eigen::Vector3d::Zero())), 0);
-  EXPECT_NEAR(mf::rotationAngle(Eigen::Quaterniond(0, 0, 1, 0)), Pi, 1e-15);
-}
-
 // ---- basis, reference vector -----------------------------------------------------------------
 TEST(SphericalHarmonics, BasisIsOrthonormal)
 {

@@ -155,51 +155,6 @@ Vector3d randomPoint(std::mt19937& rng)
 
 // ---- The step rule ----------------------------------------------------------------------------
 
-TEST(Transport, RotationExpIsRodrigues)
-{
-  std::mt19937 rng(1);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (int i = 0; i < 200; ++i) {
-    const double scale = std::pow(10.0, -8 + 0.05 * i); // from 1e-8 to 1e2 radians
-    const Vector3d w = scale * Vector3d(n(rng), n(rng), n(rng));
-    const Matrix3d R = mf::rotationExp(w);
-    const Matrix3d ref = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-    EXPECT_LT(rotationDistance(R, ref), 4e-15 * (1.0 + w.norm())) << "w = " << w.transpose();
-    EXPECT_LT((R.transpose() * R - Matrix3d::Identity()).norm(), 1e-14);
-    EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
-    // exp(-w) is the transpose, exactly: this is what makes R_pq = R_qp^T hold to round-off.
-    EXPECT_EQ(mf::rotationExp(-w), R.transpose());
-  }
-  EXPECT_EQ(mf::rotationExp(Vector3d::Zero()), Matrix3d::Identity());
-  // Around the series threshold |w| = 1e-3 both branches agree to round-off.
-  const Vector3d axis = Vector3d(1, 2, -2) / 3.0;
-  for (double t : {1e-3 * (1 - 1e-12), 1e-3 * (1 + 1e-12)}) {
-    EXPECT_LT(
-      rotationDistance(mf::rotationExp(t * axis), Eigen::AngleAxisd(t, axis).toRotationMatrix()),
-      3e-16);
-  }
-}
-
-TEST(Transport, QuaternionRoundTrip)
-{
-  std::mt19937 rng(2);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (int i = 0; i < 500; ++i) {
-    const Vector3d w = 3.0 * Vector3d(n(rng), n(rng), n(rng));
-    const Matrix3d R = mf::rotationExp(w);
-    const Eigen::Vector4d q = mf::quaternionFromRotation(R);
-    EXPECT_NEAR(q.norm(), 1.0, 1e-15);
-    EXPECT_GE(q[0], 0.0);
-    EXPECT_LT(rotationDistance(mf::rotationFromQuaternion(q), R), 2e-15);
-    // (w, x, y, z) = (cos(t/2), sin(t/2) axis): the vector part is along the rotation axis.
-    const double t = w.norm();
-    if (std::abs(std::fmod(t, 2 * M_PI) - M_PI) > 1e-3) {
-      const Vector3d v = q.tail<3>();
-      EXPECT_LT(v.cross(w).norm(), 1e-12 * w.norm());
-    }
-  }
-}
-
 TEST(Transport, ConstantWIsExactInOneStep)
 {
   // With W constant, every w = W^T d points the same way: the step rule is exact, composites

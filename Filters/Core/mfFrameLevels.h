@@ -1,0 +1,94 @@
+#ifndef mfFrameLevels_h
+#define mfFrameLevels_h
+// The coarse-to-fine hierarchy of the frame optimiser (mfFrameOptimizer.h): restriction of the
+// input to coarser grids, the per-level solver data (links, kinds, boundary constraints, cached
+// Wigner matrices of the transports) and the prolongation of a coarse field to the next finer
+// level. The MBO iteration itself lives in mfFrameOptimizer.cxx; FrameLevel's members are plain
+// data so that its hot loops read them directly.
+#include "mfFrameOptimizer.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace mf {
+/// One level coarser: dims / 2 (all must be even), mask = any child inside, A = mean over the
+/// inside children, transports composed along the fine grid (sqrt(T_2I+2) T_2I+1 sqrt(T_2I) for
+/// the coarse centres 2I+1/2 -> 2I+5/2 in fine units, averaged over the 4 fine rows that surround
+/// the coarse centre line; rows with a missing fine voxel are skipped, and a coarse edge with no
+/// usable row gets no coupling: its transport is set to NaN and pairValid to 0). The surface is
+/// shared.
+FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
+
+/// The largest rotation angle (radians, in [0, pi]) of the transport around one grid square
+/// a -> b -> c -> d -> a with all four pairs coupled: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
+double maxLoopHolonomy(const FrameFieldInput& input);
+
+/// One level of the solver.
+struct FrameLevel
+{
+  const FrameFieldInput* in = nullptr; // the finest input, or owned (coarse levels)
+  FrameFieldInput owned;
+  std::vector<std::uint8_t> links; // neighbour bits (mfVoxelGrid.h)
+  std::vector<VoxelKind> kind;
+  std::array<double, 3> weight{{1, 1, 1}};
+  std::vector<double> degree; // sum of the weights of the voxel's links
+  // Non-identity transports: dIndex[a][v] >= 0 indexes dTable (D of T_a[v]); -1 = identity/none.
+  std::array<std::vector<int>, 3> dIndex;
+  std::vector<WignerD> dTable;
+  // Constraints: cIndex[v] indexes aligned (Aligned) or fixed (Fixed).
+  std::vector<int> cIndex;
+  std::vector<AlignedProjector> aligned;
+  std::vector<Eigen::Quaterniond> fixedRotation;
+  std::vector<SH9> fixedSH;
+  long long linkCount = 0;
+  long long boundaryCount = 0;
+
+  const VoxelGrid& grid() const { return this->in->grid; }
+  long long size() const { return this->in->grid.voxelCount(); }
+  bool inside(long long v) const { return this->in->mask[static_cast<std::size_t>(v)] != 0; }
+  /// Frees the solver data (the input, links and kinds stay: prolongation reads them).
+  void release();
+};
+
+/// The levels, coarse first (the last one reads the finest input), and how many of the finest
+/// ones resolve the connection (coarser ones only give lambda_1; see FrameOptimizerOptions).
+struct FrameHierarchy
+{
+  std::vector<std::unique_ptr<FrameLevel>> levels;
+  int resolvedDepth = 0;
+};
+
+/// Coarsens `input` while options.coarsestSize and options.maxCoarseHolonomy allow. Built even
+/// without coarse to fine: the coarsest level gives lambda_1 cheaply.
+FrameHierarchy buildFrameHierarchy(const FrameFieldInput& input,
+                                   const FrameOptimizerOptions& options);
+
+/// Links (both voxels inside, transport finite), weights, degrees and the cached D(R) of the
+/// non-identity transports. Sequential: cheap next to one MBO step, and the table order must be
+/// deterministic.
+void setupLinks(FrameLevel& level);
+
+/// Kinds and boundary constraints from the voxels' normals (one per voxel of the level).
+void setupConstraints(FrameLevel& level, const std::vector<BoundaryNormals>& normals);
+
+/// The frame of voxel v after the constraints: aligned projection or the fixed frame (interior
+/// voxels unchanged).
+void applyConstraint(const FrameLevel& level, long long v, Eigen::Quaterniond& rot, SH9& x);
+
+/// The starting field of `fine` from the solved field of the next coarser level: each fine voxel
+/// takes its parent's frame, moved by the half-steps of the fine transports from the parent
+/// centre to its own, then the constraints.
+void prolongate(const FrameLevel& coarse,
+                const std::vector<Eigen::Quaterniond>& coarseRot,
+                const FrameLevel& fine,
+                std::vector<Eigen::Quaterniond>& rot,
+                std::vector<SH9>& x,
+                const BlockLoop& blocks);
+} // namespace mf
+
+#endif
