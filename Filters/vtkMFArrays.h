@@ -3,7 +3,7 @@
 // Internal (not wrapped): reading the named point arrays of an image into the kernel's types and
 // writing the filters' one-value field arrays, shared by the filters so that every array is
 // checked, and every problem worded, the same way.
-#include "mfSingularities.h" // mf::VoxelGrid
+#include "mfVoxelGrid.h"
 
 class vtkDataArray;
 class vtkFieldData;
