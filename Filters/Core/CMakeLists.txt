@@ -1,6 +1,6 @@
 # The VTK-free kernel: namespace mf, Eigen types, TetGen's exact predicates.
 # A static, position-independent library linked into the VTK module, the CLI and the unit tests.
-# Each file is one step of the method (see README "Where the method lives").
+# One file per idea, named after it (see README "Where each step lives").
 file(GLOB MF_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mf*.cxx")
 file(GLOB MF_CORE_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/mf*.h")
 add_library(MetricFieldsCore STATIC ${MF_CORE_SOURCES} ${MF_CORE_HEADERS})

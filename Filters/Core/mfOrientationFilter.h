@@ -13,6 +13,7 @@
 // assumes separately rounded operations: no contraction into fused multiply-adds (GCC does not
 // contract in ISO C++ mode, the project's -std=c++17; clang honours the pragma below) and no
 // underflow (coordinates far from the denormal range).
+#include "mfExpansion.h"
 #include "mfPredicates.h"
 
 #include <Eigen/Core>
@@ -52,27 +53,27 @@ inline double shewchukDeterminant(const Eigen::Vector3d& a,
 } // namespace detail
 
 namespace detail {
-// x = a - b, and whether it is exact (Two-Diff's rounding error is zero).
+// x = a - b, a + b, a * b, and whether it is exact (the rounding error of Two-Diff, Two-Sum,
+// Two-Product is zero).
 inline double exactDiff(double a, double b, bool& exact)
 {
-  const double x = a - b;
-  const double bv = a - x;
-  const double av = x + bv;
-  exact = exact && ((a - av) + (bv - b)) == 0.0;
+  double x, e;
+  expansion::twoDiff(a, b, x, e);
+  exact = exact && e == 0.0;
   return x;
 }
 inline double exactSum(double a, double b, bool& exact)
 {
-  const double x = a + b;
-  const double bv = x - a;
-  const double av = x - bv;
-  exact = exact && ((a - av) + (b - bv)) == 0.0;
+  double x, e;
+  expansion::twoSum(a, b, x, e);
+  exact = exact && e == 0.0;
   return x;
 }
 inline double exactProduct(double a, double b, bool& exact)
 {
-  const double x = a * b;
-  exact = exact && std::fma(a, b, -x) == 0.0;
+  double x, e;
+  expansion::twoProduct(a, b, x, e);
+  exact = exact && e == 0.0;
   return x;
 }
 
@@ -136,7 +137,7 @@ inline double orient3dWithBound(const Eigen::Vector3d& a,
 }
 /// Exact sign of (bx - ax)(cy - ay) - (by - ay)(cx - ax), the 2D orientation of (a, b, c):
 /// Shewchuk's orient2d filter bound (3 + 16 eps) eps (|left| + |right|) first, then exact
-/// expansion arithmetic on fixed-size arrays (Two-Sum, Two-Product via fma, Grow-Expansion).
+/// expansion arithmetic (mfExpansion.h) on a fixed-size array.
 inline int orient2dSign(double ax, double ay, double bx, double by, double cx, double cy)
 {
   const double left = (bx - ax) * (cy - ay);
@@ -152,48 +153,25 @@ inline int orient2dSign(double ax, double ay, double bx, double by, double cx, d
   }
   // Exact: each difference is hi + lo exactly, each product of two such pairs is a sum of four
   // exact Two-Products; accumulate all 16 terms into one non-overlapping expansion.
-  auto twoDiff = [](double a, double b, double& hi, double& lo) {
-    hi = a - b;
-    const double bv = a - hi;
-    const double av = hi + bv;
-    lo = (a - av) + (bv - b);
-  };
   double u[2], v[2], w[2], x[2];
-  twoDiff(bx, ax, u[0], u[1]);
-  twoDiff(cy, ay, v[0], v[1]);
-  twoDiff(by, ay, w[0], w[1]);
-  twoDiff(cx, ax, x[0], x[1]);
+  expansion::twoDiff(bx, ax, u[0], u[1]);
+  expansion::twoDiff(cy, ay, v[0], v[1]);
+  expansion::twoDiff(by, ay, w[0], w[1]);
+  expansion::twoDiff(cx, ax, x[0], x[1]);
   double e[33];
   int n = 0;
-  auto grow = [&](double b) {
-    double q = b;
-    int m = 0;
-    for (int i = 0; i < n; ++i) {
-      const double s = q + e[i];
-      const double bv = s - q;
-      const double av = s - bv;
-      const double err = (q - av) + (e[i] - bv);
-      if (err != 0.0) {
-        e[m++] = err;
-      }
-      q = s;
-    }
-    if (q != 0.0) {
-      e[m++] = q;
-    }
-    n = m;
-  };
   for (int i = 0; i < 2; ++i) {
     for (int j = 0; j < 2; ++j) {
-      const double p1 = u[i] * v[j];
-      grow(std::fma(u[i], v[j], -p1));
-      grow(p1);
-      const double p2 = w[i] * x[j];
-      grow(-std::fma(w[i], x[j], -p2));
-      grow(-p2);
+      double p1, e1, p2, e2;
+      expansion::twoProduct(u[i], v[j], p1, e1);
+      n = expansion::grow(e, n, e1);
+      n = expansion::grow(e, n, p1);
+      expansion::twoProduct(w[i], x[j], p2, e2);
+      n = expansion::grow(e, n, -e2);
+      n = expansion::grow(e, n, -p2);
     }
   }
-  return n == 0 ? 0 : (e[n - 1] > 0.0 ? 1 : -1);
+  return expansion::sign(e, n);
 }
 } // namespace mf
 

@@ -1,6 +1,7 @@
 #include "mfSegmentWalk.h"
 
 #include "mfError.h"
+#include "mfLineCrossing.h"
 #include "mfOrientationFilter.h"
 #include "mfPredicates.h"
 
@@ -12,13 +13,6 @@
 #include <limits>
 #include <sstream>
 #include <utility>
-
-// The expansion arithmetic below relies on every + - * being rounded separately (no contraction
-// into fused multiply-adds). GCC does not contract in ISO C++ mode (-std=c++17, the project's
-// setting); clang honours this pragma.
-#ifdef __clang__
-#pragma STDC FP_CONTRACT OFF
-#endif
 
 namespace mf {
 namespace {
@@ -57,230 +51,7 @@ inline int orientSign(const Eigen::Vector3d& a,
   return orient3dSignFiltered(a, b, c, d);
 }
 
-// ---- exact expansion arithmetic (Shewchuk 1997: Two-Sum, Two-Product, Grow-Expansion) ---------
-// An expansion is a sum of doubles, stored in increasing magnitude, non-overlapping, without
-// zeros; its sign is the sign of its last (largest) component. Used only where the walk must
-// compare crossing parameters of unrelated planes (re-entering a non-convex domain), which are
-// ratios of degree-3 polynomials of the coordinates: no orient3d answers that.
-using Expansion = std::vector<double>;
-
-void twoSum(double a, double b, double& s, double& e)
-{
-  s = a + b;
-  const double bv = s - a;
-  const double av = s - bv;
-  e = (a - av) + (b - bv);
-}
-
-void grow(Expansion& e, double b, Expansion& scratch)
-{
-  if (b == 0.0) {
-    return;
-  }
-  scratch.clear();
-  double q = b;
-  for (double c : e) {
-    double s, err;
-    twoSum(q, c, s, err);
-    if (err != 0.0) {
-      scratch.push_back(err);
-    }
-    q = s;
-  }
-  if (q != 0.0) {
-    scratch.push_back(q);
-  }
-  e.swap(scratch);
-}
-
-Expansion sum(const Expansion& a, const Expansion& b)
-{
-  Expansion r = a, scratch;
-  for (double c : b) {
-    grow(r, c, scratch);
-  }
-  return r;
-}
-
-Expansion negate(Expansion a)
-{
-  for (double& c : a) {
-    c = -c;
-  }
-  return a;
-}
-
-Expansion product(const Expansion& a, const Expansion& b)
-{
-  Expansion r, scratch;
-  for (double x : a) {
-    for (double y : b) {
-      const double hi = x * y;
-      const double lo = std::fma(x, y, -hi); // exact: x * y == hi + lo
-      grow(r, lo, scratch);
-      grow(r, hi, scratch);
-    }
-  }
-  return r;
-}
-
-Expansion difference(double a, double b)
-{
-  Expansion r, scratch;
-  grow(r, a, scratch);
-  grow(r, -b, scratch);
-  return r;
-}
-
-int sign(const Expansion& e)
-{
-  return e.empty() ? 0 : (e.back() > 0.0 ? 1 : -1);
-}
-
-// Exact ((b - a) x (c - a)) . (d - a), the value whose sign mf::orient3d returns.
-Expansion orient3dExact(const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b,
-                        const Eigen::Vector3d& c,
-                        const Eigen::Vector3d& d)
-{
-  Expansion u[3], v[3], w[3];
-  for (int i = 0; i < 3; ++i) {
-    u[i] = difference(b[i], a[i]);
-    v[i] = difference(c[i], a[i]);
-    w[i] = difference(d[i], a[i]);
-  }
-  Expansion det;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    const int k = (i + 2) % 3;
-    const Expansion cross = sum(product(u[j], v[k]), negate(product(u[k], v[j])));
-    det = sum(det, product(cross, w[i]));
-  }
-  return det;
-}
-
-// A parameter value on the segment known exactly: 0, 1, or where the line crosses a plane
-// through three mesh points, t = alpha / (alpha - beta) with alpha = o(q), beta = o(p). The
-// expansions are computed on first use (most comparisons never need them).
-struct ExactParameter
-{
-  enum Kind
-  {
-    Zero,
-    One,
-    Plane
-  } kind = Zero;
-  const Eigen::Vector3d* plane[3] = {nullptr, nullptr, nullptr};
-  const Eigen::Vector3d* q = nullptr;
-  const Eigen::Vector3d* p = nullptr;
-  mutable bool computed = false;
-  mutable Expansion alpha, beta, denominator; // denominator = alpha - beta, nonzero
-
-  void ensure() const
-  {
-    if (computed) {
-      return;
-    }
-    alpha = orient3dExact(*plane[0], *plane[1], *plane[2], *q);
-    beta = orient3dExact(*plane[0], *plane[1], *plane[2], *p);
-    denominator = sum(alpha, negate(beta));
-    computed = true;
-  }
-};
-
-ExactParameter planeParameter(const Eigen::Vector3d& a,
-                              const Eigen::Vector3d& b,
-                              const Eigen::Vector3d& c,
-                              const Eigen::Vector3d& q,
-                              const Eigen::Vector3d& p)
-{
-  ExactParameter r;
-  r.kind = ExactParameter::Plane;
-  r.plane[0] = &a;
-  r.plane[1] = &b;
-  r.plane[2] = &c;
-  r.q = &q;
-  r.p = &p;
-  return r;
-}
-
-// A certified enclosure [lo, hi] of the parameter from floating-point determinants and their
-// error bounds (mfOrientationFilter.h), widened by a relative 1e-12 for the rounding of the few
-// operations here. False when the sign of alpha - beta is not certain.
-bool enclose(const ExactParameter& A, double& lo, double& hi)
-{
-  if (A.kind != ExactParameter::Plane) {
-    lo = hi = A.kind == ExactParameter::One ? 1.0 : 0.0;
-    return true;
-  }
-  double ea, eb;
-  const double a = orient3dWithBound(*A.plane[0], *A.plane[1], *A.plane[2], *A.q, ea);
-  const double b = orient3dWithBound(*A.plane[0], *A.plane[1], *A.plane[2], *A.p, eb);
-  const double D = a - b;
-  const double eD = (ea + eb) * (1.0 + 1e-12) + std::abs(D) * 4.5e-16 + 1e-300;
-  if (!(std::abs(D) > eD)) {
-    return false;
-  }
-  const double en = ea * (1.0 + 1e-12) + std::abs(a) * 4.5e-16 + 1e-300;
-  const double r[4] = {
-    (a - en) / (D - eD), (a - en) / (D + eD), (a + en) / (D - eD), (a + en) / (D + eD)};
-  lo = std::min(std::min(r[0], r[1]), std::min(r[2], r[3]));
-  hi = std::max(std::max(r[0], r[1]), std::max(r[2], r[3]));
-  lo -= std::abs(lo) * 1e-12 + 1e-300;
-  hi += std::abs(hi) * 1e-12 + 1e-300;
-  return std::isfinite(lo) && std::isfinite(hi);
-}
-
-// sign(tA - tB): the certified floating-point enclosures when they are disjoint, else exactly.
-int compare(const ExactParameter& A, const ExactParameter& B)
-{
-  using K = ExactParameter;
-  {
-    double la, ha, lb, hb;
-    if (enclose(A, la, ha) && enclose(B, lb, hb)) {
-      if (ha < lb) {
-        return -1;
-      }
-      if (la > hb) {
-        return 1;
-      }
-    }
-  }
-  if (A.kind != K::Plane && B.kind != K::Plane) {
-    return (A.kind == K::One) - (B.kind == K::One);
-  }
-  if (B.kind != K::Plane) {
-    // t - 0 = alpha / D;  t - 1 = beta / D
-    A.ensure();
-    const Expansion& num = B.kind == K::Zero ? A.alpha : A.beta;
-    return sign(num) * sign(A.denominator);
-  }
-  if (A.kind != K::Plane) {
-    return -compare(B, A);
-  }
-  A.ensure();
-  B.ensure();
-  // tA - tB = (alphaB betaA - alphaA betaB) / (DA DB)
-  const Expansion num = sum(product(B.alpha, A.beta), negate(product(A.alpha, B.beta)));
-  return sign(num) * sign(A.denominator) * sign(B.denominator);
-}
 } // namespace
-
-int compareLinePlaneCrossings(const Eigen::Vector3d& q,
-                              const Eigen::Vector3d& p,
-                              const Eigen::Vector3d* planeA,
-                              const Eigen::Vector3d* planeB)
-{
-  const ExactParameter A = planeParameter(planeA[0], planeA[1], planeA[2], q, p);
-  const ExactParameter B = planeParameter(planeB[0], planeB[1], planeB[2], q, p);
-  A.ensure();
-  B.ensure();
-  if (sign(A.denominator) == 0 || sign(B.denominator) == 0) {
-    throw InputError("compareLinePlaneCrossings: the line q -> p does not cross one of the planes "
-                     "transversally (it is parallel to it, or q == p)");
-  }
-  return compare(A, B);
-}
 
 int WalkPiece::supportDimension() const
 {
@@ -681,7 +452,7 @@ bool Walk::evaluateCandidate(int tet, const ExactParameter& after, Candidate& c)
   const int* fv = TetMesh::faceVertices[c.hiFace];
   const ExactParameter hi =
     planeParameter(point(tet, fv[0]), point(tet, fv[1]), point(tet, fv[2]), q_, p_);
-  return compare(hi, after) > 0;
+  return compareParameters(hi, after) > 0;
 }
 
 void Walk::reenter(const ExactParameter& after,
@@ -778,7 +549,7 @@ void Walk::reenter(const ExactParameter& after,
               continue;
             }
             ExactParameter lo = faceParameter(tet, candidate.loFace);
-            if (have && compare(lo, bestLo) >= 0) {
+            if (have && compareParameters(lo, bestLo) >= 0) {
               continue;
             }
             have = true;

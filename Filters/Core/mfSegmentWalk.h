@@ -29,7 +29,7 @@
 //     parity(a, b, i, j) * orient3d(v_a, v_b, q, p) > 0 (a Pluecker-coordinate identity); equal
 //     parameters mean the segment leaves through their common edge or vertex.
 //   - Re-entering a non-convex domain: candidate tets along the segment from the grid, their
-//     intervals compared exactly with expansion arithmetic (this path only).
+//     intervals compared exactly (mfLineCrossing.h; this path only).
 // Assumptions: a conforming mesh (TetMesh::create rejects non-manifold and overlapping faces), and
 // coordinates whose products do not underflow (|x| within about 1e-60 .. 1e60).
 #include "mfTetMesh.h"
@@ -106,15 +106,6 @@ std::vector<WalkPiece> walkSegment(const TetMesh& mesh,
 /// simplex, ascending ids: one for a tet-interior piece, one or two for a face, the edge's star
 /// for an edge (the set the transport averages W over, MATH.md section 3). Empty outside.
 void tetsContainingPiece(const TetMesh& mesh, const WalkPiece& piece, std::vector<int>& tets);
-
-/// Exact sign of t_A - t_B where t_X is the parameter at which the line q + t (p - q) crosses the
-/// plane through the points (X[0], X[1], X[2]). Both planes must be crossed transversally (not
-/// parallel to the line); throws mf::InputError otherwise. Expansion arithmetic, for tests and for
-/// the rare re-entry path.
-int compareLinePlaneCrossings(const Eigen::Vector3d& q,
-                              const Eigen::Vector3d& p,
-                              const Eigen::Vector3d* planeA,
-                              const Eigen::Vector3d* planeB);
 } // namespace mf
 
 #endif
