@@ -70,19 +70,37 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
+# With tests the module's TEST_DEPENDS (Filters/vtk.module) are required like its DEPENDS; the
+# filter tests link the module and them (Testing/Cxx/Filters). They live under Testing/, not in
+# Filters/Testing, so vtk_module_build does not add them itself (TEST_DIRECTORY_NAME NONE).
+if(BUILD_TESTING)
+  set(metricfields_enable_tests ON)
+else()
+  set(metricfields_enable_tests OFF)
+endif()
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
   REQUEST_MODULES MetricFields::Filters
   PROVIDES_MODULES metricfields_modules
-  ENABLE_TESTS OFF)
+  REQUIRES_MODULES metricfields_required_modules
+  ENABLE_TESTS ${metricfields_enable_tests})
+foreach(module IN LISTS metricfields_required_modules)
+  if(NOT TARGET ${module})
+    message(FATAL_ERROR "MetricFields needs ${module}: add it to METRICFIELDS_VTK_COMPONENTS")
+  endif()
+endforeach()
+set(METRICFIELDS_LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/MetricFields")
 vtk_module_build(
   MODULES ${metricfields_modules}
   INSTALL_EXPORT MetricFields
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/MetricFields"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MetricFields"
-  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/MetricFields"
+  LICENSE_DESTINATION "${METRICFIELDS_LICENSE_DESTINATION}"
+  TEST_DIRECTORY_NAME NONE
   VERSION "${PROJECT_VERSION}")
+# vtk.module's LICENSE_FILES would need VTK >= 9.2; install the license directly instead.
+install(FILES LICENSE DESTINATION "${METRICFIELDS_LICENSE_DESTINATION}")
 
 add_subdirectory(Wrapping/CommandLine)
 if(METRICFIELDS_WRAP_PYTHON)
