@@ -1,6 +1,6 @@
 # Python tests: the `metricfields` package from the system interpreter with ParaView's vtkmodules.
 # /usr/bin/python3 on purpose: a python3 earlier on PATH (pyenv, a venv) cannot see Debian's
-# vtkmodules (see shared/BUILD-NOTES.md). Override with -DMETRICFIELDS_PYTHON_EXECUTABLE=...
+# vtkmodules (python3-paraview, scripts/deps.sh). Override with -DMETRICFIELDS_PYTHON_EXECUTABLE=...
 if(NOT METRICFIELDS_WRAP_PYTHON)
   return()
 endif()

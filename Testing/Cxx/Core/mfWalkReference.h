@@ -11,7 +11,8 @@
 // tets whose closure contains the stretch) - exactly what the walk's pieces must be.
 //
 // Also: lattice meshes (cube lattice split into 6 Kuhn tets or 5 tets, integer coordinates, and a
-// jittered lattice on a 1/1024 grid) and the segment classes of issue 3.
+// jittered lattice on a 1/1024 grid) and the segment classes the walk is checked on (random,
+// along lattice lines, between voxel neighbours, vertex to vertex, leaving the domain, ...).
 #include "mfMedit.h"
 #include "mfPredicates.h"
 #include "mfSegmentWalk.h"

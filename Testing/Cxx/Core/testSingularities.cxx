@@ -1,5 +1,5 @@
 // Tests of mfSingularities: the group, matching, loop classification with the sign rule of
-// shared/SH-FACTS.md s7, and the grid extraction on the synthetic fields verified there
+// docs/SH-FACTS.md s7, and the grid extraction on the synthetic fields verified there
 // (R_z(+-atan2(y, x)/4) on an 8x8x4 grid, random gauges, a line along x), plus chaining, masks,
 // holonomy and bad input.
 #include "mfError.h"

@@ -1,7 +1,7 @@
 // Tests of mfSphericalHarmonics against independent references: exact quadrature of the basis,
 // the matrix exponential of the generators (Eigen's MatrixFunctions, used only here), brute-force
 // multi-start maximisation and dense sampling. The expected values are the verified facts of
-// shared/SH-FACTS.md.
+// docs/SH-FACTS.md.
 #include "mfError.h"
 #include "mfSphericalHarmonics.h"
 
