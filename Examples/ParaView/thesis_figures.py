@@ -36,9 +36,10 @@ from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+sys.path.insert(0, os.path.join(REPO, "Examples", "Python"))
+from x_display import needs_x_display, x_display_opens  # noqa: E402  (the Python example's)
 DEFAULT_PLUGIN = os.path.join(REPO, "build", "lib", "paraview-5.11", "plugins", "MetricFields",
                               "MetricFields.so")
 
@@ -54,24 +55,6 @@ EXPERIMENTS = {
 SCHEMES = {"thesis": "Thesis", "recovered": "Recovered", "constant": "Constant Metric"}
 
 RESOLUTION = [800, 640]
-
-
-def x_display_opens():
-    """Whether Xlib can connect to $DISPLAY (unset, or a server that is gone, makes VTK abort)."""
-    import ctypes
-    import ctypes.util
-    name = ctypes.util.find_library("X11")
-    if name is None:
-        return bool(os.environ.get("DISPLAY"))  # cannot ask Xlib: trust the variable
-    xlib = ctypes.CDLL(name)
-    xlib.XOpenDisplay.restype = ctypes.c_void_p
-    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
-    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
-    display = xlib.XOpenDisplay(None)
-    if not display:
-        return False
-    xlib.XCloseDisplay(display)
-    return True
 
 
 def parse_arguments():
@@ -95,7 +78,7 @@ def parse_arguments():
         parser.error("--depth must be in 0..7")
     if args.steps < 1:
         parser.error("--steps must be >= 1")
-    if vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow" and not x_display_opens():
+    if needs_x_display() and not x_display_opens():
         # ParaView's X render window would abort the process at the first render.
         parser.error("cannot open the X display %r: run under xvfb-run -a"
                      % os.environ.get("DISPLAY", ""))

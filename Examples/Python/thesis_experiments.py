@@ -35,6 +35,8 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRendere
                                          vtkRenderWindow, vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL implementations of the above)
 
+from x_display import needs_x_display, x_display_opens
+
 try:
     import metricfields
 except ImportError as error:
@@ -570,29 +572,6 @@ def scheme_of(frames_file):
     array = reader.GetOutput().GetFieldData().GetAbstractArray("ConnectionScheme")
     scheme = array.GetValue(0) if array is not None and array.GetNumberOfValues() else None
     return scheme if scheme in SCHEMES else None
-
-
-def needs_x_display():
-    """True when this VTK renders through X (Debian's ParaView build), not EGL or OSMesa."""
-    return vtkRenderWindow().GetClassName() == "vtkXOpenGLRenderWindow"
-
-
-def x_display_opens():
-    """Whether Xlib can connect to $DISPLAY (unset, or a server that is gone, makes VTK abort)."""
-    import ctypes
-    import ctypes.util
-    name = ctypes.util.find_library("X11")
-    if name is None:
-        return bool(os.environ.get("DISPLAY"))  # cannot ask Xlib: trust the variable
-    xlib = ctypes.CDLL(name)
-    xlib.XOpenDisplay.restype = ctypes.c_void_p
-    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
-    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
-    display = xlib.XOpenDisplay(None)
-    if not display:
-        return False
-    xlib.XCloseDisplay(display)
-    return True
 
 
 def glyph_stride(depth):
