@@ -1,12 +1,15 @@
 #ifndef mfFilterTesting_h
 #define mfFilterTesting_h
 // Helpers for filter tests: run a pipeline update and capture the error messages a filter (and
-// its executive) report, so that bad-input tests can assert on them without console noise.
+// its executive) report, so that bad-input tests can assert on them without console noise; run
+// the CLI built with the tests and check its exit code and messages.
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
+
+#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -81,6 +84,17 @@ inline CliResult runCli(const std::string& arguments)
     result.output.append(buffer, n);
   const int status = pclose(pipe);
   result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+/// Runs `metricfields <arguments>` and expects exit code `code` and an output that contains
+/// `fragment` (each reported with the output and the command); returns the result for more checks.
+inline CliResult expectCli(const std::string& arguments, int code, const std::string& fragment)
+{
+  SCOPED_TRACE("metricfields " + arguments);
+  CliResult result = runCli(arguments);
+  EXPECT_EQ(result.code, code) << result.output;
+  EXPECT_NE(result.output.find(fragment), std::string::npos) << result.output;
   return result;
 }
 #endif

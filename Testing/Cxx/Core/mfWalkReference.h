@@ -46,10 +46,10 @@ public:
   BigInt() = default;
   BigInt(long long v) // NOLINT: implicit like a built-in integer
   {
-    negative_ = v < 0;
-    unsigned long long m = negative_ ? 0ull - static_cast<unsigned long long>(v) : v;
+    Negative = v < 0;
+    unsigned long long m = Negative ? 0ull - static_cast<unsigned long long>(v) : v;
     while (m) {
-      limb_[size_++] = static_cast<std::uint32_t>(m & 0xffffffffu);
+      Limb[Size++] = static_cast<std::uint32_t>(m & 0xffffffffu);
       m >>= 32;
     }
   }
@@ -57,24 +57,24 @@ public:
   {
     BigInt r(mantissa < 0 ? -mantissa : mantissa);
     r.shiftLeft(shift);
-    r.negative_ = mantissa < 0 && r.size_ > 0;
+    r.Negative = mantissa < 0 && r.Size > 0;
     return r;
   }
 
-  int sign() const { return size_ == 0 ? 0 : (negative_ ? -1 : 1); }
+  int sign() const { return Size == 0 ? 0 : (Negative ? -1 : 1); }
 
   friend BigInt operator-(BigInt a)
   {
-    if (a.size_) {
-      a.negative_ = !a.negative_;
+    if (a.Size) {
+      a.Negative = !a.Negative;
     }
     return a;
   }
   friend BigInt operator+(const BigInt& a, const BigInt& b)
   {
-    if (a.negative_ == b.negative_) {
+    if (a.Negative == b.Negative) {
       BigInt r = addMagnitude(a, b);
-      r.negative_ = a.negative_ && r.size_;
+      r.Negative = a.Negative && r.Size;
       return r;
     }
     const int c = compareMagnitude(a, b);
@@ -82,14 +82,14 @@ public:
       return BigInt();
     }
     BigInt r = c > 0 ? subMagnitude(a, b) : subMagnitude(b, a);
-    r.negative_ = (c > 0 ? a.negative_ : b.negative_) && r.size_;
+    r.Negative = (c > 0 ? a.Negative : b.Negative) && r.Size;
     return r;
   }
   friend BigInt operator-(const BigInt& a, const BigInt& b)
   {
-    if (a.negative_ != b.negative_) {
+    if (a.Negative != b.Negative) {
       BigInt r = addMagnitude(a, b);
-      r.negative_ = a.negative_ && r.size_;
+      r.Negative = a.Negative && r.Size;
       return r;
     }
     const int c = compareMagnitude(a, b);
@@ -97,41 +97,41 @@ public:
       return BigInt();
     }
     BigInt r = c > 0 ? subMagnitude(a, b) : subMagnitude(b, a);
-    r.negative_ = (c > 0 ? a.negative_ : !a.negative_) && r.size_;
+    r.Negative = (c > 0 ? a.Negative : !a.Negative) && r.Size;
     return r;
   }
   friend BigInt operator*(const BigInt& a, const BigInt& b)
   {
     BigInt r;
-    if (!a.size_ || !b.size_) {
+    if (!a.Size || !b.Size) {
       return r;
     }
-    if (a.size_ + b.size_ > kLimbs) {
+    if (a.Size + b.Size > kLimbs) {
       throw std::overflow_error("mfref::BigInt overflow");
     }
     std::uint64_t acc[kLimbs];
-    std::fill(acc, acc + a.size_ + b.size_, 0);
-    for (int i = 0; i < a.size_; ++i) {
+    std::fill(acc, acc + a.Size + b.Size, 0);
+    for (int i = 0; i < a.Size; ++i) {
       std::uint64_t carry = 0;
-      for (int j = 0; j < b.size_; ++j) {
+      for (int j = 0; j < b.Size; ++j) {
         const std::uint64_t cur =
-          acc[i + j] + static_cast<std::uint64_t>(a.limb_[i]) * b.limb_[j] + carry;
+          acc[i + j] + static_cast<std::uint64_t>(a.Limb[i]) * b.Limb[j] + carry;
         acc[i + j] = cur & 0xffffffffu;
         carry = cur >> 32;
       }
-      int k = i + b.size_;
+      int k = i + b.Size;
       while (carry) {
         const std::uint64_t cur = acc[k] + carry;
         acc[k++] = cur & 0xffffffffu;
         carry = cur >> 32;
       }
     }
-    r.size_ = a.size_ + b.size_;
-    for (int i = 0; i < r.size_; ++i) {
-      r.limb_[i] = static_cast<std::uint32_t>(acc[i]);
+    r.Size = a.Size + b.Size;
+    for (int i = 0; i < r.Size; ++i) {
+      r.Limb[i] = static_cast<std::uint32_t>(acc[i]);
     }
     r.trim();
-    r.negative_ = (a.negative_ != b.negative_) && r.size_;
+    r.Negative = (a.Negative != b.Negative) && r.Size;
     return r;
   }
   friend bool operator<(const BigInt& a, const BigInt& b) { return compare(a, b) < 0; }
@@ -144,18 +144,18 @@ public:
   long double toLongDouble() const
   {
     long double r = 0;
-    for (int i = size_ - 1; i >= 0; --i) {
-      r = r * 4294967296.0L + limb_[i];
+    for (int i = Size - 1; i >= 0; --i) {
+      r = r * 4294967296.0L + Limb[i];
     }
-    return negative_ ? -r : r;
+    return Negative ? -r : r;
   }
   int bitLength() const
   {
-    if (!size_) {
+    if (!Size) {
       return 0;
     }
-    int b = 32 * (size_ - 1);
-    std::uint32_t top = limb_[size_ - 1];
+    int b = 32 * (Size - 1);
+    std::uint32_t top = Limb[Size - 1];
     while (top) {
       ++b;
       top >>= 1;
@@ -179,16 +179,16 @@ private:
       return a.sign() < b.sign() ? -1 : 1;
     }
     const int c = compareMagnitude(a, b);
-    return a.negative_ ? -c : c;
+    return a.Negative ? -c : c;
   }
   static int compareMagnitude(const BigInt& a, const BigInt& b)
   {
-    if (a.size_ != b.size_) {
-      return a.size_ < b.size_ ? -1 : 1;
+    if (a.Size != b.Size) {
+      return a.Size < b.Size ? -1 : 1;
     }
-    for (int i = a.size_ - 1; i >= 0; --i) {
-      if (a.limb_[i] != b.limb_[i]) {
-        return a.limb_[i] < b.limb_[i] ? -1 : 1;
+    for (int i = a.Size - 1; i >= 0; --i) {
+      if (a.Limb[i] != b.Limb[i]) {
+        return a.Limb[i] < b.Limb[i] ? -1 : 1;
       }
     }
     return 0;
@@ -196,20 +196,20 @@ private:
   static BigInt addMagnitude(const BigInt& a, const BigInt& b)
   {
     BigInt r;
-    const int n = std::max(a.size_, b.size_);
+    const int n = std::max(a.Size, b.Size);
     if (n + 1 > kLimbs) {
       throw std::overflow_error("mfref::BigInt overflow");
     }
     std::uint64_t carry = 0;
     for (int i = 0; i < n; ++i) {
-      const std::uint64_t cur = static_cast<std::uint64_t>(i < a.size_ ? a.limb_[i] : 0) +
-                                (i < b.size_ ? b.limb_[i] : 0) + carry;
-      r.limb_[i] = static_cast<std::uint32_t>(cur);
+      const std::uint64_t cur = static_cast<std::uint64_t>(i < a.Size ? a.Limb[i] : 0) +
+                                (i < b.Size ? b.Limb[i] : 0) + carry;
+      r.Limb[i] = static_cast<std::uint32_t>(cur);
       carry = cur >> 32;
     }
-    r.size_ = n;
+    r.Size = n;
     if (carry) {
-      r.limb_[r.size_++] = static_cast<std::uint32_t>(carry);
+      r.Limb[r.Size++] = static_cast<std::uint32_t>(carry);
     }
     return r;
   }
@@ -217,50 +217,50 @@ private:
   {
     BigInt r;
     std::int64_t borrow = 0;
-    for (int i = 0; i < a.size_; ++i) {
+    for (int i = 0; i < a.Size; ++i) {
       std::int64_t cur =
-        static_cast<std::int64_t>(a.limb_[i]) - (i < b.size_ ? b.limb_[i] : 0) - borrow;
+        static_cast<std::int64_t>(a.Limb[i]) - (i < b.Size ? b.Limb[i] : 0) - borrow;
       borrow = cur < 0 ? 1 : 0;
       if (cur < 0) {
         cur += 4294967296LL;
       }
-      r.limb_[i] = static_cast<std::uint32_t>(cur);
+      r.Limb[i] = static_cast<std::uint32_t>(cur);
     }
-    r.size_ = a.size_;
+    r.Size = a.Size;
     r.trim();
     return r;
   }
   void trim()
   {
-    while (size_ && !limb_[size_ - 1]) {
-      --size_;
+    while (Size && !Limb[Size - 1]) {
+      --Size;
     }
   }
   void shiftLeft(int bits)
   {
-    if (!size_ || bits <= 0) {
+    if (!Size || bits <= 0) {
       return;
     }
     const int words = bits / 32, rest = bits % 32;
-    if (size_ + words + 1 > kLimbs) {
+    if (Size + words + 1 > kLimbs) {
       throw std::overflow_error("mfref::BigInt overflow");
     }
-    for (int i = size_ - 1; i >= 0; --i) {
-      limb_[i + words] = limb_[i];
+    for (int i = Size - 1; i >= 0; --i) {
+      Limb[i + words] = Limb[i];
     }
     for (int i = 0; i < words; ++i) {
-      limb_[i] = 0;
+      Limb[i] = 0;
     }
-    size_ += words;
+    Size += words;
     if (rest) {
       std::uint32_t carry = 0;
-      for (int i = 0; i < size_; ++i) {
-        const std::uint32_t v = limb_[i];
-        limb_[i] = (v << rest) | carry;
+      for (int i = 0; i < Size; ++i) {
+        const std::uint32_t v = Limb[i];
+        Limb[i] = (v << rest) | carry;
         carry = v >> (32 - rest);
       }
       if (carry) {
-        limb_[size_++] = carry;
+        Limb[Size++] = carry;
       }
     }
   }
@@ -270,25 +270,25 @@ private:
       return;
     }
     const int words = bits / 32, rest = bits % 32;
-    if (words >= size_) {
-      size_ = 0;
+    if (words >= Size) {
+      Size = 0;
       return;
     }
-    for (int i = 0; i + words < size_; ++i) {
-      limb_[i] = limb_[i + words];
+    for (int i = 0; i + words < Size; ++i) {
+      Limb[i] = Limb[i + words];
     }
-    size_ -= words;
+    Size -= words;
     if (rest) {
-      for (int i = 0; i < size_; ++i) {
-        limb_[i] = (limb_[i] >> rest) | (i + 1 < size_ ? limb_[i + 1] << (32 - rest) : 0);
+      for (int i = 0; i < Size; ++i) {
+        Limb[i] = (Limb[i] >> rest) | (i + 1 < Size ? Limb[i + 1] << (32 - rest) : 0);
       }
     }
     trim();
   }
 
-  std::array<std::uint32_t, kLimbs> limb_{};
-  int size_ = 0;
-  bool negative_ = false;
+  std::array<std::uint32_t, kLimbs> Limb{};
+  int Size = 0;
+  bool Negative = false;
 };
 
 using Int128 = __int128;
@@ -391,10 +391,10 @@ public:
     std::vector<int> interior; // tets whose interior the open segment crosses, ascending
   };
 
-  Reference(const mf::TetMesh& mesh, int K) : mesh_(mesh), K_(K)
+  Reference(const mf::TetMesh& mesh, int K) : Mesh(mesh), ScaleExponent(K)
   {
     for (const auto& x : mesh.points) {
-      points_.push_back(toVec(x));
+      Points.push_back(toVec(x));
     }
     for (int t = 0; t < mesh.numberOfTets(); ++t) {
       std::array<double, 6> b;
@@ -405,13 +405,15 @@ public:
           b[a + 3] = std::max(b[a + 3], mesh.vertex(t, k)[a]);
         }
       }
-      boxes_.push_back(b);
+      Boxes.push_back(b);
     }
   }
 
   Vec toVec(const Vector3d& x) const
   {
-    return {scaled<Z>(x[0], K_), scaled<Z>(x[1], K_), scaled<Z>(x[2], K_)};
+    return {scaled<Z>(x[0], ScaleExponent),
+            scaled<Z>(x[1], ScaleExponent),
+            scaled<Z>(x[2], ScaleExponent)};
   }
 
   static Z det(const Vec& a, const Vec& b, const Vec& c, const Vec& d)
@@ -430,10 +432,10 @@ public:
     int n = 0;
     for (int j = 0; j < 4; ++j) {
       if (j != k) {
-        f[n++] = mesh_.tets[tet][j];
+        f[n++] = Mesh.tets[tet][j];
       }
     }
-    if (signOf(det(points_[f[0]], points_[f[1]], points_[f[2]], points_[mesh_.tets[tet][k]])) > 0) {
+    if (signOf(det(Points[f[0]], Points[f[1]], Points[f[2]], Points[Mesh.tets[tet][k]])) > 0) {
       std::swap(f[1], f[2]);
     }
     return f;
@@ -443,7 +445,7 @@ public:
   // narrows down the tets examined exactly).
   bool boxMeets(int tet, const Vector3d& q, const Vector3d& p) const
   {
-    const auto& b = boxes_[tet];
+    const auto& b = Boxes[tet];
     double t0 = 0.0, t1 = 1.0;
     for (int a = 0; a < 3; ++a) {
       const double m = 1e-9 * (1.0 + std::abs(b[a]) + std::abs(b[a + 3]));
@@ -483,8 +485,8 @@ public:
     bool interiorPossible = true;
     for (int k = 0; k < 4; ++k) {
       const auto f = outwardFace(tet, k);
-      const Z alpha = det(points_[f[0]], points_[f[1]], points_[f[2]], q);
-      const Z beta = det(points_[f[0]], points_[f[1]], points_[f[2]], p);
+      const Z alpha = det(Points[f[0]], Points[f[1]], Points[f[2]], q);
+      const Z beta = det(Points[f[0]], Points[f[1]], Points[f[2]], p);
       // o(t) = alpha + t (beta - alpha) <= 0 inside the closed tet.
       const Z D = alpha - beta;
       out.lineInFace[k] = signOf(alpha) == 0 && signOf(beta) == 0;
@@ -524,7 +526,7 @@ public:
     const Vec q = toVec(qd), p = toVec(pd);
     std::vector<Interval> iv;
     Interval cur;
-    for (int t = 0; t < mesh_.numberOfTets(); ++t) {
+    for (int t = 0; t < Mesh.numberOfTets(); ++t) {
       if (boxMeets(t, qd, pd) && interval(t, q, p, cur)) {
         iv.push_back(cur);
       }
@@ -591,9 +593,9 @@ public:
         continue;
       }
       const auto f = outwardFace(tet, k);
-      const Vec& a = points_[f[0]];
-      const Vec& b = points_[f[1]];
-      const Vec& c = points_[f[2]];
+      const Vec& a = Points[f[0]];
+      const Vec& b = Points[f[1]];
+      const Vec& c = Points[f[2]];
       const Z ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
       const Z vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
       const Z n[3] = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
@@ -613,7 +615,7 @@ public:
     auto key = [&](int t) {
       std::array<std::array<double, 3>, 4> v;
       for (int k = 0; k < 4; ++k) {
-        v[k] = {mesh_.vertex(t, k).x(), mesh_.vertex(t, k).y(), mesh_.vertex(t, k).z()};
+        v[k] = {Mesh.vertex(t, k).x(), Mesh.vertex(t, k).y(), Mesh.vertex(t, k).z()};
       }
       std::sort(v.begin(), v.end());
       return v;
@@ -677,7 +679,7 @@ public:
           return fail("outside piece with a tet");
         }
       } else {
-        mf::tetsContainingPiece(mesh_, w[i], containing);
+        mf::tetsContainingPiece(Mesh, w[i], containing);
         if (containing != r.support) {
           return fail("support set differs at piece " + std::to_string(i));
         }
@@ -730,10 +732,10 @@ public:
   }
 
 private:
-  const mf::TetMesh& mesh_;
-  int K_;
-  std::vector<Vec> points_;
-  std::vector<std::array<double, 6>> boxes_;
+  const mf::TetMesh& Mesh;
+  int ScaleExponent;
+  std::vector<Vec> Points;
+  std::vector<std::array<double, 6>> Boxes;
 };
 
 // Smallest K for the mesh and the segments, and whether __int128 suffices: with all scaled

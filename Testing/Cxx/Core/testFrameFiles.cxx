@@ -1,5 +1,6 @@
 // .fra / .perm files: exact round trips and rejection of malformed files.
 #include "mfError.h"
+#include "mfExpectInputError.h"
 #include "mfFrameFiles.h"
 
 #include <Eigen/Geometry>
@@ -112,14 +113,8 @@ TEST(FrameFiles, PermAxesMustBeASignedPermutation)
     out << "PERM 1\n2 1 3\n0 1 1 -1 3\n";
   }
   int tets = 0;
-  try {
-    mf::readPerm(path, tets);
-    ADD_FAILURE() << "no error for axes 1 -1 3";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("axes 1 -1 3, not a signed permutation"),
-              std::string::npos)
-      << e.what();
-  }
+  mftest::expectInputError([&] { mf::readPerm(path, tets); },
+                           {"axes 1 -1 3, not a signed permutation"});
   std::remove(path.c_str());
 
   // The writer refuses the same matching, and a tet outside the mesh, before creating the file.
@@ -140,23 +135,13 @@ TEST(FrameFiles, CorruptCountsAreReportedAsTruncation)
     std::ofstream out(path);
     out << "FRA 1\n1000000000000 3 1\n1 0 0\n0 1 0\n0 0 1\n";
   }
-  try {
-    mf::readFra(path);
-    ADD_FAILURE() << "no error";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing value for tet 1"), std::string::npos) << e.what();
-  }
+  mftest::expectInputError([&] { mf::readFra(path); }, {"missing value for tet 1"});
   {
     std::ofstream out(path);
     out << "PERM 1\n4 1000000000000 3\n0 1 2 1 3\n";
   }
   int tets = 0;
-  try {
-    mf::readPerm(path, tets);
-    ADD_FAILURE() << "no error";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("truncated at face 1"), std::string::npos) << e.what();
-  }
+  mftest::expectInputError([&] { mf::readPerm(path, tets); }, {"truncated at face 1"});
   std::remove(path.c_str());
 }
 
@@ -165,11 +150,6 @@ TEST(FrameFiles, NonFiniteFramesAreNotWritten)
   std::vector<Eigen::Matrix3d> frames(3, Eigen::Matrix3d::Identity());
   frames[2](1, 0) = std::nan("");
   const std::string path = temp("nan.fra");
-  try {
-    mf::writeFra(path, frames);
-    ADD_FAILURE() << "no error";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tet 2"), std::string::npos) << e.what();
-  }
+  mftest::expectInputError([&] { mf::writeFra(path, frames); }, {"tet 2"});
   EXPECT_FALSE(std::ifstream(path).good());
 }

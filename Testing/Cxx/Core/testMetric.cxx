@@ -1,5 +1,6 @@
 // Tests of mfMetric: SPD checks, square roots, size field, the thesis presets (MATH.md 1, 7).
 #include "mfError.h"
+#include "mfExpectInputError.h"
 #include "mfMetric.h"
 
 #include <Eigen/Dense>
@@ -21,20 +22,7 @@ Matrix3d randomRotation(std::mt19937& rng)
   return q.normalized().toRotationMatrix();
 }
 
-// Expects f() to throw mf::InputError whose message contains every string in `parts`.
-template<typename F>
-void expectInputError(F f, std::initializer_list<std::string> parts)
-{
-  try {
-    f();
-    ADD_FAILURE() << "no mf::InputError thrown";
-  } catch (const mf::InputError& e) {
-    const std::string msg = e.what();
-    for (const std::string& p : parts) {
-      EXPECT_NE(msg.find(p), std::string::npos) << "message '" << msg << "' lacks '" << p << "'";
-    }
-  }
-}
+using mftest::expectInputError;
 
 TEST(Metric, SqrtOfDiagonalAndRotatedDiagonal)
 {

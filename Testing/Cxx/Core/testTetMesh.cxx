@@ -2,6 +2,7 @@
 // location (against brute force over all tets) and the tie-break rule of findTet (against an
 // explicit tiny translation, and under cell renumbering / vertex permutation).
 #include "mfError.h"
+#include "mfExpectInputError.h"
 #include "mfTetMesh.h"
 #include "mfWalkReference.h"
 
@@ -74,19 +75,17 @@ TEST(TetMesh, RejectsBadInput)
   bad[3].z() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(mf::TetMesh::create(bad, {{0, 1, 2, 3}}), mf::InputError);
   // Three cells on one face: not a manifold.
-  try {
-    mf::TetMesh::create(pts, {{1, 2, 3, 0}, {1, 2, 3, 4}, {1, 2, 3, 5}});
-    ADD_FAILURE() << "non-manifold face accepted";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("shared by 3 cells"), std::string::npos) << e.what();
-  }
+  mftest::expectInputError(
+    [&] {
+      mf::TetMesh::create(pts, {{1, 2, 3, 0}, {1, 2, 3, 4}, {1, 2, 3, 5}});
+    },
+    {"shared by 3 cells"});
   // Two cells on the same side of their common face: overlapping.
-  try {
-    mf::TetMesh::create(pts, {{1, 2, 3, 0}, {1, 2, 3, 5}});
-    ADD_FAILURE() << "overlapping cells accepted";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
-  }
+  mftest::expectInputError(
+    [&] {
+      mf::TetMesh::create(pts, {{1, 2, 3, 0}, {1, 2, 3, 5}});
+    },
+    {"overlap"});
 }
 
 TEST(TetMesh, LatticeAdjacencyBoundaryAndStars)

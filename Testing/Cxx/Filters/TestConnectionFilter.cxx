@@ -31,7 +31,7 @@
 
 namespace {
 using Matrix = std::array<double, 9>;
-const std::string dataDir = METRICFIELDS_DATA_DIR;
+const std::string kDataDir = METRICFIELDS_DATA_DIR;
 
 Matrix tupleOf(vtkDataArray* a, vtkIdType i)
 {
@@ -213,7 +213,7 @@ TEST(ConnectionFilter, OrientationOfInputTetsDoesNotMatter)
 TEST(ConnectionFilter, MeditMeshPipeline)
 {
   vtkNew<vtkMFMeditReader> reader;
-  reader->SetFileName((dataDir + "/cubeS.mesh").c_str());
+  reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
   vtkNew<vtkMFMetricField> metric;
   metric->SetInputConnection(reader->GetOutputPort());
   metric->SetPreset(vtkMFMetricField::PRESET_RADIAL);
@@ -345,7 +345,7 @@ TEST(MetricConnectionCli, PresetThenConnection)
   // appended, data for that reason: VTK issue 19258 with Debian 12's expat).
   const std::string metricOut = dir + "/metric.vtu", connOut = dir + "/conn.vtu";
   auto r =
-    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset layers2d --k 4 -o " + metricOut);
+    mftest::runCli("metric " + kDataDir + "/cubeS.mesh --preset layers2d --k 4 -o " + metricOut);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("metric: preset layers2d (k = 4) on"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("eigenvalues of A in [1, 4]"), std::string::npos) << r.output;
@@ -380,48 +380,39 @@ TEST(MetricConnectionCli, Errors)
 {
   const std::string dir = mftest::workDir("mf-cli-connection");
   auto r =
-    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset spherical -o " + dir + "/x.vtu");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown metric preset 'spherical'"), std::string::npos) << r.output;
-  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh -o " + dir + "/x.vtu");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("exactly one of"), std::string::npos) << r.output;
-  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --from-array Nope -o " + dir + "/x.vtu");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("missing input array 'Nope'"), std::string::npos) << r.output;
-  r =
-    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial --k 0 -o " + dir + "/x.vtu");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("k = 0"), std::string::npos) << r.output;
-  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 -1 -o " + dir +
-                     "/x.vtu");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("not positive definite"), std::string::npos) << r.output;
+    mftest::expectCli("metric " + kDataDir + "/cubeS.mesh --preset spherical -o " + dir + "/x.vtu",
+                      2,
+                      "unknown metric preset 'spherical'");
+  mftest::expectCli("metric " + kDataDir + "/cubeS.mesh -o " + dir + "/x.vtu", 2, "exactly one of");
+  mftest::expectCli("metric " + kDataDir + "/cubeS.mesh --from-array Nope -o " + dir + "/x.vtu",
+                    1,
+                    "missing input array 'Nope'");
+  mftest::expectCli(
+    "metric " + kDataDir + "/cubeS.mesh --preset radial --k 0 -o " + dir + "/x.vtu", 1, "k = 0");
+  mftest::expectCli("metric " + kDataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 -1 -o " + dir +
+                      "/x.vtu",
+                    1,
+                    "not positive definite");
   // connection on a mesh without MetricSqrt.
-  r = mftest::runCli("connection " + dataDir + "/cubeS.mesh -o " + dir + "/y.vtu");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("missing point array 'MetricSqrt'"), std::string::npos) << r.output;
-  r = mftest::runCli("connection " + dataDir + "/cubeS.mesh --scheme fang -o " + dir + "/y.vtu");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown connection scheme 'fang'"), std::string::npos) << r.output;
-  r = mftest::runCli("connection --help");
-  EXPECT_EQ(r.code, 0);
-  EXPECT_NE(r.output.find("--scheme"), std::string::npos) << r.output;
-  r = mftest::runCli("metric --help");
-  EXPECT_EQ(r.code, 0);
-  EXPECT_NE(r.output.find("--from-array"), std::string::npos) << r.output;
-  r = mftest::runCli("--threads -1 metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir +
+  mftest::expectCli("connection " + kDataDir + "/cubeS.mesh -o " + dir + "/y.vtu",
+                    1,
+                    "missing point array 'MetricSqrt'");
+  mftest::expectCli("connection " + kDataDir + "/cubeS.mesh --scheme fang -o " + dir + "/y.vtu",
+                    2,
+                    "unknown connection scheme 'fang'");
+  mftest::expectCli("connection --help", 0, "--scheme");
+  mftest::expectCli("metric --help", 0, "--from-array");
+  mftest::expectCli("--threads -1 metric " + kDataDir + "/cubeS.mesh --preset radial -o " + dir +
+                      "/x.vtu",
+                    2,
+                    "--threads must be between 0 (all cores) and 1024");
+  r = mftest::runCli("metric " + kDataDir + "/cubeS.mesh --preset radial --k 1e400 -o " + dir +
                      "/x.vtu");
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("--threads must be between 0 (all cores) and 1024"), std::string::npos)
-    << r.output;
-  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial --k 1e400 -o " + dir +
-                     "/x.vtu");
-  EXPECT_EQ(r.code, 2) << r.output;
-  r = mftest::runCli("metric " + dataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 1e400 -o " + dir +
-                     "/x.vtu");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("expects numbers, got '1e400'"), std::string::npos) << r.output;
+  mftest::expectCli("metric " + kDataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 1e400 -o " + dir +
+                      "/x.vtu",
+                    2,
+                    "expects numbers, got '1e400'");
   std::filesystem::remove_all(dir);
 }
 
@@ -429,12 +420,9 @@ TEST(MetricConnectionCli, MeditOutputWouldDropTheMetric)
 {
   // A .mesh file holds only the geometry: writing the metric there must fail, not lose it.
   const std::string dir = mftest::workDir("mf-cli-connection");
-  const auto r =
-    mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial -o " + dir + "/out.mesh");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("cannot hold the arrays MetricSqrt; write .vtu or .vtk"),
-            std::string::npos)
-    << r.output;
+  mftest::expectCli("metric " + kDataDir + "/cubeS.mesh --preset radial -o " + dir + "/out.mesh",
+                    1,
+                    "cannot hold the arrays MetricSqrt; write .vtu or .vtk");
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.mesh"));
   std::filesystem::remove_all(dir);
 }
@@ -446,7 +434,7 @@ TEST(MetricConnectionCli, UnwritableOutputFails)
   for (const char* ext : {".vtu", ".vtk"}) {
     const std::string out = missing + "/x" + ext;
     const auto r =
-      mftest::runCli("metric " + dataDir + "/cubeS.mesh --preset radial --quiet -o " + out);
+      mftest::runCli("metric " + kDataDir + "/cubeS.mesh --preset radial --quiet -o " + out);
     EXPECT_EQ(r.code, 1) << ext << ": " << r.output;
     EXPECT_NE(r.output.find("cannot write '" + out + "'"), std::string::npos) << r.output;
   }
@@ -468,10 +456,8 @@ TEST(MetricConnectionCli, TetrahedronWithTooFewIdsInALegacyFile)
                f);
     std::fclose(f);
   }
-  const auto r = mftest::runCli("metric " + path + " --preset radial -o " + dir + "/x.vtu");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("cell 0 is a tetrahedron with 3 point ids (4 expected)"),
-            std::string::npos)
-    << r.output;
+  mftest::expectCli("metric " + path + " --preset radial -o " + dir + "/x.vtu",
+                    1,
+                    "cell 0 is a tetrahedron with 3 point ids (4 expected)");
   std::filesystem::remove_all(dir);
 }

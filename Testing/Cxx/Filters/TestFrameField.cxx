@@ -34,12 +34,12 @@
 #include <string>
 
 namespace {
-const std::string kData = METRICFIELDS_DATA_DIR;
+const std::string kDataDir = METRICFIELDS_DATA_DIR;
 
 vtkSmartPointer<vtkUnstructuredGrid> meshWithMetric(const std::string& file, int preset, double k)
 {
   vtkNew<vtkMFMeditReader> reader;
-  reader->SetFileName((kData + "/" + file).c_str());
+  reader->SetFileName((kDataDir + "/" + file).c_str());
   vtkNew<vtkMFMetricField> metric;
   metric->SetInputConnection(reader->GetOutputPort());
   metric->SetSourceToPreset();
@@ -444,7 +444,7 @@ TEST(FrameField, BadInputIsRefusedWithAClearMessage)
   expectFailure(mesh, "Depth must be in [0, 10]", 0, 11);
   // A mesh without MetricSqrt: the coefficients' own message.
   vtkNew<vtkMFMeditReader> reader;
-  reader->SetFileName((kData + "/cubeS.mesh").c_str());
+  reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
   reader->Update();
   expectFailure(reader->GetOutput(), "rotation coefficients failed", 0, 1);
 
@@ -475,22 +475,19 @@ TEST(FrameField, CommandLine)
   r = mftest::runCli("singularities " + dir + "/f.vti -o " + dir + "/s.vtp");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("singularities: 0 singular curves"), std::string::npos) << r.output;
-  r = mftest::runCli("frames " + out + "/mesh.vtu --depth 1 -o " + dir + "/g.vti");
-  EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("4 x 4 x 4 voxels"), std::string::npos) << r.output;
+  mftest::expectCli(
+    "frames " + out + "/mesh.vtu --depth 1 -o " + dir + "/g.vti", 0, "4 x 4 x 4 voxels");
   // Usage and data errors.
-  r = mftest::runCli("frames " + out + "/coefficients.vti --depth 3 -o " + dir + "/x.vti");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("--depth and --scheme apply to a mesh input"), std::string::npos)
-    << r.output;
-  r = mftest::runCli("frames " + out + "/mesh.vtu --depth 9 --max-memory 100 -o " + dir + "/x.vti");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("refused before allocating"), std::string::npos) << r.output;
-  r = mftest::runCli("singularities " + out + "/coefficients.vti -o " + dir + "/x.vtp");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("no point array 'Rotation'"), std::string::npos) << r.output;
-  r = mftest::runCli("run --box 0 0 0 1 1 1 --preset constant -o " + dir + "/y");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find("--depth D is required"), std::string::npos) << r.output;
+  mftest::expectCli("frames " + out + "/coefficients.vti --depth 3 -o " + dir + "/x.vti",
+                    2,
+                    "--depth and --scheme apply to a mesh input");
+  mftest::expectCli("frames " + out + "/mesh.vtu --depth 9 --max-memory 100 -o " + dir + "/x.vti",
+                    1,
+                    "refused before allocating");
+  mftest::expectCli("singularities " + out + "/coefficients.vti -o " + dir + "/x.vtp",
+                    1,
+                    "no point array 'Rotation'");
+  mftest::expectCli(
+    "run --box 0 0 0 1 1 1 --preset constant -o " + dir + "/y", 2, "--depth D is required");
   std::filesystem::remove_all(dir);
 }

@@ -4,6 +4,7 @@
 #include "vtkMFTetrahedralize.h"
 
 #include "mfError.h"
+#include "mfExpectInputError.h"
 #include "mfFilterTesting.h"
 #include "mfMedit.h"
 #include "mfTetMesh.h"
@@ -29,7 +30,7 @@
 #include <unistd.h>
 
 namespace {
-const std::string dataDir = METRICFIELDS_DATA_DIR;
+const std::string kDataDir = METRICFIELDS_DATA_DIR;
 
 double totalVolume(const mf::TetMesh& mesh)
 {
@@ -186,7 +187,7 @@ class MeditFiles : public ::testing::TestWithParam<const char*>
 
 TEST_P(MeditFiles, ReaderMatchesFileAndRoundTrips)
 {
-  const std::string path = dataDir + "/" + GetParam();
+  const std::string path = kDataDir + "/" + GetParam();
   const mf::MeditMesh medit = mf::readMedit(path);
   ASSERT_FALSE(medit.tetrahedra.empty());
 
@@ -235,7 +236,7 @@ INSTANTIATE_TEST_SUITE_P(Data,
 TEST(MeditReader, CubeVolumeIsOne)
 {
   vtkNew<vtkMFMeditReader> reader;
-  reader->SetFileName((dataDir + "/cubeS.mesh").c_str());
+  reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
   reader->Update();
   EXPECT_NEAR(totalVolume(mfvtk::toTetMesh(reader->GetOutput())), 1.0, 1e-12);
 }
@@ -250,13 +251,7 @@ TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
     out << "MeshVersionFormatted 1\nDimension 3\nVertices\n2\n0 0 0 0\n1 0 0 0\n"
            "Tetrahedra\n1\n1 2 3 4 0\nEnd\n";
   }
-  try {
-    mf::readMedit(path);
-    FAIL() << "expected an error for an out-of-range vertex index";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":9:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("outside [1, 2]"), std::string::npos) << e.what();
-  }
+  mftest::expectInputError([&] { mf::readMedit(path); }, {":9:", "outside [1, 2]"});
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName(path.c_str());
   auto r = mftest::update(reader);
@@ -272,27 +267,14 @@ TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
     std::ofstream out(path);
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n2000000000\n0 0 0 1\n";
   }
-  try {
-    mf::readMedit(path);
-    FAIL() << "expected an error for a truncated Vertices section";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(
-      std::string(e.what()).find(":6: unexpected end of file, expected a vertex coordinate"),
-      std::string::npos)
-      << e.what();
-  }
+  mftest::expectInputError([&] { mf::readMedit(path); },
+                           {":6: unexpected end of file, expected a vertex coordinate"});
   {
     std::ofstream out(path);
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 1\nEnd\n";
   }
-  try {
-    mf::readMedit(path);
-    FAIL() << "expected an error for a NaN coordinate";
-  } catch (const mf::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":5: non-finite value 'nan' for a vertex coordinate"),
-              std::string::npos)
-      << e.what();
-  }
+  mftest::expectInputError([&] { mf::readMedit(path); },
+                           {":5: non-finite value 'nan' for a vertex coordinate"});
   std::remove(path.c_str());
 }
 
@@ -321,12 +303,7 @@ TEST(TetMeshConversion, MixedOrientationsAreNormalised)
 TEST(TetMeshConversion, BadInputNamesTheCellOrPoint)
 {
   auto expectError = [](vtkDataSet* data, const std::string& fragment) {
-    try {
-      mfvtk::toTetMesh(data);
-      ADD_FAILURE() << "expected an error containing '" << fragment << "'";
-    } catch (const mf::InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    }
+    mftest::expectInputError([&] { mfvtk::toTetMesh(data); }, {fragment});
   };
   vtkNew<vtkUnstructuredGrid> empty;
   expectError(empty, "empty");
@@ -384,8 +361,7 @@ TEST(MeshCli, CorruptOffCountIsATruncatedFile)
     std::ofstream out(path);
     out << "OFF\n1000000000000 1 0\n0 0 0\n";
   }
-  const auto r = mftest::runCli("mesh " + path + " -o " + dir + "/x.vtu");
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("truncated vertex list at vertex 1"), std::string::npos) << r.output;
+  mftest::expectCli(
+    "mesh " + path + " -o " + dir + "/x.vtu", 1, "truncated vertex list at vertex 1");
   std::filesystem::remove_all(dir);
 }

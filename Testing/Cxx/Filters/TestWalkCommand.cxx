@@ -36,21 +36,25 @@ std::vector<std::vector<double>> readLines(const std::string& path)
   }
   return lines;
 }
+
+/// Writes the mesh as a binary .vtu; returns vtkXMLWriter::Write's result (1 on success).
+int writeVtu(const mf::TetMesh& mesh, const std::string& path)
+{
+  vtkNew<vtkUnstructuredGrid> grid;
+  mfvtk::fromTetMesh(mesh, grid);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputData(grid);
+  writer->SetDataModeToBinary();
+  writer->SetFileName(path.c_str());
+  return writer->Write();
+}
 } // namespace
 
 TEST(WalkCommand, MatchesTheKernelWalk)
 {
   const std::string dir = mftest::workDir("mf-walk-cli");
   const mf::TetMesh mesh = mfref::latticeMesh(3, 6);
-  {
-    vtkNew<vtkUnstructuredGrid> grid;
-    mfvtk::fromTetMesh(mesh, grid);
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputData(grid);
-    writer->SetDataModeToBinary();
-    writer->SetFileName((dir + "/lattice.vtu").c_str());
-    ASSERT_EQ(writer->Write(), 1);
-  }
+  ASSERT_EQ(writeVtu(mesh, dir + "/lattice.vtu"), 1);
   std::vector<mfref::Segment> segments;
   for (const auto& c : mfref::latticeClasses(3, 40, 77)) {
     segments.insert(segments.end(), c.segments.begin(), c.segments.end());
@@ -105,34 +109,25 @@ TEST(WalkCommand, BadInput)
 {
   const std::string dir = mftest::workDir("mf-walk-cli-bad");
   const mf::TetMesh mesh = mfref::latticeMesh(1, 6);
-  {
-    vtkNew<vtkUnstructuredGrid> grid;
-    mfvtk::fromTetMesh(mesh, grid);
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputData(grid);
-    writer->SetDataModeToBinary();
-    writer->SetFileName((dir + "/cube.vtu").c_str());
-    ASSERT_EQ(writer->Write(), 1);
-  }
+  ASSERT_EQ(writeVtu(mesh, dir + "/cube.vtu"), 1);
   {
     std::ofstream bad(dir + "/bad.txt");
     bad << "0 0 0 1 1 1\n0.5 0.5 0.5 1 x 1\n";
-    std::ofstream short_(dir + "/short.txt");
-    short_ << "0 0 0 1 1\n";
+    std::ofstream truncated(dir + "/short.txt");
+    truncated << "0 0 0 1 1\n";
   }
-  const std::string mesh_ = dir + "/cube.vtu";
-  auto r = mftest::runCli("walk " + mesh_ + " --segments " + dir + "/short.txt -o " + dir + "/o");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("short.txt:1: expected 6 numbers"), std::string::npos) << r.output;
-  r = mftest::runCli("walk " + mesh_ + " --segments " + dir + "/bad.txt -o " + dir + "/o");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("bad.txt:2: expected 6 numbers"), std::string::npos) << r.output;
-  r = mftest::runCli("walk " + mesh_ + " --segments " + dir + "/missing.txt -o " + dir + "/o");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("cannot open"), std::string::npos) << r.output;
-  r = mftest::runCli("walk " + mesh_ + " -o " + dir + "/o");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("missing required option --segments"), std::string::npos) << r.output;
+  const std::string meshFile = dir + "/cube.vtu";
+  auto r =
+    mftest::expectCli("walk " + meshFile + " --segments " + dir + "/short.txt -o " + dir + "/o",
+                      1,
+                      "short.txt:1: expected 6 numbers");
+  mftest::expectCli("walk " + meshFile + " --segments " + dir + "/bad.txt -o " + dir + "/o",
+                    1,
+                    "bad.txt:2: expected 6 numbers");
+  mftest::expectCli(
+    "walk " + meshFile + " --segments " + dir + "/missing.txt -o " + dir + "/o", 1, "cannot open");
+  mftest::expectCli(
+    "walk " + meshFile + " -o " + dir + "/o", 2, "missing required option --segments");
   r = mftest::runCli("walk --segments " + dir + "/bad.txt -o " + dir + "/o");
   EXPECT_EQ(r.code, 2) << r.output;
   std::filesystem::remove_all(dir);
