@@ -66,11 +66,8 @@ std::string runCoefficients(const mfcli::Arguments& args)
 std::vector<mfcli::Option> options()
 {
   return {
-    {"--depth",
-     1,
-     "D",
-     "2^(D+1) voxels per axis over the mesh's bounding box (default " +
-       std::to_string(mfcli::kDefaultDepth) + ")"},
+    mfcli::withDefault(
+      "--depth", "D", "2^(D+1) voxels per axis over the mesh's bounding box", mfcli::kDefaultDepth),
     {"--dimensions", 3, "NX NY NZ", "explicit voxel counts instead of --depth"},
     {"--bounds", 6, "X0 Y0 Z0 X1 Y1 Z1", "voxel box corners (default: the mesh's bounding box)"},
     mfcli::epsilonOption(),

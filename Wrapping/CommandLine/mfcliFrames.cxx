@@ -17,26 +17,15 @@ std::vector<Option> frameOptions()
   // The defaults are the filter's.
   vtkNew<vtkMFFrameField> d;
   return {
-    {"--steps",
-     1,
-     "N",
-     "diffusion steps per grid level, at most (default " +
-       std::to_string(d->GetMaximumIterations()) + ")"},
-    {"--tau-mult",
-     1,
-     "T",
-     "coarsest-level step tau = T / (lambda_1 s^E) (default " + number(d->GetTauMultiplier()) +
-       ")"},
-    {"--tau-exp", 1, "E", "schedule exponent (default " + number(d->GetTauExponent()) + ")"},
-    {"--refine-tau",
-     1,
-     "R",
-     "finer levels: tau = R / s^E in grid units (default " + number(d->GetRefineTau()) + ")"},
-    {"--tolerance",
-     1,
-     "T",
-     "early stop: relative energy or field change (default " + number(d->GetRelativeTolerance()) +
-       ")"},
+    withDefault(
+      "--steps", "N", "diffusion steps per grid level, at most", d->GetMaximumIterations()),
+    withDefault(
+      "--tau-mult", "T", "coarsest-level step tau = T / (lambda_1 s^E)", d->GetTauMultiplier()),
+    withDefault("--tau-exp", "E", "schedule exponent", d->GetTauExponent()),
+    withDefault(
+      "--refine-tau", "R", "finer levels: tau = R / s^E in grid units", d->GetRefineTau()),
+    withDefault(
+      "--tolerance", "T", "early stop: relative energy or field change", d->GetRelativeTolerance()),
     {"--single-level", 0, "", "no coarse-to-fine (slower)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
     {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},
@@ -115,10 +104,7 @@ std::string runFrames(const mfcli::Arguments& args)
 std::vector<mfcli::Option> options()
 {
   const std::vector<mfcli::Option> meshInput = {
-    {"--depth",
-     1,
-     "D",
-     "mesh input: 2^(D+1) voxels per axis (default " + std::to_string(mfcli::kDefaultDepth) + ")"},
+    mfcli::withDefault("--depth", "D", "mesh input: 2^(D+1) voxels per axis", mfcli::kDefaultDepth),
     mfcli::schemeOption("mesh input"),
     {"--mesh", 1, "MESH", ".vti input: tet mesh whose boundary gives the normals"},
   };

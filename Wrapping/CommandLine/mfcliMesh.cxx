@@ -31,10 +31,8 @@ std::vector<Option> meshOptions()
      "V",
      "maximum tet volume (default " + number(kBoxVolumeFraction) + " x the box's, " +
        number(defaults->GetMaxVolume()) + " for a surface; <= 0: none)"},
-    {"--quality",
-     1,
-     "Q",
-     "radius-edge ratio bound (default " + number(defaults->GetRadiusEdgeRatio()) + "; <= 0: off)"},
+    withDefault(
+      "--quality", "Q", "radius-edge ratio bound, <= 0: off", defaults->GetRadiusEdgeRatio()),
   };
 }
 

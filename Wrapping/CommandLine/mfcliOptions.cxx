@@ -14,6 +14,14 @@ std::string number(double value)
   return s.str();
 }
 
+Option withDefault(const std::string& name,
+                   const std::string& metavar,
+                   const std::string& help,
+                   double value)
+{
+  return {name, 1, metavar, help + " (default " + number(value) + ")"};
+}
+
 std::vector<Option> join(std::initializer_list<std::vector<Option>> blocks)
 {
   std::vector<Option> options;
@@ -51,10 +59,7 @@ std::vector<Option> presetOptions()
      1,
      "NAME",
      "thesis experiment: constant, layers2d, layers-iso or radial (unit cube = bounding box)"},
-    {"--k",
-     1,
-     "K",
-     "contrast of the layered / radial presets (default " + number(mf::kDefaultPresetK) + ")"},
+    withDefault("--k", "K", "contrast of the layered / radial presets", mf::kDefaultPresetK),
   };
 }
 
@@ -78,11 +83,10 @@ int depth(const Arguments& args, int fallback)
 
 Option epsilonOption()
 {
-  return {"--eps",
-          1,
-          "E",
-          "transport subdivision tolerance (default " + number(mf::kDefaultTransportEpsilon) +
-            "; error ~ 0.1 sqrt(E) per unit length)"};
+  return withDefault("--eps",
+                     "E",
+                     "transport subdivision tolerance, error ~ 0.1 sqrt(E) per unit length",
+                     mf::kDefaultTransportEpsilon);
 }
 
 double epsilon(const Arguments& args)

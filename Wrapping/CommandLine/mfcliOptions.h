@@ -20,6 +20,12 @@ constexpr int kDefaultDepth = 4;
 /// A number as the help texts print it ("0.001", "1e-06").
 std::string number(double value);
 
+/// An option with one value whose help ends with "(default <value>)".
+Option withDefault(const std::string& name,
+                   const std::string& metavar,
+                   const std::string& help,
+                   double value);
+
 /// The option blocks one after the other (blocks shared by several subcommands and their own).
 std::vector<Option> join(std::initializer_list<std::vector<Option>> blocks);
 

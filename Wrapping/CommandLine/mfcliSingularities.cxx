@@ -15,21 +15,18 @@ std::vector<Option> singularityOptions()
 {
   vtkNew<vtkMFSingularities> defaults;
   return {
-    {"--alignment",
-     1,
-     "A",
-     "curves whose quarter turns have |cos(axis, tangent)| < A are 'other' (default " +
-       number(defaults->GetAlignmentThreshold()) + ")"},
-    {"--smoothing",
-     1,
-     "N",
-     "smoothing passes for the curves' geometry, 0 = the voxel staircase (default " +
-       number(defaults->GetSmoothingIterations()) + ")"},
-    {"--junction-core",
-     1,
-     "V",
-     "contract 'other' links of at most V voxels between two junctions (default " +
-       number(defaults->GetJunctionCoreLength()) + ")"},
+    withDefault("--alignment",
+                "A",
+                "curves whose quarter turns have |cos(axis, tangent)| < A are 'other'",
+                defaults->GetAlignmentThreshold()),
+    withDefault("--smoothing",
+                "N",
+                "smoothing passes for the curves' geometry, 0 = the voxel staircase",
+                defaults->GetSmoothingIterations()),
+    withDefault("--junction-core",
+                "V",
+                "contract 'other' links of at most V voxels between two junctions",
+                defaults->GetJunctionCoreLength()),
     {"--raw-edges", 0, "", "write the singular dual edges instead of the curves (debugging)"},
   };
 }
