@@ -49,18 +49,33 @@ static_assert(vtkMFRotationCoefficients::THESIS == static_cast<int>(mf::Connecti
                   static_cast<int>(mf::ConnectionScheme::ConstantMetric),
               "vtkMFRotationCoefficients::SchemeType follows mf::ConnectionScheme");
 
-/// A point-data array holding `values` (copied; the vector is freed right after, so that the
-/// kernel's result and the output never both hold the whole grid).
-template<class ArrayT, class T>
-vtkSmartPointer<ArrayT> takeArray(const char* name, int components, std::vector<T>& values)
+/// Adds a point array of `components` per voxel to the image; returns its memory.
+template<class ArrayT>
+typename ArrayT::ValueType* addPointArray(vtkImageData* image, const char* name, int components)
 {
-  auto array = vtkSmartPointer<ArrayT>::New();
+  vtkNew<ArrayT> array;
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()) / components);
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
-  std::vector<T>().swap(values);
-  return array;
+  array->SetNumberOfTuples(image->GetNumberOfPoints());
+  image->GetPointData()->AddArray(array);
+  return array->GetPointer(0);
+}
+
+/// The image of the grid with its point arrays allocated: the kernel writes into them directly.
+mf::RotationCoefficientArrays allocateOutput(const mf::VoxelGrid& grid, vtkImageData* output)
+{
+  output->SetExtent(0, grid.dims[0] - 1, 0, grid.dims[1] - 1, 0, grid.dims[2] - 1);
+  output->SetOrigin(grid.origin.data());
+  output->SetSpacing(grid.spacing.data());
+  mf::RotationCoefficientArrays arrays;
+  for (int a = 0; a < 3; ++a) {
+    arrays.rotations[a] = addPointArray<vtkDoubleArray>(output, kRotationNames[a], 4);
+  }
+  arrays.pairValid = addPointArray<vtkUnsignedCharArray>(output, "PairValid", 3);
+  arrays.mask = addPointArray<vtkUnsignedCharArray>(output, "Mask", 1);
+  arrays.metricSqrt = addPointArray<vtkDoubleArray>(output, "MetricSqrt", 9);
+  output->GetPointData()->SetActiveScalars("Mask");
+  return arrays;
 }
 
 /// The kernel's options from the filter's properties; progress and abort go through the filter.
@@ -81,25 +96,12 @@ mf::RotationCoefficientOptions kernelOptions(vtkMFRotationCoefficients* self)
   return options;
 }
 
-/// The image: the grid's geometry, the kernel's arrays (moved out of `result`), the field data.
-void fillOutput(vtkMFRotationCoefficients* self,
-                const mf::VoxelGrid& grid,
-                const std::array<double, 6>& box,
-                mf::RotationCoefficients& result,
-                vtkImageData* output)
+/// The field data: the voxel box, the parameters, the counts.
+void addFieldData(vtkMFRotationCoefficients* self,
+                  const std::array<double, 6>& box,
+                  const mf::RotationCoefficientCounts& result,
+                  vtkImageData* output)
 {
-  output->SetExtent(0, grid.dims[0] - 1, 0, grid.dims[1] - 1, 0, grid.dims[2] - 1);
-  output->SetOrigin(grid.origin.data());
-  output->SetSpacing(grid.spacing.data());
-  vtkPointData* pd = output->GetPointData();
-  for (int a = 0; a < 3; ++a) {
-    pd->AddArray(takeArray<vtkDoubleArray>(kRotationNames[a], 4, result.rotations[a]));
-  }
-  pd->AddArray(takeArray<vtkUnsignedCharArray>("PairValid", 3, result.pairValid));
-  pd->AddArray(takeArray<vtkUnsignedCharArray>("Mask", 1, result.mask));
-  pd->AddArray(takeArray<vtkDoubleArray>("MetricSqrt", 9, result.metricSqrt));
-  pd->SetActiveScalars("Mask");
-
   vtkFieldData* fd = output->GetFieldData();
   vtkNew<vtkDoubleArray> boundsArray;
   boundsArray->SetName("VoxelBounds");
@@ -277,14 +279,17 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
     box = mf::meshBounds(mesh);
   }
   const mf::VoxelGrid grid = mf::voxelGridOverBox(box, {{dims[0], dims[1], dims[2]}});
-  mf::RotationCoefficients result;
+  const mf::RotationCoefficientArrays arrays = allocateOutput(grid, output);
+  mf::RotationCoefficientCounts result;
   try {
-    result = mf::computeRotationCoefficients(mesh, *connection, grid, kernelOptions(this));
+    result = mf::computeRotationCoefficients(mesh, *connection, grid, kernelOptions(this), arrays);
   } catch (const std::exception& e) {
     vtkErrorMacro(<< "rotation coefficients failed: " << e.what());
+    output->Initialize();
     return 0;
   }
   if (result.aborted) { // no partial result
+    output->Initialize();
     return 1;
   }
   if (result.statistics.depthCapHits > 0) {
@@ -293,7 +298,7 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
                     << this->MaximumSubdivisionDepth << " without meeting Epsilon = "
                     << this->Epsilon << " (W is rough at this scale, or Epsilon is too small).");
   }
-  fillOutput(this, grid, box, result, output);
+  addFieldData(this, box, result, output);
   this->UpdateProgress(1.0);
   return 1;
 }

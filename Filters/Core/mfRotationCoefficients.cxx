@@ -2,6 +2,7 @@
 
 #include "mfError.h"
 #include "mfMetric.h"
+#include "mfRotation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -131,10 +132,8 @@ void RotationCoefficientOptions::validate() const
   }
 }
 
-RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
-                                                 const Connection& connection,
-                                                 const VoxelGrid& grid,
-                                                 const RotationCoefficientOptions& options)
+void validateRotationCoefficientInput(const VoxelGrid& grid,
+                                      const RotationCoefficientOptions& options)
 {
   options.validate();
   for (int a = 0; a < 3; ++a) {
@@ -146,18 +145,44 @@ RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
       throw InputError(msg.str());
     }
   }
+}
+
+RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
+                                                 const Connection& connection,
+                                                 const VoxelGrid& grid,
+                                                 const RotationCoefficientOptions& options)
+{
+  validateRotationCoefficientInput(grid, options);
+  const auto n = static_cast<std::size_t>(grid.voxelCount());
+  RotationCoefficients result;
+  RotationCoefficientArrays arrays;
+  for (int a = 0; a < 3; ++a) {
+    result.rotations[a].resize(4 * n);
+    arrays.rotations[a] = result.rotations[a].data();
+  }
+  result.pairValid.resize(3 * n);
+  result.mask.resize(n);
+  result.metricSqrt.resize(9 * n);
+  arrays.pairValid = result.pairValid.data();
+  arrays.mask = result.mask.data();
+  arrays.metricSqrt = result.metricSqrt.data();
+  static_cast<RotationCoefficientCounts&>(result) =
+    computeRotationCoefficients(mesh, connection, grid, options, arrays);
+  return result;
+}
+
+RotationCoefficientCounts computeRotationCoefficients(const TetMesh& mesh,
+                                                      const Connection& connection,
+                                                      const VoxelGrid& grid,
+                                                      const RotationCoefficientOptions& options,
+                                                      const RotationCoefficientArrays& out)
+{
+  validateRotationCoefficientInput(grid, options);
   const ParallelFor parallelFor =
     options.parallelFor ? options.parallelFor : threadParallelFor(options.threads);
   const long long n = grid.voxelCount();
-  const auto size = static_cast<std::size_t>(n);
-  RotationCoefficients result;
-  for (auto& r : result.rotations) {
-    r.resize(4 * size);
-  }
-  result.pairValid.resize(3 * size);
-  result.mask.resize(size);
-  result.metricSqrt.resize(9 * size);
-  std::vector<int> centreTet(size, -1);
+  RotationCoefficientCounts result;
+  std::vector<int> centreTet(static_cast<std::size_t>(n), -1);
 
   const std::array<int, 3>& dims = grid.dims;
   const Eigen::Vector3d& origin = grid.origin;
@@ -179,8 +204,8 @@ RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
         const Eigen::Vector3d x = centre(v, c);
         const int tet = mesh.findTet(x);
         centreTet[static_cast<std::size_t>(v)] = tet;
-        result.mask[static_cast<std::size_t>(v)] = tet >= 0 ? 1 : 0;
-        double* a9 = result.metricSqrt.data() + 9 * v;
+        out.mask[v] = tet >= 0 ? 1 : 0;
+        double* a9 = out.metricSqrt + 9 * v;
         if (tet >= 0) {
           matrixToRowMajor9(connection.metricSqrt(tet, x), a9);
         } else {
@@ -207,8 +232,8 @@ RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
         const Eigen::Vector3d q = centre(v, c);
         const int qTet = centreTet[static_cast<std::size_t>(v)];
         for (int a = 0; a < 3; ++a) {
-          double* quatOut = result.rotations[a].data() + 4 * v;
-          unsigned char& valid = result.pairValid[static_cast<std::size_t>(3 * v + a)];
+          double* quatOut = out.rotations[a] + 4 * v;
+          unsigned char& valid = out.pairValid[3 * v + a];
           valid = 0;
           quatOut[0] = 1.0; // identity unless the pair is valid
           quatOut[1] = quatOut[2] = quatOut[3] = 0.0;
@@ -238,7 +263,7 @@ RotationCoefficients computeRotationCoefficients(const TetMesh& mesh,
     int c[3];
     centre(v, c);
     for (int a = 0; a < 3; ++a) {
-      if (c[a] + 1 < dims[a] && !result.pairValid[static_cast<std::size_t>(3 * v + a)]) {
+      if (c[a] + 1 < dims[a] && !out.pairValid[3 * v + a]) {
         ++result.invalidPairs;
       }
     }

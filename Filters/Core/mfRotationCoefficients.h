@@ -13,7 +13,7 @@
 // count or the scheduling; the counters are integer sums (and a maximum).
 #include "mfConnection.h"
 #include "mfParallel.h"
-#include "mfSingularities.h" // mf::VoxelGrid
+#include "mfVoxelGrid.h"
 #include "mfTetMesh.h"
 #include "mfTransport.h"
 
@@ -47,31 +47,58 @@ struct RotationCoefficientOptions
   void validate() const;
 };
 
-/// Per voxel v = i + nx (j + ny k) of the grid.
-struct RotationCoefficients
+/// What a computation counts, besides the arrays.
+struct RotationCoefficientCounts
 {
-  /// rotations[a][4 v .. 4 v + 3]: R_qp to the neighbour along axis a as a unit quaternion
-  /// (w, x, y, z), w >= 0 (quaternionFromRotation); (1, 0, 0, 0) where the pair is not valid.
-  std::array<std::vector<double>, 3> rotations;
-  /// pairValid[3 v + a]: 1 where the pair along axis a is valid.
-  std::vector<unsigned char> pairValid;
-  /// 1 where the voxel centre lies in the closed domain (exact location, tie rule of mfTetMesh.h).
-  std::vector<unsigned char> mask;
-  /// metricSqrt[9 v .. 9 v + 8]: A at the centre as the scheme sees it (Connection::metricSqrt),
-  /// row-major; zero outside the domain.
-  std::vector<double> metricSqrt;
   /// Neighbour pairs inside the grid that are not valid.
   long long invalidPairs = 0;
   /// Summed over all transports.
   TransportStats statistics;
   long long tetsVisited = 0;
-  /// True when the progress callback asked to stop: the vectors are then incomplete.
+  /// True when the progress callback asked to stop: the arrays are then incomplete.
   bool aborted = false;
 };
 
-/// The rotation coefficients of `grid` under `connection` (built on `mesh`). Throws InputError
-/// for bad options or an empty grid, before allocating; an exception thrown by a transport is
-/// rethrown after the running blocks have finished.
+/// Where the arrays are written, each sized for the grid's voxels; per voxel v = i + nx (j + ny k):
+struct RotationCoefficientArrays
+{
+  /// rotations[a][4 v .. 4 v + 3]: R_qp to the neighbour along axis a as a unit quaternion
+  /// (w, x, y, z), w >= 0 (quaternionFromRotation); (1, 0, 0, 0) where the pair is not valid.
+  std::array<double*, 3> rotations{{nullptr, nullptr, nullptr}};
+  /// pairValid[3 v + a]: 1 where the pair along axis a is valid.
+  unsigned char* pairValid = nullptr;
+  /// 1 where the voxel centre lies in the closed domain (exact location, tie rule of mfTetMesh.h).
+  unsigned char* mask = nullptr;
+  /// metricSqrt[9 v .. 9 v + 8]: A at the centre as the scheme sees it (Connection::metricSqrt),
+  /// row-major; zero outside the domain.
+  double* metricSqrt = nullptr;
+};
+
+/// The arrays of RotationCoefficientArrays in vectors, and the counts.
+struct RotationCoefficients : RotationCoefficientCounts
+{
+  std::array<std::vector<double>, 3> rotations;
+  std::vector<unsigned char> pairValid;
+  std::vector<unsigned char> mask;
+  std::vector<double> metricSqrt;
+};
+
+/// Throws InputError unless the options are valid and the grid has at least one voxel and a
+/// finite spacing > 0 on every axis. Both computeRotationCoefficients check this first.
+void validateRotationCoefficientInput(const VoxelGrid& grid,
+                                      const RotationCoefficientOptions& options);
+
+/// The rotation coefficients of `grid` under `connection` (built on `mesh`), written into
+/// `arrays` (for callers that own the memory, such as the VTK filter: no copy). Throws
+/// InputError as validateRotationCoefficientInput; an exception thrown by a transport is rethrown
+/// after the running blocks have finished.
+RotationCoefficientCounts computeRotationCoefficients(const TetMesh& mesh,
+                                                      const Connection& connection,
+                                                      const VoxelGrid& grid,
+                                                      const RotationCoefficientOptions& options,
+                                                      const RotationCoefficientArrays& arrays);
+
+/// The same into vectors it allocates (after the checks).
 RotationCoefficients computeRotationCoefficients(
   const TetMesh& mesh,
   const Connection& connection,

@@ -4,6 +4,7 @@
 // count; progress can stop the computation and bad options are refused.
 #include "mfConnection.h"
 #include "mfError.h"
+#include "mfRotation.h"
 #include "mfRotationCoefficients.h"
 #include "mfTestMeshes.h"
 #include "mfTetMesh.h"
