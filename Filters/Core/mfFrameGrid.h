@@ -3,7 +3,7 @@
 // A frame field sampled on a voxel lattice, as the visualisations read it: one frame F per node
 // (its columns are the three frame vectors, F = A^-1 R for the optimiser's output) and a mask of
 // the nodes that hold a valid frame. The lattice is a VoxelGrid (node (i, j, k) at its centre()).
-#include "mfSingularities.h" // mf::VoxelGrid
+#include "mfVoxelGrid.h"
 
 #include <Eigen/Core>
 
