@@ -39,7 +39,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "Examples", "Python"))
-from x_display import needs_x_display, x_display_opens  # noqa: E402  (the Python example's)
+from thesis_common import needs_x_display, summary, x_display_opens  # noqa: E402
 DEFAULT_PLUGIN = os.path.join(REPO, "build", "lib", "paraview-5.11", "plugins", "MetricFields",
                               "MetricFields.so")
 
@@ -86,11 +86,6 @@ def parse_arguments():
         parser.error("plugin not found: %s (build it, or pass --plugin / set METRICFIELDS_PLUGIN)"
                      % args.plugin)
     return args
-
-
-def field_value(data, name):
-    array = data.GetFieldData().GetArray(name)
-    return array.GetTuple1(0) if array is not None else float("nan")
 
 
 def new_view():
@@ -204,12 +199,8 @@ def run_experiment(name, box, args):
     outlines.append(outline(metric, view))
     save(view, prefix + "-singularities.png")
 
-    print("%s: %d voxels, %d iterations, final energy %.6g, %d singular curves (%d valence 3, "
-          "%d valence 5), total length %.6g, %d glyph faces -> %s-*.png" % (
-              name, frames_data.GetNumberOfPoints(), field_value(frames_data, "Iterations"),
-              field_value(frames_data, "FinalEnergy"), field_value(curves, "NumberOfCurves"),
-              field_value(curves, "Valence3Curves"), field_value(curves, "Valence5Curves"),
-              field_value(curves, "TotalLength"), glyph_cells, prefix))
+    print("%s, %d glyph faces -> %s-*.png" % (summary(name, frames_data, curves), glyph_cells,
+                                              prefix))
     # One box (6 faces) per sampled voxel inside the domain; voxel (i, j, k) is point
     # i + nx (j + ny k), so the C-order reshape is indexed [k, j, i].
     nx, ny, nz = frames_data.GetDimensions()

@@ -35,7 +35,7 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRendere
                                          vtkRenderWindow, vtkWindowToImageFilter)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL implementations of the above)
 
-from x_display import needs_x_display, x_display_opens
+from thesis_common import field, needs_x_display, summary, x_display_opens
 
 try:
     import metricfields
@@ -131,11 +131,6 @@ def write(writer_class, data, path):
     writer.SetDataModeToBinary()  # appended data does not read back with Debian 12's expat
     if not writer.Write():
         raise SystemExit("cannot write %s" % path)
-
-
-def field(data, name):
-    array = data.GetFieldData().GetArray(name)
-    return array.GetTuple1(0) if array is not None else float("nan")
 
 
 def points_of(data, name, components=None):
@@ -663,12 +658,7 @@ def main(argv=None):
         add_outline(renderer, mesh)
         picture = render_png(renderer, prefix + "-singularities.png")
 
-    print("%s: %d voxels, %d iterations, final energy %.6g, %d singular curves (%d valence 3, "
-          "%d valence 5), total length %.6g, pipeline %.3g s -> %s-*" % (
-              name, frames.GetNumberOfPoints(), field(frames, "Iterations"),
-              field(frames, "FinalEnergy"), field(curves, "NumberOfCurves"),
-              field(curves, "Valence3Curves"), field(curves, "Valence5Curves"),
-              field(curves, "TotalLength"), elapsed, prefix))
+    print("%s, pipeline %.3g s -> %s-*" % (summary(name, frames, curves), elapsed, prefix))
 
     check = check_outputs(args, mesh, frames, curves, glyphs, picture)
     if args.compare_with:
