@@ -62,6 +62,15 @@ inline UpdateResult update(vtkAlgorithm* algorithm)
   return result;
 }
 
+/// Updates the algorithm and expects it to fail with an error message containing `fragment`.
+inline UpdateResult expectFailure(vtkAlgorithm* algorithm, const std::string& fragment)
+{
+  UpdateResult result = update(algorithm);
+  EXPECT_FALSE(result.succeeded);
+  EXPECT_TRUE(result.mentions(fragment)) << result.all();
+  return result;
+}
+
 /// Exit code and output of one `metricfields` run.
 struct CliResult
 {

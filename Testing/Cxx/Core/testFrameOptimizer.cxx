@@ -26,7 +26,7 @@ using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 // A cube grid of n^3 voxels over [lo, hi]^3 with every voxel inside and identity transports.
 mf::FrameFieldInput cubeInput(int n, double lo = 0.0, double hi = 1.0)
@@ -367,9 +367,20 @@ int missingImages(const mf::SingularityGraph& g,
   return missing;
 }
 
+// The singular graph is not empty and maps onto itself under `image` (see missingImages).
+void expectSymmetricGraph(const mf::FrameFieldInput& in,
+                          const mf::FrameFieldResult& r,
+                          const std::function<std::array<int, 4>(const std::array<int, 4>&)>& image)
+{
+  const mf::SingularityGraph g = singularities(in, r);
+  EXPECT_GT(g.edges.size(), 0u);
+  EXPECT_EQ(missingImages(g, in.grid, image), 0)
+    << "largest matching residual " << g.maxResidualAngle << " rad";
+}
+
 TEST(FrameOptimizer, IsotropicLayersAreInvariantUnderQuarterTurnsAboutZ)
 {
-  const Matrix3d Q = Eigen::AngleAxisd(0.5 * Pi, Vector3d::UnitZ()).toRotationMatrix();
+  const Matrix3d Q = Eigen::AngleAxisd(0.5 * kPi, Vector3d::UnitZ()).toRotationMatrix();
   for (const int n : {16, 32}) {
     const mf::FrameFieldInput in = layersIsotropic(n, 10);
     const mf::FrameFieldResult r = mf::optimizeFrameField(in);
@@ -385,16 +396,10 @@ TEST(FrameOptimizer, IsotropicLayersAreInvariantUnderQuarterTurnsAboutZ)
               0)
       << n;
     if (n == 32) {
-      const mf::SingularityGraph g = singularities(in, r);
-      EXPECT_GT(g.edges.size(), 0u);
       const int m = 2 * (n - 1);
-      EXPECT_EQ(missingImages(g,
-                              in.grid,
-                              [m](const std::array<int, 4>& e) {
-                                return std::array<int, 4>{{m - e[1], e[0], e[2], e[3]}};
-                              }),
-                0)
-        << "largest matching residual " << g.maxResidualAngle << " rad";
+      expectSymmetricGraph(in, r, [m](const std::array<int, 4>& e) {
+        return std::array<int, 4>{{m - e[1], e[0], e[2], e[3]}};
+      });
     }
   }
 }
@@ -426,16 +431,10 @@ TEST(FrameOptimizer, RadialMetricIsPointSymmetric)
               0)
       << n;
     if (n == 32) {
-      const mf::SingularityGraph g = singularities(in, r);
-      EXPECT_GT(g.edges.size(), 0u);
       const int m = 2 * (n - 1);
-      EXPECT_EQ(missingImages(g,
-                              in.grid,
-                              [m](const std::array<int, 4>& e) {
-                                return std::array<int, 4>{{m - e[0], m - e[1], m - e[2], e[3]}};
-                              }),
-                0)
-        << "largest matching residual " << g.maxResidualAngle << " rad";
+      expectSymmetricGraph(in, r, [m](const std::array<int, 4>& e) {
+        return std::array<int, 4>{{m - e[0], m - e[1], m - e[2], e[3]}};
+      });
     }
   }
 }

@@ -16,7 +16,7 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
-constexpr double Pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 double rotationDistance(const Matrix3d& a, const Matrix3d& b)
 {
@@ -77,12 +77,12 @@ TEST(Rotation, QuaternionExpAndAngle)
     const Eigen::Quaterniond q = mf::quaternionExp(w);
     EXPECT_NEAR(q.norm(), 1, 1e-15);
     EXPECT_LT((mf::rotationMatrix(q) - rodrigues(w)).norm(), 2e-15);
-    if (w.norm() <= Pi) {
+    if (w.norm() <= kPi) {
       EXPECT_NEAR(mf::rotationAngle(q), w.norm(), 2e-15 * std::max(1.0, w.norm()));
     }
   }
   EXPECT_EQ(mf::rotationAngle(mf::quaternionExp(Eigen::Vector3d::Zero())), 0);
-  EXPECT_NEAR(mf::rotationAngle(Eigen::Quaterniond(0, 0, 1, 0)), Pi, 1e-15);
+  EXPECT_NEAR(mf::rotationAngle(Eigen::Quaterniond(0, 0, 1, 0)), kPi, 1e-15);
 }
 
 TEST(Rotation, RotationExpIsRodrigues)

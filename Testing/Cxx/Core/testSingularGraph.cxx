@@ -15,7 +15,7 @@
 #include <vector>
 
 namespace {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 using mf::SingularityType;
 
 mf::VoxelGrid cubeGrid(int n, double h)
@@ -178,7 +178,7 @@ TEST(SingularGraph, JunctionSplitsCurvesAndTypesAreKept)
   const auto quarter = [](int axis) {
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
     a[axis] = 1;
-    const Eigen::Matrix3d M = Eigen::AngleAxisd(-Pi / 2, a).toRotationMatrix();
+    const Eigen::Matrix3d M = Eigen::AngleAxisd(-kPi / 2, a).toRotationMatrix();
     return mf::nearestOctahedral(M);
   };
   const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1) {
@@ -230,9 +230,9 @@ TEST(SingularGraph, JunctionCoreIsContracted)
     s.edges.push_back(e);
   };
   const int quarterX =
-    mf::nearestOctahedral(Eigen::AngleAxisd(-Pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix());
+    mf::nearestOctahedral(Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix());
   const int third = mf::nearestOctahedral(
-    Eigen::AngleAxisd(2 * Pi / 3, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix());
+    Eigen::AngleAxisd(2 * kPi / 3, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix());
   ASSERT_EQ(mf::octahedralAngleDegrees(third), 120);
   const int a = corner(4, 4, 4), b = corner(4, 4, 5);
   edge(2, {4, 4, 4}, a, b, third);

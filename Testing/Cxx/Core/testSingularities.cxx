@@ -17,7 +17,7 @@
 #include <vector>
 
 namespace {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 using mf::SingularityType;
 
 Eigen::Quaterniond axisAngle(double angle, const Eigen::Vector3d& axis)
@@ -49,15 +49,15 @@ TEST(Singularities, OctahedralGroup)
     const int deg = mf::octahedralAngleDegrees(a);
     ++angles[deg];
     const Eigen::AngleAxisd aa(G);
-    EXPECT_NEAR(aa.angle(), deg * Pi / 180, 1e-12);
+    EXPECT_NEAR(aa.angle(), deg * kPi / 180, 1e-12);
     const Eigen::Vector3d k = mf::octahedralAxis(a);
     if (deg == 90) {
       // G is the rotation by +90 degrees about the unit coordinate axis k.
       EXPECT_EQ(k.cwiseAbs().sum(), 1);
-      EXPECT_LT((Eigen::AngleAxisd(Pi / 2, k).toRotationMatrix() - G).norm(), 1e-15);
+      EXPECT_LT((Eigen::AngleAxisd(kPi / 2, k).toRotationMatrix() - G).norm(), 1e-15);
     } else if (deg == 180 || deg == 120) {
       EXPECT_NEAR(k.norm(), 1, 1e-15);
-      EXPECT_LT((Eigen::AngleAxisd(deg * Pi / 180, k).toRotationMatrix() - G).norm(), 1e-15);
+      EXPECT_LT((Eigen::AngleAxisd(deg * kPi / 180, k).toRotationMatrix() - G).norm(), 1e-15);
     } else {
       EXPECT_EQ(k, Eigen::Vector3d::Zero());
     }
@@ -115,8 +115,8 @@ TEST(Singularities, LoopClassificationSignRule)
   const auto elementOf = [](const Eigen::Quaterniond& q) {
     return mf::nearestOctahedral(mf::rotationMatrix(q));
   };
-  const int minus90z = elementOf(axisAngle(-Pi / 2, z));
-  const int plus90z = elementOf(axisAngle(Pi / 2, z));
+  const int minus90z = elementOf(axisAngle(-kPi / 2, z));
+  const int plus90z = elementOf(axisAngle(kPi / 2, z));
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   // SH-FACTS s7: G_loop = R_z(-90) for the valence-3 field with a counter-clockwise loop.
   mf::LoopClassification c = mf::classifyLoop(minus90z, I, z);
@@ -125,20 +125,20 @@ TEST(Singularities, LoopClassificationSignRule)
   EXPECT_EQ(mf::classifyLoop(plus90z, I, z).type, SingularityType::Valence5);
   // Reversing the loop (normal -z) or turning the frame upside down swaps the sense.
   EXPECT_EQ(mf::classifyLoop(minus90z, I, -z).type, SingularityType::Valence5);
-  const Eigen::Matrix3d flip = mf::rotationMatrix(axisAngle(Pi, Eigen::Vector3d(1, 0, 0)));
+  const Eigen::Matrix3d flip = mf::rotationMatrix(axisAngle(kPi, Eigen::Vector3d(1, 0, 0)));
   EXPECT_EQ(mf::classifyLoop(minus90z, flip, z).type, SingularityType::Valence5);
   // The frame axis perpendicular to the edge: misaligned; tilted by 50 degrees: still aligned.
-  const int plus90x = elementOf(axisAngle(Pi / 2, Eigen::Vector3d(1, 0, 0)));
+  const int plus90x = elementOf(axisAngle(kPi / 2, Eigen::Vector3d(1, 0, 0)));
   EXPECT_EQ(mf::classifyLoop(plus90x, I, z).type, SingularityType::Misaligned);
   const Eigen::Matrix3d tilt =
-    mf::rotationMatrix(axisAngle(50 * Pi / 180, Eigen::Vector3d(0, 1, 0)));
+    mf::rotationMatrix(axisAngle(50 * kPi / 180, Eigen::Vector3d(0, 1, 0)));
   c = mf::classifyLoop(minus90z, tilt, z);
   EXPECT_EQ(c.type, SingularityType::Valence3);
-  EXPECT_NEAR(c.alignment, -std::cos(50 * Pi / 180), 1e-15);
+  EXPECT_NEAR(c.alignment, -std::cos(50 * kPi / 180), 1e-15);
   EXPECT_EQ(mf::classifyLoop(minus90z, tilt, z, 0.7).type, SingularityType::Misaligned);
   // Half and third turns, identity.
-  EXPECT_EQ(mf::classifyLoop(elementOf(axisAngle(Pi, z)), I, z).type, SingularityType::HalfTurn);
-  EXPECT_EQ(mf::classifyLoop(elementOf(axisAngle(2 * Pi / 3, Eigen::Vector3d(1, 1, 1))), I, z).type,
+  EXPECT_EQ(mf::classifyLoop(elementOf(axisAngle(kPi, z)), I, z).type, SingularityType::HalfTurn);
+  EXPECT_EQ(mf::classifyLoop(elementOf(axisAngle(2 * kPi / 3, Eigen::Vector3d(1, 1, 1))), I, z).type,
             SingularityType::Other);
   EXPECT_EQ(mf::classifyLoop(0, I, z).type, SingularityType::Regular);
   EXPECT_THROW(mf::classifyLoop(minus90z, I, Eigen::Vector3d::Zero()), mf::InputError);
@@ -223,10 +223,10 @@ TEST(Singularities, ZAxisFieldsGiveValence3And5)
     if (sign > 0) {
       EXPECT_EQ(
         mf::octahedralElement(s.edges[0].loop.element),
-        mf::rotationMatrix(axisAngle(-Pi / 2, Eigen::Vector3d(0, 0, 1))).array().round().matrix());
+        mf::rotationMatrix(axisAngle(-kPi / 2, Eigen::Vector3d(0, 0, 1))).array().round().matrix());
     }
     EXPECT_EQ(s.maxHolonomyAngle, 0);
-    EXPECT_LT(s.maxResidualAngle, Pi / 4); // every matching well inside its cell
+    EXPECT_LT(s.maxResidualAngle, kPi / 4); // every matching well inside its cell
   }
 }
 
@@ -400,7 +400,7 @@ TEST(Singularities, SmallHolonomyIsAbsorbed)
     }
     ASSERT_EQ(s.curves.size(), 1u);
     EXPECT_NEAR(s.curves[0].length, 4, 1e-15);
-    EXPECT_LT(s.maxResidualAngle, Pi / 4);
+    EXPECT_LT(s.maxResidualAngle, kPi / 4);
   }
 }
 

@@ -18,7 +18,7 @@
 namespace {
 using mf::Matrix9d;
 using mf::SH9;
-constexpr double Pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 // ---- references ------------------------------------------------------------------------------
 // Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n; textbook algorithm).
@@ -27,7 +27,7 @@ void gaussLegendre(int n, std::vector<double>& x, std::vector<double>& w)
   x.resize(n);
   w.resize(n);
   for (int i = 0; i < n; ++i) {
-    double z = std::cos(Pi * (i + 0.75) / (n + 0.5));
+    double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
     for (int it = 0; it < 100; ++it) {
       double p0 = 1, p1 = z;
       for (int k = 2; k <= n; ++k) {
@@ -66,9 +66,9 @@ struct SphereQuadrature
     const int nphi = 20;
     for (int i = 0; i < 10; ++i)
       for (int j = 0; j < nphi; ++j) {
-        const double phi = 2 * Pi * j / nphi, r = std::sqrt(1 - z[i] * z[i]);
+        const double phi = 2 * kPi * j / nphi, r = std::sqrt(1 - z[i] * z[i]);
         points.emplace_back(r * std::cos(phi), r * std::sin(phi), z[i]);
-        weights.push_back(wz[i] * 2 * Pi / nphi);
+        weights.push_back(wz[i] * 2 * kPi / nphi);
       }
   }
 };
@@ -191,8 +191,8 @@ TEST(SphericalHarmonics, ReferenceVectorIsTheCubicPolynomial)
   SH9 c = SH9::Zero();
   for (std::size_t i = 0; i < Q.points.size(); ++i)
     c += Q.weights[i] * Q.points[i].array().pow(4).sum() * mf::shBasis(Q.points[i]);
-  EXPECT_NEAR(c[4], 4.0 / 15 * std::sqrt(Pi), 1e-14);
-  EXPECT_NEAR(c[8], 4.0 / 15 * std::sqrt(5.0 / 7) * std::sqrt(Pi), 1e-14);
+  EXPECT_NEAR(c[4], 4.0 / 15 * std::sqrt(kPi), 1e-14);
+  EXPECT_NEAR(c[8], 4.0 / 15 * std::sqrt(5.0 / 7) * std::sqrt(kPi), 1e-14);
 }
 
 TEST(SphericalHarmonics, FramePolynomial)
@@ -250,7 +250,7 @@ TEST(SphericalHarmonics, GeneratorsExponentiateToTheQuadratureWigner)
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 30; ++i) {
     Eigen::Vector3d w(u(rng), u(rng), u(rng));
-    w *= Pi * u(rng) / std::max(1.0, w.norm());
+    w *= kPi * u(rng) / std::max(1.0, w.norm());
     const Matrix9d E = expmOfGenerators(w);
     EXPECT_LT((E - wignerByQuadrature(rodrigues(w))).cwiseAbs().maxCoeff(), 1e-13);
   }
@@ -333,7 +333,7 @@ TEST(SphericalHarmonics, FactorsXAndDz)
     XT.col(c) = mf::applyXTranspose(e);
     Z.col(c) = mf::applyWignerZ(a, e);
   }
-  EXPECT_LT((X - expmOfGenerators(Eigen::Vector3d(Pi / 2, 0, 0))).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((X - expmOfGenerators(Eigen::Vector3d(kPi / 2, 0, 0))).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LT((XT - X.transpose()).cwiseAbs().maxCoeff(), 0.5e-16);
   EXPECT_LT((Z - expmOfGenerators(Eigen::Vector3d(0, 0, a))).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_EQ((X.array() != 0).count(), 21);
@@ -398,7 +398,7 @@ TEST(SphericalHarmonics, OctahedralStabiliser)
 TEST(SphericalHarmonics, SeedsCoverTheFundamentalZone)
 {
   ASSERT_EQ(mf::octahedralSeedCount(), 93);
-  const double t = std::tan(Pi / 8);
+  const double t = std::tan(kPi / 8);
   for (int k = 0; k < 93; ++k) {
     const Eigen::Quaterniond& q = mf::octahedralSeed(k);
     EXPECT_NEAR(q.norm(), 1, 1e-15);
@@ -681,8 +681,8 @@ TEST(SphericalHarmonics, AlignedProjectionIsTheNearestAlignedFrame)
     EXPECT_NEAR(p.value, q.dot(p.sh), 1e-15);
     EXPECT_LT((p.sh - P.frameSH(p.angle)).norm(), 1e-15);
     EXPECT_NEAR(p.sh.norm(), 1, 4e-15);
-    EXPECT_GT(p.angle, -Pi / 4 - 1e-15);
-    EXPECT_LE(p.angle, Pi / 4 + 1e-15);
+    EXPECT_GT(p.angle, -kPi / 4 - 1e-15);
+    EXPECT_LE(p.angle, kPi / 4 + 1e-15);
     // Stationary: dF/dt = q . D(R_n) L_z D(R_z(t)) x_ref = 0.
     const Matrix9d Dn = P.wigner().matrix();
     const SH9 dB = Dn * mf::shGenerator(2) * mf::applyWignerZ(p.angle, mf::referenceSH());
@@ -690,7 +690,7 @@ TEST(SphericalHarmonics, AlignedProjectionIsTheNearestAlignedFrame)
     // Not beaten by a dense search over t (period pi/2).
     double best = -1e300;
     for (int k = 0; k < 20000; ++k)
-      best = std::max(best, q.dot(P.frameSH(Pi / 2 * k / 20000.0)));
+      best = std::max(best, q.dot(P.frameSH(kPi / 2 * k / 20000.0)));
     EXPECT_GE(p.value, best - 1e-15);
     EXPECT_LT(p.value - best, 1e-6);
     // Idempotent.

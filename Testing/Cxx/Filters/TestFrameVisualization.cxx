@@ -114,9 +114,7 @@ TEST(FrameGlyphs, RejectsMissingFrames)
   image->SetDimensions(3, 3, 3);
   vtkNew<vtkMFFrameGlyphs> glyphs;
   glyphs->SetInputData(image);
-  const auto r = mftest::update(glyphs);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("no frame array")) << r.all();
+  mftest::expectFailure(glyphs, "no frame array");
 }
 
 TEST(FrameGlyphs, SubExtentKeepsWorldPositions)
@@ -164,9 +162,7 @@ TEST(FrameGlyphs, RejectsAMaskOfTheWrongSize)
   image->GetPointData()->GetArray("Mask")->SetNumberOfTuples(5);
   vtkNew<vtkMFFrameGlyphs> glyphs;
   glyphs->SetInputData(image);
-  const auto r = mftest::update(glyphs);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("array 'Mask' has 5 tuples; the frame array has 27")) << r.all();
+  mftest::expectFailure(glyphs, "array 'Mask' has 5 tuples; the frame array has 27");
 }
 
 TEST(FrameGlyphs, RejectsANonPositiveSpacing)
@@ -175,15 +171,11 @@ TEST(FrameGlyphs, RejectsANonPositiveSpacing)
   image->SetSpacing(1, 0, 1);
   vtkNew<vtkMFFrameGlyphs> glyphs;
   glyphs->SetInputData(image);
-  auto r = mftest::update(glyphs);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("must be positive and finite")) << r.all();
+  mftest::expectFailure(glyphs, "must be positive and finite");
   image->SetSpacing(1, 1, -1);
   vtkNew<vtkMFFrameStreamlines> lines;
   lines->SetInputData(image);
-  r = mftest::update(lines);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("must be positive and finite")) << r.all();
+  mftest::expectFailure(lines, "must be positive and finite");
 }
 
 TEST(FrameStreamlines, ConstantFieldGivesStraightLinesDespiteRelabelling)

@@ -87,16 +87,12 @@ TEST(Tetrahedralize, RejectsBadParameters)
 {
   vtkNew<vtkMFTetrahedralize> mesher;
   mesher->SetBounds(0, 0, 0, 1, 0, 1);
-  auto r = mftest::update(mesher);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("axis 0 has [0, 0]")) << r.all();
+  auto r = mftest::expectFailure(mesher, "axis 0 has [0, 0]");
   EXPECT_EQ(mesher->GetOutput()->GetNumberOfCells(), 0);
 
   vtkNew<vtkMFTetrahedralize> absurd;
   absurd->SetMaxVolume(1e-12);
-  r = mftest::update(absurd);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("refusing")) << r.all();
+  r = mftest::expectFailure(absurd, "refusing");
 
   vtkNew<vtkMFTetrahedralize> lowQuality;
   lowQuality->SetRadiusEdgeRatio(1.0);
@@ -115,9 +111,7 @@ TEST(Tetrahedralize, RejectsBadParameters)
   polys->InsertNextCell(3, ids);
   triangle->SetPolys(polys);
   open->SetInputData(triangle);
-  r = mftest::update(open);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("closed surface")) << r.all();
+  mftest::expectFailure(open, "closed surface");
 }
 
 namespace {
@@ -168,17 +162,13 @@ TEST(Tetrahedralize, BadSurfacePolygonsAreReportedNotCrashed)
   {
     vtkNew<vtkMFTetrahedralize> mesher;
     mesher->SetInputData(cubeWithExtraPolygon({0, 1}));
-    const auto r = mftest::update(mesher);
-    EXPECT_FALSE(r.succeeded);
-    EXPECT_TRUE(r.mentions("surface polygon 1 has 2 points")) << r.all();
+    mftest::expectFailure(mesher, "surface polygon 1 has 2 points");
   }
   // A point id past the point list (VTK's readers do not check connectivity).
   {
     vtkNew<vtkMFTetrahedralize> mesher;
     mesher->SetInputData(cubeWithExtraPolygon({0, 1, 99}));
-    const auto r = mftest::update(mesher);
-    EXPECT_FALSE(r.succeeded);
-    EXPECT_TRUE(r.mentions("surface polygon 1 refers to point 99, outside [0, 8)")) << r.all();
+    mftest::expectFailure(mesher, "surface polygon 1 refers to point 99, outside [0, 8)");
   }
 }
 
@@ -254,13 +244,9 @@ TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
   mftest::expectInputError([&] { mf::readMedit(path); }, {":9:", "outside [1, 2]"});
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName(path.c_str());
-  auto r = mftest::update(reader);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("outside [1, 2]")) << r.all();
+  mftest::expectFailure(reader, "outside [1, 2]");
   reader->SetFileName((path + ".missing").c_str());
-  r = mftest::update(reader);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("cannot open")) << r.all();
+  mftest::expectFailure(reader, "cannot open");
 
   // A corrupt count (2e9 vertices, one given) is a truncated file, not a 48 GB allocation.
   {

@@ -147,9 +147,7 @@ TEST(MetricField, ConstantMatrixAsSqrtOrAsMetric)
   const double bad[9] = {1, 0, 0, 0, -1, 0, 0, 0, 1};
   filter->SetConstantMatrix(bad);
   filter->SetInputData(grid);
-  const auto r = mftest::update(filter);
-  EXPECT_FALSE(r.succeeded);
-  EXPECT_TRUE(r.mentions("ConstantMatrix (metric g) is not positive definite")) << r.all();
+  mftest::expectFailure(filter, "ConstantMatrix (metric g) is not positive definite");
 }
 
 TEST(MetricField, ArraySixComponentsAsMetric)
