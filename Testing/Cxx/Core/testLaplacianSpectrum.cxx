@@ -10,7 +10,7 @@
 #include <vector>
 
 namespace {
-constexpr double Pi = 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 // Every voxel inside, linked to its existing neighbours.
 double boxLambda1(const std::array<int, 3>& dims, const std::array<double, 3>& weight)
@@ -37,11 +37,11 @@ double boxLambda1(const std::array<int, 3>& dims, const std::array<double, 3>& w
 
 TEST(LaplacianSpectrum, BoxMatchesTheClosedForm)
 {
-  EXPECT_NEAR(boxLambda1({{8, 8, 8}}, {{1, 1, 1}}), 2 - 2 * std::cos(Pi / 8), 1e-8);
-  EXPECT_NEAR(boxLambda1({{12, 5, 3}}, {{1, 1, 1}}), 2 - 2 * std::cos(Pi / 12), 1e-8);
+  EXPECT_NEAR(boxLambda1({{8, 8, 8}}, {{1, 1, 1}}), 2 - 2 * std::cos(kPi / 8), 1e-8);
+  EXPECT_NEAR(boxLambda1({{12, 5, 3}}, {{1, 1, 1}}), 2 - 2 * std::cos(kPi / 12), 1e-8);
   // Weight 4 along x: lambda_1 = min(4 (2 - 2 cos(pi/12)), 2 - 2 cos(pi/5)).
   EXPECT_NEAR(boxLambda1({{12, 5, 3}}, {{4, 1, 1}}),
-              std::min(4 * (2 - 2 * std::cos(Pi / 12)), 2 - 2 * std::cos(Pi / 5)),
+              std::min(4 * (2 - 2 * std::cos(kPi / 12)), 2 - 2 * std::cos(kPi / 5)),
               1e-8);
   // No non-constant vector: a single voxel.
   EXPECT_EQ(boxLambda1({{1, 1, 1}}, {{1, 1, 1}}), 1.0);
