@@ -4,6 +4,7 @@
 #include "vtkMFRotationCoefficients.h"
 #include "vtkMFThreads.h"
 
+#include "mfBoundarySurface.h"
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfFrameOptimizer.h"

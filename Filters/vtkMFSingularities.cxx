@@ -4,9 +4,9 @@
 
 #include "mfError.h"
 #include "mfMetric.h"
+#include "mfRotation.h"
 #include "mfSingularGraph.h"
 #include "mfSingularities.h"
-#include "mfSphericalHarmonics.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -23,6 +23,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
+
+#include <Eigen/Dense>
 
 #include <initializer_list>
 #include <sstream>

@@ -1,7 +1,8 @@
 #include "mfFrameGlyphs.h"
 
 #include "mfError.h"
-#include "mfFrameOptimizer.h" // mf::voxelIndex
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <utility>

@@ -1,7 +1,5 @@
 #include "mfFrameStreamlines.h"
 
-#include "mfFrameOptimizer.h" // mf::voxelIndex
-
 #include <Eigen/Dense>
 
 #include <algorithm>
