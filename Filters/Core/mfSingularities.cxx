@@ -213,61 +213,6 @@ LoopClassification classifyLoop(int loopElement,
 }
 
 // ---------------------------------------------------------------------------------------------
-void chainSingularEdges(SingularityGraph& graph)
-{
-  const int P = (int)graph.points.size();
-  const int E = (int)graph.edges.size();
-  std::vector<std::vector<int>> incident(P);
-  for (int e = 0; e < E; ++e)
-    for (int p : graph.edges[e].points) {
-      if (p < 0 || p >= P) {
-        throw InputError("chainSingularEdges: edge " + std::to_string(e) + " refers to point " +
-                         std::to_string(p) + ", outside [0, " + std::to_string(P) + ")");
-      }
-      incident[p].push_back(e);
-    }
-  // A curve passes through a point only if exactly 2 edges of the same type meet there.
-  const auto isEnd = [&](int p) {
-    return incident[p].size() != 2 ||
-           graph.edges[incident[p][0]].loop.type != graph.edges[incident[p][1]].loop.type;
-  };
-  std::vector<char> used(E, 0);
-  graph.curves.clear();
-  const auto walk = [&](int startPoint, int firstEdge) {
-    SingularCurve curve;
-    curve.type = graph.edges[firstEdge].loop.type;
-    curve.points.push_back(startPoint);
-    int p = startPoint, e = firstEdge;
-    while (true) {
-      used[e] = 1;
-      curve.edges.push_back(e);
-      curve.length += graph.edges[e].length;
-      const auto& ends = graph.edges[e].points;
-      p = ends[0] == p ? ends[1] : ends[0];
-      curve.points.push_back(p);
-      if (p == startPoint) {
-        curve.closed = true; // a closed chain, or a lasso back to its starting junction
-        break;
-      }
-      if (isEnd(p))
-        break;
-      const int next = incident[p][0] == e ? incident[p][1] : incident[p][0];
-      if (used[next])
-        break;
-      e = next;
-    }
-    graph.curves.push_back(std::move(curve));
-  };
-  for (int p = 0; p < P; ++p)
-    if (isEnd(p))
-      for (int e : incident[p])
-        if (!used[e])
-          walk(p, e);
-  // What is left are closed chains through pass-through points only.
-  for (int e = 0; e < E; ++e)
-    if (!used[e])
-      walk(graph.edges[e].points[0], e);
-}
 
 namespace {
 // The arguments of extractSingularities, for its steps.
@@ -485,7 +430,6 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
   for (int a = 0; a < 3; ++a)
     testLoops(field, match, options, a, pointOf, &maxHolonomySin2, out);
   out.maxHolonomyAngle = 2 * std::asin(std::sqrt(std::min(1.0, maxHolonomySin2)));
-  chainSingularEdges(out);
   return out;
 }
 } // namespace mf

@@ -113,39 +113,18 @@ struct SingularEdge
   double length = 0;             ///< spacing[axis]
 };
 
-struct SingularCurve
-{
-  /// Point indices in order; edges[i] joins points[i] and points[i + 1]. A closed curve repeats
-  /// its first point at the end.
-  std::vector<int> points;
-  std::vector<int> edges; ///< indices into SingularityGraph::edges
-  SingularityType type = SingularityType::Regular;
-  bool closed = false;
-  double length = 0;
-};
-
 struct SingularityGraph
 {
   std::vector<Eigen::Vector3d> points; ///< world positions of the corners used by the edges
   std::vector<SingularEdge> edges;     ///< ordered by axis, then loop voxel index
-  /// Maximal chains of edges of one type: a curve ends at corners where the number of singular
-  /// edges is not 2, or where the two edges differ in type.
-  std::vector<SingularCurve> curves;
-  long long loopsTested = 0; ///< interior edges whose 4 voxels are masked in
+  long long loopsTested = 0;           ///< interior edges whose 4 voxels are masked in
   std::array<int, SingularityTypeCount> edgeCounts{{}}; ///< per SingularityType (Regular: 0)
   double totalLength = 0;                               ///< of all singular edges
   double maxHolonomyAngle = 0; ///< over all tested loops (0 without transports)
   double maxResidualAngle = 0; ///< largest matching residual over the matched pairs
 };
 
-/// (Re)builds graph.curves from graph.points and graph.edges (each edge's points[] and loop.type,
-/// length): maximal chains of same-type edges, split at points where the number of incident
-/// edges is not 2 or the two types differ; chains without such a point are closed. Deterministic:
-/// curves start at end points in increasing point order, then closed curves in edge order.
-/// Throws mf::InputError if an edge refers to a point out of range.
-void chainSingularEdges(SingularityGraph& graph);
-
-/// Finds and chains the singular edges of a voxel frame field.
+/// Finds the singular edges of a voxel frame field (their curves and nodes: mfSingularGraph.h).
 ///  rotations:  one unit (or any nonzero) quaternion per voxel (only masked-in ones are read);
 ///  mask:       one entry per voxel, nonzero = in the domain; empty = every voxel;
 ///  transports: empty (flat grid, R_qp = I) or 3 per voxel, [3 v + axis] = R_{v, v + e_axis}

@@ -8,6 +8,7 @@
 #include "mfFrameOptimizer.h"
 #include "mfMedit.h"
 #include "mfMetric.h"
+#include "mfSingularGraph.h"
 #include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
 #include "mfTransport.h"
@@ -126,17 +127,41 @@ mf::FrameFieldInput radial(int n, double k)
   return in;
 }
 
-mf::SingularityGraph singularities(const mf::FrameFieldInput& in, const mf::FrameFieldResult& r)
+std::vector<Quaterniond> transports(const mf::FrameFieldInput& in)
 {
   const long long N = in.grid.voxelCount();
   std::vector<Quaterniond> T(3 * N);
   for (long long v = 0; v < N; ++v)
     for (int a = 0; a < 3; ++a)
       T[3 * v + a] = in.transport[a][v];
+  return T;
+}
+
+mf::SingularityOptions singularityOptions(const mf::FrameFieldInput& in)
+{
   mf::SingularityOptions o;
   // Frame axes R_i live in the g-orthonormal basis A^-1 e_i: a world direction d is A d there.
   o.localDirection = [&](int v, const Vector3d& d) { return Vector3d(in.metricSqrt[v] * d); };
-  return mf::extractSingularities(in.grid, r.rotation, in.mask, T, o);
+  return o;
+}
+
+mf::SingularityGraph singularities(const mf::FrameFieldInput& in, const mf::FrameFieldResult& r)
+{
+  return mf::extractSingularities(
+    in.grid, r.rotation, in.mask, transports(in), singularityOptions(in));
+}
+
+// The singular graph (whole curves between nodes) of the singular edges g of the result r.
+mf::SingularGraph graphOf(const mf::FrameFieldInput& in,
+                          const mf::FrameFieldResult& r,
+                          const mf::SingularityGraph& g)
+{
+  return mf::buildSingularGraph(g, in.grid, r.rotation, in.mask, singularityOptions(in));
+}
+
+mf::SingularGraph graphOf(const mf::FrameFieldInput& in, const mf::FrameFieldResult& r)
+{
+  return graphOf(in, r, singularities(in, r));
 }
 
 // Smallest angle between frame R1 and frame R2 G over the octahedral group.
@@ -272,10 +297,13 @@ TEST(FrameOptimizer, DeterministicForAnyThreadCount)
 // is a line of negative curvature -3(k-1) per unit length at z = 1/3, positive curvature in the
 // middle third and +3(k-1)/k at z = 2/3, summing to 0 (Gauss-Bonnet with geodesic, right-angled
 // boundary): singularities come in valence-5 / valence-3 pairs, all along y.
-void checkLayers2D(const mf::SingularityGraph& g, const mf::VoxelGrid& grid, const char* what)
+void checkLayers2D(const mf::SingularityGraph& g,
+                   const mf::SingularGraph& graph,
+                   const mf::VoxelGrid& grid,
+                   const char* what)
 {
-  EXPECT_GT(g.curves.size(), 0u) << what;
-  for (const auto& c : g.curves) {
+  EXPECT_GT(graph.curves.size(), 0u) << what;
+  for (const auto& c : graph.curves) {
     EXPECT_FALSE(c.closed) << what;
     EXPECT_NEAR(c.length, 1.0, 1e-12) << what << ": a singular curve must span the cube in y";
     const Vector3d a = g.points[c.points.front()], b = g.points[c.points.back()];
@@ -290,7 +318,7 @@ void checkLayers2D(const mf::SingularityGraph& g, const mf::VoxelGrid& grid, con
     << what << ": the indices must sum to 0";
   // Mirror symmetry x -> 1 - x of the input.
   std::set<std::array<int, 3>> lines;
-  for (const auto& c : g.curves) {
+  for (const auto& c : graph.curves) {
     const Vector3d a = g.points[c.points.front()];
     const Vector3d u = (a - grid.origin).cwiseQuotient(grid.spacing) * 2;
     lines.insert({{static_cast<int>(std::lround(u.x())),
@@ -310,17 +338,18 @@ TEST(FrameOptimizer, Layers2DSingularitiesAreStraightLinesAlongY)
     const mf::FrameFieldInput in = layers2D(32, k);
     const mf::FrameFieldResult r = mf::optimizeFrameField(in);
     const mf::SingularityGraph g = singularities(in, r);
-    checkLayers2D(g, in.grid, k == 10 ? "k = 10" : "k = 4");
+    const mf::SingularGraph graph = graphOf(in, r, g);
+    checkLayers2D(g, graph, in.grid, k == 10 ? "k = 10" : "k = 4");
     // Valence 5 sits on the negative-curvature line (the first voxel row above z = 1/3), valence
     // 3 higher up, where the curvature is positive.
-    for (const auto& c : g.curves) {
+    for (const auto& c : graph.curves) {
       const double z = g.points[c.points.front()].z();
       if (c.type == mf::SingularityType::Valence5)
         EXPECT_LT(std::abs(z - 1.0 / 3), 1.0 / 32 + 1e-12) << "k = " << k;
       else
         EXPECT_GT(z, 1.0 / 3) << "k = " << k;
     }
-    curves[idx++] = g.curves.size();
+    curves[idx++] = graph.curves.size();
   }
   // Less curvature, fewer singularities (the thesis: k = 4 gives fewer than k = 10).
   EXPECT_LT(curves[1], curves[0]);
@@ -378,6 +407,32 @@ void expectSymmetricGraph(const mf::FrameFieldInput& in,
     << "largest matching residual " << g.maxResidualAngle << " rad";
 }
 
+// Graph nodes and curves whose image under the world map `image` has no node of the same kind
+// (resp. no curve point) within 1.5 voxels.
+int missingGraphImages(const mf::SingularGraph& graph,
+                       const mf::VoxelGrid& grid,
+                       const std::function<Vector3d(const Vector3d&)>& image)
+{
+  const double tolerance = 1.5 * grid.spacing.maxCoeff();
+  int missing = 0;
+  for (const mf::SingularNode& node : graph.nodes) {
+    bool found = false;
+    for (const mf::SingularNode& other : graph.nodes)
+      found = found || (other.type == node.type &&
+                        (other.position - image(node.position)).norm() < tolerance);
+    missing += found ? 0 : 1;
+  }
+  for (const mf::SingularGraphCurve& curve : graph.curves) {
+    const Vector3d middle = image(curve.smoothed[curve.smoothed.size() / 2]);
+    bool found = false;
+    for (const mf::SingularGraphCurve& other : graph.curves)
+      for (const Vector3d& p : other.smoothed)
+        found = found || (p - middle).norm() < tolerance;
+    missing += found ? 0 : 1;
+  }
+  return missing;
+}
+
 TEST(FrameOptimizer, IsotropicLayersAreInvariantUnderQuarterTurnsAboutZ)
 {
   const Matrix3d Q = Eigen::AngleAxisd(0.5 * kPi, Vector3d::UnitZ()).toRotationMatrix();
@@ -400,6 +455,14 @@ TEST(FrameOptimizer, IsotropicLayersAreInvariantUnderQuarterTurnsAboutZ)
       expectSymmetricGraph(in, r, [m](const std::array<int, 4>& e) {
         return std::array<int, 4>{{m - e[1], e[0], e[2], e[3]}};
       });
+      // The graph: every node maps to a node of the same kind, every curve to a curve.
+      const Vector3d centre(0.5, 0.5, 0);
+      const mf::SingularGraph graph = graphOf(in, r);
+      EXPECT_GT(graph.curves.size(), 0u);
+      EXPECT_EQ(
+        missingGraphImages(
+          graph, in.grid, [&](const Vector3d& p) { return Vector3d(centre + Q * (p - centre)); }),
+        0);
     }
   }
 }
@@ -482,8 +545,8 @@ TEST(FrameOptimizer, UnitBallHasSingularCurvesOfStableLength)
   const BallRun coarse = runBall(16);
   const BallRun fine = runBall(32);
   EXPECT_GT(coarse.inside, 1500);
-  EXPECT_GT(coarse.graph.curves.size(), 0u);
-  EXPECT_GT(fine.graph.curves.size(), 0u);
+  EXPECT_GT(coarse.graph.edges.size(), 0u);
+  EXPECT_GT(fine.graph.edges.size(), 0u);
   // Valence 3 dominates the ball's singular graph (positive curvature of the sphere).
   EXPECT_GT(countType(fine.graph, mf::SingularityType::Valence3),
             countType(fine.graph, mf::SingularityType::Valence5));
@@ -538,13 +601,13 @@ TEST(FrameOptimizer, ThesisFourLineStructureIsAHigherLocalMinimumAtK10)
   const mf::FrameFieldInput k10 = layers2D(32, 10), k4 = layers2D(32, 4);
   const mf::FrameFieldResult r10 = mf::optimizeFrameField(k10);
   const mf::FrameFieldResult r4 = mf::optimizeFrameField(k4);
-  EXPECT_EQ(singularities(k4, r4).curves.size(), 4u);
-  EXPECT_EQ(singularities(k10, r10).curves.size(), 8u);
+  EXPECT_EQ(graphOf(k4, r4).curves.size(), 4u);
+  EXPECT_EQ(graphOf(k10, r10).curves.size(), 8u);
   mf::FrameOptimizerOptions from4;
   from4.initialRotation = r4.rotation;
   const mf::FrameFieldResult r10from4 = mf::optimizeFrameField(k10, from4);
   EXPECT_EQ(r10from4.levels.size(), 1u); // a warm restart runs on the given grid only
-  EXPECT_EQ(singularities(k10, r10from4).curves.size(), 4u);
+  EXPECT_EQ(graphOf(k10, r10from4).curves.size(), 4u);
   EXPECT_GT(r10from4.finalEnergy, 1.05 * r10.finalEnergy);
   mf::FrameOptimizerOptions from10;
   from10.initialRotation = r10.rotation;
@@ -553,7 +616,7 @@ TEST(FrameOptimizer, ThesisFourLineStructureIsAHigherLocalMinimumAtK10)
   // Restarting from the optimum itself changes little (and never by a new structure).
   const mf::FrameFieldResult again = mf::optimizeFrameField(k10, from10);
   EXPECT_LT(again.finalEnergy, 1.001 * r10.finalEnergy);
-  EXPECT_EQ(singularities(k10, again).curves.size(), 8u);
+  EXPECT_EQ(graphOf(k10, again).curves.size(), 8u);
   from10.initialRotation.pop_back();
   EXPECT_THROW(mf::optimizeFrameField(k10, from10), mf::InputError);
 }

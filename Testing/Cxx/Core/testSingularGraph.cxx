@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <vector>
 
 namespace {
@@ -256,6 +257,72 @@ TEST(SingularGraph, JunctionCoreIsContracted)
   const mf::SingularGraph raw = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions(), keep);
   EXPECT_EQ(raw.nodeCounts[(int)mf::SingularNodeType::Junction], 2);
   EXPECT_EQ(raw.curveCounts[(int)SingularityType::Other], 1);
+}
+
+TEST(SingularGraph, ChainingBranchesClosesAndKeepsOneCurveAcrossTypeChanges)
+{
+  // Hand-made edges on an 8^3 grid: a closed square in the plane z = corner 2, and a straight
+  // chain along x whose middle edge's own loop is a half turn: still one curve (typed by the
+  // majority of its length), between two interior ends.
+  mf::VoxelGrid g = cubeGrid(8, 1);
+  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()),
+                                    Eigen::Quaterniond::Identity());
+  mf::SingularityGraph s;
+  const auto corner = [&](int i, int j, int k) {
+    s.points.push_back(g.corner(i, j, k));
+    return static_cast<int>(s.points.size()) - 1;
+  };
+  const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1, int element) {
+    mf::SingularEdge e;
+    e.axis = axis;
+    e.voxel = lo;
+    e.voxel[(axis + 1) % 3] -= 1;
+    e.voxel[(axis + 2) % 3] -= 1;
+    e.points = {p0, p1};
+    e.loop.element = element;
+    e.length = 1;
+    s.edges.push_back(e);
+  };
+  const auto quarter = [](const Eigen::Vector3d& axis) {
+    return mf::nearestOctahedral(Eigen::AngleAxisd(-Pi / 2, axis).toRotationMatrix());
+  };
+  const int half =
+    mf::nearestOctahedral(Eigen::AngleAxisd(Pi, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  // Square (listed out of order), valence 3 for the loop normal of each edge's own axis.
+  const int a = corner(2, 2, 2), b = corner(3, 2, 2), c = corner(3, 3, 2), d = corner(2, 3, 2);
+  edge(0, {2, 3, 2}, d, c, quarter(Eigen::Vector3d::UnitX()));
+  edge(0, {2, 2, 2}, a, b, quarter(Eigen::Vector3d::UnitX()));
+  edge(1, {2, 2, 2}, a, d, quarter(Eigen::Vector3d::UnitY()));
+  edge(1, {3, 2, 2}, b, c, quarter(Eigen::Vector3d::UnitY()));
+  // Chain along x at (y, z) = corner (5, 5): 4 edges, the third a half turn.
+  int p = corner(1, 5, 5);
+  for (int i = 1; i <= 4; ++i) {
+    const int q = corner(i + 1, 5, 5);
+    edge(0, {i, 5, 5}, p, q, i == 3 ? half : quarter(Eigen::Vector3d::UnitX()));
+    p = q;
+  }
+  const mf::SingularGraph graph = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions());
+  ASSERT_EQ(graph.curves.size(), 2u);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 2);
+  EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 0);
+  const mf::SingularGraphCurve& chain = graph.curves[0];
+  EXPECT_FALSE(chain.closed);
+  EXPECT_EQ(chain.edges.size(), 4u);
+  EXPECT_NEAR(chain.rawLength, 4, 1e-15);
+  EXPECT_EQ(chain.type, SingularityType::Valence3);
+  const mf::SingularGraphCurve& square = graph.curves[1];
+  EXPECT_TRUE(square.closed);
+  EXPECT_EQ(square.points.size(), 5u);
+  EXPECT_EQ(square.points.front(), square.points.back());
+  EXPECT_EQ(std::set<int>(square.points.begin(), square.points.end()), (std::set<int>{a, b, c, d}));
+  EXPECT_NEAR(square.rawLength, 4, 1e-15);
+  EXPECT_EQ(square.nodes[0], -1);
+  // Every edge in exactly one curve.
+  std::vector<int> seen(s.edges.size(), 0);
+  for (const auto& curve : graph.curves)
+    for (int e : curve.edges)
+      ++seen[static_cast<std::size_t>(e)];
+  EXPECT_EQ(seen, std::vector<int>(s.edges.size(), 1));
 }
 
 TEST(SingularGraph, BadInput)

@@ -1,8 +1,9 @@
 // Tests of mfSingularities: the group, matching, loop classification with the sign rule of
 // docs/SH-FACTS.md s7, and the grid extraction on the synthetic fields verified there
-// (R_z(+-atan2(y, x)/4) on an 8x8x4 grid, random gauges, a line along x), plus chaining, masks,
-// holonomy and bad input.
+// (R_z(+-atan2(y, x)/4) on an 8x8x4 grid, random gauges, a line along x), plus whole curves
+// (mfSingularGraph) of the extracted edges, masks, holonomy and bad input.
 #include "mfError.h"
+#include "mfSingularGraph.h"
 #include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
 
@@ -138,8 +139,9 @@ TEST(Singularities, LoopClassificationSignRule)
   EXPECT_EQ(mf::classifyLoop(minus90z, tilt, z, 0.7).type, SingularityType::Misaligned);
   // Half and third turns, identity.
   EXPECT_EQ(mf::classifyLoop(elementOf(axisAngle(kPi, z)), I, z).type, SingularityType::HalfTurn);
-  EXPECT_EQ(mf::classifyLoop(elementOf(axisAngle(2 * kPi / 3, Eigen::Vector3d(1, 1, 1))), I, z).type,
-            SingularityType::Other);
+  EXPECT_EQ(
+    mf::classifyLoop(elementOf(axisAngle(2 * kPi / 3, Eigen::Vector3d(1, 1, 1))), I, z).type,
+    SingularityType::Other);
   EXPECT_EQ(mf::classifyLoop(0, I, z).type, SingularityType::Regular);
   EXPECT_THROW(mf::classifyLoop(minus90z, I, Eigen::Vector3d::Zero()), mf::InputError);
   EXPECT_EQ(mf::singularityValence(SingularityType::Valence3), 3);
@@ -175,7 +177,21 @@ Eigen::Quaterniond zField(const Eigen::Vector3d& p, double sign)
   return axisAngle(sign * std::atan2(p.y(), p.x()) / 4, Eigen::Vector3d(0, 0, 1));
 }
 
-void expectSingleZLine(const mf::SingularityGraph& s, const mf::VoxelGrid& g, SingularityType t)
+// The whole curves (mfSingularGraph) of extracted edges s.
+mf::SingularGraph curvesOf(const mf::SingularityGraph& s,
+                           const mf::VoxelGrid& g,
+                           const std::vector<Eigen::Quaterniond>& R,
+                           const std::vector<unsigned char>& mask = {},
+                           const mf::SingularityOptions& options = mf::SingularityOptions())
+{
+  return mf::buildSingularGraph(s, g, R, mask, options);
+}
+
+void expectSingleZLine(const mf::SingularityGraph& s,
+                       const mf::VoxelGrid& g,
+                       const std::vector<Eigen::Quaterniond>& R,
+                       SingularityType t,
+                       const mf::SingularityOptions& options = mf::SingularityOptions())
 {
   ASSERT_EQ((int)s.edges.size(), g.dims[2]);
   for (const auto& e : s.edges) {
@@ -195,13 +211,15 @@ void expectSingleZLine(const mf::SingularityGraph& s, const mf::VoxelGrid& g, Si
   EXPECT_EQ(s.edgeCounts[(int)t], g.dims[2]);
   EXPECT_NEAR(s.totalLength, g.dims[2] * g.spacing.z(), 1e-14);
   // One open polyline spanning the grid, in order along z.
-  ASSERT_EQ(s.curves.size(), 1u);
-  const mf::SingularCurve& c = s.curves[0];
+  const mf::SingularGraph graph = curvesOf(s, g, R, {}, options);
+  ASSERT_EQ(graph.curves.size(), 1u);
+  const mf::SingularGraphCurve& c = graph.curves[0];
   EXPECT_EQ(c.type, t);
   EXPECT_FALSE(c.closed);
   EXPECT_EQ((int)c.points.size(), g.dims[2] + 1);
   EXPECT_EQ((int)c.edges.size(), g.dims[2]);
-  EXPECT_NEAR(c.length, g.dims[2] * g.spacing.z(), 1e-14);
+  EXPECT_NEAR(c.rawLength, g.dims[2] * g.spacing.z(), 1e-14);
+  EXPECT_NEAR(c.length, g.dims[2] * g.spacing.z(), 1e-12);
   const double z0 = g.origin.z() - 0.5 * g.spacing.z(), z1 = z0 + g.dims[2] * g.spacing.z();
   const double za = s.points[c.points.front()].z(), zb = s.points[c.points.back()].z();
   EXPECT_NEAR(std::min(za, zb), z0, 1e-14);
@@ -218,7 +236,7 @@ TEST(Singularities, ZAxisFieldsGiveValence3And5)
     const auto R = sampleField(g, [&](const Eigen::Vector3d& p) { return zField(p, sign); });
     const mf::SingularityGraph s = mf::extractSingularities(g, R, {}, {});
     EXPECT_EQ(s.loopsTested, 532); // 7*7*4 + 8*7*3 + 7*8*3: every interior edge
-    expectSingleZLine(s, g, sign > 0 ? SingularityType::Valence3 : SingularityType::Valence5);
+    expectSingleZLine(s, g, R, sign > 0 ? SingularityType::Valence3 : SingularityType::Valence5);
     // For the "+" field G_loop = R_z(-90 degrees) exactly.
     if (sign > 0) {
       EXPECT_EQ(
@@ -256,7 +274,8 @@ TEST(Singularities, RandomGaugesGiveTheSameResult)
     opt.localDirection = [&](int v, const Eigen::Vector3d& d) { return Q[v] * d; };
     const mf::SingularityGraph s = mf::extractSingularities(g, R, {}, T, opt);
     EXPECT_EQ(s.loopsTested, 532);
-    expectSingleZLine(s, g, sign > 0 ? SingularityType::Valence3 : SingularityType::Valence5);
+    expectSingleZLine(
+      s, g, R, sign > 0 ? SingularityType::Valence3 : SingularityType::Valence5, opt);
     EXPECT_LT(s.maxHolonomyAngle, 1e-7); // flat: H = Q_a Q_a^T up to round-off
   }
 }
@@ -267,8 +286,8 @@ TEST(Singularities, FullLineAlongZIsOnePolylineOfTheRightLength)
   const mf::VoxelGrid g = zGrid(7, 0.25);
   const auto R = sampleField(g, [&](const Eigen::Vector3d& p) { return zField(p, 1); });
   const mf::SingularityGraph s = mf::extractSingularities(g, R, {}, {});
-  expectSingleZLine(s, g, SingularityType::Valence3);
-  EXPECT_NEAR(s.curves[0].length, 1.75, 1e-15);
+  expectSingleZLine(s, g, R, SingularityType::Valence3);
+  EXPECT_NEAR(curvesOf(s, g, R).curves[0].rawLength, 1.75, 1e-15);
 }
 
 TEST(Singularities, LineAlongX)
@@ -290,8 +309,9 @@ TEST(Singularities, LineAlongX)
     EXPECT_NEAR(s.points[e.points[0]].y(), 0, 1e-15);
     EXPECT_NEAR(s.points[e.points[0]].z(), 0, 1e-15);
   }
-  ASSERT_EQ(s.curves.size(), 1u);
-  EXPECT_NEAR(s.curves[0].length, 2, 1e-15);
+  const mf::SingularGraph graph = curvesOf(s, g, R);
+  ASSERT_EQ(graph.curves.size(), 1u);
+  EXPECT_NEAR(graph.curves[0].rawLength, 2, 1e-15);
   EXPECT_EQ(s.edgeCounts[(int)SingularityType::Valence3], 4);
 }
 
@@ -307,11 +327,12 @@ TEST(Singularities, TwoLinesGiveTwoCurves)
   });
   const mf::SingularityGraph s = mf::extractSingularities(g, R, {}, {});
   ASSERT_EQ(s.edges.size(), 6u);
-  ASSERT_EQ(s.curves.size(), 2u);
+  const mf::SingularGraph graph = curvesOf(s, g, R);
+  ASSERT_EQ(graph.curves.size(), 2u);
   std::set<double> xs;
-  for (const auto& c : s.curves) {
+  for (const auto& c : graph.curves) {
     EXPECT_EQ(c.type, SingularityType::Valence3);
-    EXPECT_NEAR(c.length, 3, 1e-15);
+    EXPECT_NEAR(c.rawLength, 3, 1e-15);
     xs.insert(std::round(s.points[c.points[0]].x()));
   }
   EXPECT_EQ(xs, (std::set<double>{-2, 2}));
@@ -331,10 +352,11 @@ TEST(Singularities, MaskBreaksTheLine)
   // 4 z-loops of level 1 and, in x and y, the loops of levels (0,1) and (1,2) around the voxel.
   EXPECT_EQ(s.loopsTested, 532 - 4 - 4 - 4);
   ASSERT_EQ(s.edges.size(), 3u);
-  ASSERT_EQ(s.curves.size(), 2u);
+  const mf::SingularGraph graph = curvesOf(s, g, Rbad, mask);
+  ASSERT_EQ(graph.curves.size(), 2u);
   std::multiset<double> lengths;
-  for (const auto& c : s.curves)
-    lengths.insert(c.length);
+  for (const auto& c : graph.curves)
+    lengths.insert(c.rawLength);
   EXPECT_EQ(lengths, (std::multiset<double>{1, 2}));
   // Everything masked: nothing tested, nothing found.
   const mf::SingularityGraph none =
@@ -352,7 +374,7 @@ TEST(Singularities, ConstantFieldIsRegular)
   const mf::SingularityGraph s = mf::extractSingularities(g, R, {}, {});
   EXPECT_EQ(s.loopsTested, 532);
   EXPECT_TRUE(s.edges.empty());
-  EXPECT_TRUE(s.curves.empty());
+  EXPECT_TRUE(curvesOf(s, g, R).curves.empty());
   EXPECT_EQ(s.totalLength, 0);
   EXPECT_LT(s.maxResidualAngle, 1e-7);
 }
@@ -398,69 +420,11 @@ TEST(Singularities, SmallHolonomyIsAbsorbed)
       EXPECT_EQ(e.loop.type, SingularityType::Valence3);
       EXPECT_NEAR(e.holonomyAngle, expected, 1e-12);
     }
-    ASSERT_EQ(s.curves.size(), 1u);
-    EXPECT_NEAR(s.curves[0].length, 4, 1e-15);
+    const mf::SingularGraph graph = curvesOf(s, g, R);
+    ASSERT_EQ(graph.curves.size(), 1u);
+    EXPECT_NEAR(graph.curves[0].rawLength, 4, 1e-15);
     EXPECT_LT(s.maxResidualAngle, kPi / 4);
   }
-}
-
-// ---- chaining on hand-made graphs --------------------------------------------------------------
-mf::SingularEdge edge(int p0, int p1, SingularityType t, double length = 1)
-{
-  mf::SingularEdge e;
-  e.points = {p0, p1};
-  e.loop.type = t;
-  e.length = length;
-  return e;
-}
-
-TEST(Singularities, ChainingBranchesClosesAndSplitsAtTypeChanges)
-{
-  using T = SingularityType;
-  mf::SingularityGraph g;
-  g.points.resize(20, Eigen::Vector3d::Zero());
-  // A T junction at point 1: 0-1, 1-2-3, 1-4.
-  g.edges.push_back(edge(0, 1, T::Valence3));
-  g.edges.push_back(edge(1, 2, T::Valence3));
-  g.edges.push_back(edge(2, 3, T::Valence3, 0.5));
-  g.edges.push_back(edge(4, 1, T::Valence3));
-  // A closed square 5-6-7-8 (listed out of order).
-  g.edges.push_back(edge(7, 8, T::Valence5));
-  g.edges.push_back(edge(5, 6, T::Valence5));
-  g.edges.push_back(edge(8, 5, T::Valence5));
-  g.edges.push_back(edge(6, 7, T::Valence5));
-  // A chain 10-11-12-13 changing type at 12.
-  g.edges.push_back(edge(10, 11, T::Valence3));
-  g.edges.push_back(edge(11, 12, T::Valence3));
-  g.edges.push_back(edge(12, 13, T::Misaligned));
-  mf::chainSingularEdges(g);
-  ASSERT_EQ(g.curves.size(), 6u);
-  // Order: curves from end points 0, 1 (x2: 1-2-3 and 1-4; 0-1 already used), 10, 12/13, closed.
-  EXPECT_EQ(g.curves[0].points, (std::vector<int>{0, 1}));
-  EXPECT_EQ(g.curves[1].points, (std::vector<int>{1, 2, 3}));
-  EXPECT_NEAR(g.curves[1].length, 1.5, 1e-15);
-  EXPECT_EQ(g.curves[2].points, (std::vector<int>{1, 4}));
-  EXPECT_EQ(g.curves[3].points, (std::vector<int>{10, 11, 12}));
-  EXPECT_EQ(g.curves[3].type, T::Valence3);
-  EXPECT_EQ(g.curves[4].points, (std::vector<int>{12, 13}));
-  EXPECT_EQ(g.curves[4].type, T::Misaligned);
-  const mf::SingularCurve& sq = g.curves[5];
-  EXPECT_TRUE(sq.closed);
-  EXPECT_EQ(sq.type, T::Valence5);
-  EXPECT_EQ(sq.points.size(), 5u);
-  EXPECT_EQ(sq.points.front(), sq.points.back());
-  EXPECT_EQ(std::set<int>(sq.points.begin(), sq.points.end()), (std::set<int>{5, 6, 7, 8}));
-  EXPECT_NEAR(sq.length, 4, 1e-15);
-  for (int c = 0; c < 5; ++c)
-    EXPECT_FALSE(g.curves[c].closed);
-  // Every edge in exactly one curve.
-  std::vector<int> seen(g.edges.size(), 0);
-  for (const auto& c : g.curves)
-    for (int e : c.edges)
-      ++seen[e];
-  EXPECT_EQ(seen, std::vector<int>(g.edges.size(), 1));
-  g.edges.push_back(edge(3, 99, T::Valence3));
-  EXPECT_THROW(mf::chainSingularEdges(g), mf::InputError);
 }
 
 // ---- bad input -------------------------------------------------------------------------------
