@@ -284,10 +284,10 @@ TEST(SingularGraph, ChainingBranchesClosesAndKeepsOneCurveAcrossTypeChanges)
     s.edges.push_back(e);
   };
   const auto quarter = [](const Eigen::Vector3d& axis) {
-    return mf::nearestOctahedral(Eigen::AngleAxisd(-Pi / 2, axis).toRotationMatrix());
+    return mf::nearestOctahedral(Eigen::AngleAxisd(-kPi / 2, axis).toRotationMatrix());
   };
   const int half =
-    mf::nearestOctahedral(Eigen::AngleAxisd(Pi, Eigen::Vector3d::UnitX()).toRotationMatrix());
+    mf::nearestOctahedral(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix());
   // Square (listed out of order), valence 3 for the loop normal of each edge's own axis.
   const int a = corner(2, 2, 2), b = corner(3, 2, 2), c = corner(3, 3, 2), d = corner(2, 3, 2);
   edge(0, {2, 3, 2}, d, c, quarter(Eigen::Vector3d::UnitX()));
