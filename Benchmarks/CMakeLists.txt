@@ -1,7 +1,7 @@
 # Benchmark programs (not tests: nothing here asserts timings). Run them by hand from the build
 # tree, e.g. <build>/bin/benchWalk, <build>/bin/benchCoefficients (each file's header says what it
 # measures and prints). One program per bench*.cxx; benchCommon.h (the command line, threads,
-# mesh input, clocks, peak memory) is shared by the coefficients and pipeline benchmarks.
+# mesh input, clocks, peak memory) is shared by the coefficients, pipeline and I/O benchmarks.
 
 # bench<Name>.cxx -> the program bench<Name>, linked with the filters, the kernel and `ARGN`.
 function(mf_add_benchmark name)
@@ -32,3 +32,8 @@ if(CGAL_FOUND)
 else()
   message(STATUS "benchWalk: CGAL not found, its comparison is skipped")
 endif()
+
+# benchIO: write / read time and size of a depth-5 frames image per XML writer setting, with the
+# CLI's own setting (Wrapping/CommandLine/mfcliXMLWriter.h, header-only).
+mf_add_benchmark(benchIO VTK::CommonExecutionModel VTK::IOXML)
+target_include_directories(benchIO PRIVATE "${CMAKE_SOURCE_DIR}/Wrapping/CommandLine")

@@ -1,6 +1,7 @@
 // Shared I/O of the CLI: readers and writers chosen by file extension, and Update() with a
 // progress bar and error collection.
 #include "mfcli.h"
+#include "mfcliXMLWriter.h"
 
 #include "mfError.h"
 #include "mfMedit.h"
@@ -405,10 +406,7 @@ void write(vtkDataObject* data, const std::string& path)
   vtkNew<vtkXMLDataObjectWriter> writer;
   writer->SetInputData(data);
   writer->SetFileName(path.c_str());
-  // Binary (base64, zlib) rather than appended raw data: ParaView 5.11's VTK cannot read
-  // appended XML back with Debian 12's patched expat (VTK issue 19258).
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
+  configureXMLWriter(writer);
   runWriter(writer.GetPointer(), path);
 }
 } // namespace mfcli
