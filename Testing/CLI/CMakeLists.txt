@@ -1,14 +1,19 @@
 # Command-line tests: exit status and messages of `metricfields` subcommands.
 # mf_cli_test(<name> CODE <exit code> [STDOUT <regex>] [STDERR <regex>] [DEPENDS <test>...]
+#             [EXISTS <file>...] [ABSENT <file>...]
 #             ARGS <arguments...>)   (run in ${MF_CLI_WORK}; the data folder is ${MF_DATA})
+# EXISTS / ABSENT: files (relative to ${MF_CLI_WORK}) that must / must not be there afterwards.
 set(MF_CLI_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(MF_DATA "${METRICFIELDS_DATA_DIR}")
 function(mf_cli_test name)
-  cmake_parse_arguments(T "" "CODE;STDOUT;STDERR" "ARGS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "" "CODE;STDOUT;STDERR" "ARGS;DEPENDS;EXISTS;ABSENT" ${ARGN})
   string(REPLACE ";" "|" arguments "${T_ARGS}")
+  string(REPLACE ";" "|" exists "${T_EXISTS}")
+  string(REPLACE ";" "|" absent "${T_ABSENT}")
   add_test(NAME cli.${name} COMMAND "${CMAKE_COMMAND}" "-DPROGRAM=$<TARGET_FILE:metricfields>"
     "-DARGUMENTS=${arguments}" "-DCODE=${T_CODE}"
     "-DSTDOUT_REGEX=${T_STDOUT}" "-DSTDERR_REGEX=${T_STDERR}" "-DWORKDIR=${MF_CLI_WORK}"
+    "-DEXISTS=${exists}" "-DABSENT=${absent}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectExit.cmake")
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
   if(T_DEPENDS)
@@ -81,6 +86,13 @@ mf_cli_test(frames.bad-steps CODE 2 STDERR "--steps must be between 1 and 100000
   DEPENDS run.box ARGS frames run-l2d/coefficients.vti --steps 0 -o x.vti)
 mf_cli_test(singularities.not-frames CODE 1 STDERR "no point array 'Rotation'"
   DEPENDS run.box ARGS singularities run-l2d/coefficients.vti -o x.vtp)
+mf_cli_test(run.no-intermediates CODE 0 STDOUT "run: 64 voxels"
+  EXISTS run-noint/mesh.vtu run-noint/frames.vti run-noint/singularities.vtp
+  ABSENT run-noint/coefficients.vti
+  ARGS run --box 0 0 0 1 1 1 --max-volume 0.01 --preset layers2d --depth 1 --no-intermediates
+    -o run-noint)
+mf_cli_test(run.no-intermediates-singularities CODE 0 STDOUT "singularities: [0-9]+ singular curves"
+  DEPENDS run.no-intermediates ARGS singularities run-noint/frames.vti -o run-noint-curves.vtp)
 mf_cli_test(run.no-depth CODE 2 STDERR "--depth D is required"
   ARGS run --box 0 0 0 1 1 1 --preset constant -o x)
 mf_cli_test(run.bad-preset CODE 2 STDERR "preset"

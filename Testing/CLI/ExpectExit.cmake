@@ -1,6 +1,7 @@
 # cmake -P script: runs PROGRAM with ARGUMENTS ("|"-separated), checks the exit code and optional
 # output patterns.
 #   -DPROGRAM=... -DARGUMENTS=a|b|c -DCODE=<int> [-DSTDOUT_REGEX=...] [-DSTDERR_REGEX=...] [-DWORKDIR=...]
+#   [-DEXISTS=f|g] [-DABSENT=f|g]   files under WORKDIR that must / must not exist afterwards
 string(REPLACE "|" ";" arguments "${ARGUMENTS}")
 if(WORKDIR)
   file(MAKE_DIRECTORY "${WORKDIR}")
@@ -16,6 +17,18 @@ endif()
 if(STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
   message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}':\n${err}")
 endif()
+string(REPLACE "|" ";" exists "${EXISTS}")
+foreach(f IN LISTS exists)
+  if(NOT EXISTS "${WORKDIR}/${f}")
+    message(FATAL_ERROR "expected file '${f}' was not written\nstdout:\n${out}")
+  endif()
+endforeach()
+string(REPLACE "|" ";" absent "${ABSENT}")
+foreach(f IN LISTS absent)
+  if(EXISTS "${WORKDIR}/${f}")
+    message(FATAL_ERROR "file '${f}' should not have been written\nstdout:\n${out}")
+  endif()
+endforeach()
 if(err MATCHES "Segmentation|Aborted|terminate called")
   message(FATAL_ERROR "crash:\n${err}")
 endif()

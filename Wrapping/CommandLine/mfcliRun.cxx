@@ -122,8 +122,16 @@ std::string runPipeline(const mfcli::Arguments& args)
   // 3. coefficients
   checkMemory(p);
   p.coefficients->SetInputData(withMetric);
-  vtkImageData* coefficients =
-    mfcli::runStep<vtkImageData>(p.coefficients, "coefficients", dir + "coefficients.vti");
+  // --no-intermediates: the coefficients stay in memory only (they are a third of the output and
+  // only `frames` reads them back); mesh.vtu is still written, `export` needs it.
+  vtkImageData* coefficients = nullptr;
+  if (args.has("--no-intermediates")) {
+    mfcli::update(p.coefficients, "coefficients");
+    coefficients = p.coefficients->GetOutput();
+  } else {
+    coefficients =
+      mfcli::runStep<vtkImageData>(p.coefficients, "coefficients", dir + "coefficients.vti");
+  }
 
   // 4. frames (boundary normals from the mesh's boundary faces)
   p.frames->SetInputData(coefficients);
@@ -157,7 +165,8 @@ std::vector<mfcli::Option> options()
     },
     mfcli::frameOptions(),
     mfcli::singularityOptions(),
-    {{"-o", 1, "OUTDIR", "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp"}},
+    {{"-o", 1, "OUTDIR", "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp"},
+     {"--no-intermediates", 0, "", "do not write coefficients.vti (frames and curves only)"}},
   });
 }
 
@@ -165,7 +174,8 @@ mfcli::Registrar registrar(
   {"run",
    "the whole pipeline: mesh, metric, coefficients, frames, singularities",
    "  metricfields run --box X0 Y0 Z0 X1 Y1 Z1 --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
-   "  metricfields run MESH|SURFACE --preset P [--k K] --depth D [--steps N] -o OUTDIR",
+   "  metricfields run MESH|SURFACE --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
+   "  (add --no-intermediates to skip coefficients.vti)",
    options(),
    runPipeline});
 } // namespace
