@@ -120,6 +120,47 @@ void expectOneStraightCurve(const Eigen::Vector3d& direction, const Eigen::Vecto
     }
   }
 }
+// Singular edges written by hand on an n^3 grid of unit voxels with identity frames.
+struct HandMadeEdges
+{
+  mf::VoxelGrid grid;
+  std::vector<Eigen::Quaterniond> rotations;
+  mf::SingularityGraph edges;
+
+  explicit HandMadeEdges(int n)
+    : grid(cubeGrid(n, 1)),
+      rotations(static_cast<std::size_t>(n) * n * n, Eigen::Quaterniond::Identity())
+  {
+  }
+  int corner(int i, int j, int k)
+  {
+    edges.points.push_back(grid.corner(i, j, k));
+    return static_cast<int>(edges.points.size()) - 1;
+  }
+  // The dual edge along `axis` from corner lo (point p0) to lo + e_axis (point p1).
+  void edge(int axis, std::array<int, 3> lo, int p0, int p1, int element)
+  {
+    mf::SingularEdge e;
+    e.axis = axis;
+    e.voxel = lo;
+    e.voxel[(axis + 1) % 3] -= 1;
+    e.voxel[(axis + 2) % 3] -= 1;
+    e.points = {p0, p1};
+    e.loop.element = element;
+    e.length = 1;
+    edges.edges.push_back(e);
+  }
+  mf::SingularGraph graph(const mf::SingularGraphOptions& options = {}) const
+  {
+    return mf::buildSingularGraph(edges, grid, rotations, {}, mf::SingularityOptions(), options);
+  }
+};
+
+// G_loop = R_axis(-90 degrees): valence 3 for the loop normal +axis.
+int quarterTurn(const Eigen::Vector3d& axis)
+{
+  return mf::nearestOctahedral(Eigen::AngleAxisd(-kPi / 2, axis).toRotationMatrix());
+}
 } // namespace
 
 TEST(SingularGraph, DiagonalLineIsOneValenceCurveOfTheTrueLength)
@@ -166,40 +207,13 @@ TEST(SingularGraph, MaskedHoleGivesBoundaryEndsNotInteriorEnds)
 
 TEST(SingularGraph, JunctionSplitsCurvesAndTypesAreKept)
 {
-  // Hand-made edges: three valence-3 edges meeting at one corner, and a closed square loop.
-  mf::VoxelGrid g = cubeGrid(6, 1);
-  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()),
-                                    Eigen::Quaterniond::Identity());
-  mf::SingularityGraph s;
-  const auto corner = [&](int i, int j, int k) {
-    s.points.push_back(g.corner(i, j, k));
-    return static_cast<int>(s.points.size()) - 1;
-  };
-  // G_loop = R_axis(-90): valence 3 for the loop normal +e_axis.
-  const auto quarter = [](int axis) {
-    Eigen::Vector3d a = Eigen::Vector3d::Zero();
-    a[axis] = 1;
-    const Eigen::Matrix3d M = Eigen::AngleAxisd(-kPi / 2, a).toRotationMatrix();
-    return mf::nearestOctahedral(M);
-  };
-  const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1) {
-    mf::SingularEdge e;
-    e.axis = axis;
-    std::array<int, 3> voxel = lo;
-    voxel[(axis + 1) % 3] -= 1;
-    voxel[(axis + 2) % 3] -= 1;
-    e.voxel = voxel;
-    e.points = {p0, p1};
-    e.loop.element = quarter(axis);
-    e.loop.type = SingularityType::Valence3;
-    e.length = 1;
-    s.edges.push_back(e);
-  };
-  const int c = corner(3, 3, 3), x1 = corner(4, 3, 3), y1 = corner(3, 4, 3), z1 = corner(3, 3, 4);
-  edge(0, {3, 3, 3}, c, x1);
-  edge(1, {3, 3, 3}, c, y1);
-  edge(2, {3, 3, 3}, c, z1);
-  const mf::SingularGraph graph = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions());
+  // Three valence-3 edges meeting at one corner: one junction, three curves, three ends.
+  HandMadeEdges h(6);
+  const int c = h.corner(3, 3, 3);
+  h.edge(0, {3, 3, 3}, c, h.corner(4, 3, 3), quarterTurn(Eigen::Vector3d::UnitX()));
+  h.edge(1, {3, 3, 3}, c, h.corner(3, 4, 3), quarterTurn(Eigen::Vector3d::UnitY()));
+  h.edge(2, {3, 3, 3}, c, h.corner(3, 3, 4), quarterTurn(Eigen::Vector3d::UnitZ()));
+  const mf::SingularGraph graph = h.graph();
   EXPECT_EQ(graph.curves.size(), 3u);
   EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 1);
   EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 3);
@@ -211,37 +225,18 @@ TEST(SingularGraph, JunctionCoreIsContracted)
 {
   // Two degree-3 corners joined by one dual edge whose loop is a 120-degree turn (the product of
   // two quarter turns): one junction of degree 4 at their midpoint, four curves.
-  mf::VoxelGrid g = cubeGrid(8, 1);
-  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()),
-                                    Eigen::Quaterniond::Identity());
-  mf::SingularityGraph s;
-  const auto corner = [&](int i, int j, int k) {
-    s.points.push_back(g.corner(i, j, k));
-    return static_cast<int>(s.points.size()) - 1;
-  };
-  const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1, int element) {
-    mf::SingularEdge e;
-    e.axis = axis;
-    e.voxel = lo;
-    e.voxel[(axis + 1) % 3] -= 1;
-    e.voxel[(axis + 2) % 3] -= 1;
-    e.points = {p0, p1};
-    e.loop.element = element;
-    e.length = 1;
-    s.edges.push_back(e);
-  };
-  const int quarterX =
-    mf::nearestOctahedral(Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  HandMadeEdges h(8);
+  const int quarterX = quarterTurn(Eigen::Vector3d::UnitX());
   const int third = mf::nearestOctahedral(
     Eigen::AngleAxisd(2 * kPi / 3, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix());
   ASSERT_EQ(mf::octahedralAngleDegrees(third), 120);
-  const int a = corner(4, 4, 4), b = corner(4, 4, 5);
-  edge(2, {4, 4, 4}, a, b, third);
-  edge(0, {4, 4, 4}, a, corner(5, 4, 4), quarterX);
-  edge(0, {3, 4, 4}, corner(3, 4, 4), a, quarterX);
-  edge(0, {4, 4, 5}, b, corner(5, 4, 5), quarterX);
-  edge(0, {3, 4, 5}, corner(3, 4, 5), b, quarterX);
-  const mf::SingularGraph graph = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions());
+  const int a = h.corner(4, 4, 4), b = h.corner(4, 4, 5);
+  h.edge(2, {4, 4, 4}, a, b, third);
+  h.edge(0, {4, 4, 4}, a, h.corner(5, 4, 4), quarterX);
+  h.edge(0, {3, 4, 4}, h.corner(3, 4, 4), a, quarterX);
+  h.edge(0, {4, 4, 5}, b, h.corner(5, 4, 5), quarterX);
+  h.edge(0, {3, 4, 5}, h.corner(3, 4, 5), b, quarterX);
+  const mf::SingularGraph graph = h.graph();
   EXPECT_EQ(graph.curves.size(), 4u);
   ASSERT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 1);
   EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 4);
@@ -249,59 +244,39 @@ TEST(SingularGraph, JunctionCoreIsContracted)
   for (const mf::SingularNode& node : graph.nodes)
     if (node.type == mf::SingularNodeType::Junction) {
       EXPECT_EQ(node.degree, 4);
-      EXPECT_NEAR((node.position - 0.5 * (g.corner(4, 4, 4) + g.corner(4, 4, 5))).norm(), 0, 1e-15);
+      const Eigen::Vector3d middle = 0.5 * (h.grid.corner(4, 4, 4) + h.grid.corner(4, 4, 5));
+      EXPECT_NEAR((node.position - middle).norm(), 0, 1e-15);
     }
   // Without contraction: two degree-3 junctions and the link, typed Other.
   mf::SingularGraphOptions keep;
   keep.junctionCoreLength = 0;
-  const mf::SingularGraph raw = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions(), keep);
+  const mf::SingularGraph raw = h.graph(keep);
   EXPECT_EQ(raw.nodeCounts[(int)mf::SingularNodeType::Junction], 2);
   EXPECT_EQ(raw.curveCounts[(int)SingularityType::Other], 1);
 }
 
 TEST(SingularGraph, ChainingBranchesClosesAndKeepsOneCurveAcrossTypeChanges)
 {
-  // Hand-made edges on an 8^3 grid: a closed square in the plane z = corner 2, and a straight
-  // chain along x whose middle edge's own loop is a half turn: still one curve (typed by the
-  // majority of its length), between two interior ends.
-  mf::VoxelGrid g = cubeGrid(8, 1);
-  std::vector<Eigen::Quaterniond> R(static_cast<std::size_t>(g.voxelCount()),
-                                    Eigen::Quaterniond::Identity());
-  mf::SingularityGraph s;
-  const auto corner = [&](int i, int j, int k) {
-    s.points.push_back(g.corner(i, j, k));
-    return static_cast<int>(s.points.size()) - 1;
-  };
-  const auto edge = [&](int axis, std::array<int, 3> lo, int p0, int p1, int element) {
-    mf::SingularEdge e;
-    e.axis = axis;
-    e.voxel = lo;
-    e.voxel[(axis + 1) % 3] -= 1;
-    e.voxel[(axis + 2) % 3] -= 1;
-    e.points = {p0, p1};
-    e.loop.element = element;
-    e.length = 1;
-    s.edges.push_back(e);
-  };
-  const auto quarter = [](const Eigen::Vector3d& axis) {
-    return mf::nearestOctahedral(Eigen::AngleAxisd(-kPi / 2, axis).toRotationMatrix());
-  };
+  // A closed square in the plane z = corner 2, and a straight chain along x whose third edge's
+  // own loop is a half turn: still one curve (typed by the majority of its length), between two
+  // interior ends.
+  HandMadeEdges h(8);
   const int half =
     mf::nearestOctahedral(Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix());
-  // Square (listed out of order), valence 3 for the loop normal of each edge's own axis.
-  const int a = corner(2, 2, 2), b = corner(3, 2, 2), c = corner(3, 3, 2), d = corner(2, 3, 2);
-  edge(0, {2, 3, 2}, d, c, quarter(Eigen::Vector3d::UnitX()));
-  edge(0, {2, 2, 2}, a, b, quarter(Eigen::Vector3d::UnitX()));
-  edge(1, {2, 2, 2}, a, d, quarter(Eigen::Vector3d::UnitY()));
-  edge(1, {3, 2, 2}, b, c, quarter(Eigen::Vector3d::UnitY()));
-  // Chain along x at (y, z) = corner (5, 5): 4 edges, the third a half turn.
-  int p = corner(1, 5, 5);
+  // The square, listed out of order.
+  const int a = h.corner(2, 2, 2), b = h.corner(3, 2, 2), c = h.corner(3, 3, 2),
+            d = h.corner(2, 3, 2);
+  h.edge(0, {2, 3, 2}, d, c, quarterTurn(Eigen::Vector3d::UnitX()));
+  h.edge(0, {2, 2, 2}, a, b, quarterTurn(Eigen::Vector3d::UnitX()));
+  h.edge(1, {2, 2, 2}, a, d, quarterTurn(Eigen::Vector3d::UnitY()));
+  h.edge(1, {3, 2, 2}, b, c, quarterTurn(Eigen::Vector3d::UnitY()));
+  int p = h.corner(1, 5, 5);
   for (int i = 1; i <= 4; ++i) {
-    const int q = corner(i + 1, 5, 5);
-    edge(0, {i, 5, 5}, p, q, i == 3 ? half : quarter(Eigen::Vector3d::UnitX()));
+    const int q = h.corner(i + 1, 5, 5);
+    h.edge(0, {i, 5, 5}, p, q, i == 3 ? half : quarterTurn(Eigen::Vector3d::UnitX()));
     p = q;
   }
-  const mf::SingularGraph graph = mf::buildSingularGraph(s, g, R, {}, mf::SingularityOptions());
+  const mf::SingularGraph graph = h.graph();
   ASSERT_EQ(graph.curves.size(), 2u);
   EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::InteriorEnd], 2);
   EXPECT_EQ(graph.nodeCounts[(int)mf::SingularNodeType::Junction], 0);
@@ -318,11 +293,11 @@ TEST(SingularGraph, ChainingBranchesClosesAndKeepsOneCurveAcrossTypeChanges)
   EXPECT_NEAR(square.rawLength, 4, 1e-15);
   EXPECT_EQ(square.nodes[0], -1);
   // Every edge in exactly one curve.
-  std::vector<int> seen(s.edges.size(), 0);
+  std::vector<int> seen(h.edges.edges.size(), 0);
   for (const auto& curve : graph.curves)
     for (int e : curve.edges)
       ++seen[static_cast<std::size_t>(e)];
-  EXPECT_EQ(seen, std::vector<int>(s.edges.size(), 1));
+  EXPECT_EQ(seen, std::vector<int>(h.edges.edges.size(), 1));
 }
 
 TEST(SingularGraph, BadInput)
