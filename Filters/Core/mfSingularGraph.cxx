@@ -255,19 +255,6 @@ void contractJunctionCores(SingularGraph& graph, double maxLength)
 }
 } // namespace
 
-const char* singularNodeTypeName(SingularNodeType type)
-{
-  switch (type) {
-    case SingularNodeType::Junction:
-      return "junction";
-    case SingularNodeType::BoundaryEnd:
-      return "boundary end";
-    case SingularNodeType::InteriorEnd:
-      return "interior end";
-  }
-  return "unknown";
-}
-
 SingularGraph buildSingularGraph(const SingularityGraph& g,
                                  const VoxelGrid& grid,
                                  const std::vector<Eigen::Quaterniond>& rotations,

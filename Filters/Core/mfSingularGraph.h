@@ -42,7 +42,6 @@ enum class SingularNodeType : int
   InteriorEnd = 2  ///< degree 1 inside the domain: a defect of the field
 };
 constexpr int SingularNodeTypeCount = 3;
-const char* singularNodeTypeName(SingularNodeType type);
 
 struct SingularNode
 {
