@@ -1,5 +1,6 @@
 #include "mfFrameFiles.h"
 
+#include "mfAtomicFile.h"
 #include "mfError.h"
 
 #include <algorithm>
@@ -11,33 +12,6 @@
 
 namespace mf {
 namespace {
-struct File
-{
-  explicit File(const std::string& path) : Path(path), Handle(std::fopen(path.c_str(), "w"))
-  {
-    if (!Handle) {
-      throw InputError("cannot write '" + path + "'");
-    }
-  }
-  ~File()
-  {
-    if (Handle) {
-      std::fclose(Handle);
-    }
-  }
-  void close()
-  {
-    const bool ok = std::ferror(Handle) == 0;
-    const int rc = std::fclose(Handle);
-    Handle = nullptr;
-    if (!ok || rc != 0) {
-      throw InputError("error while writing '" + Path + "'");
-    }
-  }
-  std::string Path;
-  FILE* Handle;
-};
-
 std::ifstream openForReading(const std::string& path)
 {
   std::ifstream in(path);
@@ -89,14 +63,15 @@ void writeFra(const std::string& path, const std::vector<Eigen::Matrix3d>& frame
                        " has a non-finite value");
     }
   }
-  File file(path);
-  std::fprintf(file.Handle, "FRA 1\n%zu 3 1\n", frames.size());
+  AtomicFile file(path);
+  std::FILE* out = file.file();
+  std::fprintf(out, "FRA 1\n%zu 3 1\n", frames.size());
   for (const Eigen::Matrix3d& F : frames) {
     for (int i = 0; i < 3; ++i) {
-      std::fprintf(file.Handle, "%.17g %.17g %.17g\n", F(0, i), F(1, i), F(2, i));
+      std::fprintf(out, "%.17g %.17g %.17g\n", F(0, i), F(1, i), F(2, i));
     }
   }
-  file.close();
+  file.commit();
 }
 
 std::vector<Eigen::Matrix3d> readFra(const std::string& path)
@@ -159,10 +134,11 @@ void writePerm(const std::string& path, int numberOfTets, const std::vector<Face
                        std::to_string(numberOfTets) + ")");
     }
   }
-  File file(path);
-  std::fprintf(file.Handle, "PERM 1\n%d %zu 3\n", numberOfTets, faces.size());
+  AtomicFile file(path);
+  std::FILE* out = file.file();
+  std::fprintf(out, "PERM 1\n%d %zu 3\n", numberOfTets, faces.size());
   for (const FaceMatching& f : faces) {
-    std::fprintf(file.Handle,
+    std::fprintf(out,
                  "%d %d %d %d %d\n",
                  f.tetA,
                  f.tetB,
@@ -170,7 +146,7 @@ void writePerm(const std::string& path, int numberOfTets, const std::vector<Face
                  f.targetAxis[1],
                  f.targetAxis[2]);
   }
-  file.close();
+  file.commit();
 }
 
 std::vector<FaceMatching> readPerm(const std::string& path, int& numberOfTets)

@@ -1,5 +1,6 @@
 #include "mfMedit.h"
 
+#include "mfAtomicFile.h"
 #include "mfError.h"
 
 #include <algorithm>
@@ -215,10 +216,8 @@ MeditMesh readMedit(const std::string& path)
 
 void writeMedit(const std::string& path, const MeditMesh& mesh)
 {
-  FILE* out = std::fopen(path.c_str(), "w");
-  if (!out) {
-    throw InputError("cannot write Medit file '" + path + "'");
-  }
+  AtomicFile file(path);
+  std::FILE* out = file.file();
   std::fprintf(out, "MeshVersionFormatted 2\nDimension 3\nVertices\n%zu\n", mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const int ref = i < mesh.vertexRefs.size() ? mesh.vertexRefs[i] : 0;
@@ -244,9 +243,6 @@ void writeMedit(const std::string& path, const MeditMesh& mesh)
     std::fprintf(out, "%d %d %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1, ref);
   }
   std::fprintf(out, "End\n");
-  const bool ok = std::ferror(out) == 0;
-  if (std::fclose(out) != 0 || !ok) {
-    throw InputError("error while writing Medit file '" + path + "'");
-  }
+  file.commit();
 }
 } // namespace mf

@@ -11,6 +11,7 @@
 #include "vtkSmartPointer.h"
 
 #include <functional>
+#include <iosfwd>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -97,8 +98,13 @@ Settings& settings();
 vtkSmartPointer<vtkUnstructuredGrid> readMesh(const std::string& path);
 /// Closed triangle surface: .stl, .obj, .ply, .off, .vtp.
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
-/// Any VTK data object as VTK XML (.vtu, .vti, .vtp by type) or legacy .vtk; Failure on error.
+/// Any VTK data object as VTK XML (.vtu, .vti, .vtp by type), legacy .vtk or Medit .mesh (tets
+/// only). Atomic (mf::AtomicFile): on any failure the old file stays and a Failure names the
+/// reason; an input of this command (mf::protectInput) is never replaced.
 void write(vtkDataObject* data, const std::string& path);
+/// The bytes of `data` as the VTK format of `path`'s extension (.vtu, .vti, .vtp, .vtk), written
+/// to `out`; Failure on an unsupported extension or a writer error.
+void writeData(vtkDataObject* data, const std::string& path, std::ostream& out);
 /// Reads any VTK XML file (.vtu, .vti, .vtp).
 vtkSmartPointer<vtkDataObject> readXML(const std::string& path);
 /// A VTK XML image (.vti); Failure if the file holds something else.

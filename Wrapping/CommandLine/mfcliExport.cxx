@@ -4,6 +4,7 @@
 
 #include "vtkMFTetMeshConversion.h"
 
+#include "mfAtomicFile.h"
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfFrameExport.h"
@@ -88,6 +89,20 @@ std::string runExport(const mfcli::Arguments& args)
   }
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
   auto grid = mfcli::readMesh(args.positional[1]);
+  // All three names are checked before anything is written: a refusal of OUT.mesh after OUT.fra
+  // was written would leave half an export.
+  std::vector<std::string> outputs = {output, stem(output) + ".mesh"};
+  if (args.has("--perm")) {
+    outputs.push_back(stem(output) + ".perm");
+  }
+  for (const std::string& path : outputs) {
+    try {
+      mf::checkNotProtected(path);
+    } catch (const mf::InputError& e) {
+      throw mfcli::Failure(std::string(e.what()) +
+                           "; export writes OUT.mesh and OUT.perm beside OUT.fra");
+    }
+  }
   try {
     const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
     std::vector<Eigen::Matrix3d> vertexA(static_cast<std::size_t>(mesh.numberOfPoints()),

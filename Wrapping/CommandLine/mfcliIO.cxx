@@ -3,6 +3,7 @@
 #include "mfcli.h"
 #include "mfcliXMLWriter.h"
 
+#include "mfAtomicFile.h"
 #include "mfError.h"
 #include "mfMedit.h"
 #include "vtkMFMeditReader.h"
@@ -25,7 +26,6 @@
 #include "vtkSTLReader.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
-#include "vtkXMLDataObjectWriter.h"
 #include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
@@ -150,6 +150,7 @@ void requireReadable(const std::string& path)
   if (!in) {
     throw Failure("cannot open '" + path + "'");
   }
+  mf::protectInput(path); // no output of this command may replace it
 }
 
 vtkSmartPointer<vtkDataObject> readOFF(const std::string& path)
@@ -351,25 +352,33 @@ vtkSmartPointer<vtkImageData> readImage(const std::string& path)
   return holding<vtkImageData>(readXML(path), path, "an image");
 }
 
-void write(vtkDataObject* data, const std::string& path)
+void writeData(vtkDataObject* data, const std::string& path, std::ostream& out)
 {
   const std::string ext = extension(path);
-  const char* expected = nullptr;
-  if (vtkUnstructuredGrid::SafeDownCast(data))
-    expected = ".vtu";
-  else if (vtkImageData::SafeDownCast(data))
-    expected = ".vti";
-  else if (vtkPolyData::SafeDownCast(data))
-    expected = ".vtp";
   if (ext == ".vtk") {
+    // The legacy writer cannot take a stream: it writes to a string that is copied to `out`.
     vtkNew<vtkDataSetWriter> writer;
     writer->SetInputData(data);
-    writer->SetFileName(path.c_str());
     writer->SetFileTypeToBinary();
+    writer->WriteToOutputStringOn();
     runWriter(writer.GetPointer(), path);
+    out.write(writer->GetOutputString(), writer->GetOutputStringLength());
     return;
   }
-  if (ext == ".mesh" && vtkUnstructuredGrid::SafeDownCast(data)) {
+  const char* expected = vtkUnstructuredGrid::SafeDownCast(data) ? ".vtu"
+                         : vtkImageData::SafeDownCast(data)      ? ".vti"
+                         : vtkPolyData::SafeDownCast(data)       ? ".vtp"
+                                                                 : nullptr;
+  if (!expected || ext != expected) {
+    throw Failure("output '" + path + "' should have the extension " +
+                  std::string(expected ? expected : "?") + " (VTK XML) or .vtk");
+  }
+  runWriter(newXMLWriter(data, out).GetPointer(), path);
+}
+
+void write(vtkDataObject* data, const std::string& path)
+{
+  if (extension(path) == ".mesh" && vtkUnstructuredGrid::SafeDownCast(data)) {
     // Medit holds only the geometry: refuse rather than silently drop what a subcommand computed
     // (MetricSqrt, ConnectionW, ...). Medit's own tet references are not data we would lose.
     auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
@@ -393,20 +402,18 @@ void write(vtkDataObject* data, const std::string& path)
       mf::MeditMesh medit;
       medit.vertices = mesh.points;
       medit.tetrahedra = mesh.tets;
-      mf::writeMedit(path, medit);
+      mf::writeMedit(path, medit); // atomic itself
     } catch (const mf::InputError& e) {
       throw Failure(e.what());
     }
     return;
   }
-  if (!expected || ext != expected) {
-    throw Failure("output '" + path + "' should have the extension " +
-                  std::string(expected ? expected : "?") + " (VTK XML) or .vtk");
+  try {
+    mf::AtomicFile file(path);
+    writeData(data, path, file.stream());
+    file.commit();
+  } catch (const mf::InputError& e) {
+    throw Failure(e.what());
   }
-  vtkNew<vtkXMLDataObjectWriter> writer;
-  writer->SetInputData(data);
-  writer->SetFileName(path.c_str());
-  configureXMLWriter(writer);
-  runWriter(writer.GetPointer(), path);
 }
 } // namespace mfcli

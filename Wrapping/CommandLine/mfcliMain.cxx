@@ -1,5 +1,6 @@
 // Entry point of the `metricfields` tool: global options, subcommand dispatch, help.
 #include "mfcli.h"
+#include "mfcliSignals.h"
 
 #include "vtkLogger.h"
 #include "vtkSMPTools.h"
@@ -220,6 +221,7 @@ int main(int argc, char* argv[])
   // VTK's logger would print every error a second time, with file and pointer noise; the CLI
   // reports errors itself (mfcli::update).
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  mfcli::installSignalCleanup();
   // Global options may precede the command name.
   int commandIndex = 1;
   std::vector<std::string> leading;

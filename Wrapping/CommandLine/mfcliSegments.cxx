@@ -1,6 +1,9 @@
 // Segment files shared by `walk` and `transport`.
 #include "mfcliSegments.h"
 
+#include "mfAtomicFile.h"
+#include "mfError.h"
+
 #include "vtkUnstructuredGrid.h"
 
 #include <cstdio>
@@ -16,6 +19,7 @@ std::vector<Segment> readSegments(const std::string& path)
   if (!in) {
     throw mfcli::Failure("cannot open '" + path + "'");
   }
+  mf::protectInput(path);
   std::vector<Segment> segments;
   std::string line;
   int lineNumber = 0;
@@ -57,28 +61,28 @@ SegmentInput readSegmentInput(const Arguments& args)
   return input;
 }
 
-TextOutput::TextOutput(const std::string& path) : Path(path), File(std::fopen(path.c_str(), "w"))
+TextOutput::TextOutput(const std::string& path)
 {
-  if (!this->File) {
-    throw Failure("cannot write '" + path + "'");
+  try {
+    this->File = std::make_unique<mf::AtomicFile>(path);
+  } catch (const mf::InputError& e) {
+    throw Failure(e.what());
   }
 }
 
-TextOutput::~TextOutput()
+TextOutput::~TextOutput() = default;
+
+std::FILE* TextOutput::get() const
 {
-  if (this->File) {
-    std::fclose(this->File);
-    std::remove(this->Path.c_str());
-  }
+  return this->File->file();
 }
 
 void TextOutput::close()
 {
-  const bool ok = std::fclose(this->File) == 0;
-  this->File = nullptr;
-  if (!ok) {
-    std::remove(this->Path.c_str());
-    throw Failure("cannot write '" + this->Path + "'");
+  try {
+    this->File->commit();
+  } catch (const mf::InputError& e) {
+    throw Failure(e.what());
   }
 }
 } // namespace mfcli

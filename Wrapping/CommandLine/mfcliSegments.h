@@ -3,9 +3,12 @@
 // Segment files of the `walk` and `transport` subcommands, and their text output.
 #include "mfcli.h"
 
+#include "mfAtomicFile.h"
+
 #include <Eigen/Core>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,8 +31,10 @@ struct SegmentInput
 };
 SegmentInput readSegmentInput(const Arguments& args);
 
-/// A text result file: opened by the constructor (Failure if it cannot be), removed by the
-/// destructor unless close() finished it, so that a failed command leaves no half-written result.
+/// A text result file, written atomically (mf::AtomicFile): the constructor opens a temporary
+/// beside the path (Failure if it cannot), close() renames it over the path, and the destructor
+/// removes it if close() was not reached, so that a failed command leaves no half-written result
+/// and the old file untouched.
 class TextOutput
 {
 public:
@@ -37,13 +42,12 @@ public:
   ~TextOutput();
   TextOutput(const TextOutput&) = delete;
   TextOutput& operator=(const TextOutput&) = delete;
-  std::FILE* get() const { return this->File; }
-  /// Closes the file; Failure if the data did not all reach it.
+  std::FILE* get() const;
+  /// Finishes the file; Failure if the data did not all reach it.
   void close();
 
 private:
-  std::string Path;
-  std::FILE* File = nullptr;
+  std::unique_ptr<mf::AtomicFile> File;
 };
 } // namespace mfcli
 
