@@ -121,3 +121,13 @@ mf_cli_test(run.thesis CODE 0 STDOUT "run: 64 voxels"
   ARGS run --box 0 0 0 1 1 1 --max-volume 0.01 --preset layers2d --depth 1 --scheme thesis -o run-thesis)
 mf_cli_test(export.thesis-scheme CODE 0 STDOUT "face matchings \\(connection thesis\\)"
   DEPENDS run.thesis ARGS export run-thesis/frames.vti run-thesis/mesh.vtu --perm -o run-thesis.fra)
+
+# Data safety (Python, standard library only): full disks leave old files intact, outputs never
+# replace inputs.
+find_program(MF_CLI_PYTHON NAMES python3)
+if(MF_CLI_PYTHON)
+  add_test(NAME cli.data-safety
+    COMMAND "${MF_CLI_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/TestDataSafety.py" -v)
+  set_tests_properties(cli.data-safety PROPERTIES LABELS "cli" TIMEOUT 300
+    ENVIRONMENT "METRICFIELDS=$<TARGET_FILE:metricfields>;MF_DATA=${MF_DATA};MF_WORK=${MF_CLI_WORK}")
+endif()
