@@ -139,7 +139,7 @@ protected:
       return pos_type(this->Position + (this->pptr() - this->pbase()));
     }
     this->drain();
-    const int whence = dir == std::ios_base::beg ? SEEK_SET
+    const int whence = dir == std::ios_base::beg   ? SEEK_SET
                        : dir == std::ios_base::cur ? SEEK_CUR
                                                    : SEEK_END;
     const off_t at = ::lseek(this->Descriptor, static_cast<off_t>(off), whence);

@@ -138,13 +138,8 @@ void writePerm(const std::string& path, int numberOfTets, const std::vector<Face
   std::FILE* out = file.file();
   std::fprintf(out, "PERM 1\n%d %zu 3\n", numberOfTets, faces.size());
   for (const FaceMatching& f : faces) {
-    std::fprintf(out,
-                 "%d %d %d %d %d\n",
-                 f.tetA,
-                 f.tetB,
-                 f.targetAxis[0],
-                 f.targetAxis[1],
-                 f.targetAxis[2]);
+    std::fprintf(
+      out, "%d %d %d %d %d\n", f.tetA, f.tetB, f.targetAxis[0], f.targetAxis[1], f.targetAxis[2]);
   }
   file.commit();
 }

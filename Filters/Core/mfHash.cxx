@@ -2,9 +2,9 @@
 
 #include "mfError.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
-#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -59,7 +59,10 @@ inline void mix(std::uint64_t* v, int a, int b, int c, int d, std::uint64_t x, s
 }
 } // namespace
 
-Blake2b::Blake2b(int digestBytes) : DigestBytes(digestBytes < 1 ? 1 : digestBytes > 64 ? 64 : digestBytes)
+Blake2b::Blake2b(int digestBytes)
+  : DigestBytes(digestBytes < 1    ? 1
+                : digestBytes > 64 ? 64
+                                   : digestBytes)
 {
   for (int i = 0; i < 8; ++i) {
     H[i] = kIV[i];

@@ -29,8 +29,8 @@ class AtomicFileTest : public ::testing::Test
 protected:
   void SetUp() override
   {
-    Dir = ::testing::TempDir() + "/mf-atomic-" + std::to_string(static_cast<long>(getpid())) +
-          "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    Dir = ::testing::TempDir() + "/mf-atomic-" + std::to_string(static_cast<long>(getpid())) + "-" +
+          ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(Dir);
     fs::create_directories(Dir);
   }
@@ -116,8 +116,8 @@ TEST_F(AtomicFileTest, FailedStreamWriteKeepsTheOldFile)
     mf::AtomicFile file(path("out.vti"));
     file.stream() << big;
     EXPECT_TRUE(file.stream().good()); // the failure is held for commit, not shown to the writer
-    mftest::expectInputError([&] { file.commit(); }, {"cannot write '" + path("out.vti") + "'",
-                                                      "File too large"});
+    mftest::expectInputError([&] { file.commit(); },
+                             {"cannot write '" + path("out.vti") + "'", "File too large"});
   }
   EXPECT_EQ(read(path("out.vti")), "old");
   EXPECT_TRUE(others("out.vti").empty());
