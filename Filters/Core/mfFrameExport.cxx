@@ -100,11 +100,19 @@ TetFrameField resampleOntoTets(const TetMesh& mesh,
       if (b <= a) {
         continue; // boundary, or visited from b
       }
-      const SegmentTransport tr = transporter.transport(centroids[a], centroids[b], a);
-      if (!tr.valid) {
-        ++result.invalidTransports;
+      // Through the shared face's centroid: each piece lies in its own closed tet, so the
+      // transport is defined on every interior face, also where the straight segment between the
+      // centroids would leave a non-convex domain, and it only uses the W of the two tets.
+      Eigen::Vector3d face = Eigen::Vector3d::Zero();
+      for (int v : TetMesh::faceVertices[k])
+        face += mesh.vertex(a, v) / 3.0;
+      const SegmentTransport toFace = transporter.transport(centroids[a], face, a);
+      const SegmentTransport fromFace = transporter.transport(face, centroids[b], b);
+      if (!toFace.valid || !fromFace.valid) {
+        ++result.invalidTransports; // only a non-finite W gets here
         continue;
       }
+      const SegmentTransport tr{fromFace.rotation * toFace.rotation, true, b};
       const Eigen::Matrix3d Ra = result.rotations[a].toRotationMatrix();
       const Eigen::Matrix3d Rb = result.rotations[b].toRotationMatrix();
       const int g = matchFrames(Ra, tr.rotation, Rb);

@@ -40,12 +40,15 @@ struct TetFrameField
   /// Interior faces (a < b) whose matching is not the identity: frame vector i of a corresponds
   /// to frame vector |targetAxis[i]| - 1 of b, with that sign.
   std::vector<FaceMatching> matchings;
-  int invalidTransports = 0; ///< faces whose centroid-to-centroid segment left the domain
+  /// Faces left unmatched: only where W is not finite (the path below never leaves the domain).
+  int invalidTransports = 0;
 };
 
 /// Samples the field at every tet centroid (A there: the mean of the tet's vertex A) and, if
-/// `connection` is given, matches the frames of face-adjacent tets after transporting along the
-/// segment between their centroids (R_b ~ R_ab R_a G, G nearest in the octahedral group).
+/// `connection` is given, matches the frames of every pair of face-adjacent tets a, b after
+/// transporting along centroid(a) -> centroid(shared face) -> centroid(b) (R_b ~ R_ab R_a G, G
+/// nearest in the octahedral group). Each of the two pieces lies in its own closed tet, so every
+/// interior face is matched, on non-convex domains too, with the W of those two tets only.
 TetFrameField resampleOntoTets(const TetMesh& mesh,
                                const std::vector<Eigen::Matrix3d>& vertexA,
                                const SHGrid& grid,
