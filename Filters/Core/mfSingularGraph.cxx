@@ -1,6 +1,7 @@
 #include "mfSingularGraph.h"
 
 #include "mfError.h"
+#include "mfRotation.h"
 #include "mfSphericalHarmonics.h"
 
 #include <algorithm>
@@ -15,36 +16,19 @@ namespace {
 constexpr double kTaubinLambda = 0.5;
 constexpr double kTaubinMu = -0.53;
 
-struct Incidence
-{
-  std::vector<std::vector<int>> edgesAt;    // per point: incident edge indices
-  std::vector<std::array<int, 3>> cornerOf; // per point: corner lattice coordinates
-};
-
-Incidence incidence(const SingularityGraph& g)
+// Per point: the incident edge indices.
+std::vector<std::vector<int>> incidence(const SingularNetwork& g)
 {
   const int P = static_cast<int>(g.points.size());
-  Incidence inc;
-  inc.edgesAt.assign(static_cast<std::size_t>(P), {});
-  inc.cornerOf.assign(static_cast<std::size_t>(P), {{0, 0, 0}});
-  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
-    const SingularEdge& edge = g.edges[static_cast<std::size_t>(e)];
-    const int a = edge.axis, b = (a + 1) % 3, c = (a + 2) % 3;
-    std::array<int, 3> lo = edge.voxel;
-    lo[b] += 1;
-    lo[c] += 1;
-    std::array<int, 3> hi = lo;
-    hi[a] += 1;
-    for (int end = 0; end < 2; ++end) {
-      const int p = edge.points[end];
+  std::vector<std::vector<int>> edgesAt(static_cast<std::size_t>(P));
+  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e)
+    for (const int p : g.edges[static_cast<std::size_t>(e)].points) {
       if (p < 0 || p >= P)
         throw InputError("singular graph: edge " + std::to_string(e) + " refers to point " +
                          std::to_string(p) + ", outside [0, " + std::to_string(P) + ")");
-      inc.edgesAt[static_cast<std::size_t>(p)].push_back(e);
-      inc.cornerOf[static_cast<std::size_t>(p)] = end == 0 ? lo : hi;
+      edgesAt[static_cast<std::size_t>(p)].push_back(e);
     }
-  }
-  return inc;
+  return edgesAt;
 }
 
 // Whether one of the 8 voxels around corner c is outside the grid or the mask.
@@ -64,10 +48,17 @@ bool touchesBoundary(const VoxelGrid& grid,
   return false;
 }
 
-// One Laplacian pass with weight w over the free points, then the box constraint.
+// The bounds of the smoothed points of one curve (SingularNetwork::smoothingBox, smoothingRadius).
+struct CurveBounds
+{
+  std::vector<Eigen::Vector3d> box;
+  std::vector<double> radius; // empty: none
+};
+
+// One Laplacian pass with weight w over the free points, then the bounds.
 void smoothingPass(std::vector<Eigen::Vector3d>& x,
                    const std::vector<Eigen::Vector3d>& raw,
-                   const Eigen::Vector3d& halfBox,
+                   const CurveBounds& bounds,
                    bool closed,
                    double w)
 {
@@ -81,11 +72,15 @@ void smoothingPass(std::vector<Eigen::Vector3d>& x,
     const int succ = i + 1 < count ? i + 1 : 0;
     const Eigen::Vector3d target =
       0.5 * (x[static_cast<std::size_t>(prev)] + x[static_cast<std::size_t>(succ)]);
-    Eigen::Vector3d p =
-      x[static_cast<std::size_t>(i)] + w * (target - x[static_cast<std::size_t>(i)]);
-    p = p.cwiseMax(raw[static_cast<std::size_t>(i)] - halfBox)
-          .cwiseMin(raw[static_cast<std::size_t>(i)] + halfBox);
-    next[static_cast<std::size_t>(i)] = p;
+    const std::size_t si = static_cast<std::size_t>(i);
+    Eigen::Vector3d p = x[si] + w * (target - x[si]);
+    p = p.cwiseMax(raw[si] - bounds.box[si]).cwiseMin(raw[si] + bounds.box[si]);
+    if (!bounds.radius.empty()) {
+      const double d = (p - raw[si]).norm();
+      if (d > bounds.radius[si])
+        p = raw[si] + (bounds.radius[si] / d) * (p - raw[si]);
+    }
+    next[si] = p;
   }
   if (closed)
     next[static_cast<std::size_t>(n - 1)] = next[0];
@@ -93,7 +88,7 @@ void smoothingPass(std::vector<Eigen::Vector3d>& x,
 }
 
 std::vector<Eigen::Vector3d> smoothCurve(const std::vector<Eigen::Vector3d>& raw,
-                                         const Eigen::Vector3d& spacing,
+                                         const CurveBounds& bounds,
                                          bool closed,
                                          int iterations)
 {
@@ -101,8 +96,8 @@ std::vector<Eigen::Vector3d> smoothCurve(const std::vector<Eigen::Vector3d>& raw
   if (raw.size() < 3)
     return x;
   for (int it = 0; it < iterations; ++it) {
-    smoothingPass(x, raw, spacing, closed, kTaubinLambda);
-    smoothingPass(x, raw, spacing, closed, kTaubinMu);
+    smoothingPass(x, raw, bounds, closed, kTaubinLambda);
+    smoothingPass(x, raw, bounds, closed, kTaubinMu);
   }
   return x;
 }
@@ -116,19 +111,14 @@ double polylineLength(const std::vector<Eigen::Vector3d>& x)
 }
 
 // The type of a curve from its edges, each quarter turn classified against the curve tangent.
-void classifyCurve(SingularGraphCurve& curve,
-                   const SingularityGraph& g,
-                   const VoxelGrid& grid,
-                   const std::vector<Eigen::Quaterniond>& rotations,
-                   const SingularityOptions& extraction,
-                   double alignmentThreshold)
+void classifyCurve(SingularGraphCurve& curve, const SingularNetwork& g, double alignmentThreshold)
 {
   const int n = static_cast<int>(curve.smoothed.size());
   double quarter = 0, half = 0, other = 0, alignment = 0;
   for (int s = 0; s < static_cast<int>(curve.edges.size()); ++s) {
-    const SingularEdge& edge =
+    const SingularNetworkEdge& edge =
       g.edges[static_cast<std::size_t>(curve.edges[static_cast<std::size_t>(s)])];
-    const int degrees = octahedralAngleDegrees(edge.loop.element);
+    const int degrees = octahedralAngleDegrees(edge.element);
     if (degrees == 180) {
       half += edge.length;
       continue;
@@ -138,21 +128,17 @@ void classifyCurve(SingularGraphCurve& curve,
       continue;
     }
     quarter += edge.length;
-    // Tangent over a window of the smoothed curve, oriented like the edge's own loop normal +e_a.
+    // Tangent over a window of the smoothed curve, oriented like the edge's own loop normal.
     const int i0 = std::max(0, s - 1), i1 = std::min(n - 1, s + 2);
     Eigen::Vector3d t =
       curve.smoothed[static_cast<std::size_t>(i1)] - curve.smoothed[static_cast<std::size_t>(i0)];
     const bool forward = curve.points[static_cast<std::size_t>(s)] == edge.points[0];
     if (!forward)
       t = -t;
-    if (!(t.norm() > 0)) {
-      t.setZero();
-      t[edge.axis] = 1;
-    }
-    const int v0 = grid.index(edge.voxel[0], edge.voxel[1], edge.voxel[2]);
-    const Eigen::Vector3d nu = extraction.localDirection ? extraction.localDirection(v0, t) : t;
-    const Eigen::Vector3d w =
-      rotationMatrix(rotations[static_cast<std::size_t>(v0)]) * octahedralAxis(edge.loop.element);
+    if (!(t.norm() > 0))
+      t = edge.direction;
+    const Eigen::Vector3d nu = edge.toLocal * t;
+    const Eigen::Vector3d& w = edge.axis;
     const double norms = nu.norm() * w.norm();
     if (norms > 0)
       alignment += edge.length * w.dot(nu) / norms;
@@ -255,12 +241,11 @@ void contractJunctionCores(SingularGraph& graph, double maxLength)
 }
 } // namespace
 
-SingularGraph buildSingularGraph(const SingularityGraph& g,
-                                 const VoxelGrid& grid,
-                                 const std::vector<Eigen::Quaterniond>& rotations,
-                                 const std::vector<unsigned char>& mask,
-                                 const SingularityOptions& extraction,
-                                 const SingularGraphOptions& options)
+SingularNetwork voxelSingularNetwork(const SingularityGraph& g,
+                                     const VoxelGrid& grid,
+                                     const std::vector<Eigen::Quaterniond>& rotations,
+                                     const std::vector<unsigned char>& mask,
+                                     const SingularityOptions& extraction)
 {
   if (static_cast<long long>(rotations.size()) != grid.voxelCount())
     throw InputError("singular graph: " + std::to_string(rotations.size()) + " rotations for " +
@@ -268,6 +253,64 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
   if (!mask.empty() && static_cast<long long>(mask.size()) != grid.voxelCount())
     throw InputError("singular graph: the mask has " + std::to_string(mask.size()) +
                      " entries for " + std::to_string(grid.voxelCount()) + " voxels");
+  const int P = static_cast<int>(g.points.size());
+  SingularNetwork net;
+  net.points = g.points;
+  net.onBoundary.assign(static_cast<std::size_t>(P), 0);
+  net.smoothingBox.assign(static_cast<std::size_t>(P), grid.spacing);
+  net.lengthUnit = grid.spacing.maxCoeff();
+  net.edges.reserve(g.edges.size());
+  for (int e = 0; e < static_cast<int>(g.edges.size()); ++e) {
+    const SingularEdge& edge = g.edges[static_cast<std::size_t>(e)];
+    // The corners of the dual edge: the loop's first voxel + (0, 1, 1) (axis first), then +e_a.
+    const int a = edge.axis, b = (a + 1) % 3, c = (a + 2) % 3;
+    std::array<int, 3> corner = edge.voxel;
+    corner[b] += 1;
+    corner[c] += 1;
+    for (int end = 0; end < 2; ++end) {
+      const int p = edge.points[end];
+      if (p < 0 || p >= P)
+        throw InputError("singular graph: edge " + std::to_string(e) + " refers to point " +
+                         std::to_string(p) + ", outside [0, " + std::to_string(P) + ")");
+      corner[a] = edge.voxel[a] + end;
+      if (touchesBoundary(grid, mask, corner))
+        net.onBoundary[static_cast<std::size_t>(p)] = 1;
+    }
+    SingularNetworkEdge out;
+    out.points = edge.points;
+    out.element = edge.loop.element;
+    out.type = edge.loop.type;
+    out.length = edge.length;
+    out.direction = Eigen::Vector3d::Unit(a);
+    const int v0 = grid.index(edge.voxel[0], edge.voxel[1], edge.voxel[2]);
+    out.axis =
+      rotationMatrix(rotations[static_cast<std::size_t>(v0)]) * octahedralAxis(edge.loop.element);
+    if (extraction.localDirection)
+      for (int i = 0; i < 3; ++i)
+        out.toLocal.col(i) = extraction.localDirection(v0, Eigen::Vector3d::Unit(i));
+    net.edges.push_back(out);
+  }
+  return net;
+}
+
+SingularGraph buildSingularGraph(const SingularityGraph& edges,
+                                 const VoxelGrid& grid,
+                                 const std::vector<Eigen::Quaterniond>& rotations,
+                                 const std::vector<unsigned char>& mask,
+                                 const SingularityOptions& extraction,
+                                 const SingularGraphOptions& options)
+{
+  return buildSingularGraph(voxelSingularNetwork(edges, grid, rotations, mask, extraction),
+                            options);
+}
+
+SingularGraph buildSingularGraph(const SingularNetwork& g, const SingularGraphOptions& options)
+{
+  const int P = static_cast<int>(g.points.size());
+  if (g.onBoundary.size() != g.points.size() || g.smoothingBox.size() != g.points.size() ||
+      (!g.smoothingRadius.empty() && g.smoothingRadius.size() != g.points.size()))
+    throw InputError("singular graph: the per-point arrays do not have one entry per point (" +
+                     std::to_string(P) + ")");
   if (!(options.alignmentThreshold >= 0 && options.alignmentThreshold <= 1))
     throw InputError("singular graph: alignmentThreshold " +
                      std::to_string(options.alignmentThreshold) + " is outside [0, 1]");
@@ -275,22 +318,20 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
     throw InputError("singular graph: smoothingIterations " +
                      std::to_string(options.smoothingIterations) + " is negative");
 
-  const Incidence inc = incidence(g);
-  const int P = static_cast<int>(g.points.size());
+  const std::vector<std::vector<int>> edgesAt = incidence(g);
   SingularGraph out;
   std::vector<int> nodeOf(static_cast<std::size_t>(P), -1);
   for (int p = 0; p < P; ++p) {
-    const int degree = static_cast<int>(inc.edgesAt[static_cast<std::size_t>(p)].size());
+    const int degree = static_cast<int>(edgesAt[static_cast<std::size_t>(p)].size());
     if (degree == 0 || degree == 2)
       continue;
     SingularNode node;
     node.point = p;
     node.position = g.points[static_cast<std::size_t>(p)];
     node.degree = degree;
-    node.type = degree >= 3 ? SingularNodeType::Junction
-                : touchesBoundary(grid, mask, inc.cornerOf[static_cast<std::size_t>(p)])
-                  ? SingularNodeType::BoundaryEnd
-                  : SingularNodeType::InteriorEnd;
+    node.type = degree >= 3                              ? SingularNodeType::Junction
+                : g.onBoundary[static_cast<std::size_t>(p)] ? SingularNodeType::BoundaryEnd
+                                                             : SingularNodeType::InteriorEnd;
     nodeOf[static_cast<std::size_t>(p)] = static_cast<int>(out.nodes.size());
     out.nodes.push_back(node);
   }
@@ -303,13 +344,13 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
     for (;;) {
       used[static_cast<std::size_t>(e)] = 1;
       curve.edges.push_back(e);
-      const SingularEdge& edge = g.edges[static_cast<std::size_t>(e)];
+      const SingularNetworkEdge& edge = g.edges[static_cast<std::size_t>(e)];
       curve.rawLength += edge.length;
       p = edge.points[0] == p ? edge.points[1] : edge.points[0];
       curve.points.push_back(p);
       if (nodeOf[static_cast<std::size_t>(p)] >= 0 || p == startPoint)
         break;
-      const auto& at = inc.edgesAt[static_cast<std::size_t>(p)];
+      const auto& at = edgesAt[static_cast<std::size_t>(p)];
       const int next = at[0] == e ? at[1] : at[0];
       if (used[static_cast<std::size_t>(next)])
         break;
@@ -320,22 +361,27 @@ SingularGraph buildSingularGraph(const SingularityGraph& g,
     curve.closed = first < 0 && p == startPoint;
     curve.nodes = {first, last};
     std::vector<Eigen::Vector3d> raw;
+    CurveBounds bounds;
     raw.reserve(curve.points.size());
-    for (int q : curve.points)
+    for (int q : curve.points) {
       raw.push_back(g.points[static_cast<std::size_t>(q)]);
-    curve.smoothed = smoothCurve(raw, grid.spacing, curve.closed, options.smoothingIterations);
+      bounds.box.push_back(g.smoothingBox[static_cast<std::size_t>(q)]);
+      if (!g.smoothingRadius.empty())
+        bounds.radius.push_back(g.smoothingRadius[static_cast<std::size_t>(q)]);
+    }
+    curve.smoothed = smoothCurve(raw, bounds, curve.closed, options.smoothingIterations);
     curve.length = polylineLength(curve.smoothed);
-    classifyCurve(curve, g, grid, rotations, extraction, options.alignmentThreshold);
+    classifyCurve(curve, g, options.alignmentThreshold);
     out.curves.push_back(std::move(curve));
   };
   for (const SingularNode& node : out.nodes)
-    for (int e : inc.edgesAt[static_cast<std::size_t>(node.point)])
+    for (int e : edgesAt[static_cast<std::size_t>(node.point)])
       if (!used[static_cast<std::size_t>(e)])
         walk(node.point, e);
   for (int e = 0; e < static_cast<int>(g.edges.size()); ++e)
     if (!used[static_cast<std::size_t>(e)])
       walk(g.edges[static_cast<std::size_t>(e)].points[0], e);
-  contractJunctionCores(out, options.junctionCoreLength * grid.spacing.maxCoeff());
+  contractJunctionCores(out, options.junctionCoreLength * g.lengthUnit);
   for (const SingularNode& node : out.nodes)
     ++out.nodeCounts[static_cast<int>(node.type)];
   for (const SingularGraphCurve& curve : out.curves) {

@@ -1,6 +1,11 @@
 #ifndef mfSingularGraph_h
 #define mfSingularGraph_h
-// The singular graph of a voxel frame field: what a user reads off a frame field (MATH.md s6).
+// The singular graph of a frame field: what a user reads off a frame field (MATH.md s6).
+//
+// The builder works on a SingularNetwork: singular edges between points, each with its loop
+// element and the frame it was classified in, from any discretisation. Two make one:
+// voxelSingularNetwork() from the dual edges of a voxel field (below) and tetSingularNetwork()
+// (mfTetSingularities.h) from the singular edges of a per-tet field on a tet mesh.
 //
 // extractSingularities (mfSingularities.h) finds the singular dual edges, each classified by its
 // own 4-voxel loop. Those edges are a staircase on the voxel-corner lattice: a singular line that
@@ -17,7 +22,8 @@
 //  * geometry: the staircase smoothed at sub-voxel accuracy. Taubin's lambda|mu smoothing (a
 //    low-pass filter that does not shrink: it removes the staircase's one-voxel periods and keeps
 //    the curve's shape), with the nodes fixed and every point kept inside the 8 voxels around its
-//    original corner, i.e. inside the voxels the raw curve touches. The geometric length is that
+//    original corner, i.e. inside the voxels the raw curve touches (SingularNetwork::smoothingBox;
+//    a tet mesh bounds its points by a ball instead, SingularNetwork::smoothingRadius). The geometric length is that
 //    polyline's length; the raw (staircase) length is kept too. A diagonal staircase is 3 / sqrt(3)
 //    times longer than its line; the smoothed length converges to the line's;
 //  * ONE type per curve: every quarter-turn edge is classified against the smoothed curve's
@@ -45,8 +51,8 @@ constexpr int SingularNodeTypeCount = 3;
 
 struct SingularNode
 {
-  int point = -1; ///< index into SingularityGraph::points (a voxel corner; of a contracted
-                  ///< junction core: its first corner)
+  int point = -1; ///< index into SingularNetwork::points (a voxel corner or a mesh vertex; of
+                  ///< a contracted junction core: its first point)
   Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< a contracted core: the mean corner
   SingularNodeType type = SingularNodeType::Junction;
   int degree = 0; ///< curve ends at the node
@@ -54,8 +60,8 @@ struct SingularNode
 
 struct SingularGraphCurve
 {
-  std::vector<int> edges;                ///< indices into SingularityGraph::edges, in order
-  std::vector<int> points;               ///< raw corner points (SingularityGraph::points), in order
+  std::vector<int> edges;                ///< indices into SingularNetwork::edges, in order
+  std::vector<int> points;               ///< raw points (SingularNetwork::points), in order
   std::vector<Eigen::Vector3d> smoothed; ///< the same number of points, smoothed (world)
   std::array<int, 2> nodes{{-1, -1}};    ///< first and last node (-1 -1 for a closed loop)
   bool closed = false;
@@ -72,7 +78,7 @@ struct SingularGraphOptions
   /// Taubin lambda|mu pairs (0: the raw staircase).
   int smoothingIterations = 20;
   /// Junction cores: a curve of type Other between two junctions whose raw length is at most this
-  /// many voxels (of the largest spacing) is contracted, and its junctions become one. On a grid a
+  /// many SingularNetwork::lengthUnit (a voxel: its largest spacing) is contracted, and its junctions become one. On a grid a
   /// junction where curves of different axes meet can be resolved as two degree-3 corners joined
   /// by one dual edge whose loop carries the product of two quarter turns (a 120-degree turn):
   /// that edge is the junction itself, not a curve. 0 keeps every such link.
@@ -90,9 +96,53 @@ struct SingularGraph
   double totalRawLength = 0;
 };
 
-/// Builds the graph from extractSingularities's edges. grid, rotations, mask and
-/// options.localDirection must be the ones the edges were extracted with (rotations: the voxel
-/// frames' R; mask: empty = every voxel inside).
+/// A singular edge as the graph builder sees it.
+struct SingularNetworkEdge
+{
+  /// Indices into SingularNetwork::points; the loop around the edge turns right-handed about
+  /// points[1] - points[0].
+  std::array<int, 2> points{{-1, -1}};
+  int element = 0; ///< G_loop (mfSingularities.h)
+  SingularityType type = SingularityType::Regular; ///< its own loop's type (the raw output)
+  double length = 0;
+  /// The tangent used where the smoothed curve has none (points[0] -> points[1], unit).
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+  /// w = R_a k: the +90-degree axis of a quarter-turn G_loop in the local coordinates of the
+  /// loop's first frame a (zero for the other angles).
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  /// A world direction d is toLocal * d in those coordinates (A_a for frames F = A^-1 R).
+  Eigen::Matrix3d toLocal = Eigen::Matrix3d::Identity();
+};
+
+struct SingularNetwork
+{
+  std::vector<Eigen::Vector3d> points;   ///< world positions
+  std::vector<unsigned char> onBoundary; ///< per point: a degree-1 node here is a boundary end
+  /// Per point: the smoothed point stays within +-smoothingBox of it (componentwise) ...
+  std::vector<Eigen::Vector3d> smoothingBox;
+  /// ... and within this distance of it (empty: no such bound).
+  std::vector<double> smoothingRadius;
+  std::vector<SingularNetworkEdge> edges;
+  double lengthUnit = 1; ///< the unit of SingularGraphOptions::junctionCoreLength
+};
+
+/// Builds the graph of a network. Throws mf::InputError on inconsistent sizes, an edge point
+/// out of range, or options out of range.
+SingularGraph buildSingularGraph(const SingularNetwork& network,
+                                 const SingularGraphOptions& options = SingularGraphOptions());
+
+/// The network of extractSingularities's dual edges. grid, rotations, mask and
+/// extraction.localDirection must be the ones the edges were extracted with (rotations: the voxel
+/// frames' R; mask: empty = every voxel inside; localDirection must be linear in the direction).
+/// Boundary points: corners touching a voxel outside the grid or the mask; smoothing box: one
+/// voxel; length unit: the largest spacing. Throws mf::InputError on inconsistent sizes.
+SingularNetwork voxelSingularNetwork(const SingularityGraph& edges,
+                                     const VoxelGrid& grid,
+                                     const std::vector<Eigen::Quaterniond>& rotations,
+                                     const std::vector<unsigned char>& mask,
+                                     const SingularityOptions& extraction);
+
+/// buildSingularGraph(voxelSingularNetwork(edges, grid, rotations, mask, extraction), options).
 SingularGraph buildSingularGraph(const SingularityGraph& edges,
                                  const VoxelGrid& grid,
                                  const std::vector<Eigen::Quaterniond>& rotations,
