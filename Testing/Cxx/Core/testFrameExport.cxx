@@ -3,10 +3,12 @@
 #include "mfError.h"
 #include "mfFrameExport.h"
 #include "mfFrameFiles.h"
+#include "mfMedit.h"
 #include "mfSingularities.h"
 #include "mfSphericalHarmonics.h"
 #include "mfTestMeshes.h"
 #include "mfTetMesh.h"
+#include "mfTetSingularities.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -123,4 +125,65 @@ TEST(FrameExport, RejectsInconsistentInput)
   const std::vector<Eigen::Matrix3d> vertexA(mesh.numberOfPoints(), Eigen::Matrix3d::Identity());
   std::fill(grid.mask.begin(), grid.mask.end(), 0);
   EXPECT_THROW(mf::resampleOntoTets(mesh, vertexA, grid, nullptr), mf::InputError);
+}
+
+TEST(FrameExport, EveryFaceOfANonConvexMeshIsMatchedAsItsFramesSay)
+{
+  // octopus-low: 5 interior faces whose centroid-to-centroid segment leaves the domain. With a
+  // constant metric (no transport) the .perm must agree, face by face, with the matchings a reader
+  // recomputes from the .fra (nearest of the 24 rotations), and so must the singular edges.
+  mf::MeditMesh medit = mf::readMedit(std::string(METRICFIELDS_DATA_DIR) + "/octopus-low.mesh");
+  const mf::TetMesh mesh = mf::TetMesh::create(medit.vertices, medit.tetrahedra);
+  Eigen::AlignedBox3d box;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : mesh.points) {
+    box.extend(p);
+    c += p / mesh.numberOfPoints();
+  }
+  // A singular line about z through the mean vertex (the body), frames tilted off the axes.
+  const Eigen::Vector3d d = Eigen::Vector3d(0.1, 0.2, 1).normalized();
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()));
+  mf::SHGrid grid;
+  grid.dims = {{24, 24, 24}};
+  grid.spacing = box.sizes() / 23;
+  grid.origin = box.min();
+  for (int k = 0; k < 24; ++k)
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 24; ++i) {
+        const Eigen::Vector3d r = grid.centre(i, j, k) - c;
+        const double azimuth = std::atan2(r.y(), r.x());
+        grid.sh.push_back(mf::frameSH(Eigen::Quaterniond(Eigen::AngleAxisd(azimuth / 4, d)) * tilt));
+        grid.mask.push_back(1);
+      }
+  const std::vector<Eigen::Matrix3d> vertexA(mesh.numberOfPoints(), Eigen::Matrix3d::Identity());
+  const mf::Connection connection(mesh, vertexA, mf::kDefaultConnectionScheme);
+  const mf::TetFrameField field = mf::resampleOntoTets(mesh, vertexA, grid, &connection);
+  EXPECT_EQ(field.invalidTransports, 0);
+
+  const std::string fra = ::testing::TempDir() + "/octopus-export.fra";
+  const std::string perm = ::testing::TempDir() + "/octopus-export.perm";
+  mf::writeFra(fra, field.frames);
+  mf::writePerm(perm, mesh.numberOfTets(), field.matchings);
+  int tets = 0;
+  const mf::TetFaceMatchings listed = mf::tetMatchingsFromList(mesh, mf::readPerm(perm, tets));
+  const mf::TetFrames frames = mf::decomposeFrames(mesh, mf::readFra(fra));
+  const mf::TetFaceMatchings recomputed = mf::matchTetFrames(mesh, frames);
+  int faces = 0, nonIdentity = 0;
+  for (int a = 0; a < mesh.numberOfTets(); ++a)
+    for (int k = 0; k < 4; ++k)
+      if (mesh.neighbors[a][k] > a) {
+        ++faces;
+        nonIdentity += listed[a][k] != 0;
+        EXPECT_EQ(listed[a][k], recomputed[a][k]) << "face " << a << " " << mesh.neighbors[a][k];
+      }
+  EXPECT_EQ(nonIdentity, static_cast<int>(field.matchings.size()));
+  EXPECT_EQ(faces, (4 * mesh.numberOfTets() - static_cast<int>(mesh.boundaryFaces.size())) / 2);
+  const mf::TetSingularities fromPerm = mf::extractTetSingularities(mesh, frames, listed);
+  const mf::TetSingularities fromFrames = mf::extractTetSingularities(mesh, frames, recomputed);
+  ASSERT_EQ(fromPerm.edges.size(), fromFrames.edges.size());
+  EXPECT_GT(fromPerm.edges.size(), 3u);
+  for (std::size_t e = 0; e < fromPerm.edges.size(); ++e) {
+    EXPECT_EQ(fromPerm.edges[e].points, fromFrames.edges[e].points);
+    EXPECT_EQ(fromPerm.edges[e].loop.element, fromFrames.edges[e].loop.element);
+  }
 }
