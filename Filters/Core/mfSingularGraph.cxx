@@ -329,9 +329,9 @@ SingularGraph buildSingularGraph(const SingularNetwork& g, const SingularGraphOp
     node.point = p;
     node.position = g.points[static_cast<std::size_t>(p)];
     node.degree = degree;
-    node.type = degree >= 3                              ? SingularNodeType::Junction
+    node.type = degree >= 3                                 ? SingularNodeType::Junction
                 : g.onBoundary[static_cast<std::size_t>(p)] ? SingularNodeType::BoundaryEnd
-                                                             : SingularNodeType::InteriorEnd;
+                                                            : SingularNodeType::InteriorEnd;
     nodeOf[static_cast<std::size_t>(p)] = static_cast<int>(out.nodes.size());
     out.nodes.push_back(node);
   }

@@ -23,9 +23,10 @@
 //    low-pass filter that does not shrink: it removes the staircase's one-voxel periods and keeps
 //    the curve's shape), with the nodes fixed and every point kept inside the 8 voxels around its
 //    original corner, i.e. inside the voxels the raw curve touches (SingularNetwork::smoothingBox;
-//    a tet mesh bounds its points by a ball instead, SingularNetwork::smoothingRadius). The geometric length is that
-//    polyline's length; the raw (staircase) length is kept too. A diagonal staircase is 3 / sqrt(3)
-//    times longer than its line; the smoothed length converges to the line's;
+//    a tet mesh bounds its points by a ball instead, SingularNetwork::smoothingRadius). The
+//    geometric length is that polyline's length; the raw (staircase) length is kept too. A diagonal
+//    staircase is 3 / sqrt(3) times longer than its line; the smoothed length converges to the
+//    line's;
 //  * ONE type per curve: every quarter-turn edge is classified against the smoothed curve's
 //    tangent instead of its own axis (w = R_a k, the rotation axis of G_loop, dotted with the
 //    tangent in the frame's coordinates), and the curve takes the length-weighted majority of its
@@ -78,10 +79,11 @@ struct SingularGraphOptions
   /// Taubin lambda|mu pairs (0: the raw staircase).
   int smoothingIterations = 20;
   /// Junction cores: a curve of type Other between two junctions whose raw length is at most this
-  /// many SingularNetwork::lengthUnit (a voxel: its largest spacing) is contracted, and its junctions become one. On a grid a
-  /// junction where curves of different axes meet can be resolved as two degree-3 corners joined
-  /// by one dual edge whose loop carries the product of two quarter turns (a 120-degree turn):
-  /// that edge is the junction itself, not a curve. 0 keeps every such link.
+  /// many SingularNetwork::lengthUnit (a voxel: its largest spacing) is contracted, and its
+  /// junctions become one. On a grid a junction where curves of different axes meet can be resolved
+  /// as two degree-3 corners joined by one dual edge whose loop carries the product of two quarter
+  /// turns (a 120-degree turn): that edge is the junction itself, not a curve. 0 keeps every such
+  /// link.
   double junctionCoreLength = 2;
 };
 
@@ -102,7 +104,7 @@ struct SingularNetworkEdge
   /// Indices into SingularNetwork::points; the loop around the edge turns right-handed about
   /// points[1] - points[0].
   std::array<int, 2> points{{-1, -1}};
-  int element = 0; ///< G_loop (mfSingularities.h)
+  int element = 0;                                 ///< G_loop (mfSingularities.h)
   SingularityType type = SingularityType::Regular; ///< its own loop's type (the raw output)
   double length = 0;
   /// The tangent used where the smoothed curve has none (points[0] -> points[1], unit).

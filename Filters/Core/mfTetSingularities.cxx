@@ -218,8 +218,8 @@ TetSingularities extractTetSingularities(const TetMesh& mesh,
   double lengths = 0;
   for (const std::array<int, 3>& e : edges) {
     const int u = e[0], v = e[1], t0 = e[2];
-    const Eigen::Vector3d d = mesh.points[static_cast<std::size_t>(v)] -
-                              mesh.points[static_cast<std::size_t>(u)];
+    const Eigen::Vector3d d =
+      mesh.points[static_cast<std::size_t>(v)] - mesh.points[static_cast<std::size_t>(u)];
     lengths += d.norm();
     // Walk the ring right-handed about v - u: from the wedge (p, q) cross the face opposite p.
     int g = 0, t = t0, ring = 0;
@@ -280,7 +280,8 @@ SingularNetwork tetSingularNetwork(const TetMesh& mesh,
     for (int s = mesh.vertexTetOffsets[static_cast<std::size_t>(p)];
          s < mesh.vertexTetOffsets[static_cast<std::size_t>(p) + 1];
          ++s)
-      for (const int q : mesh.tets[static_cast<std::size_t>(mesh.vertexTets[static_cast<std::size_t>(s)])])
+      for (const int q :
+           mesh.tets[static_cast<std::size_t>(mesh.vertexTets[static_cast<std::size_t>(s)])])
         if (q != p)
           around.push_back(q);
     std::sort(around.begin(), around.end());

@@ -68,8 +68,8 @@ struct TetSingularEdge
 
 struct TetSingularities
 {
-  std::vector<TetSingularEdge> edges; ///< ordered by (u, v)
-  long long loopsTested = 0;          ///< interior edges
+  std::vector<TetSingularEdge> edges;                   ///< ordered by (u, v)
+  long long loopsTested = 0;                            ///< interior edges
   std::array<int, SingularityTypeCount> edgeCounts{{}}; ///< per SingularityType (Regular: 0)
   double totalLength = 0;
   double meanEdgeLength = 0;   ///< over every edge of the mesh

@@ -152,7 +152,8 @@ TEST(FrameExport, EveryFaceOfANonConvexMeshIsMatchedAsItsFramesSay)
       for (int i = 0; i < 24; ++i) {
         const Eigen::Vector3d r = grid.centre(i, j, k) - c;
         const double azimuth = std::atan2(r.y(), r.x());
-        grid.sh.push_back(mf::frameSH(Eigen::Quaterniond(Eigen::AngleAxisd(azimuth / 4, d)) * tilt));
+        grid.sh.push_back(
+          mf::frameSH(Eigen::Quaterniond(Eigen::AngleAxisd(azimuth / 4, d)) * tilt));
         grid.mask.push_back(1);
       }
   const std::vector<Eigen::Matrix3d> vertexA(mesh.numberOfPoints(), Eigen::Matrix3d::Identity());

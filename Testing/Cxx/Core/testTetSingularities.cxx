@@ -95,10 +95,10 @@ TEST(TetSingularities, VerticalLineHasTheVoxelValenceConvention)
   for (const double sign : {+1.0, -1.0}) {
     mf::TetSingularities edges;
     const mf::SingularGraph g = graphOf(mesh, lineFrames(mesh, c, z, sign), &edges);
-    expectOneLine(g, sign > 0 ? mf::SingularityType::Valence3 : mf::SingularityType::Valence5, 1,
-                  0.03);
-    const int type = static_cast<int>(sign > 0 ? mf::SingularityType::Valence3
-                                               : mf::SingularityType::Valence5);
+    expectOneLine(
+      g, sign > 0 ? mf::SingularityType::Valence3 : mf::SingularityType::Valence5, 1, 0.03);
+    const int type =
+      static_cast<int>(sign > 0 ? mf::SingularityType::Valence3 : mf::SingularityType::Valence5);
     // Per edge: the vertical edges carry the valence, the horizontal jogs of the zigzag are
     // quarter turns about z too, hence misaligned with their own direction (alignment 0).
     const int misaligned = static_cast<int>(mf::SingularityType::Misaligned);
@@ -169,8 +169,8 @@ TEST(TetSingularities, MetricAndLabellingOfTheFramesDoNotChangeTheEdges)
 TEST(TetSingularities, ListedMatchingsGiveTheSameEdgesAsRecomputedOnes)
 {
   const mf::TetMesh mesh = meshFile("cubeS.mesh");
-  std::vector<Eigen::Matrix3d> F = lineFrames(mesh, Eigen::Vector3d(0.5, 0.5, 0.5),
-                                              Eigen::Vector3d(1, 1, 1), 1);
+  std::vector<Eigen::Matrix3d> F =
+    lineFrames(mesh, Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(1, 1, 1), 1);
   std::mt19937 rng(3);
   for (Eigen::Matrix3d& f : F)
     f = f * mf::octahedralElement(static_cast<int>(rng() % 24));
