@@ -2,6 +2,7 @@
 
 #include "mfAtomicFile.h"
 #include "mfError.h"
+#include "mfInputFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@ namespace mf {
 namespace {
 std::ifstream openForReading(const std::string& path)
 {
+  requireRegularFile(path);
   std::ifstream in(path);
   if (!in) {
     throw InputError("cannot open '" + path + "'");

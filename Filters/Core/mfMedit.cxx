@@ -2,6 +2,7 @@
 
 #include "mfAtomicFile.h"
 #include "mfError.h"
+#include "mfInputFile.h"
 
 #include <algorithm>
 #include <cctype>
@@ -16,7 +17,10 @@ namespace {
 class Tokenizer
 {
 public:
-  Tokenizer(std::istream& in, const std::string& path) : In(in), Path(path) {}
+  Tokenizer(std::istream& in, const std::string& path, double fileSize)
+    : In(in), Path(path), FileSize(fileSize)
+  {
+  }
 
   bool next(std::string& token)
   {
@@ -49,7 +53,8 @@ public:
   [[noreturn]] void fail(const std::string& what) const
   {
     std::ostringstream msg;
-    msg << Path << ":" << Line << ": " << what;
+    // The text may quote binary garbage: never print it raw.
+    msg << Path << ":" << Line << ": " << printable(what, 300);
     throw InputError(msg.str());
   }
 
@@ -87,11 +92,18 @@ public:
     return value;
   }
 
-  long long count(const char* section)
+  // The element count of a section whose elements have `tokens` numbers each: each takes two
+  // bytes at least (a digit and a separator), so a count the file cannot hold is refused here.
+  long long count(const char* section, int tokens)
   {
     const long long n = integer("an element count");
     if (n < 0 || n > (1LL << 31) - 1) {
       fail(std::string("invalid count ") + std::to_string(n) + " for section " + section);
+    }
+    if (2.0 * tokens * static_cast<double>(n) > FileSize) {
+      fail(std::string("section ") + section + " declares " + std::to_string(n) +
+           " elements, more than the " + std::to_string(static_cast<long long>(FileSize)) +
+           "-byte file can hold (truncated or corrupt)");
     }
     return n;
   }
@@ -110,6 +122,7 @@ public:
 private:
   std::istream& In;
   std::string Path;
+  double FileSize;
   long long Line = 1;
 };
 
@@ -140,11 +153,15 @@ bool sectionHasReference(const std::string& keyword)
 
 MeditMesh readMedit(const std::string& path)
 {
+  requireRegularFile(path);
   std::ifstream in(path);
   if (!in) {
     throw InputError("cannot open Medit file '" + path + "'");
   }
-  Tokenizer tok(in, path);
+  in.seekg(0, std::ios::end);
+  const double fileSize = static_cast<double>(in.tellg());
+  in.seekg(0, std::ios::beg);
+  Tokenizer tok(in, path, fileSize);
   MeditMesh mesh;
   std::string keyword;
   bool sawVertices = false;
@@ -157,7 +174,7 @@ MeditMesh readMedit(const std::string& path)
         tok.fail("only 3D meshes are supported (Dimension " + std::to_string(dim) + ")");
       }
     } else if (keyword == "Vertices") {
-      const long long n = tok.count("Vertices");
+      const long long n = tok.count("Vertices", 4);
       // The count is only a claim of the file: grow with what is actually read, so that a
       // corrupt count ends in "unexpected end of file" instead of a multi-gigabyte allocation.
       mesh.vertices.clear();
@@ -177,7 +194,7 @@ MeditMesh readMedit(const std::string& path)
       if (!sawVertices) {
         tok.fail("section " + keyword + " before Vertices");
       }
-      const long long n = tok.count(keyword.c_str());
+      const long long n = tok.count(keyword.c_str(), keyword == "Triangles" ? 4 : 5);
       const long long nv = static_cast<long long>(mesh.vertices.size());
       for (long long i = 0; i < n; ++i) {
         if (keyword == "Triangles") {
@@ -201,8 +218,8 @@ MeditMesh readMedit(const std::string& path)
       if (width < 0) {
         tok.fail("unsupported Medit keyword '" + keyword + "'");
       }
-      const long long n = tok.count(keyword.c_str());
       const int perElement = width + (sectionHasReference(keyword) ? 1 : 0);
+      const long long n = tok.count(keyword.c_str(), perElement);
       for (long long i = 0; i < n * perElement; ++i) {
         tok.integer("an integer");
       }

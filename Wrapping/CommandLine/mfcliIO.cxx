@@ -5,6 +5,7 @@
 
 #include "mfAtomicFile.h"
 #include "mfError.h"
+#include "mfInputFile.h"
 #include "mfMedit.h"
 #include "vtkMFMeditReader.h"
 #include "vtkMFTetMeshConversion.h"
@@ -144,11 +145,14 @@ void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
   std::fflush(stderr);
 }
 
+// Every reader entry point: a regular file whose declared sizes fit the file and the memory,
+// checked before a VTK reader allocates what the header claims (mfInputFile.h).
 void requireReadable(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in) {
-    throw Failure("cannot open '" + path + "'");
+  try {
+    mf::checkInputFile(path);
+  } catch (const mf::InputError& e) {
+    throw Failure(e.what());
   }
   mf::protectInput(path); // no output of this command may replace it
 }
@@ -310,7 +314,7 @@ void update(vtkAlgorithm* algorithm, const std::string& stage)
   }
 
   for (const auto& w : window->Warnings) {
-    std::cerr << "warning: " << w << "\n";
+    std::cerr << "warning: " << mf::printable(w, 4000) << "\n";
   }
   std::vector<std::string> errors;
   for (const auto& e : window->Errors) {

@@ -2,6 +2,8 @@
 #include "mfcli.h"
 #include "mfcliSignals.h"
 
+#include "mfInputFile.h"
+
 #include "vtkLogger.h"
 #include "vtkSMPTools.h"
 
@@ -278,7 +280,8 @@ int main(int argc, char* argv[])
               << command->usage << "\n(see metricfields " << name << " --help)\n";
     return mfcli::ExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << "metricfields " << name << ": error: " << e.what() << "\n";
+    // Messages may quote what a reader could not parse: never echo binary bytes to a terminal.
+    std::cerr << "metricfields " << name << ": error: " << mf::printable(e.what(), 4000) << "\n";
     return mfcli::ExitFailure;
   }
 }

@@ -3,6 +3,7 @@
 
 #include "mfAtomicFile.h"
 #include "mfError.h"
+#include "mfInputFile.h"
 
 #include "vtkUnstructuredGrid.h"
 
@@ -15,10 +16,12 @@ namespace mfcli {
 /// are skipped. Anything else is an error naming the line.
 std::vector<Segment> readSegments(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in) {
-    throw mfcli::Failure("cannot open '" + path + "'");
+  try {
+    mf::requireRegularFile(path);
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure(e.what());
   }
+  std::ifstream in(path);
   mf::protectInput(path);
   std::vector<Segment> segments;
   std::string line;
@@ -49,6 +52,9 @@ std::vector<Segment> readSegments(const std::string& path)
       throw mfcli::Failure(msg.str());
     }
     segments.push_back(s);
+  }
+  if (segments.empty()) {
+    throw mfcli::Failure("'" + path + "' holds no segments (one \"x0 y0 z0 x1 y1 z1\" per line)");
   }
   return segments;
 }

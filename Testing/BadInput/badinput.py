@@ -1,0 +1,217 @@
+#!/usr/bin/env python3
+"""The bad-input corpus: every case runs `metricfields` on a hostile input and asserts the exit
+code, a substring of the message, that nothing crashed, and that the command left no file behind.
+
+The inputs are generated here (small by construction: the huge-declared-size files are a few
+lines). Each case runs in its own empty folder; afterwards that folder must still be empty.
+
+    badinput.py METRICFIELDS WORKDIR [--table]     (--table: print the cases as a Markdown table)
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+
+# ---- inputs ------------------------------------------------------------------------------------
+def uv_sphere(center, radius, n=12):
+    """Triangles of a closed UV sphere (n rings, 2n segments), outward oriented."""
+    cx, cy, cz = center
+    pts = lambda i, j: (cx + radius * math.sin(math.pi * i / n) * math.cos(math.pi * j / n),
+                        cy + radius * math.sin(math.pi * i / n) * math.sin(math.pi * j / n),
+                        cz + radius * math.cos(math.pi * i / n))
+    tris = []
+    for i in range(n):
+        for j in range(2 * n):
+            a, b = pts(i, j), pts(i + 1, j)
+            c, d = pts(i + 1, j + 1), pts(i, j + 1)
+            if i != 0:
+                tris.append((a, b, d))
+            if i != n - 1:
+                tris.append((b, c, d))
+    return tris
+
+
+def ascii_stl(path, tris):
+    with open(path, "w") as f:
+        f.write("solid s\n")
+        for t in tris:
+            f.write(" facet normal 0 0 0\n  outer loop\n")
+            for p in t:
+                f.write("   vertex %.17g %.17g %.17g\n" % p)
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid s\n")
+
+
+XML_HEAD = '<?xml version="1.0"?>\n<VTKFile type="%s" version="1.0" byte_order="LittleEndian">\n'
+
+ONE_TET_POINTS = ('<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">'
+                  "0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n"
+                  '<Cells><DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3'
+                  '</DataArray><DataArray type="Int64" Name="offsets" format="ascii">4</DataArray>'
+                  '<DataArray type="UInt8" Name="types" format="ascii">10</DataArray></Cells>\n')
+
+
+def one_tet_vtu(point_data=""):
+    return (XML_HEAD % "UnstructuredGrid" + "<UnstructuredGrid>\n"
+            '<Piece NumberOfPoints="4" NumberOfCells="1">\n' + point_data + ONE_TET_POINTS +
+            "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+
+
+def write_inputs(d):
+    def put(name, content, mode="w"):
+        with open(os.path.join(d, name), mode) as f:
+            f.write(content)
+
+    put("huge-points.vtk", "# vtk DataFile Version 3.0\nhuge\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+        "POINTS 1000000000000 float\n0 0 0\n")
+    put("huge-points.vtu", XML_HEAD % "UnstructuredGrid" + "<UnstructuredGrid>\n"
+        '<Piece NumberOfPoints="1000000000000" NumberOfCells="1">\n' + ONE_TET_POINTS +
+        "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+    put("huge-cells.vtu", XML_HEAD % "UnstructuredGrid" + "<UnstructuredGrid>\n"
+        '<Piece NumberOfPoints="4" NumberOfCells="1000000000000">\n' + ONE_TET_POINTS +
+        "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+    put("huge-extent.vti", XML_HEAD % "ImageData" +
+        '<ImageData WholeExtent="0 99999 0 99999 0 99999" Origin="0 0 0" Spacing="1 1 1">\n'
+        '<Piece Extent="0 99999 0 99999 0 99999"><PointData><DataArray type="Float64" Name="SH" '
+        'NumberOfComponents="9" format="ascii">0</DataArray></PointData></Piece>\n'
+        "</ImageData>\n</VTKFile>\n")
+    put("huge-vertices.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1000000000\n"
+        "0 0 0 0\n")
+    put("huge-triangles.stl", b"\0" * 80 + (2 ** 31).to_bytes(4, "little") + b"\0" * 50, "wb")
+    put("huge-faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 1000000000000\n"
+        "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    put("truncated.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 4\n"
+        "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+        "3 0 2 1\n3 0 1\n")
+    garbage = bytes((i * 151 + 7) % 256 for i in range(600))  # fixed "random" bytes
+    for ext in ("vtu", "vtk", "vti", "mesh", "stl", "ply", "obj", "off", "vtp"):
+        put("garbage." + ext, garbage, "wb")
+    for name in ("dir.vtu", "dir.mesh", "dir.stl", "dir.vti", "segments-dir"):
+        os.makedirs(os.path.join(d, name), exist_ok=True)
+    put("empty-segments.txt", "# no segments\n\n")
+    put("string-array.vtu", one_tet_vtu(
+        '<PointData><DataArray type="String" Name="Label" format="ascii">'
+        "97 0 98 0 99 0 100 0</DataArray></PointData>\n"))
+    put("one-tet.vtu", one_tet_vtu())
+    ascii_stl(os.path.join(d, "two-spheres.stl"),
+              uv_sphere((0, 0, 0), 0.5) + uv_sphere((0.3, 0, 0), 0.5))
+    ascii_stl(os.path.join(d, "open-sphere.stl"), uv_sphere((0, 0, 0), 0.5)[3:])
+
+
+# ---- cases -------------------------------------------------------------------------------------
+# (name, arguments, exit code, message substring). Paths starting with "@" are inputs.
+MATRIX = ["--matrix"] + ["1", "0", "0", "0", "1", "0", "0", "0", "1"]
+CASES = [
+    # declared sizes (SIGABRT inside VTK's readers before)
+    ("legacy-1e12-points", ["metric", "@huge-points.vtk", "--preset", "constant", "-o", "o.vtu"],
+     1, "declares POINTS 1000000000000"),
+    ("vtu-1e12-points", ["metric", "@huge-points.vtu", "--preset", "constant", "-o", "o.vtu"],
+     1, 'declares NumberOfPoints="1000000000000"'),
+    ("vtu-1e12-cells", ["coefficients", "@huge-cells.vtu", "-o", "o.vti"],
+     1, 'declares NumberOfCells="1000000000000"'),
+    ("vti-extent-frames", ["frames", "@huge-extent.vti", "-o", "o.vti"],
+     1, "declares the extent 0 99999 0 99999 0 99999"),
+    ("vti-extent-singularities", ["singularities", "@huge-extent.vti", "-o", "o.vtp"],
+     1, "declares the extent 0 99999 0 99999 0 99999"),
+    ("vti-extent-export", ["export", "@huge-extent.vti", "@one-tet.vtu", "-o", "o.fra"],
+     1, "declares the extent 0 99999 0 99999 0 99999"),
+    ("export-garbage-image", ["export", "@garbage.vti", "@huge-points.vtu", "-o", "o.fra"],
+     1, "is not a VTK XML file"),
+    ("vtu-1e12-frames-mesh", ["frames", "@huge-points.vtu", "--depth", "1", "-o", "o.vti"],
+     1, 'declares NumberOfPoints="1000000000000"'),
+    ("vtu-1e12-walk", ["walk", "@huge-points.vtu", "--segments", "@empty-segments.txt",
+                       "-o", "o.txt"], 1, 'declares NumberOfPoints="1000000000000"'),
+    ("medit-1e9-vertices", ["metric", "@huge-vertices.mesh", "--preset", "constant",
+                            "-o", "o.vtu"], 1, "section Vertices declares 1000000000 elements"),
+    ("stl-2e9-triangles", ["mesh", "@huge-triangles.stl", "-o", "o.vtu"],
+     1, "declares 2147483648 triangles (binary STL)"),
+    ("ply-1e12-faces", ["mesh", "@huge-faces.ply", "-o", "o.vtu"],
+     1, "declares element face 1000000000000"),
+    ("ply-truncated", ["mesh", "@truncated.ply", "-o", "o.vtu"],
+     1, "item 1 of element face 4 has too few values"),
+    # directories and garbage
+    ("dir-as-mesh", ["metric", "@dir.vtu", "--preset", "constant", "-o", "o.vtu"],
+     1, "is a directory, not a file"),
+    ("dir-as-medit", ["metric", "@dir.mesh", "--preset", "constant", "-o", "o.vtu"],
+     1, "is a directory, not a file"),
+    ("dir-as-surface", ["mesh", "@dir.stl", "-o", "o.vtu"], 1, "is a directory, not a file"),
+    ("dir-as-image", ["singularities", "@dir.vti", "-o", "o.vtp"], 1, "is a directory, not a file"),
+    ("dir-as-segments", ["walk", "@one-tet.vtu", "--segments", "@segments-dir", "-o", "o.txt"],
+     1, "is a directory, not a file"),
+    ("no-segments", ["walk", "@one-tet.vtu", "--segments", "@empty-segments.txt", "-o", "o.txt"],
+     1, "holds no segments"),
+    ("garbage-vtu", ["metric", "@garbage.vtu", "--preset", "constant", "-o", "o.vtu"],
+     1, "is not a VTK XML file (it starts with '\\x07"),
+    ("garbage-vtk", ["metric", "@garbage.vtk", "--preset", "constant", "-o", "o.vtu"],
+     1, "is not a legacy VTK file"),
+    ("garbage-vti", ["frames", "@garbage.vti", "-o", "o.vti"], 1, "is not a VTK XML file"),
+    ("garbage-mesh", ["metric", "@garbage.mesh", "--preset", "constant", "-o", "o.vtu"],
+     1, "holds binary data, but .mesh is a text format"),
+    ("garbage-stl", ["mesh", "@garbage.stl", "-o", "o.vtu"], 1, "triangles (binary STL)"),
+    ("garbage-ply", ["mesh", "@garbage.ply", "-o", "o.vtu"], 1, "is not a PLY file"),
+    ("garbage-obj", ["mesh", "@garbage.obj", "-o", "o.vtu"],
+     1, "holds binary data, but .obj is a text format"),
+    ("garbage-off", ["mesh", "@garbage.off", "-o", "o.vtu"],
+     1, "holds binary data, but .off is a text format"),
+    ("garbage-vtp", ["mesh", "@garbage.vtp", "-o", "o.vtu"], 1, "is not a VTK XML file"),
+    ("missing-mesh", ["metric", "@nonexistent.vtu", "--preset", "constant", "-o", "o.vtu"],
+     1, "cannot open"),
+]
+
+
+def run_case(program, inputs, work, case):
+    name, arguments, code, message = case
+    folder = os.path.join(work, name)
+    shutil.rmtree(folder, ignore_errors=True)
+    os.makedirs(folder)
+    args = [os.path.join(inputs, a[1:]) if a.startswith("@") else a for a in arguments]
+    proc = subprocess.run([program] + args, cwd=folder, capture_output=True, timeout=120)
+    err = proc.stderr.decode("utf-8", "replace")
+    problems = []
+    if proc.returncode != code:
+        problems.append("exit code %d, expected %d" % (proc.returncode, code))
+    if message not in err:
+        problems.append("stderr lacks %r" % message)
+    if any(b < 32 and b not in (9, 10, 13) or b > 126 for b in proc.stderr):
+        problems.append("stderr holds raw binary bytes")
+    left = sorted(os.listdir(folder))
+    if left:
+        problems.append("left files behind: %s" % ", ".join(left))
+    first = err.strip().splitlines()[0] if err.strip() else ""
+    first = first.replace(inputs + "/", "")
+    return problems, first, err
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    program, work = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    inputs = os.path.join(work, "inputs")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(inputs)
+    write_inputs(inputs)
+    failures = 0
+    rows = []
+    for case in CASES:
+        problems, first, err = run_case(program, inputs, work, case)
+        rows.append((case, first))
+        if problems:
+            failures += 1
+            print("FAIL %s: %s\n  stderr: %s" % (case[0], "; ".join(problems), err.strip()))
+        else:
+            print("ok   %s" % case[0])
+    if "--table" in sys.argv:
+        print("\n| case | command | exit | message (first line) |\n|---|---|---|---|")
+        for (name, arguments, code, _), first in rows:
+            print("| %s | `%s` | %d | %s |" % (name, " ".join(a.lstrip("@") for a in arguments),
+                                               code, first.replace("|", "\\|")))
+    print("%d of %d cases failed" % (failures, len(CASES)))
+    sys.exit(1 if failures else 0)
+
+
+if __name__ == "__main__":
+    main()
