@@ -18,6 +18,8 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cmath>
+
 vtkStandardNewMacro(vtkMFFrameGlyphs);
 
 vtkMFFrameGlyphs::vtkMFFrameGlyphs()
@@ -37,6 +39,12 @@ int vtkMFFrameGlyphs::RequestData(vtkInformation*,
                                   vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  // The clamping setter lets NaN through (every comparison with it is false).
+  if (!std::isfinite(this->ScaleFactor)) {
+    vtkErrorMacro("ScaleFactor must be a finite number in [1e-6, 100], got " << this->ScaleFactor
+                                                                             << ".");
+    return 0;
+  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* frames = this->GetInputArrayToProcess(0, inputVector, association);
   mf::FrameGrid grid;

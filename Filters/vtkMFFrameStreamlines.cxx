@@ -17,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <cmath>
 #include <vector>
 
 vtkStandardNewMacro(vtkMFFrameStreamlines);
@@ -50,6 +51,12 @@ int vtkMFFrameStreamlines::RequestData(vtkInformation*,
 {
   vtkDataSet* seedsInput =
     this->GetNumberOfInputConnections(1) > 0 ? vtkDataSet::GetData(inputVector[1]) : nullptr;
+  // The clamping setter lets NaN through (every comparison with it is false).
+  if (!std::isfinite(this->StepLength)) {
+    vtkErrorMacro("StepLength must be a finite number in [1e-3, 10], got " << this->StepLength
+                                                                           << ".");
+    return 0;
+  }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* frames = this->GetInputArrayToProcess(0, inputVector, association);
   mf::FrameGrid grid;
@@ -62,6 +69,10 @@ int vtkMFFrameStreamlines::RequestData(vtkInformation*,
     for (vtkIdType i = 0; i < seedsInput->GetNumberOfPoints(); ++i) {
       Eigen::Vector3d x;
       seedsInput->GetPoint(i, x.data());
+      if (!x.allFinite()) {
+        vtkErrorMacro("seed point " << i << " has a non-finite coordinate.");
+        return 0;
+      }
       seeds.push_back(x);
     }
   } else {

@@ -3,6 +3,7 @@
 #include "vtkMFTetMeshConversion.h"
 
 #include "mfError.h"
+#include "mfMeshingInput.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
@@ -20,6 +21,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -62,7 +64,10 @@ void fillBox(const double b[6], tetgenio& in)
   }
 }
 
-void fillSurface(vtkPolyData* surface, tetgenio& in)
+// The surface as the kernel's checks and TetGen take it; InputError on a bad polygon.
+void readSurface(vtkPolyData* surface,
+                 std::vector<Eigen::Vector3d>& points,
+                 std::vector<std::vector<int>>& polygons)
 {
   const vtkIdType numPoints = surface->GetNumberOfPoints();
   vtkCellArray* polys = surface->GetPolys();
@@ -73,28 +78,21 @@ void fillSurface(vtkPolyData* surface, tetgenio& in)
         << " polygons; a closed surface needs at least 4 of each";
     throw mf::InputError(msg.str());
   }
-  in.numberofpoints = static_cast<int>(numPoints);
-  in.pointlist = new REAL[3 * numPoints];
+  if (numPoints > std::numeric_limits<int>::max() / 3 ||
+      numPolys > std::numeric_limits<int>::max()) {
+    throw mf::InputError("the input surface is too large for TetGen (more than 2^31 entries)");
+  }
+  points.resize(static_cast<std::size_t>(numPoints));
   for (vtkIdType i = 0; i < numPoints; ++i) {
-    double x[3];
-    surface->GetPoint(i, x);
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(x[k])) {
-        std::ostringstream msg;
-        msg << "surface point " << i << " has a non-finite coordinate";
-        throw mf::InputError(msg.str());
-      }
-      in.pointlist[3 * i + k] = x[k];
+    surface->GetPoint(i, points[i].data());
+    if (!points[i].allFinite()) {
+      std::ostringstream msg;
+      msg << "surface point " << i << " has a non-finite coordinate";
+      throw mf::InputError(msg.str());
     }
   }
-  in.numberoffacets = static_cast<int>(numPolys);
-  in.facetlist = new tetgenio::facet[numPolys];
-  // facet is a plain struct: new[] leaves it uninitialised, and ~tetgenio frees every facet's
-  // polygon list, so a bad polygon found half-way (the throws below) would free garbage.
-  for (vtkIdType f = 0; f < numPolys; ++f) {
-    tetgenio::init(&in.facetlist[f]);
-  }
-  in.facetmarkerlist = new int[numPolys];
+  polygons.clear();
+  polygons.reserve(static_cast<std::size_t>(numPolys));
   auto it = vtk::TakeSmartPointer(polys->NewIterator());
   vtkIdType f = 0;
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++f) {
@@ -116,7 +114,27 @@ void fillSurface(vtkPolyData* surface, tetgenio& in)
         throw mf::InputError(msg.str());
       }
     }
-    addFacet(in.facetlist[f], ids, static_cast<int>(count));
+    polygons.emplace_back(ids, ids + count);
+  }
+}
+
+void fillSurface(const std::vector<Eigen::Vector3d>& points,
+                 const std::vector<std::vector<int>>& polygons,
+                 tetgenio& in)
+{
+  in.numberofpoints = static_cast<int>(points.size());
+  in.pointlist = new REAL[3 * points.size()];
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      in.pointlist[3 * i + k] = points[i][k];
+    }
+  }
+  in.numberoffacets = static_cast<int>(polygons.size());
+  in.facetlist = new tetgenio::facet[polygons.size()];
+  in.facetmarkerlist = new int[polygons.size()];
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    std::vector<vtkIdType> ids(polygons[f].begin(), polygons[f].end());
+    addFacet(in.facetlist[f], ids.data(), static_cast<int>(ids.size()));
     in.facetmarkerlist[f] = 1;
   }
 }
@@ -194,8 +212,22 @@ int vtkMFTetrahedralize::RequestData(vtkInformation*,
   in.firstnumber = 0;
   try {
     if (surface) {
-      fillSurface(surface, in);
+      // TetGen segfaulted on self-intersecting surfaces and meshed open ones into nothing.
+      std::vector<Eigen::Vector3d> points;
+      std::vector<std::vector<int>> polygons;
+      readSurface(surface, points, polygons);
+      Eigen::Vector3d lower = points[0], upper = points[0];
+      for (const Eigen::Vector3d& p : points) {
+        lower = lower.cwiseMin(p);
+        upper = upper.cwiseMax(p);
+      }
+      mf::requireMeshableExtent(lower, upper, "the surface's bounding box");
+      mf::requireClosedSurface(points, polygons);
+      fillSurface(points, polygons, in);
     } else {
+      const double* b = this->Bounds;
+      mf::requireMeshableExtent(
+        Eigen::Vector3d(b[0], b[2], b[4]), Eigen::Vector3d(b[1], b[3], b[5]), "the box");
       fillBox(this->Bounds, in);
     }
   } catch (const mf::InputError& e) {

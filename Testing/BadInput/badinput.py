@@ -18,9 +18,14 @@ import sys
 def uv_sphere(center, radius, n=12):
     """Triangles of a closed UV sphere (n rings, 2n segments), outward oriented."""
     cx, cy, cz = center
-    pts = lambda i, j: (cx + radius * math.sin(math.pi * i / n) * math.cos(math.pi * j / n),
-                        cy + radius * math.sin(math.pi * i / n) * math.sin(math.pi * j / n),
-                        cz + radius * math.cos(math.pi * i / n))
+
+    def pts(i, j):  # exactly one point per pole and per seam position, so the surface closes
+        if i in (0, n):
+            return (cx, cy, cz + (radius if i == 0 else -radius))
+        j %= 2 * n
+        return (cx + radius * math.sin(math.pi * i / n) * math.cos(math.pi * j / n),
+                cy + radius * math.sin(math.pi * i / n) * math.sin(math.pi * j / n),
+                cz + radius * math.cos(math.pi * i / n))
     tris = []
     for i in range(n):
         for j in range(2 * n):
@@ -160,6 +165,21 @@ CASES = [
     ("garbage-vtp", ["mesh", "@garbage.vtp", "-o", "o.vtu"], 1, "is not a VTK XML file"),
     ("missing-mesh", ["metric", "@nonexistent.vtu", "--preset", "constant", "-o", "o.vtu"],
      1, "cannot open"),
+    # surfaces and boxes TetGen crashed on (segfault) or meshed into nothing
+    ("self-intersecting-surface", ["mesh", "@two-spheres.stl", "-o", "o.vtu"],
+     1, "the surface intersects itself: "),
+    ("self-intersecting-run", ["run", "@two-spheres.stl", "--preset", "constant", "--depth", "1",
+                               "-o", "out"], 1, "the surface intersects itself: "),
+    ("open-surface", ["mesh", "@open-sphere.stl", "-o", "o.vtu"],
+     1, "the surface is not closed: 5 boundary edges"),
+    ("tiny-box", ["mesh", "--box", "0", "0", "0", "1e-100", "1e-100", "1e-100", "-o", "o.vtu"],
+     2, "--box: axis 0 has [0, 1e-100]; sides and coordinates must lie within [1e-30, 1e30]"),
+    ("tiny-box-run", ["run", "--box", "0", "0", "0", "1e-100", "1e-100", "1e-100", "--preset",
+                      "constant", "--depth", "1", "-o", "out"], 2, "within [1e-30, 1e30]"),
+    ("nan-box", ["mesh", "--box", "0", "0", "0", "nan", "1", "1", "-o", "o.vtu"],
+     2, "axis 0 has [0, nan], not finite"),
+    ("thin-box", ["mesh", "--box", "0", "0", "0", "1", "1", "1e-9", "-o", "o.vtu"],
+     2, "below 1e-6 of the longest"),
 ]
 
 

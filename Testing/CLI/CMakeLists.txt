@@ -29,7 +29,7 @@ mf_cli_test(mesh.box CODE 0 STDOUT "mesh: [0-9]+ points, [0-9]+ tets"
   ARGS mesh --box 0 0 0 1 1 1 --max-volume 0.001 -o cube.vtu)
 mf_cli_test(mesh.surface CODE 0 STDOUT "tets"
   ARGS mesh ${MF_DATA}/fandisk.off --max-volume 0.05 -o fandisk.vtu)
-mf_cli_test(mesh.flat-box CODE 1 STDERR "axis 2 has \\[1, 1\\]"
+mf_cli_test(mesh.flat-box CODE 2 STDERR "axis 2 has \\[1, 1\\]"
   ARGS mesh --box 0 0 1 1 1 1 -o flat.vtu)
 mf_cli_test(mesh.missing-value CODE 2 STDERR "--box needs 6 values" ARGS mesh --box 0 0 -o x.vtu)
 mf_cli_test(mesh.missing-output CODE 2 STDERR "missing required option -o"

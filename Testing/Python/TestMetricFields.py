@@ -10,7 +10,9 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_DOUBLE, VTK_STRING, vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkUnstructuredGrid
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkFiltersSources import vtkSphereSource
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mf_test_util as util  # noqa: E402
@@ -95,6 +97,48 @@ class TestTetrahedralize(unittest.TestCase):
         mesher.Update()
         self.assertEqual(mesher.GetOutput().GetNumberOfCells(), 0)
         self.assertTrue(any("axis 2 has [1, 1]" in m for m in errors.messages), errors.messages)
+
+    def surface_error(self, surface):
+        mesher = metricfields.vtkMFTetrahedralize()
+        mesher.SetInputData(surface)
+        errors = ErrorCatcher(mesher)
+        mesher.Update()
+        self.assertEqual(mesher.GetOutput().GetNumberOfCells(), 0)
+        return " ".join(errors.messages)
+
+    def test_self_intersecting_surface_is_an_error(self):
+        # Two spheres whose centres are 0.3 apart: TetGen segfaulted (the interpreter died).
+        append = vtkAppendPolyData()
+        for x in (0.0, 0.3):
+            sphere = vtkSphereSource()
+            sphere.SetCenter(x, 0, 0)
+            append.AddInputConnection(sphere.GetOutputPort())
+        clean = vtkCleanPolyData()
+        clean.SetInputConnection(append.GetOutputPort())
+        clean.Update()
+        message = self.surface_error(clean.GetOutput())
+        self.assertRegex(message, r"the surface intersects itself: \d+ pairs of faces meet")
+        # One sphere alone is closed and meshes.
+        sphere = vtkSphereSource()
+        mesher = metricfields.vtkMFTetrahedralize()
+        mesher.SetInputConnection(sphere.GetOutputPort())
+        mesher.Update()
+        self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
+
+    def test_open_surface_is_an_error(self):
+        half = vtkSphereSource()
+        half.SetEndTheta(180)  # a half sphere, open along its cut
+        half.Update()
+        message = self.surface_error(half.GetOutput())
+        self.assertRegex(message, r"the surface is not closed: \d+ boundary edges")
+
+    def test_tiny_box_is_an_error(self):
+        mesher = metricfields.vtkMFTetrahedralize()
+        mesher.SetBounds(0, 1e-100, 0, 1e-100, 0, 1e-100)
+        errors = ErrorCatcher(mesher)
+        mesher.Update()
+        self.assertEqual(mesher.GetOutput().GetNumberOfCells(), 0)
+        self.assertTrue(any("within [1e-30, 1e30]" in m for m in errors.messages), errors.messages)
 
     def test_low_radius_edge_ratio_is_an_error(self):
         mesher = metricfields.vtkMFTetrahedralize()

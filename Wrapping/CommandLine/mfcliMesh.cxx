@@ -5,6 +5,9 @@
 
 #include "vtkMFTetrahedralize.h"
 
+#include "mfError.h"
+#include "mfMeshingInput.h"
+
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
@@ -41,6 +44,13 @@ void configureMesher(const Arguments& args, vtkMFTetrahedralize* mesher)
   mesher->SetRadiusEdgeRatio(args.real("--quality", mesher->GetRadiusEdgeRatio()));
   if (args.has("--box")) {
     const std::vector<double> b = args.reals("--box");
+    // A box TetGen cannot mesh (flat, non-finite, 1e-100 wide: it crashed) is a bad option value.
+    try {
+      mf::requireMeshableExtent(
+        Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]), "--box");
+    } catch (const mf::InputError& e) {
+      throw UsageError(e.what());
+    }
     mesher->SetBounds(b[0], b[3], b[1], b[4], b[2], b[5]);
     const double volume = std::abs((b[3] - b[0]) * (b[4] - b[1]) * (b[5] - b[2]));
     mesher->SetMaxVolume(args.real("--max-volume", kBoxVolumeFraction * volume));

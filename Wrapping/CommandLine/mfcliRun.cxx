@@ -109,10 +109,10 @@ std::string runPipeline(const mfcli::Arguments& args)
   args.required("-o");
   Pipeline p;
   configure(args, p);
+  // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
+  const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
   const std::string outdir = outputFolder(args);
   const std::string dir = outdir + "/";
-
-  const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
 
   // 2. metric
   p.metric->SetInputData(mesh);

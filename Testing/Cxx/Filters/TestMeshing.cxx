@@ -248,13 +248,15 @@ TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
   reader->SetFileName((path + ".missing").c_str());
   mftest::expectFailure(reader, "cannot open");
 
-  // A corrupt count (2e9 vertices, one given) is a truncated file, not a 48 GB allocation.
+  // A corrupt count (2e9 vertices, one given) is refused against the file size, not a 48 GB
+  // allocation.
   {
     std::ofstream out(path);
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n2000000000\n0 0 0 1\n";
   }
-  mftest::expectInputError([&] { mf::readMedit(path); },
-                           {":6: unexpected end of file, expected a vertex coordinate"});
+  mftest::expectInputError(
+    [&] { mf::readMedit(path); },
+    {":4: section Vertices declares 2000000000 elements", "truncated or corrupt"});
   {
     std::ofstream out(path);
     out << "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 nan 0 1\nEnd\n";
