@@ -137,6 +137,13 @@ private:
   double Memory = 0.0;
 };
 
+// Bytes of one value of a type named in a file, `unknown` for a name not in the table.
+double sizeOf(const std::map<std::string, double>& sizes, const std::string& type, double unknown)
+{
+  const auto it = sizes.find(type);
+  return it == sizes.end() ? unknown : it->second;
+}
+
 // ---- VTK XML ------------------------------------------------------------------------------------
 double xmlTypeSize(const std::string& type)
 {
@@ -156,8 +163,7 @@ double xmlTypeSize(const std::string& type)
     {"String", 1},
     {"Bit", 0.125},
   };
-  const auto it = sizes.find(type);
-  return it == sizes.end() ? 1.0 : it->second;
+  return sizeOf(sizes, type, 1.0);
 }
 
 // Name and attributes of a tag's text (between '<' and '>').
@@ -347,8 +353,7 @@ double legacyTypeSize(const std::string& type)
     {"vtktypefloat32", 4},
     {"vtktypefloat64", 8},
   };
-  const auto it = sizes.find(lowerCase(type));
-  return it == sizes.end() ? 0.0 : it->second;
+  return sizeOf(sizes, lowerCase(type), 0.0);
 }
 
 bool isLegacyType(const std::string& type)
@@ -591,8 +596,7 @@ double plyTypeSize(const std::string& type)
     {"double", 8},
     {"float64", 8},
   };
-  const auto it = sizes.find(type);
-  return it == sizes.end() ? 1.0 : it->second;
+  return sizeOf(sizes, type, 1.0);
 }
 
 struct PlyProperty
