@@ -148,20 +148,11 @@ double sizeOf(const std::map<std::string, double>& sizes, const std::string& typ
 double xmlTypeSize(const std::string& type)
 {
   static const std::map<std::string, double> sizes = {
-    {"Int8", 1},
-    {"UInt8", 1},
-    {"Char", 1},
-    {"Int16", 2},
-    {"UInt16", 2},
-    {"Int32", 4},
-    {"UInt32", 4},
-    {"Float32", 4},
-    {"Int64", 8},
-    {"UInt64", 8},
-    {"Float64", 8},
-    {"IdType", 8},
-    {"String", 1},
-    {"Bit", 0.125},
+    // clang-format off
+    {"Int8", 1}, {"UInt8", 1}, {"Char", 1}, {"Int16", 2}, {"UInt16", 2}, {"Int32", 4},
+    {"UInt32", 4}, {"Float32", 4}, {"Int64", 8}, {"UInt64", 8}, {"Float64", 8}, {"IdType", 8},
+    {"String", 1}, {"Bit", 0.125},
+    // clang-format on
   };
   return sizeOf(sizes, type, 1.0);
 }
@@ -334,24 +325,12 @@ void checkXML(const std::string& path, Budget& budget)
 double legacyTypeSize(const std::string& type)
 {
   static const std::map<std::string, double> sizes = {
-    {"unsigned_char", 1},
-    {"char", 1},
-    {"short", 2},
-    {"unsigned_short", 2},
-    {"int", 4},
-    {"unsigned_int", 4},
-    {"float", 4},
-    {"double", 8},
-    {"vtktypeint64", 8},
-    {"vtktypeuint64", 8},
-    {"vtktypeint32", 4},
-    {"vtktypeuint32", 4},
-    {"vtktypeint8", 1},
-    {"vtktypeuint8", 1},
-    {"vtktypeint16", 2},
-    {"vtktypeuint16", 2},
-    {"vtktypefloat32", 4},
-    {"vtktypefloat64", 8},
+    // clang-format off
+    {"unsigned_char", 1}, {"char", 1}, {"short", 2}, {"unsigned_short", 2}, {"int", 4},
+    {"unsigned_int", 4}, {"float", 4}, {"double", 8}, {"vtktypeint64", 8}, {"vtktypeuint64", 8},
+    {"vtktypeint32", 4}, {"vtktypeuint32", 4}, {"vtktypeint8", 1}, {"vtktypeuint8", 1},
+    {"vtktypeint16", 2}, {"vtktypeuint16", 2}, {"vtktypefloat32", 4}, {"vtktypefloat64", 8},
+    // clang-format on
   };
   return sizeOf(sizes, lowerCase(type), 0.0);
 }
@@ -579,22 +558,11 @@ void checkLegacy(const std::string& path, Budget& budget)
 double plyTypeSize(const std::string& type)
 {
   static const std::map<std::string, double> sizes = {
-    {"char", 1},
-    {"uchar", 1},
-    {"int8", 1},
-    {"uint8", 1},
-    {"short", 2},
-    {"ushort", 2},
-    {"int16", 2},
-    {"uint16", 2},
-    {"int", 4},
-    {"uint", 4},
-    {"int32", 4},
-    {"uint32", 4},
-    {"float", 4},
-    {"float32", 4},
-    {"double", 8},
-    {"float64", 8},
+    // clang-format off
+    {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2},
+    {"int16", 2}, {"uint16", 2}, {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4},
+    {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8},
+    // clang-format on
   };
   return sizeOf(sizes, type, 1.0);
 }
