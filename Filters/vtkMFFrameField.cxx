@@ -153,6 +153,17 @@ void checkOptimizationMemory(vtkImageData* coefficients, double limit)
 
 // ---- 2. convert the arrays -------------------------------------------------------------------
 
+// The raw values of a double array of `comps` components (read in place by the kernel), or null
+// for another type, which is then copied.
+const double* doubleView(vtkDataArray* a)
+{
+  vtkDoubleArray* d = vtkDoubleArray::SafeDownCast(a);
+  return d ? d->GetPointer(0) : nullptr;
+}
+
+// The kernel's input. The transports and A stay in the image's double arrays (viewed, not copied:
+// the image outlives the optimisation); only other array types are decoded into the kernel's
+// vectors.
 mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
 {
   const char* const kind = "coefficients";
@@ -167,21 +178,29 @@ mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
   vtkDataArray* valid = mfvtk::imagePointArray(image, "PairValid", 3, kind, nullptr);
   const vtkIdType n = image->GetNumberOfPoints();
   in.mask.resize(static_cast<std::size_t>(n));
-  in.metricSqrt.resize(static_cast<std::size_t>(n));
+  in.metricView = doubleView(metric);
+  if (!in.metricView)
+    in.metricSqrt.resize(static_cast<std::size_t>(n));
   for (int a = 0; a < 3; ++a) {
-    in.transport[a].resize(static_cast<std::size_t>(n));
+    in.transportView[a] = doubleView(rotation[a]);
+    if (!in.transportView[a])
+      in.transport[a].resize(static_cast<std::size_t>(n));
     if (valid)
       in.pairValid[a].resize(static_cast<std::size_t>(n));
   }
   for (vtkIdType v = 0; v < n; ++v) {
     in.mask[v] = mask->GetComponent(v, 0) != 0 ? 1 : 0;
-    double m[9];
-    metric->GetTuple(v, m);
-    in.metricSqrt[v] = mf::matrixFromRowMajor9(m);
+    if (!in.metricView) {
+      double m[9];
+      metric->GetTuple(v, m);
+      in.metricSqrt[v] = mf::matrixFromRowMajor9(m);
+    }
     for (int a = 0; a < 3; ++a) {
-      double q[4];
-      rotation[a]->GetTuple(v, q);
-      in.transport[a][v] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      if (!in.transportView[a]) {
+        double q[4];
+        rotation[a]->GetTuple(v, q);
+        in.transport[a][v] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      }
       if (valid)
         in.pairValid[a][v] = valid->GetComponent(v, a) != 0 ? 1 : 0;
     }
@@ -260,11 +279,13 @@ mf::FrameFieldResult optimize(const mf::FrameFieldInput& in, const mf::FrameOpti
 
 // ---- 4. the output ---------------------------------------------------------------------------
 
-// Frame, Rotation, SH, Energy, Mask, Constraint, and the coefficients passed through.
+// Frame, Rotation, SH, Energy, Mask, Constraint, and the coefficients passed through. Each result
+// vector is freed as soon as its array is filled, so that the result and the output are not held
+// twice (the output arrays are the largest part of the run's memory).
 void fillPointData(vtkImageData* output,
                    vtkImageData* coefficients,
                    const mf::FrameFieldInput& in,
-                   const mf::FrameFieldResult& result)
+                   mf::FrameFieldResult& result)
 {
   output->CopyStructure(coefficients);
   const vtkIdType n = coefficients->GetNumberOfPoints();
@@ -275,29 +296,36 @@ void fillPointData(vtkImageData* output,
   };
   vtkNew<vtkDoubleArray> frame, rotation, sh, energy;
   vtkNew<vtkUnsignedCharArray> mask, constraint;
-  make(frame, "Frame", 9);
-  make(rotation, "Rotation", 9);
   make(sh, "SH", 9);
+  for (vtkIdType v = 0; v < n; ++v)
+    sh->SetTypedTuple(v, result.sh[v].data());
+  result.sh = {};
   make(energy, "Energy", 1);
+  for (vtkIdType v = 0; v < n; ++v)
+    energy->SetValue(v, result.localEnergy[v]);
+  result.localEnergy = {};
   make(mask, "Mask", 1);
   make(constraint, "Constraint", 1);
   for (vtkIdType v = 0; v < n; ++v) {
-    const bool inside = in.mask[v] != 0;
+    mask->SetValue(v, in.mask[v]);
+    constraint->SetValue(v, static_cast<unsigned char>(result.kind[v]));
+  }
+  result.kind = {};
+  make(frame, "Frame", 9);
+  make(rotation, "Rotation", 9);
+  for (vtkIdType v = 0; v < n; ++v) {
     const Eigen::Matrix3d R = result.rotation[v].toRotationMatrix();
     double r9[9], f9[9];
     mf::matrixToRowMajor9(R, r9);
-    if (inside) {
-      mf::matrixToRowMajor9(Eigen::Matrix3d(in.metricSqrt[v].ldlt().solve(R)), f9);
+    if (in.mask[v] != 0) {
+      mf::matrixToRowMajor9(Eigen::Matrix3d(in.metricAt(v).ldlt().solve(R)), f9);
     } else {
       std::fill(f9, f9 + 9, 0.0);
     }
     frame->SetTypedTuple(v, f9);
     rotation->SetTypedTuple(v, r9);
-    sh->SetTypedTuple(v, result.sh[v].data());
-    energy->SetValue(v, result.localEnergy[v]);
-    mask->SetValue(v, in.mask[v]);
-    constraint->SetValue(v, static_cast<unsigned char>(result.kind[v]));
   }
+  result.rotation = {};
   vtkPointData* pd = output->GetPointData();
   pd->AddArray(frame);
   pd->AddArray(rotation);
@@ -473,7 +501,7 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
       in.surface = boundarySurface(boundaryMesh);
     }
-    const mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
+    mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
     fillPointData(output, coefficients, in, result);
     fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);
   } catch (const mf::InputError& e) {

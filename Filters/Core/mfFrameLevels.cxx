@@ -13,11 +13,6 @@ namespace mf {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-inline bool isIdentity(const Eigen::Quaterniond& q)
-{
-  return q.x() == 0 && q.y() == 0 && q.z() == 0;
-}
-
 // Frame of a voxel with two or three distinct normals: axes m1 and m2 orthogonalised, in the
 // metric.
 Eigen::Quaterniond fixedFrame(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2)
@@ -32,15 +27,12 @@ Eigen::Quaterniond fixedFrame(const Eigen::Vector3d& m1, const Eigen::Vector3d& 
 }
 } // namespace
 
-void FrameLevel::release()
+std::vector<double> FrameLevel::degrees() const
 {
-  this->dTable = {};
-  this->aligned = {};
-  this->fixedRotation = {};
-  this->fixedSH = {};
-  this->degree = {};
-  for (auto& d : this->dIndex)
-    d = {};
+  std::vector<double> d(static_cast<std::size_t>(this->size()));
+  for (long long v = 0; v < this->size(); ++v)
+    d[static_cast<std::size_t>(v)] = this->degree(v);
+  return d;
 }
 
 void setupLinks(FrameLevel& L)
@@ -52,12 +44,7 @@ void setupLinks(FrameLevel& L)
   for (int a = 0; a < 3; ++a)
     L.weight[a] = (hmin / g.spacing[a]) * (hmin / g.spacing[a]);
   L.links.assign(static_cast<std::size_t>(n), 0);
-  L.degree.assign(static_cast<std::size_t>(n), 0.0);
-  L.dTable.clear();
-  L.dTable.reserve(static_cast<std::size_t>(3 * n));
   L.linkCount = 0;
-  for (int a = 0; a < 3; ++a)
-    L.dIndex[a].assign(static_cast<std::size_t>(n), -1);
   for (long long v = 0; v < n; ++v) {
     if (!L.inside(v))
       continue;
@@ -66,18 +53,12 @@ void setupLinks(FrameLevel& L)
       if (c[a] + 1 >= g.dims[a])
         continue;
       const long long u = v + voxelStride(g, a);
-      const Eigen::Quaterniond& q = in.transport[a][static_cast<std::size_t>(v)];
+      const Eigen::Quaterniond q = in.transportAt(a, v);
       if (!L.inside(u) || !in.coupled(a, v) || !q.coeffs().allFinite())
         continue;
       L.links[static_cast<std::size_t>(v)] |= std::uint8_t(1u << a);
       L.links[static_cast<std::size_t>(u)] |= std::uint8_t(1u << (3 + a));
-      L.degree[static_cast<std::size_t>(v)] += L.weight[a];
-      L.degree[static_cast<std::size_t>(u)] += L.weight[a];
       ++L.linkCount;
-      if (!isIdentity(q)) {
-        L.dIndex[a][static_cast<std::size_t>(v)] = static_cast<int>(L.dTable.size());
-        L.dTable.emplace_back(q);
-      }
     }
   }
 }
@@ -102,7 +83,7 @@ void setupConstraints(FrameLevel& L, const std::vector<BoundaryNormals>& normals
     }
     ++L.boundaryCount;
     // Metric directions m = A^-1 n: R_i parallel to m makes g F_i parallel to n (MATH.md 5).
-    const Eigen::Matrix3d& A = in.metricSqrt[static_cast<std::size_t>(v)];
+    const Eigen::Matrix3d A = in.metricAt(v);
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
     Eigen::Vector3d m[3];
     for (int k = 0; k < bn.count; ++k)
@@ -166,7 +147,7 @@ void prolongate(const FrameLevel& coarse,
         const long long first = (c[a] % 2 == 0) ? f : f - voxelStride(fg, a);
         H[a] = Eigen::Quaterniond::Identity();
         if (plusLink(fine.links[first], a)) {
-          const Eigen::Quaterniond h = quaternionSqrt(in.transport[a][first]);
+          const Eigen::Quaterniond h = quaternionSqrt(in.transportAt(a, first));
           H[a] = c[a] % 2 == 1 ? h : h.conjugate();
         }
       }
@@ -214,7 +195,7 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& f)
         for (int di = 0; di < 2; ++di) {
           const long long u = voxelIndex(fg, 2 * C[0] + di, 2 * C[1] + dj, 2 * C[2] + dk);
           if (f.mask[u]) {
-            sum += f.metricSqrt[u];
+            sum += f.metricAt(u);
             ++count;
           }
         }
@@ -247,11 +228,11 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& f)
           }
           if (!in[1] || !in[2] || !f.coupled(a, id[1]))
             continue; // the middle link is missing: this row does not connect the coarse voxels
-          Eigen::Quaterniond R = f.transport[a][id[1]];
+          Eigen::Quaterniond R = f.transportAt(a, id[1]);
           if (in[0] && f.coupled(a, id[0]))
-            R = R * quaternionSqrt(f.transport[a][id[0]]);
+            R = R * quaternionSqrt(f.transportAt(a, id[0]));
           if (in[3] && f.coupled(a, id[2]))
-            R = quaternionSqrt(f.transport[a][id[2]]) * R;
+            R = quaternionSqrt(f.transportAt(a, id[2])) * R;
           rows[used++] = R.normalized();
         }
       if (used > 0) {
@@ -269,7 +250,7 @@ double maxLoopHolonomy(const FrameFieldInput& input)
   auto linked = [&](long long v, int a) {
     const auto c = voxelIjk(g, v);
     return c[a] + 1 < g.dims[a] && input.mask[v] && input.mask[v + voxelStride(g, a)] &&
-           input.coupled(a, v) && input.transport[a][v].coeffs().allFinite();
+           input.coupled(a, v) && input.transportAt(a, v).coeffs().allFinite();
   };
   double worst = 0;
   for (long long v = 0; v < g.voxelCount(); ++v) {
@@ -280,8 +261,8 @@ double maxLoopHolonomy(const FrameFieldInput& input)
         continue;
       // a -> b: v -> v+e_a -> v+e_a+e_b -> v+e_b -> v, later factors on the left.
       const Eigen::Quaterniond H =
-        input.transport[b][v].conjugate() * input.transport[a][v + voxelStride(g, b)].conjugate() *
-        input.transport[b][v + voxelStride(g, a)] * input.transport[a][v];
+        input.transportAt(b, v).conjugate() * input.transportAt(a, v + voxelStride(g, b)).conjugate() *
+        input.transportAt(b, v + voxelStride(g, a)) * input.transportAt(a, v);
       worst = std::max(worst, rotationAngle(H));
     }
   }

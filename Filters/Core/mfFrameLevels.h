@@ -1,9 +1,10 @@
 #ifndef mfFrameLevels_h
 #define mfFrameLevels_h
 // The coarse-to-fine hierarchy of the frame optimiser (mfFrameOptimizer.h): restriction of the
-// input to coarser grids, the per-level solver data (links, kinds, boundary constraints, cached
-// Wigner matrices of the transports) and the prolongation of a coarse field to the next finer
-// level. The MBO iteration itself lives in mfFrameOptimizer.cxx; FrameLevel's members are plain
+// input to coarser grids, the per-level solver data (links, kinds, boundary constraints) and the
+// prolongation of a coarse field to the next finer level. The transports are not cached as
+// Wigner matrices: the hot loops apply D(R) on the fly from the input's quaternions (32 bytes per
+// pair, already in memory, instead of 192 bytes of cached phases; measured in benchPipeline). The MBO iteration itself lives in mfFrameOptimizer.cxx; FrameLevel's members are plain
 // data so that its hot loops read them directly.
 #include "mfFrameOptimizer.h"
 
@@ -28,6 +29,12 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
 /// a -> b -> c -> d -> a with all four pairs coupled: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
 double maxLoopHolonomy(const FrameFieldInput& input);
 
+/// Whether a transport quaternion is exactly the identity (the optimiser skips D(R) for it).
+inline bool isIdentityTransport(const Eigen::Quaterniond& q)
+{
+  return q.x() == 0 && q.y() == 0 && q.z() == 0;
+}
+
 /// One level of the solver.
 struct FrameLevel
 {
@@ -36,10 +43,6 @@ struct FrameLevel
   std::vector<std::uint8_t> links; // neighbour bits (mfVoxelGrid.h)
   std::vector<VoxelKind> kind;
   std::array<double, 3> weight{{1, 1, 1}};
-  std::vector<double> degree; // sum of the weights of the voxel's links
-  // Non-identity transports: dIndex[a][v] >= 0 indexes dTable (D of T_a[v]); -1 = identity/none.
-  std::array<std::vector<int>, 3> dIndex;
-  std::vector<WignerD> dTable;
   // Constraints: cIndex[v] indexes aligned (Aligned) or fixed (Fixed).
   std::vector<int> cIndex;
   std::vector<AlignedProjector> aligned;
@@ -51,8 +54,22 @@ struct FrameLevel
   const VoxelGrid& grid() const { return this->in->grid; }
   long long size() const { return this->in->grid.voxelCount(); }
   bool inside(long long v) const { return this->in->mask[static_cast<std::size_t>(v)] != 0; }
-  /// Frees the solver data (the input, links and kinds stay: prolongation reads them).
-  void release();
+  /// The sum of the weights of v's links (from the link bits, not stored: 8 bytes per voxel),
+  /// added in the order of a sweep over the links (-z, -y, -x, +x, +y, +z).
+  double degree(long long v) const
+  {
+    const std::uint8_t l = this->links[static_cast<std::size_t>(v)];
+    double d = 0;
+    for (int a = 2; a >= 0; --a)
+      if (minusLink(l, a))
+        d += this->weight[a];
+    for (int a = 0; a < 3; ++a)
+      if (plusLink(l, a))
+        d += this->weight[a];
+    return d;
+  }
+  /// Every voxel's degree (for the spectrum of the coarsest level).
+  std::vector<double> degrees() const;
 };
 
 /// The levels, coarse first (the last one reads the finest input), and how many of the finest
@@ -68,9 +85,8 @@ struct FrameHierarchy
 FrameHierarchy buildFrameHierarchy(const FrameFieldInput& input,
                                    const FrameOptimizerOptions& options);
 
-/// Links (both voxels inside, transport finite), weights, degrees and the cached D(R) of the
-/// non-identity transports. Sequential: cheap next to one MBO step, and the table order must be
-/// deterministic.
+/// Links (both voxels inside, transport finite) and weights. Sequential: cheap next to one MBO
+/// step.
 void setupLinks(FrameLevel& level);
 
 /// Kinds and boundary constraints from the voxels' normals (one per voxel of the level).

@@ -3,6 +3,7 @@
 #include "mfError.h"
 #include "mfFrameLevels.h"
 #include "mfLaplacianSpectrum.h"
+#include "mfMetric.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -35,7 +36,9 @@ inline void constrain(const FrameLevel& L, long long v, SH9& u)
 }
 
 // Calls f(weight, transported neighbour value) for every link of v: the neighbour's vector moved to
-// v by D(R_qp) (q the neighbour, p = v).
+// v by D(R_qp) (q the neighbour, p = v), built on the fly from the input's quaternion (SH-FACTS
+// s3: the Euler phases cost about as much as one application, and reading 32 bytes per pair
+// instead of 192 cached ones is what the loop is bound by; benchPipeline measures both).
 template<class F>
 inline void forEachTransported(const FrameLevel& L,
                                const std::vector<SH9>& x,
@@ -44,25 +47,26 @@ inline void forEachTransported(const FrameLevel& L,
 {
   const std::uint8_t l = L.links[static_cast<std::size_t>(v)];
   const VoxelGrid& g = L.grid();
+  const FrameFieldInput& in = *L.in;
   for (int a = 0; a < 3; ++a) {
     const long long s = voxelStride(g, a);
     if (plusLink(l, a)) {
       // q = v + e_a, R_qp = T_a[v]^T.
-      const int d = L.dIndex[a][static_cast<std::size_t>(v)];
+      const Eigen::Quaterniond t = in.transportAt(a, v);
       const SH9& xq = x[static_cast<std::size_t>(v + s)];
-      if (d < 0)
+      if (isIdentityTransport(t))
         f(L.weight[a], xq);
       else
-        f(L.weight[a], L.dTable[static_cast<std::size_t>(d)].applyTranspose(xq));
+        f(L.weight[a], WignerD(t).applyTranspose(xq));
     }
     if (minusLink(l, a)) {
       // q = v - e_a, R_qp = T_a[q].
-      const int d = L.dIndex[a][static_cast<std::size_t>(v - s)];
+      const Eigen::Quaterniond t = in.transportAt(a, v - s);
       const SH9& xq = x[static_cast<std::size_t>(v - s)];
-      if (d < 0)
+      if (isIdentityTransport(t))
         f(L.weight[a], xq);
       else
-        f(L.weight[a], L.dTable[static_cast<std::size_t>(d)].apply(xq));
+        f(L.weight[a], WignerD(t).apply(xq));
     }
   }
 }
@@ -70,7 +74,7 @@ inline void forEachTransported(const FrameLevel& L,
 // (L x)_v = degree_v x_v - sum_links w D(R_qp) x_q.
 inline SH9 laplacian(const FrameLevel& L, const std::vector<SH9>& x, long long v)
 {
-  SH9 out = L.degree[static_cast<std::size_t>(v)] * x[static_cast<std::size_t>(v)];
+  SH9 out = L.degree(v) * x[static_cast<std::size_t>(v)];
   forEachTransported(L, x, v, [&](double w, const SH9& t) { out -= w * t; });
   return out;
 }
@@ -126,7 +130,7 @@ double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop&
         w.p[v].setZero();
         continue;
       }
-      SH9 lx = L.degree[v] * w.x[v];
+      SH9 lx = L.degree(v) * w.x[v];
       double ev = 0;
       forEachTransported(L, w.x, v, [&](double wt, const SH9& t) {
         lx -= wt * t;
@@ -136,7 +140,7 @@ double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop&
       SH9 r = -tau * lx;
       constrain(L, v, r);
       w.r[v] = r;
-      const double d = 1 + tau * L.degree[v];
+      const double d = 1 + tau * L.degree(v);
       w.p[v] = r / d;
       acc[1] += r.squaredNorm() / d;
     }
@@ -177,7 +181,7 @@ StepStats finishStep(const FrameLevel& L,
           continue;
         w.y[v] += alpha * w.p[v];
         w.r[v] -= alpha * w.q[v];
-        acc[0] += w.r[v].squaredNorm() / (1 + tau * L.degree[v]);
+        acc[0] += w.r[v].squaredNorm() / (1 + tau * L.degree(v));
       }
     });
     ++st.cgIterations;
@@ -188,7 +192,7 @@ StepStats finishStep(const FrameLevel& L,
     blocks.run([&](long long b, long long e) {
       for (long long v = b; v < e; ++v) {
         if (L.inside(v))
-          w.p[v] = w.r[v] / (1 + tau * L.degree[v]) + beta * w.p[v];
+          w.p[v] = w.r[v] / (1 + tau * L.degree(v)) + beta * w.p[v];
       }
     });
   }
@@ -341,9 +345,13 @@ void finishResult(const FrameLevel& F,
                   FrameFieldResult& result)
 {
   BlockLoop blocks(pf, F.size());
-  result.kind = F.kind;
+  w.y = {}; // the heat step's vectors are done: free them before the result allocates
+  w.r = {};
+  w.p = {};
+  w.q = {};
   result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
   result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
+  result.kind = F.kind;
   result.rotation = std::move(w.rot);
   result.sh = std::move(w.x);
   for (long long v = 0; v < F.size(); ++v) {
@@ -356,6 +364,13 @@ void finishResult(const FrameLevel& F,
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
+Eigen::Matrix3d FrameFieldInput::metricAt(long long v) const
+{
+  if (this->metricView)
+    return matrixFromRowMajor9(this->metricView + 9 * v);
+  return this->metricSqrt[static_cast<std::size_t>(v)];
+}
+
 void FrameFieldInput::validate() const
 {
   const VoxelGrid& g = this->grid;
@@ -381,12 +396,12 @@ void FrameFieldInput::validate() const
   };
   if (this->mask.size() != n)
     sizeError("the mask", this->mask.size());
-  if (this->metricSqrt.size() != n)
+  if (this->metricView ? !this->metricSqrt.empty() : this->metricSqrt.size() != n)
     sizeError("MetricSqrt", this->metricSqrt.size());
   const char* names[3] = {"the +x transport", "the +y transport", "the +z transport"};
   const char* valid[3] = {"PairValid (x)", "PairValid (y)", "PairValid (z)"};
   for (int a = 0; a < 3; ++a) {
-    if (this->transport[a].size() != n)
+    if (this->transportView[a] ? !this->transport[a].empty() : this->transport[a].size() != n)
       sizeError(names[a], this->transport[a].size());
     if (!this->pairValid[a].empty() && this->pairValid[a].size() != n)
       sizeError(valid[a], this->pairValid[a].size());
@@ -396,7 +411,7 @@ void FrameFieldInput::validate() const
     if (!this->mask[v])
       continue;
     ++inside;
-    const Eigen::Matrix3d& A = this->metricSqrt[v];
+    const Eigen::Matrix3d A = this->metricAt(v);
     const Eigen::Matrix3d S = 0.5 * (A + A.transpose());
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S, Eigen::EigenvaluesOnly);
     if (!A.allFinite() ||
@@ -412,7 +427,7 @@ void FrameFieldInput::validate() const
     for (int a = 0; a < 3; ++a) {
       if (c[a] + 1 >= g.dims[a] || !this->mask[v + voxelStride(g, a)] || !this->coupled(a, v))
         continue;
-      const Eigen::Quaterniond& q = this->transport[a][v];
+      const Eigen::Quaterniond q = this->transportAt(a, v);
       if (!q.coeffs().allFinite() || std::abs(q.norm() - 1) > 1e-6) {
         std::ostringstream msg;
         msg << "frame optimiser: the transport from " << voxelName(g, v) << " along +"
@@ -476,11 +491,12 @@ double frameFieldEnergy(const FrameFieldInput& input,
       if (c[a] + 1 >= g.dims[a])
         continue;
       const long long u = v + voxelStride(g, a);
-      if (!input.mask[u] || !input.coupled(a, v) || !input.transport[a][v].coeffs().allFinite())
+      const Eigen::Quaterniond t = input.transportAt(a, v);
+      if (!input.mask[u] || !input.coupled(a, v) || !t.coeffs().allFinite())
         continue;
       const double w = (hmin / g.spacing[a]) * (hmin / g.spacing[a]);
       // q = v, p = u: ||D(R_qp) x_q - x_p||^2.
-      E += w * (applyWigner(input.transport[a][v], xv) - frameSH(rotation[u])).squaredNorm();
+      E += w * (applyWigner(t, xv) - frameSH(rotation[u])).squaredNorm();
     }
   }
   return E;
@@ -508,7 +524,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
   FrameLevel& coarsest = *levels[0];
   setupLinks(coarsest);
   const double lambdaCoarsest = smallestLaplacianEigenvalue(
-    coarsest.grid(), coarsest.in->mask, coarsest.links, coarsest.weight, coarsest.degree);
+    coarsest.grid(), coarsest.in->mask, coarsest.links, coarsest.weight, coarsest.degrees());
 
   FrameFieldResult result;
   LevelSchedule schedule;
@@ -522,6 +538,17 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     FrameLevel& L = *levels[l];
     const long long n = L.size();
     BlockLoop blocks(pf, n);
+    // The coarser level's work vectors go before this level allocates (only its rotations are
+    // read by the prolongation), and the levels never solved only gave lambda_1.
+    w.x = {};
+    w.y = {};
+    w.r = {};
+    w.p = {};
+    w.q = {};
+    if (l == first) {
+      for (int c = 0; c < first; ++c)
+        levels[c].reset();
+    }
     setupLevel(L, pf);
     std::vector<Eigen::Quaterniond> rot(static_cast<std::size_t>(n),
                                         Eigen::Quaterniond::Identity());
@@ -530,7 +557,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
       initialField(L, opt, rot, w.x);
     } else {
       prolongate(*levels[l - 1], w.rot, L, rot, w.x, blocks);
-      levels[l - 1]->release();
+      levels[l - 1].reset(); // a solved level is not read again
     }
     w.rot.swap(rot);
     rot = {};

@@ -86,6 +86,25 @@ struct FrameFieldInput
   /// when it is empty, maskBoundaryNormals() at every level.
   BoundarySurface surface;
 
+  /// The transports and A may be read in place from the caller's arrays instead (the VTK filter
+  /// views the coefficients image it holds anyway, which saves a second copy of 168 bytes per
+  /// voxel): with transportView[a] set, transport[a] is empty and T_a[v] is (w, x, y, z) at
+  /// transportView[a] + 4 v; with metricView set, metricSqrt is empty and A at voxel v is row-major
+  /// at metricView + 9 v. The arrays must outlive the optimisation.
+  std::array<const double*, 3> transportView{{nullptr, nullptr, nullptr}};
+  const double* metricView = nullptr;
+
+  /// T_a[v], from transport or transportView.
+  Eigen::Quaterniond transportAt(int a, long long v) const
+  {
+    if (const double* t = this->transportView[a]) {
+      t += 4 * v;
+      return Eigen::Quaterniond(t[0], t[1], t[2], t[3]);
+    }
+    return this->transport[a][static_cast<std::size_t>(v)];
+  }
+  /// A at voxel v, from metricSqrt or metricView.
+  Eigen::Matrix3d metricAt(long long v) const;
   /// Whether voxels v and v + e_a (both inside, v not on the last layer) are coupled.
   bool coupled(int a, long long v) const
   {
