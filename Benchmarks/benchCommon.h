@@ -151,6 +151,18 @@ inline double peakMiB()
   return -1;
 }
 
+/// Current resident set size (VmRSS) of the process in MiB.
+inline double residentMiB()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.compare(0, 6, "VmRSS:") == 0)
+      return std::atof(line.c_str() + 6) / 1024.0;
+  }
+  return -1;
+}
+
 /// Resets the high-water mark (Linux), so that peakMiB() measures from here on.
 inline void resetPeak()
 {

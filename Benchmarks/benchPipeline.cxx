@@ -11,15 +11,29 @@
 // mf::kDefaultConnectionScheme (recovered); --threads 0: all cores. Per depth it prints the wall
 // time of every stage and of the four together, the optimiser's iterations per level, the final
 // energy, the singular curves, and the peak resident memory of that depth: the high-water mark is
-// reset before each depth through /proc/self/clear_refs (Linux), so each figure is the depth's own
-// peak. CPU times (getrusage, all threads) are printed beside the wall times: on a loaded shared
-// machine the wall time measures the other jobs too.
+// reset before each stage through /proc/self/clear_refs (Linux), so each figure is the stage's own
+// peak, printed with the resident memory before and after it, next to
+// vtkMFFrameField::EstimateMemory's estimate (what the memory refusal compares). CPU times
+// (getrusage, all threads) are printed beside the wall times: on a loaded shared machine the wall
+// time measures the other jobs too.
+//
+// Before the depths it measures the machine: a STREAM-like triad a = b + s c over 3 x 128 MiB on
+// the same threads (24 bytes per element counted, as STREAM does), and one D(R) v applied from
+// cached Euler phases (192 bytes per transport, the old optimiser's table) against one applied
+// from the quaternion (32 bytes, what the optimiser reads now), streaming over 2^20 transports.
+// Per depth, the finest level's heat steps and projections are converted to bytes moved (the
+// model in kHeatBytes...) and GB/s, to compare with the triad.
 #include "benchCommon.h"
 
 #include "vtkMFFrameField.h"
 #include "vtkMFMetricField.h"
 #include "vtkMFRotationCoefficients.h"
 #include "vtkMFSingularities.h"
+
+#include "mfParallel.h"
+#include "mfRandom.h"
+#include "mfRotation.h"
+#include "mfSphericalHarmonics.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -28,10 +42,12 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace {
 bool failed(vtkAlgorithm* a)
@@ -47,6 +63,80 @@ int usage()
                "[--threads N] [--single-level]\n");
   return 2;
 }
+
+// Bytes per voxel that one pass of the finest level moves through memory (read + written,
+// counting each array once per pass: neighbours' values come from cache in the sweep; write
+// allocation not counted, as in the triad), for the optimiser's layout (mfFrameOptimizer.cxx).
+// Heat step start: reads x (72), the 3 own transports (96), link/mask/kind bytes (3); writes
+// r, p (144). One CG iteration: Laplacian pass reads p (72), transports (96), 3 bytes, writes q
+// (72); update pass reads x, p, r, q (288), writes x, r (144); direction pass reads r, p (144),
+// writes p (72), 2 bytes. Projection: reads x (72), the rotation (32), 2 bytes; writes both (104).
+constexpr double kHeatStartBytes = 72 + 96 + 3 + 144;
+constexpr double kCGIterationBytes = (72 + 96 + 3 + 72) + (288 + 144 + 1) + (144 + 72 + 2);
+constexpr double kProjectionBytes = 72 + 32 + 2 + 104;
+
+// Best of 5 STREAM-like triads over 3 arrays of 2^24 doubles on the given threads, in GB/s.
+double triadGBs(int threads)
+{
+  const long long n = 1LL << 24;
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const mf::ParallelFor pf = mf::threadParallelFor(threads);
+  mf::BlockLoop blocks(pf, n);
+  double best = 0;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t = std::chrono::steady_clock::now();
+    blocks.run([&](long long lo, long long hi) {
+      for (long long i = lo; i < hi; ++i)
+        a[i] = b[i] + 3.0 * c[i];
+    });
+    best = std::max(best, 24.0 * n / bench::seconds(t) / 1e9);
+  }
+  return best + 0 * a[n / 2]; // keeps the stores
+}
+
+// ns per D(R) v over 2^20 random transports (one thread): from cached phases, from quaternions.
+void wignerRates(double* cachedNs, double* onTheFlyNs)
+{
+  const int n = 1 << 20;
+  mf::SplitMix rng(7);
+  std::vector<Eigen::Quaterniond> q(n);
+  std::vector<mf::WignerD> d(n);
+  std::vector<mf::SH9> x(n), y(n);
+  for (int i = 0; i < n; ++i) {
+    q[i] = mf::randomRotation(rng);
+    d[i] = mf::WignerD(q[i]);
+    x[i] = mf::frameSH(mf::randomRotation(rng));
+  }
+  double best[2] = {1e30, 1e30};
+  for (int rep = 0; rep < 3; ++rep) {
+    auto t = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i)
+      y[i] = d[i].apply(x[i]);
+    best[0] = std::min(best[0], bench::seconds(t) / n * 1e9);
+    t = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i)
+      y[i] = mf::WignerD(q[i]).apply(x[i]);
+    best[1] = std::min(best[1], bench::seconds(t) / n * 1e9);
+  }
+  *cachedNs = best[0] + 0 * y[n / 2][0];
+  *onTheFlyNs = best[1];
+}
+
+// Resident memory around one stage: before, the stage's own peak, after (MiB).
+struct StageMemory
+{
+  double before = 0, peak = 0, after = 0;
+  void start()
+  {
+    bench::resetPeak();
+    this->before = bench::residentMiB();
+  }
+  void stop()
+  {
+    this->peak = bench::peakMiB();
+    this->after = bench::residentMiB();
+  }
+};
 } // namespace
 
 int main(int argc, char** argv)
@@ -99,8 +189,20 @@ int main(int argc, char** argv)
               steps,
               singleLevel ? ", single level" : ", coarse to fine");
 
+  const double triad = triadGBs(common.threads);
+  double cachedNs = 0, onTheFlyNs = 0;
+  wignerRates(&cachedNs, &onTheFlyNs);
+  std::printf("machine: STREAM-like triad %.2f GB/s on %d threads; D(R) v (1 thread, 2^20 "
+              "transports streamed): %.1f ns from cached phases (192 B each), %.1f ns from the "
+              "quaternion (32 B)\n",
+              triad,
+              threadCount,
+              cachedNs,
+              onTheFlyNs);
+
   for (int depth = common.firstDepth; depth <= common.lastDepth; ++depth) {
-    bench::resetPeak();
+    StageMemory mMetric, mCoefficients, mFrames, mSingular;
+    mMetric.start();
     const double cpu0 = bench::cpuSeconds();
     const auto start = std::chrono::steady_clock::now();
     vtkNew<vtkMFMetricField> metric;
@@ -111,7 +213,9 @@ int main(int argc, char** argv)
     metric->Update();
     const double tMetric = bench::seconds(start);
     const double cMetric = bench::cpuSeconds();
+    mMetric.stop();
 
+    mCoefficients.start();
     auto t = std::chrono::steady_clock::now();
     vtkNew<vtkMFRotationCoefficients> coefficients;
     coefficients->SetInputData(metric->GetOutput());
@@ -121,7 +225,9 @@ int main(int argc, char** argv)
     coefficients->Update();
     const double tCoefficients = bench::seconds(t);
     const double cCoefficients = bench::cpuSeconds();
+    mCoefficients.stop();
 
+    mFrames.start();
     t = std::chrono::steady_clock::now();
     vtkNew<vtkMFFrameField> frames;
     frames->SetInputData(coefficients->GetOutput());
@@ -132,7 +238,9 @@ int main(int argc, char** argv)
     frames->Update();
     const double tFrames = bench::seconds(t);
     const double cFrames = bench::cpuSeconds();
+    mFrames.stop();
 
+    mSingular.start();
     t = std::chrono::steady_clock::now();
     vtkNew<vtkMFSingularities> singular;
     singular->SetInputData(frames->GetOutput());
@@ -140,6 +248,7 @@ int main(int argc, char** argv)
     const double tSingular = bench::seconds(t);
     const double total = bench::seconds(start);
     const double cEnd = bench::cpuSeconds();
+    mSingular.stop();
     if (failed(metric) || failed(coefficients) || failed(frames) || failed(singular)) {
       std::printf("depth %d: failed\n", depth);
       return 1;
@@ -157,9 +266,11 @@ int main(int argc, char** argv)
                 "^3: " + std::to_string(static_cast<int>(li->GetTuple1(l))) + sec;
     }
     const long long n = 1LL << (3 * (depth + 1));
+    const double peak =
+      std::max({mMetric.peak, mCoefficients.peak, mFrames.peak, mSingular.peak});
     std::printf("depth %d (%lld voxels): wall: metric %.3f s, coefficients %.3f s, frames %.3f s, "
                 "singularities %.3f s, total %.3f s; cpu (all threads): %.2f / %.2f / %.2f / %.2f, "
-                "total %.2f s; peak memory %.0f MiB\n"
+                "total %.2f s; peak memory %.0f MiB (%.0f B per voxel)\n"
                 "  iterations %d (%s), final energy %.6g; %d singular curves (%d valence 3, %d "
                 "valence 5, %d half-turn, %d other), total length %.4f\n",
                 depth,
@@ -174,7 +285,8 @@ int main(int argc, char** argv)
                 cFrames - cCoefficients,
                 cEnd - cFrames,
                 cEnd - cpu0,
-                bench::peakMiB(),
+                peak,
+                peak * 1048576.0 / static_cast<double>(n),
                 static_cast<int>(ff->GetArray("Iterations")->GetTuple1(0)),
                 levels.c_str(),
                 ff->GetArray("FinalEnergy")->GetTuple1(0),
@@ -184,6 +296,47 @@ int main(int argc, char** argv)
                 static_cast<int>(sf->GetArray("HalfTurnCurves")->GetTuple1(0)),
                 static_cast<int>(sf->GetArray("OtherCurves")->GetTuple1(0)),
                 sf->GetArray("TotalLength")->GetTuple1(0));
+    std::printf("  memory MiB (resident before / stage peak / after): metric %.0f / %.0f / %.0f, "
+                "coefficients %.0f / %.0f / %.0f, frames %.0f / %.0f / %.0f, singularities %.0f / "
+                "%.0f / %.0f; estimate (vtkMFFrameField::EstimateMemory, with coefficients) %.0f "
+                "MiB\n",
+                mMetric.before,
+                mMetric.peak,
+                mMetric.after,
+                mCoefficients.before,
+                mCoefficients.peak,
+                mCoefficients.after,
+                mFrames.before,
+                mFrames.peak,
+                mFrames.after,
+                mSingular.before,
+                mSingular.peak,
+                mSingular.after,
+                vtkMFFrameField::EstimateMemory(static_cast<double>(n), true));
+    // The finest level's rates against the triad (voxels of the whole grid: masked ones are
+    // swept too).
+    const vtkIdType f = li->GetNumberOfTuples() - 1;
+    vtkDataArray* lcg = ff->GetArray("LevelCGIterations");
+    vtkDataArray* lh = ff->GetArray("LevelHeatSeconds");
+    vtkDataArray* lp = ff->GetArray("LevelProjectionSeconds");
+    if (f >= 0 && lcg && lh && lp) {
+      const double its = li->GetTuple1(f), cg = lcg->GetTuple1(f);
+      const double heatBytes =
+        static_cast<double>(n) * ((its + 1) * kHeatStartBytes + cg * kCGIterationBytes);
+      const double projectionBytes = static_cast<double>(n) * its * kProjectionBytes;
+      std::printf("  finest level: %d iterations, %d CG iterations; heat steps %.2f s wall, %.0f "
+                  "B per voxel per CG iteration, %.2f GB/s (%.0f %% of the triad); projections "
+                  "%.2f s wall, %.3f us per voxel per iteration, %.2f GB/s\n",
+                  static_cast<int>(its),
+                  static_cast<int>(cg),
+                  lh->GetTuple1(f),
+                  kCGIterationBytes,
+                  heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9,
+                  100.0 * heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9 / triad,
+                  lp->GetTuple1(f),
+                  lp->GetTuple1(f) / std::max(its, 1.0) / static_cast<double>(n) * 1e6,
+                  projectionBytes / std::max(lp->GetTuple1(f), 1e-9) / 1e9);
+    }
     std::fflush(stdout);
   }
   return 0;

@@ -356,20 +356,30 @@ void fillFieldData(vtkFieldData* fd,
   for (std::size_t k = 0; k < result.energyHistory.size(); ++k)
     history->SetValue(static_cast<vtkIdType>(k), result.energyHistory[k]);
   fd->AddArray(history);
-  vtkNew<vtkIntArray> levelDims, levelIts;
-  vtkNew<vtkDoubleArray> levelSeconds;
+  vtkNew<vtkIntArray> levelDims, levelIts, levelCG;
+  vtkNew<vtkDoubleArray> levelSeconds, levelHeat, levelProjection;
   levelDims->SetName("LevelDimensions");
   levelDims->SetNumberOfComponents(3);
   levelIts->SetName("LevelIterations");
+  levelCG->SetName("LevelCGIterations");
   levelSeconds->SetName("LevelSeconds");
+  levelHeat->SetName("LevelHeatSeconds");
+  levelProjection->SetName("LevelProjectionSeconds");
   for (const auto& l : result.levels) {
     levelDims->InsertNextTypedTuple(l.dims.data());
     levelIts->InsertNextValue(l.iterations);
+    levelCG->InsertNextValue(l.cgIterations);
     levelSeconds->InsertNextValue(l.seconds);
+    levelHeat->InsertNextValue(l.heatSeconds);
+    levelProjection->InsertNextValue(l.projectionSeconds);
   }
-  fd->AddArray(levelDims);
-  fd->AddArray(levelIts);
-  fd->AddArray(levelSeconds);
+  for (vtkDataArray* a : {static_cast<vtkDataArray*>(levelDims),
+                          static_cast<vtkDataArray*>(levelIts),
+                          static_cast<vtkDataArray*>(levelCG),
+                          static_cast<vtkDataArray*>(levelSeconds),
+                          static_cast<vtkDataArray*>(levelHeat),
+                          static_cast<vtkDataArray*>(levelProjection)})
+    fd->AddArray(a);
 }
 } // namespace
 
@@ -407,11 +417,16 @@ void vtkMFFrameField::SetBoundaryMeshConnection(vtkAlgorithmOutput* output)
 
 double vtkMFFrameField::EstimateMemory(double voxels, bool withCoefficients)
 {
-  // Decoded input 172 B per voxel, output arrays 226, the coefficients (when computed here) ~180,
-  // plus the optimiser's own (mf::frameOptimizerBytes).
-  const double perVoxel = 172.0 + 226.0 + (withCoefficients ? 180.0 : 0.0);
-  const double bytes =
-    voxels * perVoxel + mf::frameOptimizerBytes(static_cast<long long>(std::min(voxels, 9e18)));
+  // The peak is the optimiser's (mf::frameOptimizerBytes): the decoded input adds the mask and
+  // PairValid (4 B per voxel; the transports and A are read in place), the output arrays (226 B)
+  // are filled after the optimiser's work vectors are freed and stay below it. The coefficients
+  // image (172 B: 3 quaternions, A, Mask, PairValid) counts when it is computed here, and 40 MiB
+  // for the process itself (libraries, the mesh), so that the estimate is of the resident peak
+  // (benchPipeline prints both).
+  const double perVoxel = 4.0 + (withCoefficients ? 172.0 : 0.0);
+  const double bytes = voxels * perVoxel +
+                       mf::frameOptimizerBytes(static_cast<long long>(std::min(voxels, 9e18))) +
+                       40.0 * 1024 * 1024;
   return bytes / (1024.0 * 1024.0);
 }
 

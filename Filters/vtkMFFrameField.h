@@ -30,7 +30,9 @@
  *    `MetricSqrt`), so that vtkMFSingularities can run on the output alone.
  * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
- * `LevelSeconds` (wall time per level), `Aborted`, plus the input image's field data.
+ * `LevelCGIterations`, `LevelSeconds` (wall time per level), `LevelHeatSeconds` and
+ * `LevelProjectionSeconds` (of which in the heat steps and in the projections), `Aborted`, plus
+ * the input image's field data.
  *
  * Multi-threaded through vtkMFThreads.h (UseAllCores, ThreadNumber), reports
  * progress, abortable (the output is then the field reached so far, `Aborted` = 1).

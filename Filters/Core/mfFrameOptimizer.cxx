@@ -79,9 +79,13 @@ inline SH9 laplacian(const FrameLevel& L, const std::vector<SH9>& x, long long v
   return out;
 }
 
+// The level's field x (projected; during the heat step's CG the iterate y, which starts at x and
+// is projected back into x, so that one vector holds both: the projection recomputes the old
+// x = D(R) x_ref from the voxel's rotation for the change it reports), CG's residual r, direction
+// p and q = (I + tau L) p, and the rotations: 4 x 72 + 32 bytes per voxel.
 struct Workspace
 {
-  std::vector<SH9> x, y, r, p, q;
+  std::vector<SH9> x, r, p, q;
   std::vector<Eigen::Quaterniond> rot;
 };
 
@@ -124,7 +128,6 @@ double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop&
 {
   const auto a0 = blocks.sum<2>([&](long long b, long long e, double* acc) {
     for (long long v = b; v < e; ++v) {
-      w.y[v] = w.x[v];
       if (!L.inside(v)) {
         w.r[v].setZero();
         w.p[v].setZero();
@@ -179,7 +182,7 @@ StepStats finishStep(const FrameLevel& L,
       for (long long v = b; v < e; ++v) {
         if (!L.inside(v))
           continue;
-        w.y[v] += alpha * w.p[v];
+        w.x[v] += alpha * w.p[v]; // the iterate y (see Workspace)
         w.r[v] -= alpha * w.q[v];
         acc[0] += w.r[v].squaredNorm() / (1 + tau * L.degree(v));
       }
@@ -202,10 +205,12 @@ StepStats finishStep(const FrameLevel& L,
     for (long long v = b; v < e; ++v) {
       if (!L.inside(v))
         continue;
-      SH9 nx;
+      // w.x[v] is y here; fixed voxels were not moved by the heat step (constrain()).
+      SH9 nx, old;
       switch (L.kind[v]) {
         case VoxelKind::Interior: {
-          const OctahedralProjection p = projectOctahedralWarm(w.y[v], w.rot[v], opt.projection);
+          old = frameSH(w.rot[v]);
+          const OctahedralProjection p = projectOctahedralWarm(w.x[v], w.rot[v], opt.projection);
           w.rot[v] = p.rotation;
           nx = p.sh;
           if (!p.warmAccepted)
@@ -213,16 +218,17 @@ StepStats finishStep(const FrameLevel& L,
           break;
         }
         case VoxelKind::Aligned: {
-          const AlignedProjection p = L.aligned[L.cIndex[v]].project(w.y[v]);
+          old = frameSH(w.rot[v]);
+          const AlignedProjection p = L.aligned[L.cIndex[v]].project(w.x[v]);
           w.rot[v] = p.rotation;
           nx = p.sh;
           break;
         }
         default:
-          nx = w.x[v];
+          old = nx = w.x[v];
       }
-      acc[0] += (nx - w.x[v]).squaredNorm();
-      acc[1] += w.x[v].squaredNorm();
+      acc[0] += (nx - old).squaredNorm();
+      acc[1] += old.squaredNorm();
       w.x[v] = nx;
     }
   });
@@ -312,7 +318,10 @@ FrameFieldLevelReport iterateLevel(const FrameLevel& L,
                       : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
     // E of the field after iteration it - 1 (the same pass starts the heat step's CG).
     double rz = 0;
+    const auto heatStart = std::chrono::steady_clock::now();
     const double E = startStep(L, w, tau, blocks, &rz);
+    rep.heatSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - heatStart).count();
     if (it == 1) {
       rep.initialEnergy = E;
     } else {
@@ -323,7 +332,11 @@ FrameFieldLevelReport iterateLevel(const FrameLevel& L,
     rep.finalEnergy = E;
     if (rep.converged || it > opt.maxIterations || result.aborted)
       break;
+    const auto stepStart = std::chrono::steady_clock::now();
     const StepStats st = finishStep(L, w, tau, rz, opt, blocks);
+    rep.heatSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count() -
+      st.projectionSeconds;
     ++rep.iterations;
     rep.cgIterations += st.cgIterations;
     rep.coldProjections += st.cold;
@@ -345,8 +358,7 @@ void finishResult(const FrameLevel& F,
                   FrameFieldResult& result)
 {
   BlockLoop blocks(pf, F.size());
-  w.y = {}; // the heat step's vectors are done: free them before the result allocates
-  w.r = {};
+  w.r = {}; // the heat step's vectors are done: free them before the result allocates
   w.p = {};
   w.q = {};
   result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
@@ -467,13 +479,13 @@ void FrameOptimizerOptions::validate() const
 
 double frameOptimizerBytes(long long voxels)
 {
-  // Per voxel of a level: 5 SH work vectors (360), rotation (32), kind/links/indices (~22), the
-  // cached D(R) phases of up to 3 transports (576), the degree (8), an aligned projector for
-  // boundary voxels (~10 % at 64^3, 456 bytes each); the result adds rotation, SH, local energy
-  // and kind (113). Coarse levels add 1/7 of this plus their own inputs (~210 per coarse voxel).
-  const double perVoxel = 360 + 32 + 22 + 576 + 8 + 46 + 113;
-  const double v = static_cast<double>(voxels);
-  return v * perVoxel * (8.0 / 7.0) + v / 7.0 * 210.0 + (1 << 20);
+  // Per voxel of the finest level (coarser levels are freed before it allocates, so they do not
+  // add to the peak): the work vectors x, r, p, q (4 x 72) and the rotations (32), the link,
+  // kind and constraint-index bytes (6), an aligned projector (464 bytes) for the boundary voxels
+  // (at most ~10 % of a depth >= 4 grid: 46). The result (rotations and x moved, 9 bytes more)
+  // follows after r, p, q are freed. Transports and A are read from the input in place.
+  const double perVoxel = 4 * 72 + 32 + 6 + 46;
+  return static_cast<double>(voxels) * perVoxel + (1 << 20);
 }
 
 double frameFieldEnergy(const FrameFieldInput& input,
@@ -541,7 +553,6 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     // The coarser level's work vectors go before this level allocates (only its rotations are
     // read by the prolongation), and the levels never solved only gave lambda_1.
     w.x = {};
-    w.y = {};
     w.r = {};
     w.p = {};
     w.q = {};
@@ -561,7 +572,6 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     }
     w.rot.swap(rot);
     rot = {};
-    w.y.assign(w.x.size(), SH9::Zero());
     w.r.assign(w.x.size(), SH9::Zero());
     w.p.assign(w.x.size(), SH9::Zero());
     w.q.assign(w.x.size(), SH9::Zero());

@@ -183,6 +183,7 @@ struct FrameFieldLevelReport
   double lambda1 = 0;           ///< smallest nonzero eigenvalue of the scalar grid Laplacian
   double seconds = 0;           ///< wall time of the level (setup and iterations)
   double projectionSeconds = 0; ///< of which in the projections
+  double heatSeconds = 0;       ///< of which in the heat steps (energy pass and CG)
 };
 
 struct FrameFieldResult
@@ -209,8 +210,9 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input,
 double frameFieldEnergy(const FrameFieldInput& input,
                         const std::vector<Eigen::Quaterniond>& rotation);
 
-/// Bytes the optimiser allocates for a grid of `voxels` voxels (all levels, an upper bound within
-/// ~10 %), so that callers can refuse too large grids before allocating anything.
+/// Bytes the optimiser allocates at its peak for a grid of `voxels` voxels (the finest level's
+/// work vectors; measured in benchPipeline), so that callers can refuse too large grids before
+/// allocating anything.
 double frameOptimizerBytes(long long voxels);
 } // namespace mf
 

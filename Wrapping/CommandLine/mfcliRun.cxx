@@ -103,12 +103,32 @@ void checkMemory(Pipeline& p)
   }
 }
 
+// --dry-run: the estimate checkMemory and the frame filter compare with the limit.
+std::string dryRun(Pipeline& p)
+{
+  const int depth = p.coefficients->GetDepth();
+  const double voxels = std::pow(8.0, static_cast<double>(depth + 1));
+  std::ostringstream s;
+  s << "run --dry-run: depth " << depth << " = " << std::llround(voxels)
+    << " voxels, estimated peak memory " << std::lround(vtkMFFrameField::EstimateMemory(voxels, true))
+    << " MiB";
+  if (p.frames->GetMaximumMemory() > 0)
+    s << " (--max-memory " << p.frames->GetMaximumMemory() << " MiB)";
+  s << "; nothing computed";
+  return s.str();
+}
+
 std::string runPipeline(const mfcli::Arguments& args)
 {
   const auto start = std::chrono::steady_clock::now();
-  args.required("-o");
+  if (!args.has("--dry-run"))
+    args.required("-o");
   Pipeline p;
   configure(args, p);
+  if (args.has("--dry-run")) {
+    checkMemory(p);
+    return dryRun(p);
+  }
   // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
   const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
   const std::string outdir = outputFolder(args);
@@ -166,7 +186,8 @@ std::vector<mfcli::Option> options()
     mfcli::frameOptions(),
     mfcli::singularityOptions(),
     {{"-o", 1, "OUTDIR", "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp"},
-     {"--no-intermediates", 0, "", "do not write coefficients.vti (frames and curves only)"}},
+     {"--no-intermediates", 0, "", "do not write coefficients.vti (frames and curves only)"},
+     {"--dry-run", 0, "", "print the depth's memory estimate and exit (no -o needed)"}},
   });
 }
 

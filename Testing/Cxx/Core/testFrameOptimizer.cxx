@@ -708,6 +708,6 @@ TEST(FrameOptimizer, BadInputIsRejectedWithAClearMessage)
 TEST(FrameOptimizer, MemoryEstimateGrowsLinearly)
 {
   const double a = mf::frameOptimizerBytes(1 << 15), b = mf::frameOptimizerBytes(1 << 18);
-  EXPECT_GT(a, 1000.0 * (1 << 15));
+  EXPECT_GT(a, 320.0 * (1 << 15)); // at least the four work vectors and the rotations
   EXPECT_NEAR((b - (1 << 20)) / (a - (1 << 20)), 8.0, 1e-9);
 }
