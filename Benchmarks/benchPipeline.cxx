@@ -266,8 +266,7 @@ int main(int argc, char** argv)
                 "^3: " + std::to_string(static_cast<int>(li->GetTuple1(l))) + sec;
     }
     const long long n = 1LL << (3 * (depth + 1));
-    const double peak =
-      std::max({mMetric.peak, mCoefficients.peak, mFrames.peak, mSingular.peak});
+    const double peak = std::max({mMetric.peak, mCoefficients.peak, mFrames.peak, mSingular.peak});
     std::printf("depth %d (%lld voxels): wall: metric %.3f s, coefficients %.3f s, frames %.3f s, "
                 "singularities %.3f s, total %.3f s; cpu (all threads): %.2f / %.2f / %.2f / %.2f, "
                 "total %.2f s; peak memory %.0f MiB (%.0f B per voxel)\n"

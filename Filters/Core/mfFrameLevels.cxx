@@ -260,9 +260,10 @@ double maxLoopHolonomy(const FrameFieldInput& input)
           !linked(v + voxelStride(g, b), a))
         continue;
       // a -> b: v -> v+e_a -> v+e_a+e_b -> v+e_b -> v, later factors on the left.
-      const Eigen::Quaterniond H =
-        input.transportAt(b, v).conjugate() * input.transportAt(a, v + voxelStride(g, b)).conjugate() *
-        input.transportAt(b, v + voxelStride(g, a)) * input.transportAt(a, v);
+      const Eigen::Quaterniond H = input.transportAt(b, v).conjugate() *
+                                   input.transportAt(a, v + voxelStride(g, b)).conjugate() *
+                                   input.transportAt(b, v + voxelStride(g, a)) *
+                                   input.transportAt(a, v);
       worst = std::max(worst, rotationAngle(H));
     }
   }

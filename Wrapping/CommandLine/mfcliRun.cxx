@@ -110,8 +110,8 @@ std::string dryRun(Pipeline& p)
   const double voxels = std::pow(8.0, static_cast<double>(depth + 1));
   std::ostringstream s;
   s << "run --dry-run: depth " << depth << " = " << std::llround(voxels)
-    << " voxels, estimated peak memory " << std::lround(vtkMFFrameField::EstimateMemory(voxels, true))
-    << " MiB";
+    << " voxels, estimated peak memory "
+    << std::lround(vtkMFFrameField::EstimateMemory(voxels, true)) << " MiB";
   if (p.frames->GetMaximumMemory() > 0)
     s << " (--max-memory " << p.frames->GetMaximumMemory() << " MiB)";
   s << "; nothing computed";
