@@ -139,28 +139,29 @@ inline vtkSmartPointer<vtkUnstructuredGrid> readMesh(const std::string& path)
   return mesh;
 }
 
+/// A memory line of /proc/self/status ("VmHWM:", "VmRSS:") in MiB; -1 if missing.
+inline double statusMiB(const char* key)
+{
+  std::ifstream status("/proc/self/status");
+  const std::string k = key;
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.compare(0, k.size(), k) == 0)
+      return std::atof(line.c_str() + k.size()) / 1024.0;
+  }
+  return -1;
+}
+
 /// Peak resident set size (VmHWM) of the process in MiB.
 inline double peakMiB()
 {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.compare(0, 6, "VmHWM:") == 0)
-      return std::atof(line.c_str() + 6) / 1024.0;
-  }
-  return -1;
+  return statusMiB("VmHWM:");
 }
 
 /// Current resident set size (VmRSS) of the process in MiB.
 inline double residentMiB()
 {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.compare(0, 6, "VmRSS:") == 0)
-      return std::atof(line.c_str() + 6) / 1024.0;
-  }
-  return -1;
+  return statusMiB("VmRSS:");
 }
 
 /// Resets the high-water mark (Linux), so that peakMiB() measures from here on.
