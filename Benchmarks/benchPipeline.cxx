@@ -39,6 +39,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -46,6 +47,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -94,7 +96,41 @@ double triadGBs(int threads)
   return best + 0 * a[n / 2]; // keeps the stores
 }
 
-// ns per D(R) v over 2^20 random transports (one thread): from cached phases, from quaternions.
+// CPU seconds of the calling thread (the loaded machine's other jobs do not count).
+double threadSeconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Coupled pairs of a coefficients image (both voxels inside, PairValid) and how many of them
+// have a transport other than the identity (those cost a D(R) v in every Laplacian, twice).
+void countTransports(vtkImageData* image, long long* links, long long* rotated)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* mask = image->GetPointData()->GetArray("Mask");
+  vtkDataArray* valid = image->GetPointData()->GetArray("PairValid");
+  const char* names[3] = {"RotationXPlus", "RotationYPlus", "RotationZPlus"};
+  *links = *rotated = 0;
+  const long long stride[3] = {1, dims[0], static_cast<long long>(dims[0]) * dims[1]};
+  for (int a = 0; a < 3; ++a) {
+    vtkDataArray* q = image->GetPointData()->GetArray(names[a]);
+    for (long long v = 0; v < image->GetNumberOfPoints(); ++v) {
+      const long long c = (v / stride[a]) % dims[a];
+      if (c + 1 >= dims[a] || mask->GetComponent(v, 0) == 0 ||
+          mask->GetComponent(v + stride[a], 0) == 0 || (valid && valid->GetComponent(v, a) == 0))
+        continue;
+      ++*links;
+      if (q->GetComponent(v, 1) != 0 || q->GetComponent(v, 2) != 0 || q->GetComponent(v, 3) != 0)
+        ++*rotated;
+    }
+  }
+}
+
+// CPU ns per D(R) v over 2^20 random transports (one thread): from cached phases, from
+// quaternions.
 void wignerRates(double* cachedNs, double* onTheFlyNs)
 {
   const int n = 1 << 20;
@@ -109,14 +145,14 @@ void wignerRates(double* cachedNs, double* onTheFlyNs)
   }
   double best[2] = {1e30, 1e30};
   for (int rep = 0; rep < 3; ++rep) {
-    auto t = std::chrono::steady_clock::now();
+    double t = threadSeconds();
     for (int i = 0; i < n; ++i)
       y[i] = d[i].apply(x[i]);
-    best[0] = std::min(best[0], bench::seconds(t) / n * 1e9);
-    t = std::chrono::steady_clock::now();
+    best[0] = std::min(best[0], (threadSeconds() - t) / n * 1e9);
+    t = threadSeconds();
     for (int i = 0; i < n; ++i)
       y[i] = mf::WignerD(q[i]).apply(x[i]);
-    best[1] = std::min(best[1], bench::seconds(t) / n * 1e9);
+    best[1] = std::min(best[1], (threadSeconds() - t) / n * 1e9);
   }
   *cachedNs = best[0] + 0 * y[n / 2][0];
   *onTheFlyNs = best[1];
@@ -193,8 +229,8 @@ int main(int argc, char** argv)
   double cachedNs = 0, onTheFlyNs = 0;
   wignerRates(&cachedNs, &onTheFlyNs);
   std::printf("machine: STREAM-like triad %.2f GB/s on %d threads; D(R) v (1 thread, 2^20 "
-              "transports streamed): %.1f ns from cached phases (192 B each), %.1f ns from the "
-              "quaternion (32 B)\n",
+              "transports streamed, CPU time): %.1f ns from cached phases (192 B each), %.1f ns "
+              "from the quaternion (32 B)\n",
               triad,
               threadCount,
               cachedNs,
@@ -318,6 +354,15 @@ int main(int argc, char** argv)
     vtkDataArray* lcg = ff->GetArray("LevelCGIterations");
     vtkDataArray* lh = ff->GetArray("LevelHeatSeconds");
     vtkDataArray* lp = ff->GetArray("LevelProjectionSeconds");
+    vtkDataArray* lsp = ff->GetArray("LevelSettledProjections");
+    long long links = 0, rotated = 0;
+    countTransports(coefficients->GetOutput(), &links, &rotated);
+    std::printf("  transports: %lld coupled pairs, %lld (%.0f %%) not the identity: %.2f D(R) v "
+                "per voxel per Laplacian\n",
+                links,
+                rotated,
+                100.0 * static_cast<double>(rotated) / static_cast<double>(std::max(links, 1LL)),
+                2.0 * static_cast<double>(rotated) / static_cast<double>(n));
     if (f >= 0 && lcg && lh && lp) {
       const double its = li->GetTuple1(f), cg = lcg->GetTuple1(f);
       const double heatBytes =
@@ -325,7 +370,8 @@ int main(int argc, char** argv)
       const double projectionBytes = static_cast<double>(n) * its * kProjectionBytes;
       std::printf("  finest level: %d iterations, %d CG iterations; heat steps %.2f s wall, %.0f "
                   "B per voxel per CG iteration, %.2f GB/s (%.0f %% of the triad); projections "
-                  "%.2f s wall, %.3f us per voxel per iteration, %.2f GB/s\n",
+                  "%.2f s wall, %.3f us per voxel per iteration, %.2f GB/s; %.1f %% of voxels x "
+                  "iterations started at an accepted point\n",
                   static_cast<int>(its),
                   static_cast<int>(cg),
                   lh->GetTuple1(f),
@@ -334,7 +380,9 @@ int main(int argc, char** argv)
                   100.0 * heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9 / triad,
                   lp->GetTuple1(f),
                   lp->GetTuple1(f) / std::max(its, 1.0) / static_cast<double>(n) * 1e6,
-                  projectionBytes / std::max(lp->GetTuple1(f), 1e-9) / 1e9);
+                  projectionBytes / std::max(lp->GetTuple1(f), 1e-9) / 1e9,
+                  lsp ? 100.0 * lsp->GetTuple1(f) / std::max(its * static_cast<double>(n), 1.0)
+                      : 0.0);
     }
     std::fflush(stdout);
   }

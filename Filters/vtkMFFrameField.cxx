@@ -357,6 +357,7 @@ void fillFieldData(vtkFieldData* fd,
     history->SetValue(static_cast<vtkIdType>(k), result.energyHistory[k]);
   fd->AddArray(history);
   vtkNew<vtkIntArray> levelDims, levelIts, levelCG;
+  vtkNew<vtkDoubleArray> levelSettled; // a count, summed over iterations (may exceed 2^31)
   vtkNew<vtkDoubleArray> levelSeconds, levelHeat, levelProjection;
   levelDims->SetName("LevelDimensions");
   levelDims->SetNumberOfComponents(3);
@@ -365,6 +366,7 @@ void fillFieldData(vtkFieldData* fd,
   levelSeconds->SetName("LevelSeconds");
   levelHeat->SetName("LevelHeatSeconds");
   levelProjection->SetName("LevelProjectionSeconds");
+  levelSettled->SetName("LevelSettledProjections");
   for (const auto& l : result.levels) {
     levelDims->InsertNextTypedTuple(l.dims.data());
     levelIts->InsertNextValue(l.iterations);
@@ -372,13 +374,15 @@ void fillFieldData(vtkFieldData* fd,
     levelSeconds->InsertNextValue(l.seconds);
     levelHeat->InsertNextValue(l.heatSeconds);
     levelProjection->InsertNextValue(l.projectionSeconds);
+    levelSettled->InsertNextValue(static_cast<double>(l.settledProjections));
   }
   for (vtkDataArray* a : {static_cast<vtkDataArray*>(levelDims),
                           static_cast<vtkDataArray*>(levelIts),
                           static_cast<vtkDataArray*>(levelCG),
                           static_cast<vtkDataArray*>(levelSeconds),
                           static_cast<vtkDataArray*>(levelHeat),
-                          static_cast<vtkDataArray*>(levelProjection)})
+                          static_cast<vtkDataArray*>(levelProjection),
+                          static_cast<vtkDataArray*>(levelSettled)})
     fd->AddArray(a);
 }
 } // namespace

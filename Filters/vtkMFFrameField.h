@@ -31,8 +31,10 @@
  * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
  * `LevelCGIterations`, `LevelSeconds` (wall time per level), `LevelHeatSeconds` and
- * `LevelProjectionSeconds` (of which in the heat steps and in the projections), `Aborted`, plus
- * the input image's field data.
+ * `LevelProjectionSeconds` (of which in the heat steps and in the projections),
+ * `LevelSettledProjections` (interior voxel projections whose start already met the warm
+ * projection's acceptance test, mf::FrameOptimizerOptions::projectionSkip), `Aborted`, plus the
+ * input image's field data.
  *
  * Multi-threaded through vtkMFThreads.h (UseAllCores, ThreadNumber), reports
  * progress, abortable (the output is then the field reached so far, `Aborted` = 1).

@@ -116,7 +116,7 @@ double levelEnergy(const FrameLevel& L,
 struct StepStats
 {
   int cgIterations = 0;
-  long long cold = 0;
+  long long cold = 0, settled = 0;
   double change2 = 0, norm2 = 0; // ||x_new - x||^2, ||x||^2
   double projectionSeconds = 0;
 };
@@ -201,7 +201,10 @@ StepStats finishStep(const FrameLevel& L,
   }
   // Projection onto the octahedral variety (warm-started) or onto the boundary constraint.
   const auto projectionStart = std::chrono::steady_clock::now();
-  const auto a3 = blocks.sum<3>([&](long long b, long long e, double* acc) {
+  // |y - x|^2 <= (t |y|)^2 / 20: the start R already meets the acceptance test |g| <= t |y|.
+  const double settled2 = opt.projection.acceptGradient * opt.projection.acceptGradient / 20;
+  const double skip2 = opt.projectionSkip * opt.projectionSkip / 20;
+  const auto a3 = blocks.sum<4>([&](long long b, long long e, double* acc) {
     for (long long v = b; v < e; ++v) {
       if (!L.inside(v))
         continue;
@@ -210,6 +213,13 @@ StepStats finishStep(const FrameLevel& L,
       switch (L.kind[v]) {
         case VoxelKind::Interior: {
           old = frameSH(w.rot[v]);
+          const double d2 = (w.x[v] - old).squaredNorm(), y2 = w.x[v].squaredNorm();
+          if (d2 <= settled2 * y2)
+            acc[3] += 1;
+          if (d2 <= skip2 * y2) {
+            nx = old;
+            break;
+          }
           const OctahedralProjection p = projectOctahedralWarm(w.x[v], w.rot[v], opt.projection);
           w.rot[v] = p.rotation;
           nx = p.sh;
@@ -235,6 +245,7 @@ StepStats finishStep(const FrameLevel& L,
   st.change2 = a3[0];
   st.norm2 = a3[1];
   st.cold = static_cast<long long>(a3[2]);
+  st.settled = static_cast<long long>(a3[3]);
   st.projectionSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - projectionStart).count();
   return st;
@@ -340,6 +351,7 @@ FrameFieldLevelReport iterateLevel(const FrameLevel& L,
     ++rep.iterations;
     rep.cgIterations += st.cgIterations;
     rep.coldProjections += st.cold;
+    rep.settledProjections += st.settled;
     rep.projectionSeconds += st.projectionSeconds;
     prevEnergy = E;
     prevChange = st.norm2 > 0 ? std::sqrt(st.change2 / st.norm2) : 0;
@@ -467,6 +479,7 @@ void FrameOptimizerOptions::validate() const
   }
   checkFiniteOption(this->relativeTolerance, "relativeTolerance", false);
   checkFiniteOption(this->cgTolerance, "cgTolerance", false);
+  checkFiniteOption(this->projectionSkip, "projectionSkip", false);
   if (this->cgMaxIterations < 1) {
     throw InputError("frame optimiser: cgMaxIterations must be >= 1, got " +
                      std::to_string(this->cgMaxIterations));

@@ -160,6 +160,14 @@ struct FrameOptimizerOptions
   std::vector<Eigen::Quaterniond> initialRotation;
   /// Warm-started projection (SH-FACTS s4 via projectOctahedralWarm).
   WarmStartOptions projection;
+  /// An interior voxel whose heat-step value y is within projectionSkip |y| / sqrt(20) of its
+  /// frame x = D(R) x_ref keeps R without a projection: the gradient g_k = (y - x) . (L_k x) of
+  /// <y, D(R) x_ref> at R is then at most projectionSkip |y| (|L_k x|^2 = 20/3 for each of the
+  /// three generators) and its Hessian stays negative definite, so with projectionSkip <=
+  /// projection.acceptGradient R passes the very test by which the warm projection accepts its
+  /// own results. 0: every voxel is projected. The voxels that met the test are counted either
+  /// way (FrameFieldLevelReport::settledProjections, at projection.acceptGradient).
+  double projectionSkip = 0;
   /// Threads: the hook if set, else threadParallelFor(threads).
   ParallelFor parallelFor;
   int threads = 0;
@@ -177,7 +185,10 @@ struct FrameFieldLevelReport
   int iterations = 0;
   int cgIterations = 0;          ///< summed over the level's steps
   long long coldProjections = 0; ///< warm starts that fell back to the seeded projection
-  double initialEnergy = 0;      ///< of the level's starting field
+  /// interior voxel projections whose start already met the warm acceptance test (skipped when
+  /// FrameOptimizerOptions::projectionSkip allows)
+  long long settledProjections = 0;
+  double initialEnergy = 0; ///< of the level's starting field
   double finalEnergy = 0;
   bool converged = false;       ///< stopped by the tolerance (not by maxIterations)
   double lambda1 = 0;           ///< smallest nonzero eigenvalue of the scalar grid Laplacian
