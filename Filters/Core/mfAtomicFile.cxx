@@ -259,17 +259,17 @@ void AtomicFile::fail(const std::string& what, int error)
   ::unlink(this->Temporary.c_str());
   unregisterTemporary(this->Slot);
   this->Slot = -1;
-  this->Synced = true; // nothing left to sync; commit() must not retry
+  this->Failed = true; // commit() must not retry
   throw InputError("cannot write '" + this->Path + "': " + what +
                    (error ? std::string(": ") + std::strerror(error) : std::string()));
 }
 
 void AtomicFile::sync()
 {
+  if (this->Failed) {
+    throw InputError("cannot write '" + this->Path + "': an earlier write failed");
+  }
   if (this->Synced) {
-    if (this->Descriptor < 0 && !this->Committed) {
-      throw InputError("cannot write '" + this->Path + "': an earlier write failed");
-    }
     return;
   }
   int error = 0;

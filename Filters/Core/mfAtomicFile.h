@@ -58,6 +58,7 @@ private:
   std::unique_ptr<std::ostream> Stream;
   int Slot = -1;
   bool Synced = false;
+  bool Failed = false;
   bool Committed = false;
 };
 

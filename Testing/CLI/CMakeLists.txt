@@ -131,3 +131,10 @@ if(MF_CLI_PYTHON)
   set_tests_properties(cli.data-safety PROPERTIES LABELS "cli" TIMEOUT 300
     ENVIRONMENT "METRICFIELDS=$<TARGET_FILE:metricfields>;MF_DATA=${MF_DATA};MF_WORK=${MF_CLI_WORK}")
 endif()
+if(MF_CLI_PYTHON)
+  # run killed at random moments (SIGINT, SIGTERM): the folder always holds one complete run.
+  add_test(NAME cli.run-folder-faults
+    COMMAND "${MF_CLI_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/TestRunFolderFaults.py" -v)
+  set_tests_properties(cli.run-folder-faults PROPERTIES LABELS "cli" TIMEOUT 300
+    ENVIRONMENT "METRICFIELDS=$<TARGET_FILE:metricfields>;MF_DATA=${MF_DATA};MF_WORK=${MF_CLI_WORK}")
+endif()

@@ -1,16 +1,20 @@
 """Data safety of the metricfields CLI: a failed write (full disk) leaves the old files byte for
-byte and no temporaries, and no command overwrites one of its inputs.
+byte and no temporaries, no command overwrites one of its inputs, a run folder is locked while a
+run writes it, and stages refuse files computed from another mesh.
 
 Run by ctest (cli.data-safety) with METRICFIELDS = the program, MF_DATA = Testing/Data and
 MF_WORK = a scratch folder. A full disk is injected with RLIMIT_FSIZE (write() fails with EFBIG,
 as it fails with ENOSPC); as root a real 64 KiB tmpfs is tried too.
 """
+import fcntl
 import hashlib
+import json
 import os
 import resource
 import shutil
 import signal
 import subprocess
+import time
 import unittest
 
 PROGRAM = os.environ["METRICFIELDS"]
@@ -34,9 +38,10 @@ def digest(path):
 
 
 def snapshot(folder):
-    """Every file of the folder (temporaries included) with its hash."""
+    """Every file of the folder (temporaries included) with its hash; not the lock file, which
+    holds the pid of the last run."""
     return {name: digest(os.path.join(folder, name)) for name in sorted(os.listdir(folder))
-            if os.path.isfile(os.path.join(folder, name))}
+            if os.path.isfile(os.path.join(folder, name)) and name != ".metricfields.lock"}
 
 
 def temporaries(folder):
@@ -68,16 +73,86 @@ class DataSafety(unittest.TestCase):
         self.assertRegex(r.stderr, r"cannot write '.*base\.(fra|mesh|perm)': .*File too large")
         self.assertEqual(snapshot(WORK), before)
 
-    def test_full_disk_run_fails_cleanly(self):
-        # Each limit makes a different file the first that does not fit.
+    def test_full_disk_rerun_keeps_the_previous_run(self):
+        # Each limit makes a different file the first that does not fit; the folder keeps the
+        # previous run (files and manifest) byte for byte.
+        before = snapshot(os.path.join(WORK, "base"))
         for limit in (8 * 1024, 64 * 1024, 200 * 1024):
-            os.makedirs(os.path.join(WORK, "full"), exist_ok=True)
             r = run("run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", "0.001",
-                    "--preset", "layers2d", "--depth", "3", "-o", "full", fsize=limit)
+                    "--preset", "layers2d", "--depth", "3", "-o", "base", fsize=limit)
             self.assertNoCrash(r)
             self.assertEqual(r.returncode, 1, r.stderr)
-            self.assertRegex(r.stderr, r"cannot write '.*full/[a-z]+\.vt[iup]': .*File too large")
-            self.assertEqual(temporaries(os.path.join(WORK, "full")), [])
+            self.assertRegex(r.stderr, r"cannot write '.*base/[a-z]+\.vt[iup]': .*File too large")
+            self.assertEqual(snapshot(os.path.join(WORK, "base")), before)
+
+    def test_failed_run_leaves_no_new_folder(self):
+        r = run("run", "nonexistent.mesh", "--preset", "constant", "--depth", "1", "-o", "never")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(WORK, "never")))
+
+    def test_locked_folder_is_refused_with_the_pid(self):
+        before = snapshot(os.path.join(WORK, "base"))
+        with open(os.path.join(WORK, "base", ".metricfields.lock"), "r+") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            lock.truncate(0)
+            lock.write("%d\n" % os.getpid())
+            lock.flush()
+            r = run("run", "--box", "0", "0", "0", "1", "1", "1", "--preset", "constant",
+                    "--depth", "1", "-o", "base")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("the output folder 'base' is in use by pid %d" % os.getpid(), r.stderr)
+        self.assertEqual(snapshot(os.path.join(WORK, "base")), before)
+
+    def test_concurrent_runs_do_not_mix(self):
+        args = [PROGRAM, "run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", "0.0005",
+                "--preset", "layers2d", "--depth", "3", "--quiet", "-o", "both"]
+        first = subprocess.Popen(args, cwd=WORK, stderr=subprocess.PIPE, text=True)
+        lock = os.path.join(WORK, "both", ".metricfields.lock")
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            if os.path.exists(lock) and open(lock).read().strip() == str(first.pid):
+                break
+            time.sleep(0.01)
+        second = subprocess.run(args, cwd=WORK, capture_output=True, text=True, timeout=120)
+        _, err = first.communicate(timeout=120)
+        self.assertEqual(first.returncode, 0, err)
+        self.assertEqual(second.returncode, 1, second.stderr)
+        self.assertIn("is in use by pid %d" % first.pid, second.stderr)
+        with open(os.path.join(WORK, "both", "manifest.json")) as f:
+            files = json.load(f)["files"]
+        for entry in files:
+            self.assertEqual(digest(os.path.join(WORK, "both", entry["name"])),
+                             entry["blake2b-256"], entry["name"])
+
+    def test_stages_refuse_files_of_another_mesh(self):
+        # Other tets (another max volume), and the same tets with another metric.
+        for folder, preset, volume in (("other-tets", "layers2d", "0.02"),
+                                       ("other-metric", "radial", "0.01")):
+            r = run("run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", volume,
+                    "--preset", preset, "--depth", "1", "-o", folder)
+            self.assertEqual(r.returncode, 0, r.stderr)
+        cases = [
+            (("frames", "base/coefficients.vti", "--mesh", "other-tets/mesh.vtu", "-o", "x.vti"),
+             "'base/coefficients.vti' was computed from another mesh than 'other-tets/mesh.vtu'"),
+            (("export", "base/frames.vti", "other-tets/mesh.vtu", "-o", "x.fra"),
+             "'base/frames.vti' was computed from another mesh than 'other-tets/mesh.vtu'"),
+            (("frames", "base/coefficients.vti", "--mesh", "other-metric/mesh.vtu", "-o",
+              "x.vti"), "with another MetricSqrt"),
+            (("export", "base/frames.vti", "other-metric/mesh.vtu", "-o", "x.fra"),
+             "with another MetricSqrt"),
+        ]
+        for args, message in cases:
+            r = run(*args)
+            self.assertEqual(r.returncode, 1, "%s: %s" % (args, r.stderr))
+            self.assertIn(message, r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(WORK, args[-1])), args)
+        # The stamp survives the stage commands: singularities of frames of the coefficients.
+        self.assertEqual(run("frames", "base/coefficients.vti", "--mesh", "base/mesh.vtu",
+                             "--steps", "5", "-o", "staged.vti").returncode, 0)
+        r = run("export", "staged.vti", "other-tets/mesh.vtu", "-o", "x.fra")
+        self.assertIn("was computed from another mesh", r.stderr)
+        self.assertEqual(run("export", "staged.vti", "base/mesh.vtu", "-o",
+                             "staged.fra").returncode, 0)
 
     def test_real_full_disk(self):
         if os.geteuid() != 0:
@@ -93,7 +168,7 @@ class DataSafety(unittest.TestCase):
             self.assertNoCrash(r)
             self.assertEqual(r.returncode, 1, r.stderr)
             self.assertIn("No space left on device", r.stderr)
-            self.assertEqual(temporaries(os.path.join(mount, "run")), [])
+            self.assertEqual(os.listdir(mount), [])  # the folder the run created is gone
         finally:
             subprocess.run(["umount", mount])
 

@@ -2,6 +2,7 @@
 // (vtkMFRotationCoefficients).
 #include "mfcli.h"
 #include "mfcliOptions.h"
+#include "mfcliProvenance.h"
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
@@ -52,8 +53,10 @@ std::string runCoefficients(const mfcli::Arguments& args)
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
   vtkNew<vtkMFRotationCoefficients> filter;
   mfcli::configureCoefficients(args, filter);
-  filter->SetInputData(mfcli::readMesh(args.positional[0]));
-  vtkImageData* image = mfcli::runStep<vtkImageData>(filter, "coefficients", output);
+  const vtkSmartPointer<vtkUnstructuredGrid> mesh = mfcli::readMesh(args.positional[0]);
+  filter->SetInputData(mesh);
+  vtkImageData* image =
+    mfcli::runStep<vtkImageData>(filter, "coefficients", output, mfcli::stampOf(mesh));
   std::ostringstream summary;
   summary << "coefficients: " << mfcli::gridSize(image) << " voxels, " << mfcli::insideVoxels(image)
           << " inside, " << image->GetFieldData()->GetArray("InvalidPairs")->GetTuple1(0)

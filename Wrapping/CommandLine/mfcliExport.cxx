@@ -1,6 +1,7 @@
 // metricfields export: the frame field resampled onto the tets of a mesh, for the hex-meshing
 // tools that read a Medit .mesh plus a .fra frame file (and optionally a .perm matching file).
 #include "mfcli.h"
+#include "mfcliProvenance.h"
 
 #include "vtkMFTetMeshConversion.h"
 
@@ -89,6 +90,7 @@ std::string runExport(const mfcli::Arguments& args)
   }
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
   auto grid = mfcli::readMesh(args.positional[1]);
+  mfcli::requireSameMesh(image, args.positional[0], grid, args.positional[1]);
   // All three names are checked before anything is written: a refusal of OUT.mesh after OUT.fra
   // was written would leave half an export.
   std::vector<std::string> outputs = {output, stem(output) + ".mesh"};

@@ -2,6 +2,7 @@
 // coefficients image or directly from a tet mesh with MetricSqrt.
 #include "mfcli.h"
 #include "mfcliOptions.h"
+#include "mfcliProvenance.h"
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
@@ -80,14 +81,20 @@ std::string runFrames(const mfcli::Arguments& args)
   const std::string& input = args.positional[0];
   vtkNew<vtkMFFrameField> filter;
   mfcli::configureFrames(args, filter);
+  mfcli::MeshStamp stamp; // the mesh the frames derive from, stamped on the output
   if (mfcli::extension(input) == ".vti") {
     if (args.has("--depth") || args.has("--scheme")) {
       throw mfcli::UsageError(
         "--depth and --scheme apply to a mesh input (a .vti image has its grid and transports)");
     }
-    filter->SetInputData(mfcli::readImage(input));
+    const vtkSmartPointer<vtkImageData> image = mfcli::readImage(input);
+    filter->SetInputData(image);
+    stamp = mfcli::stampIn(image);
     if (args.has("--mesh")) {
-      filter->SetBoundaryMeshData(mfcli::readMesh(args.string("--mesh")));
+      const std::string meshPath = args.string("--mesh");
+      const vtkSmartPointer<vtkUnstructuredGrid> mesh = mfcli::readMesh(meshPath);
+      mfcli::requireSameMesh(image, input, mesh, meshPath);
+      filter->SetBoundaryMeshData(mesh);
     }
   } else {
     if (args.has("--mesh")) {
@@ -95,9 +102,11 @@ std::string runFrames(const mfcli::Arguments& args)
     }
     filter->SetDepth(mfcli::depth(args, mfcli::kDefaultDepth));
     filter->SetCoefficientScheme(static_cast<int>(mfcli::scheme(args)));
-    filter->SetInputData(mfcli::readMesh(input));
+    const vtkSmartPointer<vtkUnstructuredGrid> mesh = mfcli::readMesh(input);
+    stamp = mfcli::stampOf(mesh);
+    filter->SetInputData(mesh);
   }
-  vtkImageData* frames = mfcli::runStep<vtkImageData>(filter, "frames", output);
+  vtkImageData* frames = mfcli::runStep<vtkImageData>(filter, "frames", output, stamp);
   return "frames: " + mfcli::frameSummary(frames) + " -> " + output;
 }
 

@@ -4,6 +4,8 @@
 // commands compute from the same options.
 #include "mfcli.h"
 #include "mfcliOptions.h"
+#include "mfcliProvenance.h"
+#include "mfcliRunFolder.h"
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
@@ -20,10 +22,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <sstream>
-#include <system_error>
 
 namespace {
 // The filters of the pipeline, all set from the options before any of them runs, so that a bad
@@ -61,17 +61,6 @@ void configure(const mfcli::Arguments& args, Pipeline& p)
   mfcli::configureFrames(args, p.frames);
   mfcli::configureSingularities(args, p.singularities);
   mfcli::configureMesher(args, p.mesher);
-}
-
-std::string outputFolder(const mfcli::Arguments& args)
-{
-  const std::string outdir = args.required("-o");
-  std::error_code ec;
-  std::filesystem::create_directories(outdir, ec);
-  if (ec) {
-    throw mfcli::Failure("cannot create the output folder '" + outdir + "': " + ec.message());
-  }
-  return outdir;
 }
 
 // 1. mesh: a mesh file as it is, else TetGen on the box or the surface.
@@ -118,6 +107,24 @@ std::string dryRun(Pipeline& p)
   return s.str();
 }
 
+// Runs a step's filter, stamps its output with the mesh it derives from and writes it to the
+// folder (committed at the end of the run); returns the output as a T.
+template<typename T>
+T* step(vtkAlgorithm* filter,
+        const std::string& stage,
+        const mfcli::MeshStamp& mesh,
+        mfcli::RunFolder* folder,
+        const std::string& name)
+{
+  mfcli::update(filter, stage);
+  T* output = T::SafeDownCast(filter->GetOutputDataObject(0));
+  mfcli::stamp(output, mesh);
+  if (folder) {
+    folder->write(output, name);
+  }
+  return output;
+}
+
 std::string runPipeline(const mfcli::Arguments& args)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -131,38 +138,39 @@ std::string runPipeline(const mfcli::Arguments& args)
   }
   // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
   const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
-  const std::string outdir = outputFolder(args);
-  const std::string dir = outdir + "/";
+  const std::string outdir = args.required("-o");
+  mfcli::RunFolder folder(outdir);
 
   // 2. metric
   p.metric->SetInputData(mesh);
-  vtkUnstructuredGrid* withMetric =
-    mfcli::runStep<vtkUnstructuredGrid>(p.metric, "metric", dir + "mesh.vtu");
+  mfcli::update(p.metric, "metric");
+  vtkUnstructuredGrid* withMetric = p.metric->GetOutput();
+  const mfcli::MeshStamp stamp = mfcli::stampOf(withMetric);
+  folder.write(withMetric, "mesh.vtu");
 
   // 3. coefficients
   checkMemory(p);
   p.coefficients->SetInputData(withMetric);
   // --no-intermediates: the coefficients stay in memory only (they are a third of the output and
   // only `frames` reads them back); mesh.vtu is still written, `export` needs it.
-  vtkImageData* coefficients = nullptr;
-  if (args.has("--no-intermediates")) {
-    mfcli::update(p.coefficients, "coefficients");
-    coefficients = p.coefficients->GetOutput();
-  } else {
-    coefficients =
-      mfcli::runStep<vtkImageData>(p.coefficients, "coefficients", dir + "coefficients.vti");
-  }
+  vtkImageData* coefficients =
+    step<vtkImageData>(p.coefficients,
+                       "coefficients",
+                       stamp,
+                       args.has("--no-intermediates") ? nullptr : &folder,
+                       "coefficients.vti");
 
   // 4. frames (boundary normals from the mesh's boundary faces)
   p.frames->SetInputData(coefficients);
   p.frames->SetBoundaryMeshData(withMetric);
-  vtkImageData* field = mfcli::runStep<vtkImageData>(p.frames, "frames", dir + "frames.vti");
+  vtkImageData* field = step<vtkImageData>(p.frames, "frames", stamp, &folder, "frames.vti");
 
   // 5. singularities
   p.singularities->SetInputData(field);
   vtkPolyData* curves =
-    mfcli::runStep<vtkPolyData>(p.singularities, "singularities", dir + "singularities.vtp");
+    step<vtkPolyData>(p.singularities, "singularities", stamp, &folder, "singularities.vtp");
 
+  folder.commit("run", args, stamp);
   const double wall =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostringstream s;
@@ -185,7 +193,10 @@ std::vector<mfcli::Option> options()
     },
     mfcli::frameOptions(),
     mfcli::singularityOptions(),
-    {{"-o", 1, "OUTDIR", "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp"},
+    {{"-o",
+      1,
+      "OUTDIR",
+      "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp, manifest.json"},
      {"--no-intermediates", 0, "", "do not write coefficients.vti (frames and curves only)"},
      {"--dry-run", 0, "", "print the depth's memory estimate and exit (no -o needed)"}},
   });

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <csignal>
 
+#include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 namespace mfcli {
@@ -21,6 +23,11 @@ constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 {
   mf::removeTemporaries();
   std::signal(sig, SIG_DFL);
+  // Inside its handler the signal is blocked: unblock it so that raise() ends the process now.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, sig);
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
   std::raise(sig);
   _exit(128 + sig); // not reached: the default action of these signals ends the process
 }

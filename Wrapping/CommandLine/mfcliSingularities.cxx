@@ -1,6 +1,7 @@
 // metricfields singularities: the singular graph of a frame field (vtkMFSingularities).
 #include "mfcli.h"
 #include "mfcliOptions.h"
+#include "mfcliProvenance.h"
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
@@ -61,7 +62,8 @@ std::string runSingularities(const mfcli::Arguments& args)
   vtkNew<vtkMFSingularities> filter;
   mfcli::configureSingularities(args, filter);
   filter->SetInputData(image);
-  vtkPolyData* curves = mfcli::runStep<vtkPolyData>(filter, "singularities", output);
+  vtkPolyData* curves =
+    mfcli::runStep<vtkPolyData>(filter, "singularities", output, mfcli::stampIn(image));
   return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;
 }
 

@@ -8,6 +8,7 @@
 // A configure function only parses and validates (UsageError), so that `run` refuses a bad
 // option before it meshes anything; the caller connects the inputs and runs mfcli::update.
 #include "mfcli.h"
+#include "mfcliProvenance.h"
 
 #include "vtkAlgorithm.h"
 
@@ -24,12 +25,17 @@ class vtkPolyData;
 
 namespace mfcli {
 /// Runs a step's filter (its inputs set) with a progress bar labelled `stage` (mfcli::update),
-/// writes its output to `path` and returns it as a T (the filter keeps it alive).
+/// stamps its output with the mesh it derives from (mfcliProvenance.h; nothing if `mesh` is
+/// empty), writes it to `path` and returns it as a T (the filter keeps it alive).
 template<typename T>
-T* runStep(vtkAlgorithm* filter, const std::string& stage, const std::string& path)
+T* runStep(vtkAlgorithm* filter,
+           const std::string& stage,
+           const std::string& path,
+           const MeshStamp& mesh = {})
 {
   update(filter, stage);
   T* output = T::SafeDownCast(filter->GetOutputDataObject(0));
+  stamp(output, mesh);
   write(output, path);
   return output;
 }

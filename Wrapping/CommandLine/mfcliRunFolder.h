@@ -1,0 +1,67 @@
+#ifndef mfcliRunFolder_h
+#define mfcliRunFolder_h
+// The output folder of `run`, written as one transaction so that it always holds one complete run:
+//
+// - .metricfields.lock: flock()ed while a run writes the folder (a second run is refused with the
+//   pid of the first); the file itself stays, the lock goes with the process.
+// - Each output is written to a temporary in the folder (mf::AtomicFile) and fsynced; nothing
+//   under a final name changes until commit().
+// - commit() removes manifest.json, renames every new file over its final name, deletes the
+//   outputs of an earlier run that this one did not write (coefficients.vti after
+//   --no-intermediates) and writes manifest.json last: program version, command, parameters,
+//   inputs and the size and BLAKE2b-256 of every file. SIGINT/SIGTERM wait until it is done.
+//
+// An interrupted or failed run leaves the previous run (its files and manifest) as it was. Only a
+// crash inside commit() itself (power loss, SIGKILL; a few milliseconds) can leave a mix, and
+// then manifest.json is missing or its hashes do not match.
+#include "mfAtomicFile.h"
+#include "mfcliProvenance.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+
+namespace mfcli {
+class Arguments;
+
+class RunFolder
+{
+public:
+  /// Every file name a run may write (the manifest included).
+  static const std::vector<std::string>& outputNames();
+  static constexpr const char* kManifest = "manifest.json";
+  static constexpr const char* kLock = ".metricfields.lock";
+
+  /// Creates the folder if needed and locks it (Failure "in use by pid N" if another run holds
+  /// it); removes temporaries that killed runs left behind.
+  explicit RunFolder(const std::string& folder);
+  /// Removes the temporaries of an uncommitted run, and the folder if this run created it and
+  /// committed nothing.
+  ~RunFolder();
+  RunFolder(const RunFolder&) = delete;
+  RunFolder& operator=(const RunFolder&) = delete;
+
+  /// Writes `data` as `name` (one of outputNames()) to a temporary; it replaces `name` at commit.
+  void write(vtkDataObject* data, const std::string& name);
+  /// Makes the written files the folder's content, manifest last (see above).
+  void commit(const std::string& command, const Arguments& args, const MeshStamp& mesh);
+
+private:
+  struct Pending
+  {
+    std::string name;
+    std::unique_ptr<mf::AtomicFile> file;
+    long long bytes;
+    std::string hash;
+  };
+  std::string Folder;
+  int LockDescriptor = -1;
+  bool Created = false;
+  bool Committed = false;
+  std::vector<Pending> Files;
+};
+} // namespace mfcli
+
+#endif
