@@ -9,12 +9,15 @@ set(classes
   vtkMFRotationCoefficients
   vtkMFFrameField
   vtkMFSingularities
+  vtkMFTetSingularities
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).
 set(private_sources
-  vtkMFArrays.cxx vtkMFTetMeshConversion.cxx vtkMFFrameGridSampling.cxx vtkMFThreads.cxx)
-set(private_headers vtkMFArrays.h vtkMFTetMeshConversion.h vtkMFFrameGridSampling.h vtkMFThreads.h)
+  vtkMFArrays.cxx vtkMFTetMeshConversion.cxx vtkMFFrameGridSampling.cxx vtkMFThreads.cxx
+  vtkMFSingularGraphOutput.cxx)
+set(private_headers vtkMFArrays.h vtkMFTetMeshConversion.h vtkMFFrameGridSampling.h vtkMFThreads.h
+  vtkMFSingularGraphOutput.h)
 
 vtk_module_add_module(MetricFields::Filters
   CLASSES ${classes}

@@ -1,6 +1,7 @@
 #include "vtkMFSingularities.h"
 
 #include "vtkMFArrays.h"
+#include "vtkMFSingularGraphOutput.h"
 
 #include "mfError.h"
 #include "mfMetric.h"
@@ -8,25 +9,16 @@
 #include "mfSingularGraph.h"
 #include "mfSingularities.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <Eigen/Dense>
 
-#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -133,147 +125,6 @@ mf::SingularityOptions extractionOptions(const FramesInput& in, double alignment
   return options;
 }
 
-// The cell arrays of the output, appended cell by cell (nodes first, then curves or edges).
-struct CellArrays
-{
-  vtkNew<vtkIntArray> curveId, valence, type, nodeType, degree;
-  vtkNew<vtkDoubleArray> length, rawLength;
-  vtkNew<vtkUnsignedCharArray> closed;
-
-  CellArrays()
-  {
-    curveId->SetName("CurveId");
-    valence->SetName("Valence");
-    type->SetName("Type");
-    nodeType->SetName("NodeType");
-    degree->SetName("Degree");
-    length->SetName("Length");
-    rawLength->SetName("RawLength");
-    closed->SetName("Closed");
-  }
-  void addNode(const mf::SingularNode& node)
-  {
-    this->add(-1, 0, -1, 0, 0, false, static_cast<int>(node.type), node.degree);
-  }
-  void addLine(int curve, mf::SingularityType t, double len, double raw, bool isClosed)
-  {
-    this->add(curve, mf::singularityValence(t), static_cast<int>(t), len, raw, isClosed, -1, 0);
-  }
-  void attach(vtkCellData* cd)
-  {
-    for (vtkDataArray* a : std::initializer_list<vtkDataArray*>{
-           curveId, valence, type, length, rawLength, closed, nodeType, degree})
-      cd->AddArray(a);
-    cd->SetActiveScalars("Valence");
-  }
-
-private:
-  void add(int c, int val, int t, double len, double raw, bool isClosed, int nt, int deg)
-  {
-    curveId->InsertNextValue(c);
-    valence->InsertNextValue(val);
-    type->InsertNextValue(t);
-    length->InsertNextValue(len);
-    rawLength->InsertNextValue(raw);
-    closed->InsertNextValue(isClosed ? 1 : 0);
-    nodeType->InsertNextValue(nt);
-    degree->InsertNextValue(deg);
-  }
-};
-
-// Nodes as vertex cells (point i = node i), then one polyline per curve through its smoothed
-// points, or (rawEdges) one line per singular dual edge.
-void fillGraph(vtkPolyData* output,
-               const mf::SingularityGraph& edges,
-               const mf::SingularGraph& graph,
-               bool rawEdges)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> verts, lines;
-  CellArrays arrays;
-  for (const mf::SingularNode& node : graph.nodes) {
-    verts->InsertNextCell(1);
-    verts->InsertCellPoint(points->InsertNextPoint(node.position.data()));
-    arrays.addNode(node);
-  }
-  for (int c = 0; c < static_cast<int>(graph.curves.size()); ++c) {
-    const mf::SingularGraphCurve& curve = graph.curves[static_cast<std::size_t>(c)];
-    if (rawEdges) {
-      for (int e : curve.edges) {
-        const mf::SingularEdge& edge = edges.edges[static_cast<std::size_t>(e)];
-        lines->InsertNextCell(2);
-        for (int p : edge.points)
-          lines->InsertCellPoint(
-            points->InsertNextPoint(edges.points[static_cast<std::size_t>(p)].data()));
-        arrays.addLine(c, edge.loop.type, edge.length, edge.length, false);
-      }
-      continue;
-    }
-    const std::size_t n = curve.smoothed.size();
-    lines->InsertNextCell(static_cast<vtkIdType>(n));
-    const vtkIdType first = curve.nodes[0] >= 0 ? curve.nodes[0] : -1;
-    const vtkIdType last = curve.nodes[1] >= 0 ? curve.nodes[1] : -1;
-    vtkIdType start = -1;
-    for (std::size_t i = 0; i < n; ++i) {
-      vtkIdType id;
-      if (i == 0 && first >= 0)
-        id = first;
-      else if (i + 1 == n && last >= 0)
-        id = last;
-      else if (i + 1 == n && curve.closed)
-        id = start;
-      else
-        id = points->InsertNextPoint(curve.smoothed[i].data());
-      if (i == 0)
-        start = id;
-      lines->InsertCellPoint(id);
-    }
-    arrays.addLine(c, curve.type, curve.length, curve.rawLength, curve.closed);
-  }
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  output->SetLines(lines);
-  arrays.attach(output->GetCellData());
-}
-
-void fillFieldData(vtkFieldData* fd,
-                   const mf::SingularityGraph& edges,
-                   const mf::SingularGraph& graph)
-{
-  using T = mf::SingularityType;
-  using N = mf::SingularNodeType;
-  const auto curves = [&](T t) { return graph.curveCounts[static_cast<int>(t)]; };
-  const auto nodes = [&](N t) { return graph.nodeCounts[static_cast<int>(t)]; };
-  const auto count = [&](const char* name, double value) {
-    mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), name, value);
-  };
-  const auto real = [&](const char* name, double value) {
-    mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), name, value);
-  };
-  count("NumberOfCurves", static_cast<double>(graph.curves.size()));
-  count("Valence3Curves", curves(T::Valence3));
-  count("Valence5Curves", curves(T::Valence5));
-  count("HalfTurnCurves", curves(T::HalfTurn));
-  count("OtherCurves", curves(T::Other));
-  count("Junctions", nodes(N::Junction));
-  count("BoundaryEnds", nodes(N::BoundaryEnd));
-  count("InteriorEnds", nodes(N::InteriorEnd));
-  real("TotalLength", graph.totalLength);
-  real("TotalRawLength", graph.totalRawLength);
-  real("Valence3Length", graph.curveLengths[static_cast<int>(T::Valence3)]);
-  real("Valence5Length", graph.curveLengths[static_cast<int>(T::Valence5)]);
-  real("LoopsTested", static_cast<double>(edges.loopsTested));
-  real("MaxHolonomyAngle", edges.maxHolonomyAngle);
-  real("MaxResidualAngle", edges.maxResidualAngle);
-  vtkNew<vtkIntArray> edgeCounts;
-  edgeCounts->SetName("SingularEdges");
-  edgeCounts->SetNumberOfComponents(mf::SingularityTypeCount);
-  edgeCounts->SetNumberOfTuples(1);
-  for (int t = 0; t < mf::SingularityTypeCount; ++t)
-    edgeCounts->SetTypedComponent(0, t, edges.edgeCounts[t]);
-  fd->AddArray(edgeCounts);
-}
 } // namespace
 
 int vtkMFSingularities::FillInputPortInformation(int, vtkInformation* info)
@@ -289,7 +140,8 @@ int vtkMFSingularities::RequestData(vtkInformation*,
   vtkImageData* image = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
-  mf::SingularityGraph edges;
+  mf::SingularNetwork network;
+  mfvtk::SingularEdgeSummary summary;
   mf::SingularGraph graph;
   try {
     const mf::VoxelGrid grid = mfvtk::voxelGridOf(image, kKind);
@@ -300,19 +152,22 @@ int vtkMFSingularities::RequestData(vtkInformation*,
     }
     const FramesInput in = decodeFrames(image, grid, arrays);
     const mf::SingularityOptions options = extractionOptions(in, this->AlignmentThreshold);
-    edges = mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
+    const mf::SingularityGraph edges =
+      mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
+    summary = {edges.loopsTested, edges.edgeCounts, edges.maxHolonomyAngle, edges.maxResidualAngle};
+    network = mf::voxelSingularNetwork(edges, in.grid, in.rotations, in.mask, options);
     this->UpdateProgress(0.5);
     mf::SingularGraphOptions graphOptions;
     graphOptions.alignmentThreshold = this->AlignmentThreshold;
     graphOptions.smoothingIterations = this->SmoothingIterations;
     graphOptions.junctionCoreLength = this->JunctionCoreLength;
-    graph = mf::buildSingularGraph(edges, in.grid, in.rotations, in.mask, options, graphOptions);
+    graph = mf::buildSingularGraph(network, graphOptions);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  fillGraph(output, edges, graph, this->OutputRawEdges);
-  fillFieldData(output->GetFieldData(), edges, graph);
+  mfvtk::fillSingularGraph(output, network, graph, this->OutputRawEdges);
+  mfvtk::fillSingularGraphFieldData(output->GetFieldData(), summary, graph);
   return 1;
 }
 

@@ -1,4 +1,5 @@
-// metricfields singularities: the singular graph of a frame field (vtkMFSingularities).
+// metricfields singularities: the singular graph of a frame field, on a voxel grid
+// (vtkMFSingularities) or per tet on a tet mesh (vtkMFTetSingularities, a .mesh plus a .fra).
 #include "mfcli.h"
 #include "mfcliOptions.h"
 #include "mfcliProvenance.h"
@@ -6,10 +7,19 @@
 #include "mfcliSummary.h"
 
 #include "vtkMFSingularities.h"
+#include "vtkMFTetSingularities.h"
 
+#include "mfError.h"
+#include "mfFrameFiles.h"
+
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
 
 namespace mfcli {
 std::vector<Option> singularityOptions()
@@ -26,13 +36,16 @@ std::vector<Option> singularityOptions()
                 defaults->GetSmoothingIterations()),
     withDefault("--junction-core",
                 "V",
-                "contract 'other' links of at most V voxels between two junctions",
+                "contract 'other' links of at most V voxels (tets: mean edge lengths) between two "
+                "junctions",
                 defaults->GetJunctionCoreLength()),
     {"--raw-edges", 0, "", "write the singular dual edges instead of the curves (debugging)"},
   };
 }
 
-void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
+namespace {
+template<class Filter>
+void configureGraph(const Arguments& args, Filter* filter)
 {
   const double alignment = args.real("--alignment", filter->GetAlignmentThreshold());
   if (!(alignment >= 0 && alignment <= 1)) {
@@ -51,13 +64,83 @@ void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
   filter->SetJunctionCoreLength(core);
   filter->SetOutputRawEdges(args.has("--raw-edges"));
 }
+} // namespace
+
+void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
+{
+  configureGraph(args, filter);
+}
 } // namespace mfcli
 
 namespace {
+// A per-tet field: the tets (.mesh, .vtu, .vtk) with the .fra frames as the cell array Frame and
+// the .perm rows as the field array FaceMatchings.
+std::string runTetSingularities(const mfcli::Arguments& args, const std::string& output)
+{
+  if (!args.has("--fra")) {
+    throw mfcli::UsageError("a tet mesh needs its frames: --fra FRAMES.fra");
+  }
+  vtkSmartPointer<vtkUnstructuredGrid> grid = mfcli::readMesh(args.positional[0]);
+  vtkNew<vtkUnstructuredGrid> tets;
+  tets->ShallowCopy(grid);
+  try {
+    const std::string fra = args.string("--fra");
+    const std::vector<Eigen::Matrix3d> frames = mf::readFra(fra);
+    if (static_cast<vtkIdType>(frames.size()) != tets->GetNumberOfCells()) {
+      throw mfcli::Failure(fra + " has " + std::to_string(frames.size()) + " frames for the " +
+                           std::to_string(tets->GetNumberOfCells()) + " cells of " +
+                           args.positional[0]);
+    }
+    vtkNew<vtkDoubleArray> frame;
+    frame->SetName("Frame");
+    frame->SetNumberOfComponents(9);
+    frame->SetNumberOfTuples(static_cast<vtkIdType>(frames.size()));
+    for (std::size_t t = 0; t < frames.size(); ++t)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          frame->SetComponent(static_cast<vtkIdType>(t), 3 * r + c, frames[t](r, c));
+    tets->GetCellData()->AddArray(frame);
+    if (args.has("--perm")) {
+      const std::string perm = args.string("--perm");
+      int count = 0;
+      const std::vector<mf::FaceMatching> rows = mf::readPerm(perm, count);
+      if (count != tets->GetNumberOfCells()) {
+        throw mfcli::Failure(perm + " is for " + std::to_string(count) + " tets, " +
+                             args.positional[0] + " has " +
+                             std::to_string(tets->GetNumberOfCells()));
+      }
+      vtkNew<vtkIntArray> matchings;
+      matchings->SetName("FaceMatchings");
+      matchings->SetNumberOfComponents(5);
+      for (const mf::FaceMatching& row : rows) {
+        const int v[5] = {row.tetA, row.tetB, row.targetAxis[0], row.targetAxis[1],
+                          row.targetAxis[2]};
+        matchings->InsertNextTypedTuple(v);
+      }
+      tets->GetFieldData()->AddArray(matchings);
+    }
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure(e.what());
+  }
+  vtkNew<vtkMFTetSingularities> filter;
+  mfcli::configureGraph(args, filter.Get());
+  filter->SetInputData(tets);
+  vtkPolyData* curves = mfcli::runStep<vtkPolyData>(filter, "singularities", output);
+  return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;
+}
+
 std::string runSingularities(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
-  args.expectPositional(1, "a frames image (.vti, from `metricfields frames`)");
+  args.expectPositional(1, "a frames image (.vti, from `metricfields frames`) or a tet mesh");
+  const std::string ext = mfcli::extension(args.positional[0]);
+  if (ext == ".mesh" || ext == ".vtu" || ext == ".vtk") {
+    return runTetSingularities(args, output);
+  }
+  if (args.has("--fra") || args.has("--perm")) {
+    throw mfcli::UsageError("--fra and --perm go with a tet mesh (.mesh, .vtu, .vtk), not a "
+                            "frames image");
+  }
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
   vtkNew<vtkMFSingularities> filter;
   mfcli::configureSingularities(args, filter);
@@ -70,9 +153,12 @@ std::string runSingularities(const mfcli::Arguments& args)
 mfcli::Registrar registrar(
   {"singularities",
    "the singular graph of a frame field (junctions, ends, whole curves)",
-   "  metricfields singularities FRAMES.vti [--alignment A] [--smoothing N] "
-   "-o SING.vtp",
+   "  metricfields singularities FRAMES.vti [--alignment A] [--smoothing N] -o SING.vtp\n"
+   "  metricfields singularities MESH.(mesh|vtu|vtk) --fra FRAMES.fra [--perm MATCH.perm] "
+   "[...] -o SING.vtp",
    mfcli::join({mfcli::singularityOptions(),
-                {{"-o", 1, "SING.vtp", "output: node vertices and one polyline per curve"}}}),
+                {{"--fra", 1, "FRAMES.fra", "a per-tet frame field on MESH (as export writes)"},
+                 {"--perm", 1, "MATCH.perm", "its face matchings (default: nearest of the 24)"},
+                 {"-o", 1, "SING.vtp", "output: node vertices and one polyline per curve"}}}),
    runSingularities});
 } // namespace
