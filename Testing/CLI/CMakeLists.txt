@@ -106,6 +106,22 @@ mf_cli_test(export.not-frames CODE 1 STDERR "has no 9-component point array 'SH'
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
 
+# singularities of the exported per-tet field (values: Testing/Cxx/Filters/TestTetSingularities),
+# with the .perm and with the matchings recomputed from the .fra, then bad inputs.
+mf_cli_test(singularities.tets-perm CODE 0 STDOUT "singularities: [0-9]+ singular curves .* -> run-l2d-tets.vtp"
+  DEPENDS export.run ARGS singularities run-l2d.mesh --fra run-l2d.fra --perm run-l2d.perm -o run-l2d-tets.vtp)
+mf_cli_test(singularities.tets-fra CODE 0 STDOUT "singularities: [0-9]+ singular curves"
+  DEPENDS export.run ARGS singularities run-l2d.mesh --fra run-l2d.fra -o run-l2d-tets-fra.vtp)
+mf_cli_test(singularities.tets-no-fra CODE 2 STDERR "a tet mesh needs its frames: --fra"
+  DEPENDS export.run ARGS singularities run-l2d.mesh -o x.vtp)
+mf_cli_test(singularities.tets-wrong-count CODE 1 STDERR "run-l2d.fra has [0-9]+ frames for the 2974 cells"
+  DEPENDS export.run ARGS singularities ${MF_DATA}/cubeS.mesh --fra run-l2d.fra -o x.vtp)
+mf_cli_test(singularities.tets-wrong-perm CODE 1 STDERR "run-thesis.perm is for [0-9]+ tets, run-l2d.mesh has [0-9]+"
+  DEPENDS export.run export.thesis-scheme
+  ARGS singularities run-l2d.mesh --fra run-l2d.fra --perm run-thesis.perm -o x.vtp)
+mf_cli_test(singularities.fra-with-image CODE 2 STDERR "--fra and --perm go with a tet mesh"
+  DEPENDS run.box ARGS singularities run-l2d/frames.vti --fra run-l2d.fra -o x.vtp)
+
 # One set of defaults: the stage commands take run's connection scheme (the frames arrays of the
 # stage-by-stage commands and of run are compared in Testing/Cxx/Filters/TestStagesMatchRun), and
 # export matches faces with the connection the frames were made with.

@@ -1,0 +1,221 @@
+// Filter tests of vtkMFTetSingularities (per-tet frame fields on tet meshes): a field with one
+// straight singular line gives one valence curve between two boundary ends, with the cells and
+// arrays of vtkMFSingularities; listed face matchings (FaceMatchings) are used instead of the
+// recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a box
+// and on a rotated box gives no singular curve, neither on the voxels nor exported to the tets,
+// and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
+#include "vtkMFMeditReader.h"
+#include "vtkMFTetSingularities.h"
+
+#include "mfFilterTesting.h"
+#include "mfLatticeGrid.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridWriter.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+namespace {
+const std::string kDataDir = METRICFIELDS_DATA_DIR;
+
+double field(vtkDataObject* d, const char* name)
+{
+  vtkDataArray* a = d->GetFieldData()->GetArray(name);
+  EXPECT_NE(a, nullptr) << name;
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+
+// The n^3 Kuhn lattice of the unit cube with the frames of a singular line along z through c
+// (the frame turns by sign * azimuth / 4 about z), F = A^-1 R with A = diag(2, 1, 0.5).
+vtkSmartPointer<vtkUnstructuredGrid> lineFieldTets(int n, double sign)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = mftest::latticeGrid(n);
+  const Eigen::Vector3d c(0.53, 0.46, 0);
+  const Eigen::Matrix3d Ainv = Eigen::Vector3d(0.5, 1, 2).asDiagonal();
+  vtkNew<vtkDoubleArray> frame;
+  frame->SetName("Frame");
+  frame->SetNumberOfComponents(9);
+  frame->SetNumberOfTuples(grid->GetNumberOfCells());
+  for (vtkIdType t = 0; t < grid->GetNumberOfCells(); ++t) {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    vtkIdList* ids = grid->GetCell(t)->GetPointIds();
+    for (int v = 0; v < 4; ++v) {
+      double p[3];
+      grid->GetPoint(ids->GetId(v), p);
+      x += 0.25 * Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    const double azimuth = std::atan2(x.y() - c.y(), x.x() - c.x());
+    const Eigen::Matrix3d F =
+      Ainv * Eigen::AngleAxisd(sign * azimuth / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k)
+        frame->SetComponent(t, 3 * r + k, F(r, k));
+  }
+  grid->GetCellData()->AddArray(frame);
+  return grid;
+}
+
+} // namespace
+
+TEST(TetSingularities, LineFieldIsOneValenceCurveBetweenTwoBoundaryEnds)
+{
+  for (const double sign : {+1.0, -1.0}) {
+    vtkNew<vtkMFTetSingularities> filter;
+    filter->SetInputData(lineFieldTets(8, sign));
+    const mftest::UpdateResult r = mftest::update(filter);
+    ASSERT_TRUE(r.succeeded) << r.all();
+    vtkPolyData* out = filter->GetOutput();
+    EXPECT_EQ(field(out, "NumberOfCurves"), 1);
+    EXPECT_EQ(field(out, sign > 0 ? "Valence3Curves" : "Valence5Curves"), 1);
+    EXPECT_EQ(field(out, "OtherCurves"), 0);
+    EXPECT_EQ(field(out, "BoundaryEnds"), 2);
+    EXPECT_EQ(field(out, "Junctions"), 0);
+    EXPECT_EQ(field(out, "InteriorEnds"), 0);
+    EXPECT_EQ(field(out, "MaxHolonomyAngle"), 0);
+    // Every interior edge of the Kuhn lattice is a loop: 7 (7^2 + 7 * 8 * 2 + 8^2) ... counted
+    // by the kernel test; 7 interior planes of each family give at least 3 * 7 * 7 * 8 here.
+    EXPECT_GT(field(out, "LoopsTested"), 3 * 7 * 7 * 8);
+    // Two vertex cells (the ends, at z = 0 and z = 1), then the curve.
+    ASSERT_EQ(out->GetNumberOfVerts(), 2);
+    ASSERT_EQ(out->GetNumberOfLines(), 1);
+    vtkDataArray* nodeType = out->GetCellData()->GetArray("NodeType");
+    vtkDataArray* valence = out->GetCellData()->GetArray("Valence");
+    EXPECT_EQ(nodeType->GetTuple1(0), 1);
+    EXPECT_EQ(nodeType->GetTuple1(1), 1);
+    EXPECT_EQ(valence->GetTuple1(2), sign > 0 ? 3 : 5);
+    double z0[3], z1[3];
+    out->GetPoint(0, z0);
+    out->GetPoint(1, z1);
+    EXPECT_NEAR(std::abs(z1[2] - z0[2]), 1.0, 1e-12);
+    const double length = out->GetCellData()->GetArray("Length")->GetTuple1(2);
+    EXPECT_NEAR(length, 1.0, 0.05);
+    EXPECT_GE(out->GetCellData()->GetArray("RawLength")->GetTuple1(2), 1.0 - 1e-12);
+
+    // The raw edges: every singular mesh edge as a line, its own type 1/2 or misaligned (4).
+    filter->OutputRawEdgesOn();
+    filter->Update();
+    EXPECT_GT(filter->GetOutput()->GetNumberOfLines(), 8);
+    EXPECT_EQ(field(filter->GetOutput(), "NumberOfCurves"), 1);
+  }
+}
+
+TEST(TetSingularities, ListedMatchingsAreUsed)
+{
+  // An empty FaceMatchings list says every face is the identity: then no loop is singular,
+  // whatever the frames (recomputing them would find the line).
+  vtkSmartPointer<vtkUnstructuredGrid> tets = lineFieldTets(6, 1);
+  vtkNew<vtkIntArray> rows;
+  rows->SetName("FaceMatchings");
+  rows->SetNumberOfComponents(5);
+  tets->GetFieldData()->AddArray(rows);
+  vtkNew<vtkMFTetSingularities> filter;
+  filter->SetInputData(tets);
+  ASSERT_TRUE(mftest::update(filter).succeeded);
+  EXPECT_EQ(field(filter->GetOutput(), "NumberOfCurves"), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(TetSingularities, BadInputFailsWithAMessage)
+{
+  vtkNew<vtkMFTetSingularities> filter;
+  vtkSmartPointer<vtkUnstructuredGrid> noFrames = mftest::latticeGrid(2);
+  filter->SetInputData(noFrames);
+  mftest::expectFailure(filter, "no cell array 'Frame'");
+
+  vtkSmartPointer<vtkUnstructuredGrid> tets = lineFieldTets(2, 1);
+  vtkNew<vtkIntArray> rows;
+  rows->SetName("FaceMatchings");
+  rows->SetNumberOfComponents(4);
+  tets->GetFieldData()->AddArray(rows);
+  filter->SetInputData(tets);
+  mftest::expectFailure(filter, "FaceMatchings has 4 components");
+
+  vtkSmartPointer<vtkUnstructuredGrid> flat = lineFieldTets(2, 1);
+  vtkDataArray* frame = flat->GetCellData()->GetArray("Frame");
+  for (int c = 0; c < 9; ++c)
+    frame->SetComponent(3, c, 0.0);
+  filter->SetInputData(flat);
+  mftest::expectFailure(filter, "tet 3: the frame");
+
+  std::ostringstream os;
+  filter->Print(os);
+  for (const char* name :
+       {"AlignmentThreshold", "SmoothingIterations", "JunctionCoreLength", "OutputRawEdges"})
+    EXPECT_NE(os.str().find(name), std::string::npos) << name;
+}
+
+// run MESH --preset constant, export --perm, then singularities on the exported tets: the two
+// summaries (voxel graph, tet graph) must both contain `graph`.
+void expectGraphOnVoxelsAndTets(const std::string& mesh,
+                                int depth,
+                                const std::string& out,
+                                const std::string& graph)
+{
+  mftest::expectCli("run " + mesh + " --preset constant --depth " + std::to_string(depth) +
+                      " --no-intermediates -o " + out,
+                    0,
+                    ", " + graph);
+  mftest::expectCli("export " + out + "/frames.vti " + out + "/mesh.vtu --perm -o " + out + ".fra",
+                    0,
+                    "export:");
+  mftest::expectCli("singularities " + out + ".mesh --fra " + out + ".fra --perm " + out +
+                      ".perm -o " + out + "-tets.vtp",
+                    0,
+                    "singularities: " + graph);
+}
+
+TEST(TetSingularities, ConstantMetricOnABoxAndARotatedBoxHasNoCurve)
+{
+  const std::string dir = mftest::workDir("mf-tet-sing");
+  // cubeS.mesh, and the same tets rotated by 0.7 rad about (1, -2, 3): the frames follow the
+  // rotated faces, constant inside, on a grid that is not aligned with them.
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
+  reader->Update();
+  vtkNew<vtkUnstructuredGrid> rotated;
+  rotated->DeepCopy(reader->GetOutput());
+  const Eigen::Matrix3d Q =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
+  for (vtkIdType i = 0; i < rotated->GetNumberOfPoints(); ++i) {
+    double p[3];
+    rotated->GetPoint(i, p);
+    const Eigen::Vector3d q = Q * Eigen::Vector3d(p[0], p[1], p[2]);
+    rotated->GetPoints()->SetPoint(i, q.data());
+  }
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputData(rotated);
+  writer->SetFileName((dir + "/rotated.vtu").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  const std::string none = "0 singular curves (0 valence 3, 0 valence 5, 0 half turn, 0 other), "
+                           "0 junctions, 0 boundary ends, 0 interior ends";
+  expectGraphOnVoxelsAndTets(kDataDir + "/cubeS.mesh", 3, dir + "/box", none);
+  expectGraphOnVoxelsAndTets(dir + "/rotated.vtu", 3, dir + "/rotated", none);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TetSingularities, ExportedBallHasTheVoxelGraph)
+{
+  // The unit ball, constant metric, depth 4: the cube-shaped graph (8 junctions where three cube
+  // edges and a ray meet, 8 rays to the boundary, 20 valence-3 curves) on the voxels and on the
+  // tets of the export alike.
+  const std::string dir = mftest::workDir("mf-tet-ball");
+  expectGraphOnVoxelsAndTets(kDataDir + "/sphere_r0.17.mesh", 4, dir + "/ball",
+                             "20 singular curves (20 valence 3, 0 valence 5, 0 half turn, 0 "
+                             "other), 8 junctions, 8 boundary ends, 0 interior ends");
+  std::filesystem::remove_all(dir);
+}
