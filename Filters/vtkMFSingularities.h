@@ -39,8 +39,9 @@
  * per loop type, index 0 unused), `LoopsTested`, `MaxHolonomyAngle`, `MaxResidualAngle` (radians;
  * residuals near 45 degrees mean the field is too coarse for the metric there).
  *
- * @sa mf::extractSingularities (mfSingularities.h) and mf::buildSingularGraph
- * (mfSingularGraph.h), the kernel functions this filter wraps
+ * @sa mf::extractSingularities (mfSingularities.h), mf::voxelSingularNetwork and
+ * mf::buildSingularGraph (mfSingularGraph.h), the kernel functions this filter wraps;
+ * vtkMFTetSingularities, the same graph for a per-tet field on a tet mesh
  */
 #ifndef vtkMFSingularities_h
 #define vtkMFSingularities_h

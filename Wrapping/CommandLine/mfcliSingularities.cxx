@@ -113,8 +113,8 @@ std::string runTetSingularities(const mfcli::Arguments& args, const std::string&
       matchings->SetName("FaceMatchings");
       matchings->SetNumberOfComponents(5);
       for (const mf::FaceMatching& row : rows) {
-        const int v[5] = {row.tetA, row.tetB, row.targetAxis[0], row.targetAxis[1],
-                          row.targetAxis[2]};
+        const int v[5] = {
+          row.tetA, row.tetB, row.targetAxis[0], row.targetAxis[1], row.targetAxis[2]};
         matchings->InsertNextTypedTuple(v);
       }
       tets->GetFieldData()->AddArray(matchings);

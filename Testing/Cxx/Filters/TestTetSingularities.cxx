@@ -16,9 +16,9 @@
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
@@ -170,9 +170,8 @@ void expectGraphOnVoxelsAndTets(const std::string& mesh,
                       " --no-intermediates -o " + out,
                     0,
                     ", " + graph);
-  mftest::expectCli("export " + out + "/frames.vti " + out + "/mesh.vtu --perm -o " + out + ".fra",
-                    0,
-                    "export:");
+  mftest::expectCli(
+    "export " + out + "/frames.vti " + out + "/mesh.vtu --perm -o " + out + ".fra", 0, "export:");
   mftest::expectCli("singularities " + out + ".mesh --fra " + out + ".fra --perm " + out +
                       ".perm -o " + out + "-tets.vtp",
                     0,
@@ -214,7 +213,9 @@ TEST(TetSingularities, ExportedBallHasTheVoxelGraph)
   // edges and a ray meet, 8 rays to the boundary, 20 valence-3 curves) on the voxels and on the
   // tets of the export alike.
   const std::string dir = mftest::workDir("mf-tet-ball");
-  expectGraphOnVoxelsAndTets(kDataDir + "/sphere_r0.17.mesh", 4, dir + "/ball",
+  expectGraphOnVoxelsAndTets(kDataDir + "/sphere_r0.17.mesh",
+                             4,
+                             dir + "/ball",
                              "20 singular curves (20 valence 3, 0 valence 5, 0 half turn, 0 "
                              "other), 8 junctions, 8 boundary ends, 0 interior ends");
   std::filesystem::remove_all(dir);
