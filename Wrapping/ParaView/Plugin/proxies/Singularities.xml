@@ -1,6 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
-    <SourceProxy name="Singularities" class="vtkMFSingularities" label="Singularities">
+    <SourceProxy name="Singularities" class="vtkMFSingularities" label="Singularities"
+                 base_proxygroup="internal_filters" base_proxyname="SingularGraphOptions">
       <Documentation
         long_help="The singular graph of a voxel frame field: nodes and whole curves coloured by valence."
         short_help="Singular graph of a frame field.">
@@ -27,56 +28,6 @@
           the grid is taken as flat, with a warning).
         </Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="AlignmentThreshold"
-                         command="SetAlignmentThreshold"
-                         number_of_elements="1"
-                         default_values="0.5">
-        <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>
-          A curve whose quarter turns have a rotation axis at |mean cos| below this with its
-          tangent is typed other (5) instead of valence 3 or 5; a raw edge, against its own axis,
-          misaligned (4).
-        </Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="JunctionCoreLength"
-                         command="SetJunctionCoreLength"
-                         number_of_elements="1"
-                         default_values="2">
-        <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>
-          A curve of type other between two junctions, at most this many voxels long, is the core
-          of one junction resolved on the grid as two corners: it is contracted. 0 keeps it.
-        </Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="SmoothingIterations"
-                         command="SetSmoothingIterations"
-                         number_of_elements="1"
-                         default_values="20">
-        <IntRangeDomain name="range" min="0" max="10000" />
-        <Documentation>
-          Taubin smoothing pairs for the curves' geometry (nodes fixed, every point within the
-          voxels around its corner); 0 draws the raw staircase.
-        </Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OutputRawEdges"
-                         command="SetOutputRawEdges"
-                         number_of_elements="1"
-                         default_values="0"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>
-          Output the singular dual edges (one line each, with their own loop's type) instead of
-          the curves, for debugging.
-        </Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Classification">
-        <Property name="AlignmentThreshold" />
-        <Property name="JunctionCoreLength" />
-      </PropertyGroup>
-      <PropertyGroup label="Geometry">
-        <Property name="SmoothingIterations" />
-        <Property name="OutputRawEdges" />
-      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MetricFields" />
       </Hints>
