@@ -9,7 +9,6 @@ set(classes
   vtkMFRotationCoefficients
   vtkMFFrameField
   vtkMFSingularities
-  vtkMFTetSingularities
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).

@@ -1,8 +1,8 @@
 #ifndef vtkMFSingularGraphOutput_h
 #define vtkMFSingularGraphOutput_h
-// Internal (not wrapped, not installed): the vtkPolyData of a singular graph, shared by
-// vtkMFSingularities (voxel fields) and vtkMFTetSingularities (per-tet fields) so that both write
-// the same cells, cell arrays and field arrays (documented in vtkMFSingularities.h).
+// Internal (not wrapped, not installed): the vtkPolyData of vtkMFSingularities's singular graph,
+// the same cells, cell arrays and field arrays for voxel and per-tet fields (documented in
+// vtkMFSingularities.h).
 #include "mfSingularGraph.h"
 #include "mfSingularities.h"
 

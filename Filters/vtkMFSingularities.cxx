@@ -2,22 +2,29 @@
 
 #include "vtkMFArrays.h"
 #include "vtkMFSingularGraphOutput.h"
+#include "vtkMFTetMeshConversion.h"
 
 #include "mfError.h"
 #include "mfMetric.h"
 #include "mfRotation.h"
 #include "mfSingularGraph.h"
 #include "mfSingularities.h"
+#include "mfTetSingularities.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <Eigen/Dense>
+
+#include <cmath>
 
 #include <sstream>
 #include <string>
@@ -125,11 +132,77 @@ mf::SingularityOptions extractionOptions(const FramesInput& in, double alignment
   return options;
 }
 
+// The voxel field's singular edges as a network; `flat` is set when the image has no transports.
+mf::SingularNetwork voxelNetwork(vtkImageData* image,
+                                 double alignmentThreshold,
+                                 mfvtk::SingularEdgeSummary& summary,
+                                 bool& flat)
+{
+  const mf::VoxelGrid grid = mfvtk::voxelGridOf(image, kKind);
+  const FrameArrays arrays = frameArrays(image);
+  flat = !arrays.curved();
+  const FramesInput in = decodeFrames(image, grid, arrays);
+  const mf::SingularityOptions options = extractionOptions(in, alignmentThreshold);
+  const mf::SingularityGraph edges =
+    mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
+  summary = {edges.loopsTested, edges.edgeCounts, edges.maxHolonomyAngle, edges.maxResidualAngle};
+  return mf::voxelSingularNetwork(edges, in.grid, in.rotations, in.mask, options);
+}
+
+// The .perm rows of the field array FaceMatchings (5 integer components: a b p1 p2 p3).
+std::vector<mf::FaceMatching> faceMatchingRows(vtkDataArray* array)
+{
+  if (array->GetNumberOfComponents() != 5) {
+    throw mf::InputError("the field array FaceMatchings has " +
+                         std::to_string(array->GetNumberOfComponents()) +
+                         " components, expected 5 (tet a, tet b, p1, p2, p3)");
+  }
+  std::vector<mf::FaceMatching> rows;
+  for (vtkIdType r = 0; r < array->GetNumberOfTuples(); ++r) {
+    int v[5];
+    for (int c = 0; c < 5; ++c) {
+      const double x = array->GetComponent(r, c);
+      if (!(std::abs(x) < 2e9) || x != std::round(x)) {
+        throw mf::InputError("FaceMatchings row " + std::to_string(r) + ": component " +
+                             std::to_string(c) + " is not an integer");
+      }
+      v[c] = static_cast<int>(x);
+    }
+    rows.push_back({v[0], v[1], {{v[2], v[3], v[4]}}});
+  }
+  return rows;
+}
+
+// The per-tet field's singular edges as a network: frames from the cell array Frame, matchings
+// from the field array FaceMatchings or recomputed from the frames.
+mf::SingularNetwork tetNetwork(vtkUnstructuredGrid* input,
+                               double alignmentThreshold,
+                               mfvtk::SingularEdgeSummary& summary)
+{
+  const mf::TetMesh mesh = mfvtk::toTetMesh(input);
+  vtkDataArray* frame = input->GetCellData()->GetArray("Frame");
+  if (!frame) {
+    throw mf::InputError("the tets have no cell array 'Frame' (9 components, row-major F whose "
+                         "columns are the frame vectors)");
+  }
+  const mf::TetFrames frames = mf::decomposeFrames(
+    mesh, mfvtk::toMatrices(frame, mesh.numberOfTets(), "the cell array Frame"));
+  vtkDataArray* listed = input->GetFieldData()->GetArray("FaceMatchings");
+  const mf::TetFaceMatchings matchings =
+    listed ? mf::tetMatchingsFromList(mesh, faceMatchingRows(listed))
+           : mf::matchTetFrames(mesh, frames);
+  const mf::TetSingularities edges =
+    mf::extractTetSingularities(mesh, frames, matchings, alignmentThreshold);
+  summary = {edges.loopsTested, edges.edgeCounts, 0.0, edges.maxResidualAngle};
+  return mf::tetSingularNetwork(mesh, frames, edges);
+}
 } // namespace
 
 int vtkMFSingularities::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
   return 1;
 }
 
@@ -137,25 +210,25 @@ int vtkMFSingularities::RequestData(vtkInformation*,
                                     vtkInformationVector** inputVector,
                                     vtkInformationVector* outputVector)
 {
-  vtkImageData* image = vtkImageData::GetData(inputVector[0]);
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   mf::SingularNetwork network;
   mfvtk::SingularEdgeSummary summary;
   mf::SingularGraph graph;
   try {
-    const mf::VoxelGrid grid = mfvtk::voxelGridOf(image, kKind);
-    const FrameArrays arrays = frameArrays(image);
-    if (!arrays.curved()) {
-      vtkWarningMacro("the frames image has no transports (RotationXPlus/YPlus/ZPlus): the grid is "
-                      "taken as flat (R_qp = I)");
+    if (vtkImageData* image = vtkImageData::SafeDownCast(input)) {
+      bool flat = false;
+      network = voxelNetwork(image, this->AlignmentThreshold, summary, flat);
+      if (flat) {
+        vtkWarningMacro("the frames image has no transports (RotationXPlus/YPlus/ZPlus): the "
+                        "grid is taken as flat (R_qp = I)");
+      }
+    } else if (vtkUnstructuredGrid* tets = vtkUnstructuredGrid::SafeDownCast(input)) {
+      network = tetNetwork(tets, this->AlignmentThreshold, summary);
+    } else {
+      throw mf::InputError("the input is neither a frames image nor a tet mesh");
     }
-    const FramesInput in = decodeFrames(image, grid, arrays);
-    const mf::SingularityOptions options = extractionOptions(in, this->AlignmentThreshold);
-    const mf::SingularityGraph edges =
-      mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
-    summary = {edges.loopsTested, edges.edgeCounts, edges.maxHolonomyAngle, edges.maxResidualAngle};
-    network = mf::voxelSingularNetwork(edges, in.grid, in.rotations, in.mask, options);
     this->UpdateProgress(0.5);
     mf::SingularGraphOptions graphOptions;
     graphOptions.alignmentThreshold = this->AlignmentThreshold;

@@ -1,7 +1,7 @@
 /**
  * @class   vtkMFSingularities
- * @brief   singular curves of a voxel frame field: polylines along the grid edges around which
- *          the frames do not match up
+ * @brief   the singular graph of a frame field, on a voxel grid or per tet on a tet mesh: the
+ *          nodes and whole curves around which the frames do not match up
  *
  * Input: the frames image of vtkMFFrameField (point data at the voxel centres): `Rotation` (9,
  * row-major R; the frame is F = A^-1 R), `Mask` (optional: all inside when missing), and for
@@ -18,6 +18,18 @@
  * between them, each with ONE type (its quarter-turn edges classified against the curve's
  * smoothed tangent, so a line running diagonally through the grid keeps its valence), drawn at
  * sub-voxel accuracy (the staircase smoothed inside the voxels it touches).
+ *
+ * Input, per-tet field (a vtkUnstructuredGrid of VTK_TETRA cells, e.g. a .mesh plus a .fra as
+ * `metricfields export` and other frame-field tools write them): the cell array `Frame` (9,
+ * row-major F, columns = the tet's frame vectors; F = A^-1 R, split by its polar decomposition),
+ * and optionally the field array `FaceMatchings` (integers, 5 components per row: tet a, tet b
+ * and the signed axes p1 p2 p3 of a .perm row, vector i of a is sign(p_i) vector |p_i| of b;
+ * faces not listed are the identity). Without FaceMatchings each face's matching is recomputed
+ * from the frames (the nearest of the 24 rotations). Around every interior mesh edge the
+ * matchings of its ring of tets compose to the loop element, classified as on the grid
+ * (mfTetSingularities.h), and the singular mesh edges form the same graph; points are smoothed
+ * within the mean length of the mesh edges at their vertex, JunctionCoreLength counts mean mesh
+ * edge lengths, MaxHolonomyAngle is 0 (a per-tet field carries no transport).
  *
  * Output: vtkPolyData. Points: the nodes first (point i = node i), then the curves' inner points.
  * Cells: one vertex per node, then one polyline per curve (closed curves repeat their first
@@ -39,9 +51,9 @@
  * per loop type, index 0 unused), `LoopsTested`, `MaxHolonomyAngle`, `MaxResidualAngle` (radians;
  * residuals near 45 degrees mean the field is too coarse for the metric there).
  *
- * @sa mf::extractSingularities (mfSingularities.h), mf::voxelSingularNetwork and
- * mf::buildSingularGraph (mfSingularGraph.h), the kernel functions this filter wraps;
- * vtkMFTetSingularities, the same graph for a per-tet field on a tet mesh
+ * @sa mf::extractSingularities (mfSingularities.h), mf::extractTetSingularities and
+ * mf::tetSingularNetwork (mfTetSingularities.h), mf::voxelSingularNetwork and
+ * mf::buildSingularGraph (mfSingularGraph.h), the kernel functions this filter wraps
  */
 #ifndef vtkMFSingularities_h
 #define vtkMFSingularities_h
@@ -71,15 +83,15 @@ public:
   ///@}
 
   ///@{
-  /// Junction cores up to this many voxels long are contracted into one junction
-  /// (mf::SingularGraphOptions::junctionCoreLength). Default 2; 0 keeps them as curves.
+  /// Junction cores up to this many voxels (tets: mean mesh-edge lengths) long are contracted
+  /// into one junction (mf::SingularGraphOptions::junctionCoreLength). Default 2; 0 keeps them.
   vtkSetClampMacro(JunctionCoreLength, double, 0.0, 1000.0);
   vtkGetMacro(JunctionCoreLength, double);
   ///@}
 
   ///@{
-  /// Output the singular dual edges (one line each, on the voxel-corner lattice, with their own
-  /// loop's type) instead of the curves, for debugging. Default off.
+  /// Output the singular edges (dual edges on the voxel-corner lattice, or mesh edges; one line
+  /// each, with their own loop's type) instead of the curves, for debugging. Default off.
   vtkSetMacro(OutputRawEdges, bool);
   vtkGetMacro(OutputRawEdges, bool);
   vtkBooleanMacro(OutputRawEdges, bool);

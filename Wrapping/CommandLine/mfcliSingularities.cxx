@@ -1,5 +1,5 @@
-// metricfields singularities: the singular graph of a frame field, on a voxel grid
-// (vtkMFSingularities) or per tet on a tet mesh (vtkMFTetSingularities, a .mesh plus a .fra).
+// metricfields singularities: the singular graph of a frame field (vtkMFSingularities), on a
+// voxel grid or per tet on a tet mesh (a .mesh plus a .fra, optionally a .perm).
 #include "mfcli.h"
 #include "mfcliOptions.h"
 #include "mfcliProvenance.h"
@@ -7,7 +7,6 @@
 #include "mfcliSummary.h"
 
 #include "vtkMFSingularities.h"
-#include "vtkMFTetSingularities.h"
 
 #include "mfError.h"
 #include "mfFrameFiles.h"
@@ -43,9 +42,7 @@ std::vector<Option> singularityOptions()
   };
 }
 
-namespace {
-template<class Filter>
-void configureGraph(const Arguments& args, Filter* filter)
+void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
 {
   const double alignment = args.real("--alignment", filter->GetAlignmentThreshold());
   if (!(alignment >= 0 && alignment <= 1)) {
@@ -63,12 +60,6 @@ void configureGraph(const Arguments& args, Filter* filter)
   filter->SetSmoothingIterations(static_cast<int>(smoothing));
   filter->SetJunctionCoreLength(core);
   filter->SetOutputRawEdges(args.has("--raw-edges"));
-}
-} // namespace
-
-void configureSingularities(const Arguments& args, vtkMFSingularities* filter)
-{
-  configureGraph(args, filter);
 }
 } // namespace mfcli
 
@@ -122,8 +113,8 @@ std::string runTetSingularities(const mfcli::Arguments& args, const std::string&
   } catch (const mf::InputError& e) {
     throw mfcli::Failure(e.what());
   }
-  vtkNew<vtkMFTetSingularities> filter;
-  mfcli::configureGraph(args, filter.Get());
+  vtkNew<vtkMFSingularities> filter;
+  mfcli::configureSingularities(args, filter);
   filter->SetInputData(tets);
   vtkPolyData* curves = mfcli::runStep<vtkPolyData>(filter, "singularities", output);
   return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;

@@ -1,11 +1,11 @@
-// Filter tests of vtkMFTetSingularities (per-tet frame fields on tet meshes): a field with one
-// straight singular line gives one valence curve between two boundary ends, with the cells and
-// arrays of vtkMFSingularities; listed face matchings (FaceMatchings) are used instead of the
-// recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a box
-// and on a rotated box gives no singular curve, neither on the voxels nor exported to the tets,
+// Filter tests of vtkMFSingularities on per-tet frame fields (tet meshes with a Frame array): a
+// field with one straight singular line gives one valence curve between two boundary ends, with the
+// cells and arrays as for voxel frames; listed face matchings (FaceMatchings) are used instead of
+// the recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a
+// box and on a rotated box gives no singular curve, neither on the voxels nor exported to the tets,
 // and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
 #include "vtkMFMeditReader.h"
-#include "vtkMFTetSingularities.h"
+#include "vtkMFSingularities.h"
 
 #include "mfFilterTesting.h"
 #include "mfLatticeGrid.h"
@@ -75,7 +75,7 @@ vtkSmartPointer<vtkUnstructuredGrid> lineFieldTets(int n, double sign)
 TEST(TetSingularities, LineFieldIsOneValenceCurveBetweenTwoBoundaryEnds)
 {
   for (const double sign : {+1.0, -1.0}) {
-    vtkNew<vtkMFTetSingularities> filter;
+    vtkNew<vtkMFSingularities> filter;
     filter->SetInputData(lineFieldTets(8, sign));
     const mftest::UpdateResult r = mftest::update(filter);
     ASSERT_TRUE(r.succeeded) << r.all();
@@ -123,7 +123,7 @@ TEST(TetSingularities, ListedMatchingsAreUsed)
   rows->SetName("FaceMatchings");
   rows->SetNumberOfComponents(5);
   tets->GetFieldData()->AddArray(rows);
-  vtkNew<vtkMFTetSingularities> filter;
+  vtkNew<vtkMFSingularities> filter;
   filter->SetInputData(tets);
   ASSERT_TRUE(mftest::update(filter).succeeded);
   EXPECT_EQ(field(filter->GetOutput(), "NumberOfCurves"), 0);
@@ -132,7 +132,7 @@ TEST(TetSingularities, ListedMatchingsAreUsed)
 
 TEST(TetSingularities, BadInputFailsWithAMessage)
 {
-  vtkNew<vtkMFTetSingularities> filter;
+  vtkNew<vtkMFSingularities> filter;
   vtkSmartPointer<vtkUnstructuredGrid> noFrames = mftest::latticeGrid(2);
   filter->SetInputData(noFrames);
   mftest::expectFailure(filter, "no cell array 'Frame'");

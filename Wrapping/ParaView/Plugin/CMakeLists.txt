@@ -13,7 +13,6 @@ set(METRICFIELDS_PARAVIEW_XML
   proxies/RotationCoefficients.xml
   proxies/FrameField.xml
   proxies/Singularities.xml
-  proxies/TetSingularities.xml
   proxies/FrameGlyphs.xml
   proxies/FrameStreamlines.xml)
 

@@ -38,63 +38,6 @@
   </ProxyGroup>
 
   <ProxyGroup name="internal_filters">
-    <!-- The graph options of Singularities and Tet Singularities (mfSingularGraph.h). -->
-    <SourceProxy name="SingularGraphOptions">
-      <Documentation>The singular-graph properties of Singularities and Tet Singularities.</Documentation>
-      <DoubleVectorProperty name="AlignmentThreshold"
-                         command="SetAlignmentThreshold"
-                         number_of_elements="1"
-                         default_values="0.5">
-        <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>
-          A curve whose quarter turns have a rotation axis at |mean cos| below this with its
-          tangent is typed other (5) instead of valence 3 or 5; a raw edge, against its own axis,
-          misaligned (4).
-        </Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="JunctionCoreLength"
-                         command="SetJunctionCoreLength"
-                         number_of_elements="1"
-                         default_values="2">
-        <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>
-          A curve of type other between two junctions, at most this many voxels (on a tet mesh:
-          mean mesh-edge lengths) long, is the core of one junction resolved as two corners: it
-          is contracted. 0 keeps it.
-        </Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="SmoothingIterations"
-                         command="SetSmoothingIterations"
-                         number_of_elements="1"
-                         default_values="20">
-        <IntRangeDomain name="range" min="0" max="10000" />
-        <Documentation>
-          Taubin smoothing pairs for the curves' geometry (nodes fixed, every point within the
-          voxels around its corner, or within the mean length of the mesh edges at its vertex);
-          0 draws the raw staircase or chain of mesh edges.
-        </Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="OutputRawEdges"
-                         command="SetOutputRawEdges"
-                         number_of_elements="1"
-                         default_values="0"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>
-          Output the singular edges (dual edges of the grid, or mesh edges; one line each, with
-          their own loop's type) instead of the curves, for debugging.
-        </Documentation>
-      </IntVectorProperty>
-      <PropertyGroup label="Classification">
-        <Property name="AlignmentThreshold" />
-        <Property name="JunctionCoreLength" />
-      </PropertyGroup>
-      <PropertyGroup label="Geometry">
-        <Property name="SmoothingIterations" />
-        <Property name="OutputRawEdges" />
-      </PropertyGroup>
-    </SourceProxy>
-
     <!-- The threading policy of every threaded filter (Filters/vtkMFThreads.h), as TTK's
          filters show it: Use All Cores, and Thread Number only when that is off. -->
     <SourceProxy name="ThreadOptions">
