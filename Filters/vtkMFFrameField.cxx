@@ -34,6 +34,7 @@
 #include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <new>
 #include <sstream>
@@ -63,7 +64,16 @@ struct InnerFilterObserver
     if (event == vtkCommand::ErrorEvent) {
       if (!self->errors.empty())
         self->errors += "; ";
-      self->errors += static_cast<const char*>(callData);
+      // Only the message: VTK's "ERROR: In file, line N\nclass (0x...): " prefix put the reason
+      // on a second line.
+      std::string text = static_cast<const char*>(callData);
+      const auto newline = text.find('\n');
+      const auto close = text.find("): ", newline == std::string::npos ? 0 : newline);
+      if (text.compare(0, 5, "ERROR") == 0 && close != std::string::npos)
+        text = text.substr(close + 3);
+      while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+        text.pop_back();
+      self->errors += text;
     } else if (event == vtkCommand::ProgressEvent) {
       const double p = *static_cast<double*>(callData);
       self->owner->UpdateProgress(self->from + (self->to - self->from) * p);

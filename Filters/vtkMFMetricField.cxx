@@ -6,6 +6,7 @@
 #include "mfMetric.h"
 #include "mfTetMesh.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -60,6 +61,7 @@ void requireArrayChosen(vtkInformation* info, const char* use)
 // be a point array (a cell array would silently change the meaning of "per point") with one tuple
 // per point (an array built in memory need not have; reading past its end is undefined).
 vtkDataArray* checkedPointArray(vtkInformation* info,
+                                vtkDataSet* input,
                                 vtkDataArray* array,
                                 int association,
                                 vtkIdType numberOfPoints,
@@ -67,9 +69,19 @@ vtkDataArray* checkedPointArray(vtkInformation* info,
 {
   if (!array) {
     std::ostringstream msg;
+    const char* name =
+      info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+    // GetInputArrayToProcess only finds numeric arrays: say so when the name is a string array.
+    vtkAbstractArray* other =
+      name && input ? input->GetPointData()->GetAbstractArray(name) : nullptr;
+    if (other) {
+      msg << "point array '" << name << "' for the " << use << " is not numeric (a "
+          << other->GetClassName() << ")";
+      throw mf::InputError(msg.str());
+    }
     msg << "missing input array";
-    if (info->Has(vtkDataObject::FIELD_NAME())) {
-      msg << " '" << info->Get(vtkDataObject::FIELD_NAME()) << "'";
+    if (name) {
+      msg << " '" << name << "'";
     }
     msg << " for the " << use;
     throw mf::InputError(msg.str());
@@ -110,10 +122,7 @@ Eigen::Matrix3d fromUserMatrix(const Eigen::Matrix3d& m,
                                long long point,
                                const std::string& label)
 {
-  if (isMetric) {
-    return mf::metricSqrt(mf::checkSymmetricPositiveDefinite(m, point, label + " (metric g)"));
-  }
-  return mf::checkSymmetricPositiveDefinite(m, point, label + " (A = g^(1/2))");
+  return mf::userMetricSqrt(m, isMetric, point, label);
 }
 
 // Progress of a loop over the points, in 20 steps.
@@ -217,7 +226,7 @@ vtkDataArray* vtkMFMetricField::ChosenPointArray(vtkDataSet* input, const char* 
   requireArrayChosen(info, use);
   int association = -1;
   vtkDataArray* found = this->GetInputArrayToProcess(0, input, association);
-  return checkedPointArray(info, found, association, input->GetNumberOfPoints(), use);
+  return checkedPointArray(info, input, found, association, input->GetNumberOfPoints(), use);
 }
 
 int vtkMFMetricField::RequestData(vtkInformation*,

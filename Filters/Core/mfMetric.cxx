@@ -65,10 +65,41 @@ Eigen::Matrix3d checkSymmetricPositiveDefinite(const Eigen::Matrix3d& m,
   if (!(eig[0] > bound)) {
     std::ostringstream reason;
     reason.precision(17);
-    reason << "is not positive definite (smallest eigenvalue " << eig[0] << ")";
+    if (eig[0] > 0.0) {
+      // Positive, but below what the solver resolves: "not positive definite" would mislead.
+      reason.precision(3);
+      reason << "is numerically singular (not positive definite in double precision): its "
+                "eigenvalues range from "
+             << eig[0] << " to " << eig[2] << ", a ratio beyond the "
+             << 1.0 / (16.0 * std::numeric_limits<double>::epsilon())
+             << " that double precision tells from singular";
+    } else {
+      reason << "is not positive definite (smallest eigenvalue " << eig[0] << ")";
+    }
     throwBadMatrix(what, pointId, m, reason.str());
   }
   return s;
+}
+
+Eigen::Matrix3d userMetricSqrt(const Eigen::Matrix3d& m,
+                               bool isMetric,
+                               long long pointId,
+                               const std::string& what)
+{
+  const std::string label = what + (isMetric ? " (metric g)" : " (A = g^(1/2))");
+  const Eigen::Matrix3d s = checkSymmetricPositiveDefinite(m, pointId, label);
+  const Eigen::Matrix3d a = isMetric ? metricSqrt(s) : s;
+  const Eigen::Vector3d eig =
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(a, Eigen::EigenvaluesOnly).eigenvalues();
+  if (!(eig[0] >= kMinMetricScale) || !(eig[2] <= kMaxMetricScale)) {
+    std::ostringstream reason;
+    reason.precision(3);
+    reason << "gives A eigenvalues from " << eig[0] << " to " << eig[2] << ", outside ["
+           << kMinMetricScale << ", " << kMaxMetricScale
+           << "] (g = A^2, A^-1 and the files' array norms must stay finite)";
+    throwBadMatrix(label, pointId, m, reason.str());
+  }
+  return a;
 }
 
 Eigen::Matrix3d metricSqrt(const Eigen::Matrix3d& g)
@@ -121,6 +152,12 @@ Eigen::Matrix3d sizeFieldMetricSqrt(double h, long long pointId)
         << " is not a finite positive number (A = I / h needs h > 0)";
     throw InputError(msg.str());
   }
+  if (!(1.0 / h >= kMinMetricScale) || !(1.0 / h <= kMaxMetricScale)) {
+    std::ostringstream msg;
+    msg << "point " << pointId << ": size field h = " << h << " gives A = I / h outside ["
+        << kMinMetricScale << ", " << kMaxMetricScale << "] I";
+    throw InputError(msg.str());
+  }
   return Eigen::Matrix3d::Identity() / h;
 }
 
@@ -170,19 +207,27 @@ double presetLayerProfile(double k, double t)
   return 3.0 * t * (k - 1.0) - k + 2.0;
 }
 
+void checkPresetK(MetricPreset preset, double k)
+{
+  if (preset == MetricPreset::Constant) {
+    return;
+  }
+  if (!std::isfinite(k) || !(k >= kMinMetricScale) || !(k <= kMaxMetricScale)) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "metric preset " << metricPresetName(preset) << ": parameter k = " << k
+        << " must be a finite positive number within [1e-30, 1e30] (A ranges from I to k I)";
+    throw InputError(msg.str());
+  }
+}
+
 namespace {
 void checkPresetParameters(MetricPreset preset, double k, const Eigen::AlignedBox3d& box)
 {
   if (preset == MetricPreset::Constant) {
     return;
   }
-  if (!std::isfinite(k) || !(k > 0.0)) {
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << "metric preset " << metricPresetName(preset) << ": parameter k = " << k
-        << " must be a finite positive number (A ranges from I to k I)";
-    throw InputError(msg.str());
-  }
+  checkPresetK(preset, k);
   const int firstAxis = preset == MetricPreset::Radial ? 0 : 2;
   for (int axis = firstAxis; axis < 3; ++axis) {
     const double extent = box.max()[axis] - box.min()[axis];

@@ -35,6 +35,21 @@ Eigen::Matrix3d metricSqrt(const Eigen::Matrix3d& g);
 /// checkSymmetricPositiveDefinite(g, pointId, "metric g") followed by metricSqrt.
 Eigen::Matrix3d metricSqrtChecked(const Eigen::Matrix3d& g, long long pointId);
 
+/// The scales A = g^(1/2) may have: its eigenvalues (and k of the presets, 1/h of a size field)
+/// within [kMinMetricScale, kMaxMetricScale], so that g = A^2, A^-1, the connection and the
+/// arrays' norms in the output files stay finite in double precision (k = 1e300 wrote a mesh whose
+/// array ranges were infinite, which no later stage could read).
+constexpr double kMinMetricScale = 1e-30;
+constexpr double kMaxMetricScale = 1e30;
+
+/// A from a user matrix m: g when isMetric (its square root is taken), else A itself; checked
+/// (checkSymmetricPositiveDefinite, then A's eigenvalues against the scale range). Throws
+/// mf::InputError naming `what` and the point (none when pointId < 0).
+Eigen::Matrix3d userMetricSqrt(const Eigen::Matrix3d& m,
+                               bool isMetric,
+                               long long pointId,
+                               const std::string& what);
+
 /// Symmetric matrix from 6 components in VTK's tensor order XX, YY, ZZ, XY, YZ, XZ.
 Eigen::Matrix3d symmetricFromVtk6(const double c[6]);
 /// Matrix from 9 components, row-major (the layout of the `MetricSqrt` array).
@@ -66,6 +81,10 @@ constexpr double kDefaultPresetK = 10.0;
 MetricPreset metricPresetFromName(const std::string& name);
 /// The CLI spelling of a preset.
 const char* metricPresetName(MetricPreset preset);
+
+/// Throws mf::InputError unless k suits the preset: finite, within the scale range (any k for
+/// Constant, which ignores it).
+void checkPresetK(MetricPreset preset, double k);
 
 /// h_k(t) of the layered presets at the normalised coordinate t (1 for t <= 1/3, k for t >= 2/3,
 /// linear in between, exactly 3t(k-1) - k + 2 there).

@@ -180,6 +180,33 @@ CASES = [
      2, "axis 0 has [0, nan], not finite"),
     ("thin-box", ["mesh", "--box", "0", "0", "0", "1", "1", "1e-9", "-o", "o.vtu"],
      2, "below 1e-6 of the longest"),
+    # option values: a usage error (exit 2) that names the problem
+    ("matrix-1e300", ["metric", "@one-tet.vtu", "--matrix", "1e300", "0", "0", "0", "1", "0", "0",
+                      "0", "1", "-o", "o.vtu"], 2, "is numerically singular"),
+    ("matrix-1e-300", ["metric", "@one-tet.vtu", "--matrix", "1e-300", "0", "0", "0", "1", "0",
+                       "0", "0", "1", "-o", "o.vtu"], 2, "eigenvalues range from 1e-300 to 1"),
+    ("matrix-scale-1e100", ["metric", "@one-tet.vtu", "--matrix", "1e100", "0", "0", "0", "1e100",
+                            "0", "0", "0", "1e100", "-o", "o.vtu"], 2, "outside [1e-30, 1e+30]"),
+    ("k-1e300", ["metric", "@one-tet.vtu", "--preset", "layers2d", "--k", "1e300", "-o", "o.vtu"],
+     2, "--k: metric preset layers2d: parameter k = 1.0000000000000001e+300 must be a finite "
+        "positive number within [1e-30, 1e30]"),
+    ("matrix-8-numbers", ["metric", "@one-tet.vtu", "--matrix", "1", "0", "0", "0", "1", "0", "0",
+                          "0", "-o", "o.vtu"], 2, "option --matrix needs 9 values, got 8"),
+    ("box-5-numbers", ["mesh", "--box", "0", "0", "0", "1", "1", "-o", "o.vtu"],
+     2, "option --box needs 6 values, got 5"),
+    ("tau-mult-1e300", ["frames", "@one-tet.vtu", "--tau-mult", "1e300", "-o", "o.vti"],
+     2, "--tau-mult must be in (0, 1e12], got 1e+300"),
+    ("eps-0-transport", ["transport", "@one-tet.vtu", "--segments", "@empty-segments.txt",
+                         "--eps", "0", "-o", "o.txt"], 2, "--eps must be finite and > 0"),
+    ("eps-0-coefficients", ["coefficients", "@one-tet.vtu", "--eps", "0", "-o", "o.vti"],
+     2, "--eps must be finite and > 0"),
+    # data problems: exit 1, the reason on the first line
+    ("frames-mesh-without-metric", ["frames", "@one-tet.vtu", "--depth", "1", "-o", "o.vti"],
+     1, "error: rotation coefficients failed: missing point array 'MetricSqrt'"),
+    ("string-metric-array", ["metric", "@string-array.vtu", "--from-array", "Label", "-o",
+                             "o.vtu"], 1, "point array 'Label' for the metric is not numeric"),
+    ("run-missing-input", ["run", "@nonexistent.vtu", "--preset", "constant", "--depth", "1",
+                           "-o", "out"], 1, "cannot open"),
 ]
 
 

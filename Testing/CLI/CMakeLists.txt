@@ -56,7 +56,7 @@ mf_cli_test(coefficients.bad-depth CODE 2 STDERR "--depth must be between 0 and 
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 12 -o x.vti)
 mf_cli_test(coefficients.bad-scheme CODE 2 STDERR "unknown connection scheme 'fancy'"
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --scheme fancy -o x.vti)
-mf_cli_test(coefficients.bad-eps CODE 1 STDERR "Epsilon must be finite and > 0"
+mf_cli_test(coefficients.bad-eps CODE 2 STDERR "--eps must be finite and > 0"
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --eps -1 -o x.vti)
 mf_cli_test(transport.missing-segments CODE 1 STDERR "cannot open 'nonexistent.txt'"
   DEPENDS coefficients.metric ARGS transport coeff-cube-l2d.vtu --segments nonexistent.txt -o r.txt)

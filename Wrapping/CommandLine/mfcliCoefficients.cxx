@@ -40,7 +40,7 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
     filter->SetUseCustomBounds(true);
     filter->SetBounds(b[0], b[3], b[1], b[4], b[2], b[5]);
   }
-  filter->SetEpsilon(epsilon(args));
+  filter->SetEpsilon(positiveEpsilon(args));
   filter->SetScheme(static_cast<int>(connection));
   applyThreads(filter);
 }

@@ -43,7 +43,7 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
   auto positive = [&](const char* name, double fallback) {
     const double v = args.real(name, fallback);
     if (!(v > 0) || v > 1e12) {
-      throw UsageError(std::string(name) + " must be > 0");
+      throw UsageError(std::string(name) + " must be in (0, 1e12], got " + number(v));
     }
     return v;
   };

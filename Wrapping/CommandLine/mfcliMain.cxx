@@ -144,7 +144,10 @@ void printMainHelp(std::ostream& os)
   }
   os << "\nCommon options:\n";
   printOptions(os, globalOptions());
-  os << "\nExit status: 0 success, 1 bad input data or failed computation, 2 usage error.\n"
+  os << "\nExit status: 0 success; 1 the input data is bad or the computation failed; 2 usage "
+        "error\n"
+        "(unknown option, missing value, or a value out of its range such as --eps 0, --k 1e300,\n"
+        "a --matrix that is not positive definite, a degenerate --box).\n"
         "Outputs are VTK XML files (.vtu, .vti, .vtp) that ParaView reads.\n";
 }
 
@@ -186,9 +189,15 @@ mfcli::Arguments parse(const mfcli::Command& command, int argc, char* argv[], in
       auto& values = args.values[token];
       values.clear();
       for (int k = 0; k < option->values; ++k) {
-        if (i + 1 >= argc) {
+        // The next option ends the values (negative numbers start with one '-' only): --matrix
+        // with 8 numbers used to swallow "-o" and report a missing -o.
+        const bool nextIsOption =
+          i + 1 < argc &&
+          (std::string(argv[i + 1]) == "-o" || std::string(argv[i + 1]).compare(0, 2, "--") == 0);
+        if (i + 1 >= argc || nextIsOption) {
           throw mfcli::UsageError("option " + token + " needs " + std::to_string(option->values) +
-                                  " value" + (option->values == 1 ? "" : "s"));
+                                  " value" + (option->values == 1 ? "" : "s") + ", got " +
+                                  std::to_string(k));
         }
         values.emplace_back(argv[++i]);
       }

@@ -39,13 +39,26 @@ std::string configureMetric(const Arguments& args, vtkMFMetricField* filter)
     const mf::MetricPreset preset = mfcli::preset(args);
     filter->SetSourceToPreset();
     filter->SetPreset(static_cast<int>(preset));
-    filter->SetK(args.real("--k", mf::kDefaultPresetK));
+    // Option values are checked here, so that a bad one is a usage error (exit 2).
+    const double k = args.real("--k", mf::kDefaultPresetK);
+    try {
+      mf::checkPresetK(preset, k);
+    } catch (const mf::InputError& e) {
+      throw UsageError("--k: " + std::string(e.what()));
+    }
+    filter->SetK(k);
     what << "preset " << mf::metricPresetName(preset);
     if (preset != mf::MetricPreset::Constant) {
       what << " (k = " << filter->GetK() << ")";
     }
   } else if (args.has("--matrix")) {
     const std::vector<double> m = args.reals("--matrix");
+    try {
+      mf::userMetricSqrt(
+        mf::matrixFromRowMajor9(m.data()), args.has("--is-metric"), -1, "--matrix");
+    } catch (const mf::InputError& e) {
+      throw UsageError(e.what());
+    }
     filter->SetSourceToConstant();
     filter->SetConstantMatrix(m.data());
     what << "constant " << (args.has("--is-metric") ? "g" : "A");

@@ -4,6 +4,7 @@
 #include "mfError.h"
 #include "mfTransport.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace mfcli {
@@ -89,8 +90,12 @@ Option epsilonOption()
                      mf::kDefaultTransportEpsilon);
 }
 
-double epsilon(const Arguments& args)
+double positiveEpsilon(const Arguments& args)
 {
-  return args.real("--eps", mf::kDefaultTransportEpsilon);
+  const double eps = args.real("--eps", mf::kDefaultTransportEpsilon);
+  if (!(eps > 0.0) || !std::isfinite(eps)) {
+    throw UsageError("--eps must be finite and > 0, got " + number(eps));
+  }
+  return eps;
 }
 } // namespace mfcli

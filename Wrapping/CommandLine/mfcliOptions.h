@@ -44,8 +44,9 @@ int depth(const Arguments& args, int fallback);
 
 /// --eps E, the transport subdivision tolerance (default mf::kDefaultTransportEpsilon).
 Option epsilonOption();
-/// The --eps value, unchecked (the filter or the caller says what is wrong with it).
-double epsilon(const Arguments& args);
+/// The --eps value; UsageError unless finite and > 0 (an option value out of its range is a
+/// usage error, exit 2, in every subcommand).
+double positiveEpsilon(const Arguments& args);
 
 /// Maps the common option --threads onto a filter's thread properties (vtkMFThreads.h): 0 (the
 /// default) is all cores, N > 0 is N threads.

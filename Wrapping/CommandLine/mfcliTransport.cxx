@@ -30,10 +30,7 @@ std::string runTransport(const mfcli::Arguments& args)
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
   const mf::ConnectionScheme scheme = mfcli::scheme(args);
   mf::TransportSettings settings;
-  settings.epsilon = mfcli::epsilon(args);
-  if (!(settings.epsilon > 0.0) || !std::isfinite(settings.epsilon)) {
-    throw mfcli::UsageError("--eps must be finite and > 0");
-  }
+  settings.epsilon = mfcli::positiveEpsilon(args);
 
   const mfcli::SegmentInput input = mfcli::readSegmentInput(args);
   vtkUnstructuredGrid* grid = input.grid;

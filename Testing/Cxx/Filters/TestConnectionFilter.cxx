@@ -388,10 +388,10 @@ TEST(MetricConnectionCli, Errors)
                     1,
                     "missing input array 'Nope'");
   mftest::expectCli(
-    "metric " + kDataDir + "/cubeS.mesh --preset radial --k 0 -o " + dir + "/x.vtu", 1, "k = 0");
+    "metric " + kDataDir + "/cubeS.mesh --preset radial --k 0 -o " + dir + "/x.vtu", 2, "k = 0");
   mftest::expectCli("metric " + kDataDir + "/cubeS.mesh --matrix 1 0 0 0 1 0 0 0 -1 -o " + dir +
                       "/x.vtu",
-                    1,
+                    2,
                     "not positive definite");
   // connection on a mesh without MetricSqrt.
   mftest::expectCli("connection " + kDataDir + "/cubeS.mesh -o " + dir + "/y.vtu",

@@ -117,6 +117,25 @@ TEST(FrameGlyphs, RejectsMissingFrames)
   mftest::expectFailure(glyphs, "no frame array");
 }
 
+TEST(FrameGlyphs, RejectsANaNScale)
+{
+  // The clamping setter lets NaN through; the glyphs would have been NaN points.
+  auto image = frameImage(3, [](const Eigen::Vector3d&) { return Eigen::Matrix3d::Identity(); });
+  vtkNew<vtkMFFrameGlyphs> glyphs;
+  glyphs->SetInputData(image);
+  glyphs->SetScaleFactor(std::nan(""));
+  mftest::expectFailure(glyphs, "ScaleFactor must be a finite number in [1e-6, 100], got nan");
+}
+
+TEST(FrameStreamlines, RejectsANaNStep)
+{
+  auto image = frameImage(3, [](const Eigen::Vector3d&) { return Eigen::Matrix3d::Identity(); });
+  vtkNew<vtkMFFrameStreamlines> lines;
+  lines->SetInputData(image);
+  lines->SetStepLength(std::nan(""));
+  mftest::expectFailure(lines, "StepLength must be a finite number in [1e-3, 10], got nan");
+}
+
 TEST(FrameGlyphs, SubExtentKeepsWorldPositions)
 {
   // The same frames on points (2..6)^3 of the 9^3 image, as vtkExtractVOI would give them: the
