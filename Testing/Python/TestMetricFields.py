@@ -459,6 +459,29 @@ class TestFramePipeline(unittest.TestCase):
         self.assertEqual(curves.GetFieldData().GetArray("LoopsTested").GetValue(0),
                          3 * 7 * 7 * 8)  # interior edges of the 8^3 centre lattice
 
+    def test_per_tet_field_with_one_singular_line(self):
+        # One frame per tet (the cell array Frame, as a .fra holds it) turning by azimuth / 4
+        # about z around the line x = 0.53, y = 0.46: one valence-3 curve from z = 0 to z = 1.
+        grid = util.lattice_grid(6)
+        centres = np.array([np.mean([grid.GetPoint(grid.GetCell(t).GetPointId(v))
+                                     for v in range(4)], axis=0)
+                            for t in range(grid.GetNumberOfCells())])
+        a = np.arctan2(centres[:, 1] - 0.46, centres[:, 0] - 0.53) / 4
+        frames = np.zeros((len(a), 3, 3))
+        frames[:, 0, 0] = frames[:, 1, 1] = np.cos(a)
+        frames[:, 1, 0], frames[:, 0, 1], frames[:, 2, 2] = np.sin(a), -np.sin(a), 1
+        array = numpy_to_vtk(frames.reshape(-1, 9), deep=True)
+        array.SetName("Frame")
+        grid.GetCellData().AddArray(array)
+        singularities = metricfields.vtkMFSingularities()
+        singularities.SetInputData(grid)
+        singularities.Update()
+        fd = singularities.GetOutput().GetFieldData()
+        self.assertEqual(fd.GetArray("NumberOfCurves").GetValue(0), 1)
+        self.assertEqual(fd.GetArray("Valence3Curves").GetValue(0), 1)
+        self.assertEqual(fd.GetArray("BoundaryEnds").GetValue(0), 2)
+        self.assertAlmostEqual(fd.GetArray("TotalLength").GetValue(0), 1.0, delta=0.05)
+
 
 class TestChaining(unittest.TestCase):
     def test_surface_of_medit_cube_remeshed_by_tetgen(self):

@@ -20,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <Eigen/Dense>
@@ -27,8 +28,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 const std::string kDataDir = METRICFIELDS_DATA_DIR;
@@ -87,9 +90,10 @@ TEST(TetSingularities, LineFieldIsOneValenceCurveBetweenTwoBoundaryEnds)
     EXPECT_EQ(field(out, "Junctions"), 0);
     EXPECT_EQ(field(out, "InteriorEnds"), 0);
     EXPECT_EQ(field(out, "MaxHolonomyAngle"), 0);
-    // Every interior edge of the Kuhn lattice is a loop: 7 (7^2 + 7 * 8 * 2 + 8^2) ... counted
-    // by the kernel test; 7 interior planes of each family give at least 3 * 7 * 7 * 8 here.
-    EXPECT_GT(field(out, "LoopsTested"), 3 * 7 * 7 * 8);
+    // One loop per interior edge: with V = 9^3, T = 6 * 8^3 and F_b = 12 * 8^2 boundary
+    // triangles, E = V + (4 T + F_b) / 2 - T - 1 = 4184 edges (a ball), 3 F_b / 2 = 1152 of them
+    // on the boundary.
+    EXPECT_EQ(field(out, "LoopsTested"), 4184 - 1152);
     // Two vertex cells (the ends, at z = 0 and z = 1), then the curve.
     ASSERT_EQ(out->GetNumberOfVerts(), 2);
     ASSERT_EQ(out->GetNumberOfLines(), 1);
@@ -159,6 +163,24 @@ TEST(TetSingularities, BadInputFailsWithAMessage)
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
 }
 
+// The junction positions of a singular-graph file.
+std::vector<Eigen::Vector3d> junctions(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* graph = reader->GetOutput();
+  vtkDataArray* type = graph->GetCellData()->GetArray("NodeType");
+  std::vector<Eigen::Vector3d> out;
+  for (vtkIdType c = 0; type && c < graph->GetNumberOfVerts(); ++c)
+    if (type->GetTuple1(c) == 0) {
+      double p[3];
+      graph->GetPoint(graph->GetCell(c)->GetPointId(0), p);
+      out.emplace_back(p[0], p[1], p[2]);
+    }
+  return out;
+}
+
 // run MESH --preset constant, export --perm, then singularities on the exported tets: the two
 // summaries (voxel graph, tet graph) must both contain `graph`.
 void expectGraphOnVoxelsAndTets(const std::string& mesh,
@@ -218,5 +240,21 @@ TEST(TetSingularities, ExportedBallHasTheVoxelGraph)
                              dir + "/ball",
                              "20 singular curves (20 valence 3, 0 valence 5, 0 half turn, 0 "
                              "other), 8 junctions, 8 boundary ends, 0 interior ends");
+  // The same junctions: each tet junction within one mesh edge (0.17) of its own voxel junction
+  // (measured: 0.124 at most).
+  const std::vector<Eigen::Vector3d> voxels = junctions(dir + "/ball/singularities.vtp");
+  const std::vector<Eigen::Vector3d> tets = junctions(dir + "/ball-tets.vtp");
+  ASSERT_EQ(voxels.size(), 8u);
+  ASSERT_EQ(tets.size(), 8u);
+  std::set<std::size_t> matched;
+  for (const Eigen::Vector3d& t : tets) {
+    std::size_t nearest = 0;
+    for (std::size_t v = 1; v < voxels.size(); ++v)
+      if ((voxels[v] - t).norm() < (voxels[nearest] - t).norm())
+        nearest = v;
+    EXPECT_LT((voxels[nearest] - t).norm(), 0.17) << t.transpose();
+    matched.insert(nearest);
+  }
+  EXPECT_EQ(matched.size(), 8u);
   std::filesystem::remove_all(dir);
 }
