@@ -3,6 +3,8 @@ set(classes
   vtkMFMeditReader
   vtkMFTetrahedralize
   vtkMFMetricField
+  vtkMFMetricDesign
+  vtkMFMetricCurvature
   vtkMFConnection
   vtkMFFrameGlyphs
   vtkMFFrameStreamlines

@@ -3,6 +3,8 @@
 #include "mfcliOptions.h"
 #include "mfcliSteps.h"
 
+#include "vtkMFMetricCurvature.h"
+#include "vtkMFMetricDesign.h"
 #include "vtkMFMetricField.h"
 
 #include "mfError.h"
@@ -10,6 +12,7 @@
 
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
@@ -86,10 +89,28 @@ std::string runMetric(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "an input mesh");
-  vtkNew<vtkMFMetricField> filter;
-  const std::string what = mfcli::configureMetric(args, filter);
-  filter->SetInputData(mfcli::readMesh(args.positional[0]));
-  vtkUnstructuredGrid* result = mfcli::runStep<vtkUnstructuredGrid>(filter, "metric", output);
+  const std::string input = args.positional[0];
+  vtkNew<vtkMFMetricField> assign;
+  vtkNew<vtkMFMetricDesign> design;
+  vtkAlgorithm* filter = assign;
+  std::string what;
+  if (mfcli::wantsMetricDesign(args)) {
+    what = mfcli::configureMetricDesign(args, input, design);
+    filter = design;
+  } else {
+    what = mfcli::configureMetric(args, assign);
+  }
+  filter->SetInputDataObject(0, mfcli::readMesh(input));
+  vtkNew<vtkMFMetricCurvature> curvature;
+  vtkUnstructuredGrid* result = nullptr;
+  if (args.has("--curvature")) {
+    mfcli::update(filter, "metric");
+    curvature->SetInputConnection(filter->GetOutputPort());
+    mfcli::applyThreads(curvature.Get());
+    result = mfcli::runStep<vtkUnstructuredGrid>(curvature, "curvature", output);
+  } else {
+    result = mfcli::runStep<vtkUnstructuredGrid>(filter, "metric", output);
+  }
 
   // Summary: the range of the eigenvalues of A (the local scale factors of the metric).
   vtkDataArray* a = result->GetPointData()->GetArray("MetricSqrt");
@@ -105,7 +126,18 @@ std::string runMetric(const mfcli::Arguments& args)
   }
   std::ostringstream summary;
   summary << "metric: " << what << " on " << result->GetNumberOfPoints()
-          << " points; eigenvalues of A in [" << lo << ", " << hi << "] -> " << output;
+          << " points; eigenvalues of A in [" << lo << ", " << hi << "]";
+  vtkFieldData* fd = result->GetFieldData();
+  if (vtkDataArray* constrained = fd->GetArray("ConstrainedVertices")) {
+    summary << "; " << constrained->GetTuple1(0) << " constrained vertices";
+    if (fd->GetArray("GradedVertices")->GetTuple1(0) > 0) {
+      summary << ", " << fd->GetArray("GradedVertices")->GetTuple1(0) << " made finer by grading";
+    }
+  }
+  if (vtkDataArray* integrated = fd->GetArray("IntegratedCurvature")) {
+    summary << "; integrated curvature " << integrated->GetTuple1(0);
+  }
+  summary << " -> " << output;
   return summary.str();
 }
 
@@ -113,6 +145,7 @@ std::vector<mfcli::Option> options()
 {
   return mfcli::join(
     {mfcli::presetOptions(),
+     mfcli::metricDesignOptions(),
      {
        {"--from-array",
         1,
@@ -133,7 +166,10 @@ mfcli::Registrar registrar(
    "  metricfields metric IN.vtu --from-array NAME [--is-metric] -o OUT.vtu\n"
    "  metricfields metric IN.vtu --matrix M11 M12 M13 M21 M22 M23 M31 M32 M33 [--is-metric] "
    "-o OUT.vtu\n"
-   "  metricfields metric IN.vtu --size-field NAME -o OUT.vtu",
+   "  metricfields metric IN.vtu --size-field NAME -o OUT.vtu\n"
+   "  metricfields metric IN.(vtu|mesh) [--design harmonic|low-curvature] [--constraints FILE] "
+   "[--boundary-size H] [--interior-size H] [--region-size REF H] [--grading G] -o OUT.vtu\n"
+   "  (any form) [--curvature]: add the curvature map",
    options(),
    runMetric});
 } // namespace

@@ -17,6 +17,7 @@
 
 class vtkImageData;
 class vtkMFFrameField;
+class vtkMFMetricDesign;
 class vtkMFMetricField;
 class vtkMFRotationCoefficients;
 class vtkMFSingularities;
@@ -51,6 +52,18 @@ void configureMesher(const Arguments& args, vtkMFTetrahedralize* mesher);
 /// The source of A (--preset with --k, --matrix, --from-array, --size-field; --is-metric);
 /// returns the words the summary uses for it ("preset layers2d (k = 10)").
 std::string configureMetric(const Arguments& args, vtkMFMetricField* filter);
+
+// ---- metric design (mfcliMetricDesign.cxx) ---------------------------------------------------
+/// --design, --constraints, --boundary-size, --interior-size, --region-size,
+/// --transition-length, --grading, --curvature.
+std::vector<Option> metricDesignOptions();
+/// Whether any design option is given (then the metric is designed, not assigned).
+bool wantsMetricDesign(const Arguments& args);
+/// Reads the constraints (the region from the .mesh at meshPath) and sets the filter up; returns
+/// the words the summary uses ("harmonic design, 12 constraint points, boundary size 0.02").
+std::string configureMetricDesign(const Arguments& args,
+                                  const std::string& meshPath,
+                                  vtkMFMetricDesign* filter);
 
 // ---- coefficients (mfcliCoefficients.cxx) ------------------------------------------------------
 /// --depth (default kDefaultDepth), --dimensions, --bounds, --eps, --scheme and the common
