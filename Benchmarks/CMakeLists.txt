@@ -37,3 +37,6 @@ endif()
 # CLI's own setting (Wrapping/CommandLine/mfcliXMLWriter.h, header-only).
 mf_add_benchmark(benchIO VTK::CommonExecutionModel VTK::IOXML)
 target_include_directories(benchIO PRIVATE "${CMAKE_SOURCE_DIR}/Wrapping/CommandLine")
+
+# benchMetricDesign: metric design (harmonic, low-curvature) and the curvature map on a tet mesh.
+mf_add_benchmark(benchMetricDesign VTK::CommonExecutionModel)

@@ -7,6 +7,11 @@ set(MF_CLI_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(MF_DATA "${METRICFIELDS_DATA_DIR}")
 function(mf_cli_test name)
   cmake_parse_arguments(T "" "CODE;STDOUT;STDERR" "ARGS;DEPENDS;EXISTS;ABSENT" ${ARGN})
+  if(T_UNPARSED_ARGUMENTS)
+    # A ';' inside a regex splits it into a list: the test would check only the part before it.
+    message(FATAL_ERROR "mf_cli_test(${name}): stray arguments '${T_UNPARSED_ARGUMENTS}' "
+      "(a ';' in a STDOUT/STDERR regex? use '.' instead)")
+  endif()
   string(REPLACE ";" "|" arguments "${T_ARGS}")
   string(REPLACE ";" "|" exists "${T_EXISTS}")
   string(REPLACE ";" "|" absent "${T_ABSENT}")
@@ -154,3 +159,42 @@ if(MF_CLI_PYTHON)
   set_tests_properties(cli.run-folder-faults PROPERTIES LABELS "cli" TIMEOUT 300
     ENVIRONMENT "METRICFIELDS=$<TARGET_FILE:metricfields>;MF_DATA=${MF_DATA};MF_WORK=${MF_CLI_WORK}")
 endif()
+
+# metric design (regexes avoid ';', the CMake list separator, which would cut them short; values
+# are checked in Testing/Cxx/Core/testMetricDesign and the ParaView test)
+set(MF_CLI_CSV "${CMAKE_CURRENT_SOURCE_DIR}/data")
+mf_cli_test(metric.design CODE 0
+  STDOUT "harmonic design, boundary size 0.1, interior size 0.4 on 790 points. eigenvalues of A in \\[4.31[0-9]*, 10\\]. 352 constrained vertices. integrated curvature [0-9.]+ -> design.vtu"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --boundary-size 0.1 --interior-size 0.4 --curvature
+       -o design.vtu)
+# Harmonic: A stays within the two constraints' [5, 20] (maximum principle); low-curvature
+# overshoots it (measured [4.46, 26.5]).
+mf_cli_test(metric.design-csv CODE 0
+  STDOUT "harmonic design, 2 constraint points on 790 points. eigenvalues of A in \\[5, 20\\]. 2 constrained"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --constraints ${MF_CLI_CSV}/constraints.csv
+       -o design-csv.vtu)
+mf_cli_test(metric.design-csv-low-curvature CODE 0
+  STDOUT "low-curvature design, 2 constraint points on 790 points. eigenvalues of A in \\[4.4[0-9]*, 26.5[0-9]*\\]"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --design low-curvature
+       --constraints ${MF_CLI_CSV}/constraints.csv -o design-csv-lc.vtu)
+mf_cli_test(metric.design-region CODE 0 STDOUT "region 1 \\(352 vertices\\) size 0.1"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --region-size 1 0.1 --interior-size 0.5
+       -o design-region.vtu)
+mf_cli_test(metric.design-region-missing CODE 1
+  STDERR "has no boundary triangle with reference 7 \\(references: 1\\)"
+  ABSENT design-region7.vtu
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --region-size 7 0.1 -o design-region7.vtu)
+mf_cli_test(metric.design-bad-csv CODE 1 STDERR "constraints-bad.csv line 3: 5 numbers. expected"
+  ABSENT design-bad.vtu
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --constraints ${MF_CLI_CSV}/constraints-bad.csv
+       -o design-bad.vtu)
+mf_cli_test(metric.design-with-preset CODE 2 STDERR "--preset does not combine with metric design"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --preset constant --boundary-size 0.1 -o x.vtu)
+mf_cli_test(metric.design-nothing CODE 1 STDERR "no constraint and no interior size"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --design harmonic -o x.vtu)
+mf_cli_test(metric.design-bad-mode CODE 2 STDERR "unknown metric design 'smooth'"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --design smooth --boundary-size 0.1 -o x.vtu)
+mf_cli_test(metric.design-bad-size CODE 1 STDERR "BoundarySize must be finite and >= 0"
+  ARGS metric ${MF_DATA}/sphere_r0.17.mesh --boundary-size -1 -o x.vtu)
+mf_cli_test(metric.curvature-preset CODE 0 STDOUT "preset layers2d .*integrated curvature"
+  ARGS metric ${MF_DATA}/cubeS.mesh --preset layers2d --curvature -o curvature-l2d.vtu)

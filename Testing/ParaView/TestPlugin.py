@@ -376,6 +376,36 @@ class TestPipeline(unittest.TestCase):
         for proxy in (connection, metric, box):
             Delete(proxy)
 
+    def test_metric_design_and_curvature(self):
+        box = TetGenBox(MaxVolume=0.002)
+        # Constraint points from a ParaView source: one point at the box centre, size 0.25.
+        centre = PointSource(Center=[0.5, 0.5, 0.5], NumberOfPoints=1, Radius=0.0)
+        sized = Calculator(Input=centre, ResultArrayName="Size", Function="0.25")
+        design = MetricDesign(Input=box, Constraints=sized, BoundarySize=0.05)
+        self.assertEqual(list(design.ConstraintArray), ["POINTS", "Size"])
+        self.assertEqual(design.Mode, "Harmonic")
+        grid, (points, tets) = self.fetch_tets(design)
+        a = vtk_to_numpy(grid.GetPointData().GetArray("MetricSqrt")).reshape(-1, 3, 3)
+        constrained = vtk_to_numpy(grid.GetPointData().GetArray("Constrained"))
+        on_boundary = np.any((points == 0) | (points == 1), axis=1)
+        # Every boundary vertex holds I / 0.05 exactly; the interior stays between the sizes.
+        np.testing.assert_allclose(a[on_boundary], np.eye(3) / 0.05, rtol=1e-12, atol=1e-9)
+        self.assertEqual(int(constrained.sum()), int(on_boundary.sum()) + 1)
+        sizes = 1.0 / a[:, 0, 0]
+        self.assertGreaterEqual(sizes.min(), 0.05 * (1 - 1e-12))
+        self.assertLessEqual(sizes.max(), 0.25 * (1 + 1e-12))
+        self.assertAlmostEqual(sizes.max(), 0.25, delta=1e-12)
+
+        curvature = MetricCurvature(Input=design)
+        self.assertEqual(list(curvature.MetricArray), ["POINTS", "MetricSqrt"])
+        grid, _ = self.fetch_tets(curvature)
+        values = vtk_to_numpy(grid.GetCellData().GetArray("Curvature"))
+        self.assertEqual(len(values), len(tets))
+        self.assertTrue(np.all(np.isfinite(values)) and values.max() > 0)
+        self.assertGreater(grid.GetFieldData().GetArray("IntegratedCurvature").GetValue(0), 0)
+        for proxy in (curvature, design, sized, centre, box):
+            Delete(proxy)
+
     def constant_metric_coefficients(self, max_volume, depth):
         """TetGen box -> Metric Field (A = I) -> Rotation Coefficients at `depth`."""
         box = TetGenBox(MaxVolume=max_volume)

@@ -24,7 +24,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <array>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -160,16 +162,30 @@ void appendRegion(const std::string& meshPath,
                             "references)");
   }
   const mf::MeditMesh medit = mf::readMedit(meshPath);
+  // Files also list interior faces (material interfaces, or every face): keep the triangles that
+  // are faces of exactly one tet.
+  std::map<std::array<int, 3>, int> faceCount;
+  for (const auto& tet : medit.tetrahedra) {
+    for (int k = 0; k < 4; ++k) {
+      std::array<int, 3> face{{tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]}};
+      std::sort(face.begin(), face.end());
+      ++faceCount[face];
+    }
+  }
   std::set<int> vertices;
   for (std::size_t t = 0; t < medit.triangles.size(); ++t) {
-    if (medit.triangleRefs[t] == reference) {
+    std::array<int, 3> face = medit.triangles[t];
+    std::sort(face.begin(), face.end());
+    const auto found = faceCount.find(face);
+    if (medit.triangleRefs[t] == reference && found != faceCount.end() && found->second == 1) {
       vertices.insert(medit.triangles[t].begin(), medit.triangles[t].end());
     }
   }
   if (vertices.empty()) {
     std::set<int> refs(medit.triangleRefs.begin(), medit.triangleRefs.end());
     std::ostringstream message;
-    message << meshPath << " has no triangle with reference " << reference << " (references:";
+    message << meshPath << " has no boundary triangle with reference " << reference
+            << " (references:";
     for (const int r : refs) {
       message << " " << r;
     }
@@ -250,9 +266,14 @@ std::string configureMetricDesign(const Arguments& args,
                                             "--constraints, --boundary-size, ...)");
     }
   }
-  const mf::MetricDesignMode mode = args.has("--design")
-                                      ? mf::metricDesignModeFromName(args.string("--design"))
-                                      : mf::MetricDesignMode::Harmonic;
+  mf::MetricDesignMode mode = mf::MetricDesignMode::Harmonic;
+  try {
+    if (args.has("--design")) {
+      mode = mf::metricDesignModeFromName(args.string("--design"));
+    }
+  } catch (const mf::InputError& e) {
+    throw UsageError(e.what());
+  }
   filter->SetMode(static_cast<int>(mode));
   filter->SetBoundarySize(args.real("--boundary-size", 0.0));
   filter->SetInteriorSize(args.real("--interior-size", 0.0));

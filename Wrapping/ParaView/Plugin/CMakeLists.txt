@@ -9,6 +9,8 @@ set(METRICFIELDS_PARAVIEW_XML
   proxies/TetGenBox.xml
   proxies/TetGenSurface.xml
   proxies/MetricField.xml
+  proxies/MetricDesign.xml
+  proxies/MetricCurvature.xml
   proxies/MetricConnection.xml
   proxies/RotationCoefficients.xml
   proxies/FrameField.xml
