@@ -33,7 +33,8 @@ int main(int argc, char** argv)
     return false;
   });
   if (!parsed) {
-    std::fprintf(stderr, "usage: benchMetricDesign [--mesh FILE.mesh] [--threads N] [--repeat R]\n");
+    std::fprintf(stderr,
+                 "usage: benchMetricDesign [--mesh FILE.mesh] [--threads N] [--repeat R]\n");
     return 2;
   }
   const int threadCount = bench::setUpThreads(common.threads);
@@ -45,8 +46,11 @@ int main(int argc, char** argv)
   const double diagonal = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
                                     (b[5] - b[4]) * (b[5] - b[4]));
   std::printf("mesh %s: %lld points, %lld tets; boundary size %g, interior size %g; %d threads\n",
-              common.mesh.c_str(), static_cast<long long>(input->GetNumberOfPoints()),
-              static_cast<long long>(input->GetNumberOfCells()), diagonal / 40, diagonal / 8,
+              common.mesh.c_str(),
+              static_cast<long long>(input->GetNumberOfPoints()),
+              static_cast<long long>(input->GetNumberOfCells()),
+              diagonal / 40,
+              diagonal / 8,
               threadCount);
   std::printf("%-16s %8s %8s %10s\n", "stage", "wall_s", "cpu_s", "peak_MiB");
   vtkNew<vtkMFMetricDesign> design;

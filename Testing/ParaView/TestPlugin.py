@@ -381,6 +381,7 @@ class TestPipeline(unittest.TestCase):
         # Constraint points from a ParaView source: one point at the box centre, size 0.25.
         centre = PointSource(Center=[0.5, 0.5, 0.5], NumberOfPoints=1, Radius=0.0)
         sized = Calculator(Input=centre, ResultArrayName="Size", Function="0.25")
+        sized.UpdatePipeline()  # so that the array list of Metric Design sees Size
         design = MetricDesign(Input=box, Constraints=sized, BoundarySize=0.05)
         self.assertEqual(list(design.ConstraintArray), ["POINTS", "Size"])
         self.assertEqual(design.Mode, "Harmonic")
@@ -389,7 +390,8 @@ class TestPipeline(unittest.TestCase):
         constrained = vtk_to_numpy(grid.GetPointData().GetArray("Constrained"))
         on_boundary = np.any((points == 0) | (points == 1), axis=1)
         # Every boundary vertex holds I / 0.05 exactly; the interior stays between the sizes.
-        np.testing.assert_allclose(a[on_boundary], np.eye(3) / 0.05, rtol=1e-12, atol=1e-9)
+        np.testing.assert_allclose(a[on_boundary], np.broadcast_to(np.eye(3) / 0.05, a[on_boundary].shape),
+                                   rtol=1e-12, atol=1e-9)
         self.assertEqual(int(constrained.sum()), int(on_boundary.sum()) + 1)
         sizes = 1.0 / a[:, 0, 0]
         self.assertGreaterEqual(sizes.min(), 0.05 * (1 - 1e-12))

@@ -38,6 +38,9 @@
         </ArrayListDomain>
         <Documentation>The 9-component point array holding A (normally MetricSqrt).</Documentation>
       </StringVectorProperty>
+      <PropertyGroup label="Metric">
+        <Property name="SelectInputArray" />
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="MetricFields" />
       </Hints>

@@ -49,7 +49,8 @@
                             command="SetInputArrayToProcess"
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
-                            default_values="0 1 0 0 Size"
+                            default_values="0;1;0;0;Size"
+                            default_values_delimiter=";"
                             animateable="0">
         <ArrayListDomain name="array_list" input_domain_name="constraint_array">
           <RequiredProperties>
