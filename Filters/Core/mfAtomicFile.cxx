@@ -297,7 +297,7 @@ void AtomicFile::sync()
   }
 }
 
-void AtomicFile::commit()
+void AtomicFile::commit(bool syncFolder)
 {
   this->sync();
   if (this->Committed) {
@@ -317,7 +317,9 @@ void AtomicFile::commit()
   this->Committed = true;
   unregisterTemporary(this->Slot);
   this->Slot = -1;
-  syncFolder(folderOf(this->Path));
+  if (syncFolder) {
+    mf::syncFolder(folderOf(this->Path));
+  }
 }
 
 void protectInput(const std::string& path)

@@ -42,9 +42,10 @@ public:
   /// Flushes, fsyncs and closes the temporary. Throws mf::InputError naming the final path and
   /// the system's reason (the temporary is removed then).
   void sync();
-  /// sync() unless done, then renames the temporary over the final path and fsyncs the folder.
-  /// Throws mf::InputError on failure (the temporary is removed, the old file stays).
-  void commit();
+  /// sync() unless done, then renames the temporary over the final path and (unless
+  /// `syncFolder` is false: a caller committing several files fsyncs the folder once) fsyncs the
+  /// folder. Throws mf::InputError on failure (the temporary is removed, the old file stays).
+  void commit(bool syncFolder = true);
 
 private:
   void fail(const std::string& what, int error);

@@ -201,7 +201,7 @@ void RunFolder::commit(const std::string& command, const Arguments& args, const 
     CommitSection section;
     ::unlink((this->Folder + "/" + kManifest).c_str());
     for (Pending& f : this->Files) {
-      f.file->commit();
+      f.file->commit(false);
     }
     for (const std::string& name : outputNames()) {
       const bool written = std::any_of(
@@ -210,7 +210,7 @@ void RunFolder::commit(const std::string& command, const Arguments& args, const 
         ::unlink((this->Folder + "/" + name).c_str()); // an earlier run's, not this one's
       }
     }
-    manifestFile.commit();
+    manifestFile.commit(); // and fsyncs the folder: every rename above is durable now
     this->Committed = true;
   } catch (const mf::InputError& e) {
     throw Failure(std::string(e.what()) + " (the folder '" + this->Folder +
