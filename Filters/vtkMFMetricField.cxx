@@ -3,6 +3,7 @@
 #include "vtkMFTetMeshConversion.h"
 
 #include "mfError.h"
+#include "mfMeshQuality.h"
 #include "mfMetric.h"
 #include "mfTetMesh.h"
 
@@ -238,6 +239,10 @@ int vtkMFMetricField::RequestData(vtkInformation*,
   try {
     // Validates the cells, the coordinates and the tets' volumes; the mesh itself is not needed.
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
+    // Valid but worth knowing (mfMeshQuality.h); the first stage of every pipeline says it once.
+    for (const std::string& w : mf::meshQualityWarnings(mf::meshQuality(mesh))) {
+      vtkWarningMacro(<< "Metric: " << w << ".");
+    }
     const vtkIdType n = input->GetNumberOfPoints();
     vtkNew<vtkDoubleArray> result;
     result->SetName("MetricSqrt");

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The bad-input corpus: every case runs `metricfields` on a hostile input and asserts the exit
-code, a substring of the message, that nothing crashed, and that the command left no file behind.
+code, a substring of the message, that nothing crashed, and that the command left no file behind
+(a case accepted with a warning lists the outputs it must write instead).
 
 The inputs are generated here (small by construction: the huge-declared-size files are a few
 lines). Each case runs in its own empty folder; afterwards that folder must still be empty.
@@ -64,6 +65,20 @@ def one_tet_vtu(point_data=""):
             "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
 
 
+def tets_vtu(points, tets):
+    """An ASCII .vtu of linear tets."""
+    return (XML_HEAD % "UnstructuredGrid" + "<UnstructuredGrid>\n"
+            '<Piece NumberOfPoints="%d" NumberOfCells="%d">\n' % (len(points), len(tets)) +
+            '<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">' +
+            " ".join("%r %r %r" % p for p in points) + "</DataArray></Points>\n"
+            '<Cells><DataArray type="Int64" Name="connectivity" format="ascii">' +
+            " ".join(str(i) for t in tets for i in t) + "</DataArray>"
+            '<DataArray type="Int64" Name="offsets" format="ascii">' +
+            " ".join(str(4 * (i + 1)) for i in range(len(tets))) + "</DataArray>"
+            '<DataArray type="UInt8" Name="types" format="ascii">' + " ".join("10" for _ in tets) +
+            "</DataArray></Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+
+
 def write_inputs(d):
     def put(name, content, mode="w"):
         with open(os.path.join(d, name), mode) as f:
@@ -102,6 +117,13 @@ def write_inputs(d):
         '<PointData><DataArray type="String" Name="Label" format="ascii">'
         "97 0 98 0 99 0 100 0</DataArray></PointData>\n"))
     put("one-tet.vtu", one_tet_vtu())
+    tet = [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
+    put("two-components.vtu", tets_vtu(tet + [(x + 3, y, z) for x, y, z in tet],
+                                       [(0, 1, 2, 3), (4, 5, 6, 7)]))
+    put("unused-point.vtu", tets_vtu(tet + [(5.0, 5.0, 5.0)], [(0, 1, 2, 3)]))
+    put("non-manifold.vtu", tets_vtu(tet + [(0.2, 0.2, -1.0), (0.2, 0.2, -2.0)],
+                                     [(0, 1, 2, 3), (0, 1, 2, 4), (0, 1, 2, 5)]))
+    put("folded.vtu", tets_vtu(tet + [(0.2, 0.2, 0.5)], [(0, 1, 2, 3), (0, 1, 2, 4)]))
     ascii_stl(os.path.join(d, "two-spheres.stl"),
               uv_sphere((0, 0, 0), 0.5) + uv_sphere((0.3, 0, 0), 0.5))
     ascii_stl(os.path.join(d, "open-sphere.stl"), uv_sphere((0, 0, 0), 0.5)[3:])
@@ -207,11 +229,21 @@ CASES = [
                              "o.vtu"], 1, "point array 'Label' for the metric is not numeric"),
     ("run-missing-input", ["run", "@nonexistent.vtu", "--preset", "constant", "--depth", "1",
                            "-o", "out"], 1, "cannot open"),
+    # mesh quality: refused, or accepted with a warning (then the output is written)
+    ("non-manifold-mesh", ["metric", "@non-manifold.vtu", "--preset", "constant", "-o", "o.vtu"],
+     1, "is shared by 3 cells (0, 1, 2): the mesh is not a manifold"),
+    ("folded-mesh", ["metric", "@folded.vtu", "--preset", "constant", "-o", "o.vtu"],
+     1, "cells 0 and 1 overlap: both lie on the same side of their shared face"),
+    ("two-components", ["metric", "@two-components.vtu", "--preset", "constant", "-o", "o.vtu"],
+     0, "warning: Metric: the mesh has 2 connected components", ["o.vtu"]),
+    ("unused-point", ["metric", "@unused-point.vtu", "--preset", "constant", "-o", "o.vtu"],
+     0, "warning: Metric: 1 points are used by no tet (the first is point 4)", ["o.vtu"]),
 ]
 
 
 def run_case(program, inputs, work, case):
-    name, arguments, code, message = case
+    name, arguments, code, message = case[:4]
+    written = case[4] if len(case) > 4 else []  # outputs of a case accepted with a warning
     folder = os.path.join(work, name)
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
@@ -226,8 +258,8 @@ def run_case(program, inputs, work, case):
     if any(b < 32 and b not in (9, 10, 13) or b > 126 for b in proc.stderr):
         problems.append("stderr holds raw binary bytes")
     left = sorted(os.listdir(folder))
-    if left:
-        problems.append("left files behind: %s" % ", ".join(left))
+    if left != sorted(written):
+        problems.append("left %s behind, expected %s" % (left or "nothing", written or "nothing"))
     first = err.strip().splitlines()[0] if err.strip() else ""
     first = first.replace(inputs + "/", "")
     return problems, first, err
@@ -253,7 +285,7 @@ def main():
             print("ok   %s" % case[0])
     if "--table" in sys.argv:
         print("\n| case | command | exit | message (first line) |\n|---|---|---|---|")
-        for (name, arguments, code, _), first in rows:
+        for (name, arguments, code, *_), first in rows:
             print("| %s | `%s` | %d | %s |" % (name, " ".join(a.lstrip("@") for a in arguments),
                                                code, first.replace("|", "\\|")))
     print("%d of %d cases failed" % (failures, len(CASES)))
