@@ -158,7 +158,9 @@ std::vector<int> canonicalIds(const std::vector<Vec>& points)
   return canonical;
 }
 
-// Candidate pairs by a sweep over the bounding boxes along the longest axis of the surface.
+// Candidate pairs from a uniform grid of cells about the size of a triangle (a sweep along one
+// axis tested O(n^1.5) pairs: 13 s for a 360,000-triangle sphere). A pair is tested in the one
+// cell that holds the lower corner of the intersection of its two bounding boxes.
 void findIntersections(const std::vector<Vec>& x,
                        const std::vector<Triangle>& triangles,
                        std::size_t maxReported,
@@ -167,32 +169,71 @@ void findIntersections(const std::vector<Vec>& x,
   const std::size_t n = triangles.size();
   std::vector<Vec> lo(n), hi(n);
   Vec all0 = Vec::Constant(INFINITY), all1 = Vec::Constant(-INFINITY);
+  double size = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     lo[i] = x[triangles[i].v[0]].cwiseMin(x[triangles[i].v[1]]).cwiseMin(x[triangles[i].v[2]]);
     hi[i] = x[triangles[i].v[0]].cwiseMax(x[triangles[i].v[1]]).cwiseMax(x[triangles[i].v[2]]);
     all0 = all0.cwiseMin(lo[i]);
     all1 = all1.cwiseMax(hi[i]);
+    size += (hi[i] - lo[i]).maxCoeff() / static_cast<double>(n);
   }
-  int axis = 0;
-  (all1 - all0).maxCoeff(&axis);
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
-    return lo[i][axis] < lo[j][axis] || (lo[i][axis] == lo[j][axis] && i < j);
-  });
-  for (std::size_t r = 0; r < n; ++r) {
-    const std::size_t i = order[r];
-    for (std::size_t q = r + 1; q < n && lo[order[q]][axis] <= hi[i][axis]; ++q) {
-      const std::size_t j = order[q];
-      const Triangle &s = triangles[i], &t = triangles[j];
-      if (s.polygon == t.polygon || (lo[j].array() > hi[i].array()).any() ||
-          (lo[i].array() > hi[j].array()).any() || !trianglesIntersect(x, s, t)) {
-        continue;
-      }
-      ++defects.intersectionCount;
-      if (defects.intersections.size() < maxReported) {
-        defects.intersections.push_back(
-          {std::min(s.polygon, t.polygon), std::max(s.polygon, t.polygon)});
+  const Vec extent = all1 - all0;
+  std::array<long long, 3> dims;
+  for (double cell = std::max(size, 1e-300);; cell *= 2.0) {
+    for (int k = 0; k < 3; ++k) {
+      dims[k] = std::max(1LL, std::min(1LL << 20, static_cast<long long>(extent[k] / cell)));
+    }
+    if (static_cast<double>(dims[0]) * dims[1] * dims[2] <= 4.0 * n + 64.0) {
+      break;
+    }
+  }
+  auto coordinate = [&](double v, int k) {
+    const long long c = static_cast<long long>((v - all0[k]) / extent[k] * dims[k]);
+    return extent[k] > 0.0 ? std::max(0LL, std::min(dims[k] - 1, c)) : 0LL;
+  };
+  auto cellOf = [&](const Vec& p) {
+    return (coordinate(p[2], 2) * dims[1] + coordinate(p[1], 1)) * dims[0] + coordinate(p[0], 0);
+  };
+  // Cell lists in compressed rows: count, then fill.
+  const std::size_t cells = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
+  std::vector<std::size_t> offsets(cells + 1, 0);
+  std::vector<std::size_t> members;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+    if (pass == 1) {
+      members.resize(offsets[cells]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      for (long long cz = coordinate(lo[i][2], 2); cz <= coordinate(hi[i][2], 2); ++cz)
+        for (long long cy = coordinate(lo[i][1], 1); cy <= coordinate(hi[i][1], 1); ++cy)
+          for (long long cx = coordinate(lo[i][0], 0); cx <= coordinate(hi[i][0], 0); ++cx) {
+            const std::size_t c = static_cast<std::size_t>((cz * dims[1] + cy) * dims[0] + cx);
+            if (pass == 0)
+              ++offsets[c + 1];
+            else
+              members[fill[c]++] = i;
+          }
+    }
+    if (pass == 0) {
+      std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    }
+  }
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (std::size_t a = offsets[c]; a < offsets[c + 1]; ++a) {
+      for (std::size_t b = a + 1; b < offsets[c + 1]; ++b) {
+        const std::size_t i = members[a], j = members[b];
+        const Triangle &s = triangles[i], &t = triangles[j];
+        if (s.polygon == t.polygon || (lo[j].array() > hi[i].array()).any() ||
+            (lo[i].array() > hi[j].array()).any() ||
+            cellOf(lo[i].cwiseMax(lo[j])) != static_cast<long long>(c) ||
+            !trianglesIntersect(x, s, t)) {
+          continue;
+        }
+        ++defects.intersectionCount;
+        if (defects.intersections.size() < maxReported) {
+          defects.intersections.push_back(
+            {std::min(s.polygon, t.polygon), std::max(s.polygon, t.polygon)});
+        }
       }
     }
   }
