@@ -181,15 +181,18 @@ void findIntersections(const std::vector<Vec>& x,
   std::array<long long, 3> dims;
   for (double cell = std::max(size, 1e-300);; cell *= 2.0) {
     for (int k = 0; k < 3; ++k) {
-      dims[k] = std::max(1LL, std::min(1LL << 20, static_cast<long long>(extent[k] / cell)));
+      dims[k] = std::max(1LL, static_cast<long long>(std::min(1048576.0, extent[k] / cell)));
     }
     if (static_cast<double>(dims[0]) * dims[1] * dims[2] <= 4.0 * n + 64.0) {
       break;
     }
   }
   auto coordinate = [&](double v, int k) {
-    const long long c = static_cast<long long>((v - all0[k]) / extent[k] * dims[k]);
-    return extent[k] > 0.0 ? std::max(0LL, std::min(dims[k] - 1, c)) : 0LL;
+    if (!(extent[k] > 0.0)) {
+      return 0LL; // a flat surface: one layer of cells (and no division by zero)
+    }
+    const double c = std::floor((v - all0[k]) / extent[k] * static_cast<double>(dims[k]));
+    return static_cast<long long>(std::max(0.0, std::min(static_cast<double>(dims[k] - 1), c)));
   };
   auto cellOf = [&](const Vec& p) {
     return (coordinate(p[2], 2) * dims[1] + coordinate(p[1], 1)) * dims[0] + coordinate(p[0], 0);

@@ -88,6 +88,15 @@ TEST(MeshingInput, TouchingCountsSharingDoesNot)
   EXPECT_EQ(d.intersectionCount, 3); // faces 0, 4 and 5 pairwise
 }
 
+TEST(MeshingInput, FlatDoubleSidedTriangle)
+{
+  // Closed (every edge twice) but both faces are the same triangle: a flat extent along z.
+  const std::vector<Vec> points = {Vec(0, 0, 0), Vec(1, 0, 0), Vec(0, 1, 0)};
+  const mf::SurfaceDefects d = mf::findSurfaceDefects(points, {{0, 1, 2}, {0, 2, 1}});
+  EXPECT_TRUE(d.openEdges.empty());
+  EXPECT_EQ(d.intersectionCount, 1);
+}
+
 TEST(MeshingInput, DegeneratePolygon)
 {
   std::vector<Vec> points = tetCorners(Vec::Zero());
