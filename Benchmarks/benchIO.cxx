@@ -1,8 +1,9 @@
 // Benchmark (not a test): the write and read time and the size of a frames image (frames.vti of
 // `metricfields run`) for each XML writer setting, so that the I/O share of a run stays visible.
 // It builds the frames image once through the pipeline (metric preset layers2d k = 10, rotation
-// coefficients, vtkMFFrameField with up to --steps steps per level), then per setting writes it
-// with vtkXMLImageDataWriter and reads it back with vtkXMLImageDataReader:
+// coefficients, vtkMFFrameField with up to --steps steps per level; as the CLI writes it: without
+// the coefficient arrays, Frame and Rotation float32, mfcliFramesFile.h), then per setting writes
+// it with vtkXMLImageDataWriter and reads it back with vtkXMLImageDataReader:
 //   zlib, lz4, none   inline binary (base64), as the CLI writes (mfcliXMLWriter.h; lz4 is its
 //                     choice), with that compressor;
 //   appended lz4      appended raw data: whether it reads back with the system expat (VTK issue
@@ -14,6 +15,7 @@
 // files in --out /tmp (removed afterwards). Prints one line per setting with wall and CPU times
 // (on a loaded shared machine the wall time measures the other jobs too); never fails on timing.
 #include "benchCommon.h"
+#include "mfcliFramesFile.h"
 #include "mfcliXMLWriter.h"
 
 #include "vtkMFFrameField.h"
@@ -69,12 +71,12 @@ vtkSmartPointer<vtkImageData> framesImage(vtkUnstructuredGrid* mesh,
   frames->SetInputConnection(coefficients->GetOutputPort());
   frames->SetBoundaryMeshConnection(metric->GetOutputPort());
   frames->SetMaximumIterations(steps);
+  frames->PassCoefficientArraysOff(); // coefficients.vti holds them
   bench::applyThreads(frames.Get(), common.threads);
   frames->Update();
   if (frames->GetErrorCode() != 0)
     return nullptr;
-  vtkSmartPointer<vtkImageData> image = frames->GetOutput();
-  return image;
+  return mfcli::framesForFile(frames->GetOutput());
 }
 } // namespace
 

@@ -289,13 +289,14 @@ mf::FrameFieldResult optimize(const mf::FrameFieldInput& in, const mf::FrameOpti
 
 // ---- 4. the output ---------------------------------------------------------------------------
 
-// Frame, Rotation, SH, Energy, Mask, Constraint, and the coefficients passed through. Each result
-// vector is freed as soon as its array is filled, so that the result and the output are not held
-// twice (the output arrays are the largest part of the run's memory).
+// Frame, Rotation, SH, Energy, Mask, Constraint, and (passCoefficients) the coefficients. Each
+// result vector is freed as soon as its array is filled, so that the result and the output are not
+// held twice (the output arrays are the largest part of the run's memory).
 void fillPointData(vtkImageData* output,
                    vtkImageData* coefficients,
                    const mf::FrameFieldInput& in,
-                   mf::FrameFieldResult& result)
+                   mf::FrameFieldResult& result,
+                   bool passCoefficients)
 {
   output->CopyStructure(coefficients);
   const vtkIdType n = coefficients->GetNumberOfPoints();
@@ -345,7 +346,8 @@ void fillPointData(vtkImageData* output,
   pd->AddArray(constraint);
   for (const char* name :
        {kRotationNames[0], kRotationNames[1], kRotationNames[2], "PairValid", "MetricSqrt"}) {
-    if (vtkDataArray* a = coefficients->GetPointData()->GetArray(name))
+    vtkDataArray* a = coefficients->GetPointData()->GetArray(name);
+    if (a && passCoefficients)
       pd->AddArray(a);
   }
   pd->SetActiveScalars("Energy");
@@ -531,7 +533,7 @@ int vtkMFFrameField::RequestData(vtkInformation*,
       in.surface = boundarySurface(boundaryMesh);
     }
     mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
-    fillPointData(output, coefficients, in, result);
+    fillPointData(output, coefficients, in, result, this->PassCoefficientArrays);
     fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
@@ -559,6 +561,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "InitialField: " << this->InitialField << "\n"
      << indent << "Seed: " << this->Seed << "\n"
      << indent << "MaximumMemory: " << this->MaximumMemory << "\n"
+     << indent << "PassCoefficientArrays: " << this->PassCoefficientArrays << "\n"
      << indent << "UseAllCores: " << this->UseAllCores << "\n"
      << indent << "ThreadNumber: " << this->ThreadNumber << "\n";
 }

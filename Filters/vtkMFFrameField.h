@@ -26,8 +26,11 @@
  *    `Energy` (local energy: half the energy of the voxel's edges, so that it sums to the total),
  *    `Mask`, `Constraint` (unsigned char: 0 masked, 1 interior, 2 aligned with one boundary
  *    normal, 3 fixed by two boundary normals at edges and corners),
- *  - and the input's coefficient arrays passed through (`RotationXPlus` ..., `PairValid`,
- *    `MetricSqrt`), so that vtkMFSingularities can run on the output alone.
+ *  - with PassCoefficientArrays (default on), the input's coefficient arrays passed through
+ *    (`RotationXPlus` ..., `PairValid`, `MetricSqrt`), so that vtkMFSingularities can run on the
+ *    output alone. In memory this shares the arrays (no copy); it matters for a written file,
+ *    which then repeats the coefficients image (`metricfields` writes them once, in
+ *    coefficients.vti, and gives vtkMFSingularities that image on its second input).
  * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
  * `LevelCGIterations`, `LevelSeconds` (wall time per level), `LevelHeatSeconds` and
@@ -177,6 +180,14 @@ public:
   vtkGetMacro(ThreadNumber, int);
   ///@}
 
+  ///@{
+  /// Pass the input's coefficient arrays (`RotationXPlus`, `RotationYPlus`, `RotationZPlus`,
+  /// `PairValid`, `MetricSqrt`) to the output. Default on.
+  vtkSetMacro(PassCoefficientArrays, bool);
+  vtkGetMacro(PassCoefficientArrays, bool);
+  vtkBooleanMacro(PassCoefficientArrays, bool);
+  ///@}
+
   /// Estimated peak memory in MiB for a grid of `voxels` voxels, with (`withCoefficients`) or
   /// without computing the coefficients here.
   static double EstimateMemory(double voxels, bool withCoefficients);
@@ -205,6 +216,7 @@ protected:
   int InitialField;
   int Seed;
   double MaximumMemory = 0.0;
+  bool PassCoefficientArrays = true;
   bool UseAllCores = true;
   int ThreadNumber = 1;
 

@@ -34,6 +34,7 @@ vtkStandardNewMacro(vtkMFSingularities);
 
 namespace {
 const char* const kKind = "frames";
+const char* const kCoefficientsKind = "coefficients";
 
 // The point arrays of a frames image; Rotation is required, the rest optional.
 struct FrameArrays
@@ -46,15 +47,42 @@ struct FrameArrays
   bool curved() const { return transport[0] && transport[1] && transport[2]; }
 };
 
-FrameArrays frameArrays(vtkImageData* image)
+// The coefficients image on port 1 must be the frames' own voxel grid.
+void checkSameGrid(const mf::VoxelGrid& frames, vtkImageData* coefficients)
+{
+  const mf::VoxelGrid other = mfvtk::voxelGridOf(coefficients, kCoefficientsKind);
+  bool same = frames.dims == other.dims;
+  for (int a = 0; a < 3 && same; ++a) {
+    const double h = frames.spacing[a];
+    same = std::abs(other.spacing[a] - h) <= 1e-9 * std::abs(h) &&
+           std::abs(other.origin[a] - frames.origin[a]) <= 1e-6 * std::abs(h);
+  }
+  if (!same) {
+    std::ostringstream msg;
+    msg << "the coefficients image (input 1) is not the frames' voxel grid: " << other.dims[0]
+        << " x " << other.dims[1] << " x " << other.dims[2] << " voxels from origin ("
+        << other.origin.transpose() << ") spacing (" << other.spacing.transpose()
+        << "), the frames " << frames.dims[0] << " x " << frames.dims[1] << " x " << frames.dims[2]
+        << " from (" << frames.origin.transpose() << ") spacing (" << frames.spacing.transpose()
+        << ")";
+    throw mf::InputError(msg.str());
+  }
+}
+
+// Rotation and Mask from the frames image; the transports and MetricSqrt from the coefficients
+// image when one is given (where they are then required), else from the frames image.
+FrameArrays frameArrays(vtkImageData* image, vtkImageData* coefficients)
 {
   FrameArrays arrays;
   arrays.rotation = mfvtk::imagePointArray(image, "Rotation", 9, kKind, "vtkMFFrameField");
   arrays.mask = mfvtk::imagePointArray(image, "Mask", 1, kKind, nullptr);
-  arrays.metric = mfvtk::imagePointArray(image, "MetricSqrt", 9, kKind, nullptr);
+  vtkImageData* source = coefficients ? coefficients : image;
+  const char* kind = coefficients ? kCoefficientsKind : kKind;
+  const char* producer = coefficients ? "vtkMFRotationCoefficients" : nullptr;
+  arrays.metric = mfvtk::imagePointArray(source, "MetricSqrt", 9, kind, nullptr);
   const char* const names[3] = {"RotationXPlus", "RotationYPlus", "RotationZPlus"};
   for (int a = 0; a < 3; ++a)
-    arrays.transport[a] = mfvtk::imagePointArray(image, names[a], 4, kKind, nullptr);
+    arrays.transport[a] = mfvtk::imagePointArray(source, names[a], 4, kind, producer);
   return arrays;
 }
 
@@ -132,14 +160,18 @@ mf::SingularityOptions extractionOptions(const FramesInput& in, double alignment
   return options;
 }
 
-// The voxel field's singular edges as a network; `flat` is set when the image has no transports.
+// The voxel field's singular edges as a network, with the transports of `coefficients` if given
+// (else of the image); `flat` is set when neither has them.
 mf::SingularNetwork voxelNetwork(vtkImageData* image,
+                                 vtkImageData* coefficients,
                                  double alignmentThreshold,
                                  mfvtk::SingularEdgeSummary& summary,
                                  bool& flat)
 {
   const mf::VoxelGrid grid = mfvtk::voxelGridOf(image, kKind);
-  const FrameArrays arrays = frameArrays(image);
+  if (coefficients)
+    checkSameGrid(grid, coefficients);
+  const FrameArrays arrays = frameArrays(image, coefficients);
   flat = !arrays.curved();
   const FramesInput in = decodeFrames(image, grid, arrays);
   const mf::SingularityOptions options = extractionOptions(in, alignmentThreshold);
@@ -198,10 +230,29 @@ mf::SingularNetwork tetNetwork(vtkUnstructuredGrid* input,
 }
 } // namespace
 
-int vtkMFSingularities::FillInputPortInformation(int, vtkInformation* info)
+vtkMFSingularities::vtkMFSingularities()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+void vtkMFSingularities::SetCoefficientsData(vtkDataObject* coefficients)
+{
+  this->SetInputData(1, coefficients);
+}
+
+void vtkMFSingularities::SetCoefficientsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+int vtkMFSingularities::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1) {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
   return 1;
 }
@@ -211,6 +262,7 @@ int vtkMFSingularities::RequestData(vtkInformation*,
                                     vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  vtkImageData* coefficients = vtkImageData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   mf::SingularNetwork network;
@@ -219,12 +271,16 @@ int vtkMFSingularities::RequestData(vtkInformation*,
   try {
     if (vtkImageData* image = vtkImageData::SafeDownCast(input)) {
       bool flat = false;
-      network = voxelNetwork(image, this->AlignmentThreshold, summary, flat);
+      network = voxelNetwork(image, coefficients, this->AlignmentThreshold, summary, flat);
       if (flat) {
-        vtkWarningMacro("the frames image has no transports (RotationXPlus/YPlus/ZPlus): the "
-                        "grid is taken as flat (R_qp = I)");
+        vtkWarningMacro("the frames image has no transports (RotationXPlus/YPlus/ZPlus) and no "
+                        "coefficients image is on input 1: the grid is taken as flat (R_qp = I)");
       }
     } else if (vtkUnstructuredGrid* tets = vtkUnstructuredGrid::SafeDownCast(input)) {
+      if (coefficients) {
+        throw mf::InputError("a coefficients image (input 1) goes with a frames image; the tets "
+                             "carry their own matchings");
+      }
       network = tetNetwork(tets, this->AlignmentThreshold, summary);
     } else {
       throw mf::InputError("the input is neither a frames image nor a tet mesh");

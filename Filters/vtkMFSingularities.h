@@ -3,12 +3,17 @@
  * @brief   the singular graph of a frame field, on a voxel grid or per tet on a tet mesh: the
  *          nodes and whole curves around which the frames do not match up
  *
- * Input: the frames image of vtkMFFrameField (point data at the voxel centres): `Rotation` (9,
- * row-major R; the frame is F = A^-1 R), `Mask` (optional: all inside when missing), and for
- * curved metrics the transports `RotationXPlus`, `RotationYPlus`, `RotationZPlus` (4, w x y z)
- * and `MetricSqrt` (9) that vtkMFFrameField passes through. Without the transports the grid is
- * taken as flat (R_qp = I) and a warning is issued; without MetricSqrt the classification uses
- * A = I.
+ * Input port 0: the frames image of vtkMFFrameField (point data at the voxel centres):
+ * `Rotation` (9, row-major R; the frame is F = A^-1 R), `Mask` (optional: all inside when
+ * missing), and for curved metrics the transports `RotationXPlus`, `RotationYPlus`,
+ * `RotationZPlus` (4, w x y z) and `MetricSqrt` (9) when vtkMFFrameField passes them through
+ * (PassCoefficientArrays).
+ * Input port 1 (optional, voxel field only; SetCoefficientsConnection / -Data): the coefficients
+ * image of vtkMFRotationCoefficients on the same voxel grid; the transports (required there) and
+ * MetricSqrt are then taken from it, so that a frames image without the coefficient arrays (as
+ * `metricfields` writes frames.vti beside coefficients.vti) needs no copy of them.
+ * Without transports on either port the grid is taken as flat (R_qp = I) and a warning is
+ * issued; without MetricSqrt the classification uses A = I.
  *
  * Around every interior grid edge (a loop of 4 voxels a -> b -> c -> d -> a, all inside)
  * consecutive frames are matched after transport, G_ab = nearest octahedral element to
@@ -61,12 +66,21 @@
 #include "MetricFieldsFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkAlgorithmOutput;
+class vtkDataObject;
+
 class METRICFIELDSFILTERS_EXPORT vtkMFSingularities : public vtkPolyDataAlgorithm
 {
 public:
   static vtkMFSingularities* New();
   vtkTypeMacro(vtkMFSingularities, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The optional coefficients image (input port 1) holding the transports and MetricSqrt.
+  void SetCoefficientsData(vtkDataObject* coefficients);
+  void SetCoefficientsConnection(vtkAlgorithmOutput* output);
+  ///@}
 
   ///@{
   /// A curve whose quarter turns have a rotation axis at |mean cos| < AlignmentThreshold with its
@@ -98,7 +112,7 @@ public:
   ///@}
 
 protected:
-  vtkMFSingularities() = default;
+  vtkMFSingularities();
   ~vtkMFSingularities() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

@@ -80,7 +80,18 @@ mf_cli_test(frames.coefficients CODE 0 STDOUT "frames: 8 x 8 x 8 voxels \\(512 i
 mf_cli_test(frames.mesh CODE 0 STDOUT "frames: 4 x 4 x 4 voxels"
   DEPENDS run.box ARGS frames run-l2d/mesh.vtu --depth 1 --steps 10 -o frames-d1.vti)
 mf_cli_test(singularities.frames CODE 0 STDOUT "singularities: [0-9]+ singular curves"
-  DEPENDS frames.coefficients ARGS singularities frames-l2d.vti -o sing-l2d.vtp)
+  DEPENDS frames.coefficients
+  ARGS singularities frames-l2d.vti --coefficients run-l2d/coefficients.vti -o sing-l2d.vtp)
+# frames.vti does not repeat the coefficients: without them the curves would be a flat grid's.
+mf_cli_test(singularities.no-transports CODE 1 STDERR "has no transports.*--coefficients COEFFS.vti"
+  DEPENDS frames.coefficients ARGS singularities frames-l2d.vti -o x.vtp)
+mf_cli_test(singularities.other-grid CODE 1 STDERR "the coefficients image \\(input 1\\) is not the frames' voxel grid: 4 x 4 x 4"
+  DEPENDS frames.coefficients coefficients.depth1
+  ARGS singularities frames-l2d.vti --coefficients coeff.vti -o x.vtp)
+mf_cli_test(frames.all-arrays CODE 0 STDOUT "frames: 8 x 8 x 8 voxels"
+  DEPENDS run.box ARGS frames run-l2d/coefficients.vti --all-arrays --steps 5 -o frames-all.vti)
+mf_cli_test(singularities.all-arrays CODE 0 STDOUT "singularities: [0-9]+ singular curves"
+  DEPENDS frames.all-arrays ARGS singularities frames-all.vti -o sing-all.vtp)
 mf_cli_test(frames.depth-for-image CODE 2 STDERR "--depth and --scheme apply to a mesh input"
   DEPENDS run.box ARGS frames run-l2d/coefficients.vti --depth 3 -o x.vti)
 mf_cli_test(frames.too-deep CODE 1 STDERR "refused before allocating"

@@ -10,6 +10,8 @@ set(mf_env
   "METRICFIELDS_PLUGIN=${METRICFIELDS_PARAVIEW_PLUGIN_FILE}"
   "METRICFIELDS_PLUGIN_XML_DIR=${PROJECT_SOURCE_DIR}/Wrapping/ParaView/Plugin/proxies"
   "METRICFIELDS_DATA_DIR=${METRICFIELDS_DATA_DIR}"
+  # The files of `metricfields run` must open in ParaView (TestPlugin.py writes them with it).
+  "METRICFIELDS_CLI=$<TARGET_FILE:metricfields>"
   # The metricfields package (import check from pvpython) and the shared numpy references.
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${METRICFIELDS_PYTHON_DESTINATION}:${PROJECT_SOURCE_DIR}/Testing/Python"
   # ParaView must not autoload plugins of whoever runs the tests (--dr skips their settings).

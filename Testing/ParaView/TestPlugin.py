@@ -18,7 +18,10 @@ Testing/Python.
 """
 import glob
 import os
+import shutil
+import subprocess
 import sys
+import tempfile
 import unittest
 import xml.etree.ElementTree as ET
 
@@ -462,6 +465,49 @@ class TestPipeline(unittest.TestCase):
         self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
         for proxy in (singularities, frames, coefficients, metric, box):
             Delete(proxy)
+
+    def test_run_files_open_in_paraview(self):
+        # Every file `metricfields run` writes opens with ParaView's readers; frames.vti holds
+        # the frame field (Frame and Rotation in float32), coefficients.vti the transports, and
+        # Singularities on the two (Coefficients input) gives the run's curves.
+        out = tempfile.mkdtemp(prefix="mf-pv-run-")
+        try:
+            subprocess.run([os.environ["METRICFIELDS_CLI"], "--quiet", "run", "--box", "0", "0",
+                            "0", "1", "1", "1", "--preset", "layers2d", "--k", "10", "--depth",
+                            "2", "-o", out], check=True)
+            readers = {}
+            for name in ("mesh.vtu", "coefficients.vti", "frames.vti", "singularities.vtp"):
+                readers[name] = OpenDataFile(os.path.join(out, name))
+                self.assertIsNotNone(readers[name], name)
+                readers[name].UpdatePipeline()
+            mesh = sm.Fetch(readers["mesh.vtu"])
+            self.assertIsNotNone(mesh.GetPointData().GetArray("MetricSqrt"))
+            coefficients = sm.Fetch(readers["coefficients.vti"]).GetPointData()
+            frames = sm.Fetch(readers["frames.vti"]).GetPointData()
+            for name in ("RotationXPlus", "RotationYPlus", "RotationZPlus", "PairValid",
+                         "MetricSqrt"):
+                self.assertIsNotNone(coefficients.GetArray(name), name)
+                self.assertIsNone(frames.GetArray(name), name)
+            for name in ("Frame", "Rotation"):
+                self.assertEqual(frames.GetArray(name).GetDataTypeAsString(), "float", name)
+            self.assertEqual(frames.GetArray("SH").GetDataTypeAsString(), "double")
+            written = sm.Fetch(readers["singularities.vtp"]).GetFieldData()
+            self.assertGreater(written.GetArray("NumberOfCurves").GetValue(0), 0)
+
+            singularities = Singularities(Input=readers["frames.vti"],
+                                          Coefficients=readers["coefficients.vti"])
+            singularities.UpdatePipeline()
+            again = sm.Fetch(singularities).GetFieldData()
+            for key in ("NumberOfCurves", "Valence3Curves", "Valence5Curves", "TotalLength"):
+                self.assertEqual(again.GetArray(key).GetValue(0), written.GetArray(key).GetValue(0),
+                                 key)
+            glyphs = FrameGlyphs(Input=readers["frames.vti"], Stride=2)
+            glyphs.UpdatePipeline()
+            self.assertEqual(sm.Fetch(glyphs).GetNumberOfCells(), 6 * 4 ** 3)
+            for proxy in [glyphs, singularities] + list(readers.values()):
+                Delete(proxy)
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
 
     def frame_image(self, n=9, angle=0.3):
         """An n^3 image over [-1, 1]^3 with the constant frame F = R_z(angle) diag(1, 2, 0.5)

@@ -192,6 +192,17 @@ def box_mesh(bounds=(0, 1, 0, 1, 0, 1), max_volume=0.001):
     return mesher
 
 
+def layers2d_box_metric(max_volume, k=10.0):
+    """The unit cube's TetGen mesh with the Layers 2D metric: (mesher, metric), the mesher returned
+    too because an output port does not keep its producer alive."""
+    mesher = box_mesh(max_volume=max_volume)
+    metric = metricfields.vtkMFMetricField()
+    metric.SetInputConnection(mesher.GetOutputPort())
+    metric.SetPreset(metricfields.vtkMFMetricField.PRESET_LAYERS_2D)
+    metric.SetK(k)
+    return mesher, metric
+
+
 def layer_profile(k, t):
     """h_k(t) of the layered presets (MATH.md section 7), written out independently."""
     return np.where(t <= 1 / 3, 1.0, np.where(t >= 2 / 3, k, 3 * t * (k - 1) - k + 2))
@@ -309,11 +320,7 @@ class TestMetricField(unittest.TestCase):
 
 class TestConnection(unittest.TestCase):
     def layered_connection(self, scheme):
-        mesher = box_mesh(max_volume=0.001)
-        metric = metricfields.vtkMFMetricField()
-        metric.SetInputConnection(mesher.GetOutputPort())
-        metric.SetPreset(metricfields.vtkMFMetricField.PRESET_LAYERS_2D)
-        metric.SetK(10.0)
+        mesher, metric = layers2d_box_metric(0.001)
         connection = metricfields.vtkMFConnection()
         connection.SetInputConnection(metric.GetOutputPort())
         connection.SetScheme(scheme)
@@ -481,6 +488,34 @@ class TestFramePipeline(unittest.TestCase):
         self.assertEqual(fd.GetArray("Valence3Curves").GetValue(0), 1)
         self.assertEqual(fd.GetArray("BoundaryEnds").GetValue(0), 2)
         self.assertAlmostEqual(fd.GetArray("TotalLength").GetValue(0), 1.0, delta=0.05)
+
+    def test_singularities_take_the_transports_from_the_coefficients_port(self):
+        # Frames without the coefficient arrays (PassCoefficientArrays off) and the coefficients
+        # on the second port give the curves of frames that carry them (layers2d: curved).
+        mesher, metric = layers2d_box_metric(0.002)
+        coefficients = metricfields.vtkMFRotationCoefficients()
+        coefficients.SetInputConnection(metric.GetOutputPort())
+        coefficients.SetDepth(2)
+        curves = {}
+        for passed in (True, False):
+            frames = metricfields.vtkMFFrameField()
+            frames.SetInputConnection(coefficients.GetOutputPort())
+            frames.SetBoundaryMeshConnection(metric.GetOutputPort())
+            frames.SetPassCoefficientArrays(passed)
+            singularities = metricfields.vtkMFSingularities()
+            singularities.SetInputConnection(frames.GetOutputPort())
+            if not passed:
+                singularities.SetCoefficientsConnection(coefficients.GetOutputPort())
+            singularities.Update()
+            data = frames.GetOutput().GetPointData()
+            for name in ("RotationXPlus", "PairValid", "MetricSqrt"):
+                self.assertEqual(data.GetArray(name) is not None, passed, name)
+            fd = singularities.GetOutput().GetFieldData()
+            curves[passed] = [fd.GetArray(n).GetValue(0) for n in
+                              ("NumberOfCurves", "Valence3Curves", "Valence5Curves",
+                               "TotalLength", "MaxResidualAngle")]
+        self.assertGreater(curves[True][0], 0)
+        self.assertEqual(curves[False], curves[True])
 
 
 class TestChaining(unittest.TestCase):

@@ -1,6 +1,7 @@
 // metricfields frames: the octahedral frame field in the metric (vtkMFFrameField), from a
 // coefficients image or directly from a tet mesh with MetricSqrt.
 #include "mfcli.h"
+#include "mfcliFramesFile.h"
 #include "mfcliOptions.h"
 #include "mfcliProvenance.h"
 #include "mfcliSteps.h"
@@ -30,6 +31,10 @@ std::vector<Option> frameOptions()
     {"--single-level", 0, "", "no coarse-to-fine (slower)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
     {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},
+    {"--all-arrays",
+     0,
+     "",
+     "the frames image also holds the coefficients' arrays (transports, PairValid, MetricSqrt)"},
   };
 }
 
@@ -69,6 +74,8 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
     throw UsageError("--max-memory must be >= 0 (MiB; 0 = 3/4 of the physical memory)");
   }
   filter->SetMaximumMemory(memory);
+  // The coefficient arrays live in the coefficients image; only asked for, they are repeated.
+  filter->SetPassCoefficientArrays(args.has("--all-arrays"));
   applyThreads(filter);
 }
 } // namespace mfcli
@@ -105,8 +112,13 @@ std::string runFrames(const mfcli::Arguments& args)
     const vtkSmartPointer<vtkUnstructuredGrid> mesh = mfcli::readMesh(input);
     stamp = mfcli::stampOf(mesh);
     filter->SetInputData(mesh);
+    // No coefficients image holds them: the frames image keeps them, so `singularities` runs.
+    filter->SetPassCoefficientArrays(true);
   }
-  vtkImageData* frames = mfcli::runStep<vtkImageData>(filter, "frames", output, stamp);
+  mfcli::update(filter, "frames");
+  vtkImageData* frames = filter->GetOutput();
+  mfcli::stamp(frames, stamp);
+  mfcli::write(mfcli::framesForFile(frames), output);
   return "frames: " + mfcli::frameSummary(frames) + " -> " + output;
 }
 

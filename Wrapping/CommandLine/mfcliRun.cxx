@@ -3,6 +3,7 @@
 // same function as its stage subcommand (mfcliSteps.h), so `run` computes what the stage-by-stage
 // commands compute from the same options.
 #include "mfcli.h"
+#include "mfcliFramesFile.h"
 #include "mfcliOptions.h"
 #include "mfcliProvenance.h"
 #include "mfcliRunFolder.h"
@@ -15,6 +16,7 @@
 #include "vtkMFSingularities.h"
 #include "vtkMFTetrahedralize.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -22,8 +24,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iomanip>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 // The filters of the pipeline, all set from the options before any of them runs, so that a bad
@@ -107,27 +112,105 @@ std::string dryRun(Pipeline& p)
   return s.str();
 }
 
-// Runs a step's filter, stamps its output with the mesh it derives from and writes it to the
-// folder (committed at the end of the run); returns the output as a T.
+// Wall and CPU time of each stage, split into computing and writing its file (--timings: the
+// folder's fsynced temporary and the manifest's hash; the commit's renames and manifest on a row
+// of their own), so that the I/O share of a run stays visible. The CPU time (all threads) tells on
+// a loaded machine what the stage costs: writing is single-threaded, so there its CPU time is its
+// idle wall time.
+class StageTimes
+{
+public:
+  /// The time since the last mark was stage `stage`'s computation.
+  void computed(const std::string& stage)
+  {
+    this->rows.push_back({stage, this->lap(), {0.0, 0.0}});
+  }
+  /// Writes `data` as the run folder's file `name`: the last stage's write time.
+  void write(mfcli::RunFolder& folder, vtkDataObject* data, const std::string& name)
+  {
+    folder.write(data, name);
+    this->rows.back().write = this->lap();
+  }
+  /// The time since the last mark was the folder's commit (renames, manifest).
+  void committed() { this->rows.push_back({"commit", {0.0, 0.0}, this->lap()}); }
+  double wall() const { return seconds(this->start, Clock::now()); }
+  std::string table() const
+  {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3)
+      << "stage             compute     write  (cpu: compute     write)\n";
+    Lap compute, write;
+    const auto row = [&s](const std::string& name, const Lap& c, const Lap& w) {
+      s << std::left << std::setw(14) << name << std::right << std::setw(10) << c.wall << " s"
+        << std::setw(8) << w.wall << " s" << std::setw(15) << c.cpu << " s" << std::setw(8) << w.cpu
+        << " s\n";
+    };
+    for (const Row& r : this->rows) {
+      row(r.stage, r.compute, r.write);
+      compute += r.compute;
+      write += r.write;
+    }
+    row("total", compute, write);
+    const double wall = this->wall();
+    s << "wall " << wall << " s, writing " << std::setprecision(1)
+      << (wall > 0 ? 100.0 * write.wall / wall : 0.0) << " % of it";
+    return s.str();
+  }
+
+private:
+  using Clock = std::chrono::steady_clock;
+  struct Lap
+  {
+    double wall = 0, cpu = 0;
+    Lap& operator+=(const Lap& o)
+    {
+      this->wall += o.wall;
+      this->cpu += o.cpu;
+      return *this;
+    }
+  };
+  struct Row
+  {
+    std::string stage;
+    Lap compute, write;
+  };
+  static double seconds(Clock::time_point a, Clock::time_point b)
+  {
+    return std::chrono::duration<double>(b - a).count();
+  }
+  static double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+  Lap lap()
+  {
+    const Clock::time_point now = Clock::now();
+    const double cpu = cpuSeconds();
+    const Lap l{seconds(this->last, now), cpu - this->lastCpu};
+    this->last = now;
+    this->lastCpu = cpu;
+    return l;
+  }
+  Clock::time_point start = Clock::now(), last = start;
+  double lastCpu = cpuSeconds();
+  std::vector<Row> rows;
+};
+
+// Runs a step's filter as stage `stage` and stamps its output with the mesh it derives from;
+// returns the output as a T.
 template<typename T>
 T* step(vtkAlgorithm* filter,
         const std::string& stage,
         const mfcli::MeshStamp& mesh,
-        mfcli::RunFolder* folder,
-        const std::string& name)
+        StageTimes& times)
 {
   mfcli::update(filter, stage);
   T* output = T::SafeDownCast(filter->GetOutputDataObject(0));
   mfcli::stamp(output, mesh);
-  if (folder) {
-    folder->write(output, name);
-  }
+  times.computed(stage);
   return output;
 }
 
 std::string runPipeline(const mfcli::Arguments& args)
 {
-  const auto start = std::chrono::steady_clock::now();
+  StageTimes times;
   if (!args.has("--dry-run"))
     args.required("-o");
   Pipeline p;
@@ -138,46 +221,52 @@ std::string runPipeline(const mfcli::Arguments& args)
   }
   // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
   const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
+  times.computed("mesh");
   const std::string outdir = args.required("-o");
   mfcli::RunFolder folder(outdir);
+  const bool intermediates = !args.has("--no-intermediates");
 
   // 2. metric
   p.metric->SetInputData(mesh);
   mfcli::update(p.metric, "metric");
   vtkUnstructuredGrid* withMetric = p.metric->GetOutput();
   const mfcli::MeshStamp stamp = mfcli::stampOf(withMetric);
-  folder.write(withMetric, "mesh.vtu");
+  times.computed("metric");
+  times.write(folder, withMetric, "mesh.vtu");
 
   // 3. coefficients
   checkMemory(p);
   p.coefficients->SetInputData(withMetric);
-  // --no-intermediates: the coefficients stay in memory only (they are a third of the output and
-  // only `frames` reads them back); mesh.vtu is still written, `export` needs it.
-  vtkImageData* coefficients =
-    step<vtkImageData>(p.coefficients,
-                       "coefficients",
-                       stamp,
-                       args.has("--no-intermediates") ? nullptr : &folder,
-                       "coefficients.vti");
+  vtkImageData* coefficients = step<vtkImageData>(p.coefficients, "coefficients", stamp, times);
+  // --no-intermediates: the coefficients stay in memory only; mesh.vtu is still written, `export`
+  // needs it.
+  if (intermediates)
+    times.write(folder, coefficients, "coefficients.vti");
 
-  // 4. frames (boundary normals from the mesh's boundary faces)
+  // 4. frames (boundary normals from the mesh's boundary faces). The coefficient arrays go into
+  // frames.vti only when coefficients.vti does not hold them (or with --all-arrays).
   p.frames->SetInputData(coefficients);
   p.frames->SetBoundaryMeshData(withMetric);
-  vtkImageData* field = step<vtkImageData>(p.frames, "frames", stamp, &folder, "frames.vti");
+  if (!intermediates)
+    p.frames->SetPassCoefficientArrays(true);
+  vtkImageData* field = step<vtkImageData>(p.frames, "frames", stamp, times);
+  times.write(folder, mfcli::framesForFile(field), "frames.vti");
 
-  // 5. singularities
+  // 5. singularities, with the transports from the coefficients
   p.singularities->SetInputData(field);
-  vtkPolyData* curves =
-    step<vtkPolyData>(p.singularities, "singularities", stamp, &folder, "singularities.vtp");
+  p.singularities->SetCoefficientsData(coefficients);
+  vtkPolyData* curves = step<vtkPolyData>(p.singularities, "singularities", stamp, times);
+  times.write(folder, curves, "singularities.vtp");
 
   folder.commit("run", args, stamp);
-  const double wall =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  times.committed();
+  if (args.has("--timings"))
+    mfcli::info(times.table());
   std::ostringstream s;
   s << "run: " << field->GetNumberOfPoints() << " voxels (" << mfcli::insideVoxels(field)
     << " inside), " << mfcli::fieldValue(field, "Iterations") << " iterations, final energy "
     << mfcli::fieldValue(field, "FinalEnergy") << ", " << mfcli::curveSummary(curves) << ", wall "
-    << std::fixed << std::setprecision(2) << wall << " s -> " << outdir;
+    << std::fixed << std::setprecision(2) << times.wall() << " s -> " << outdir;
   return s.str();
 }
 
@@ -197,7 +286,11 @@ std::vector<mfcli::Option> options()
       1,
       "OUTDIR",
       "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp, manifest.json"},
-     {"--no-intermediates", 0, "", "do not write coefficients.vti (frames and curves only)"},
+     {"--no-intermediates",
+      0,
+      "",
+      "no coefficients.vti (frames.vti then holds the transports, for `singularities`)"},
+     {"--timings", 0, "", "print each stage's compute and write time"},
      {"--dry-run", 0, "", "print the depth's memory estimate and exit (no -o needed)"}},
   });
 }
@@ -207,7 +300,7 @@ mfcli::Registrar registrar(
    "the whole pipeline: mesh, metric, coefficients, frames, singularities",
    "  metricfields run --box X0 Y0 Z0 X1 Y1 Z1 --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
    "  metricfields run MESH|SURFACE --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
-   "  (add --no-intermediates to skip coefficients.vti)",
+   "  (add --no-intermediates to skip coefficients.vti, --timings for the stage times)",
    options(),
    runPipeline});
 } // namespace

@@ -17,6 +17,7 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -71,6 +72,9 @@ std::string runTetSingularities(const mfcli::Arguments& args, const std::string&
   if (!args.has("--fra")) {
     throw mfcli::UsageError("a tet mesh needs its frames: --fra FRAMES.fra");
   }
+  if (args.has("--coefficients")) {
+    throw mfcli::UsageError("--coefficients goes with a frames image (.vti), not a tet mesh");
+  }
   vtkSmartPointer<vtkUnstructuredGrid> grid = mfcli::readMesh(args.positional[0]);
   vtkNew<vtkUnstructuredGrid> tets;
   tets->ShallowCopy(grid);
@@ -120,11 +124,19 @@ std::string runTetSingularities(const mfcli::Arguments& args, const std::string&
   return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;
 }
 
+bool hasTransports(vtkImageData* image)
+{
+  vtkPointData* pd = image->GetPointData();
+  return pd->GetArray("RotationXPlus") && pd->GetArray("RotationYPlus") &&
+         pd->GetArray("RotationZPlus");
+}
+
 std::string runSingularities(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
   args.expectPositional(1, "a frames image (.vti, from `metricfields frames`) or a tet mesh");
-  const std::string ext = mfcli::extension(args.positional[0]);
+  const std::string& input = args.positional[0];
+  const std::string ext = mfcli::extension(input);
   if (ext == ".mesh" || ext == ".vtu" || ext == ".vtk") {
     return runTetSingularities(args, output);
   }
@@ -132,10 +144,20 @@ std::string runSingularities(const mfcli::Arguments& args)
     throw mfcli::UsageError("--fra and --perm go with a tet mesh (.mesh, .vtu, .vtk), not a "
                             "frames image");
   }
-  const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
+  const vtkSmartPointer<vtkImageData> image = mfcli::readImage(input);
   vtkNew<vtkMFSingularities> filter;
   mfcli::configureSingularities(args, filter);
   filter->SetInputData(image);
+  if (args.has("--coefficients")) {
+    filter->SetCoefficientsData(mfcli::readImage(args.string("--coefficients")));
+  } else if (image->GetPointData()->GetArray("Rotation") && !hasTransports(image)) {
+    // Every frame field was optimised with transports: without them the curves would be those
+    // of a flat grid, silently wrong in a curved metric.
+    throw mfcli::Failure("'" + input +
+                         "' has no transports (RotationXPlus/YPlus/ZPlus): give the "
+                         "coefficients image it was computed from with --coefficients "
+                         "COEFFS.vti (a frames image written beside one does not repeat them)");
+  }
   vtkPolyData* curves =
     mfcli::runStep<vtkPolyData>(filter, "singularities", output, mfcli::stampIn(image));
   return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;
@@ -144,10 +166,15 @@ std::string runSingularities(const mfcli::Arguments& args)
 mfcli::Registrar registrar(
   {"singularities",
    "the singular graph of a frame field (junctions, ends, whole curves)",
-   "  metricfields singularities FRAMES.vti [--alignment A] [--smoothing N] -o SING.vtp\n"
+   "  metricfields singularities FRAMES.vti [--coefficients COEFFS.vti] [--alignment A] "
+   "[--smoothing N] -o SING.vtp\n"
    "  metricfields singularities MESH.(mesh|vtu|vtk) --fra FRAMES.fra [--perm MATCH.perm] "
    "[...] -o SING.vtp",
-   mfcli::join({mfcli::singularityOptions(),
+   mfcli::join({{{"--coefficients",
+                  1,
+                  "COEFFS.vti",
+                  "the coefficients image of the frames (transports, MetricSqrt)"}},
+                mfcli::singularityOptions(),
                 {{"--fra", 1, "FRAMES.fra", "a per-tet frame field on MESH (as export writes)"},
                  {"--perm", 1, "MATCH.perm", "its face matchings (default: nearest of the 24)"},
                  {"-o", 1, "SING.vtp", "output: node vertices and one polyline per curve"}}}),

@@ -74,11 +74,12 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
 /// The optimiser options: --steps, --tau-mult, --tau-exp, --refine-tau, --tolerance,
 /// --single-level, --random-start, --max-memory.
 std::vector<Option> frameOptions();
-/// The optimiser options and the common --threads.
+/// The optimiser options, --all-arrays (PassCoefficientArrays) and the common --threads.
 void configureFrames(const Arguments& args, vtkMFFrameField* filter);
 
 // ---- singularities (mfcliSingularities.cxx) ----------------------------------------------------
-/// --alignment, --smoothing, --junction-core, --raw-edges.
+/// --alignment, --smoothing, --junction-core, --raw-edges (not --coefficients: `run` connects
+/// its own).
 std::vector<Option> singularityOptions();
 void configureSingularities(const Arguments& args, vtkMFSingularities* filter);
 } // namespace mfcli

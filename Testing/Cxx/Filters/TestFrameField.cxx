@@ -281,6 +281,75 @@ TEST(FrameField, Layers2DSingularitiesAreLinesAlongY)
   EXPECT_LT(lines[1], lines[0]);
 }
 
+// Frames without the coefficient arrays plus the coefficients image on the singularities' second
+// port give the curves of the frames that carry them.
+TEST(FrameField, SingularitiesTakeTheTransportsFromTheCoefficientsPort)
+{
+  auto mesh = meshWithMetric("cubeM.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
+  auto coef = coefficients(mesh, 3, vtkMFRotationCoefficients::RECOVERED);
+  const Pipeline passed = run(coef, mesh);
+  ASSERT_GT(field(passed.curves, "NumberOfCurves"), 0);
+
+  vtkNew<vtkMFFrameField> frames;
+  frames->SetInputData(coef);
+  frames->SetBoundaryMeshData(mesh);
+  EXPECT_TRUE(frames->GetPassCoefficientArrays()); // the default
+  frames->PassCoefficientArraysOff();
+  ASSERT_TRUE(mftest::update(frames).succeeded);
+  vtkPointData* pd = frames->GetOutput()->GetPointData();
+  for (const char* name :
+       {"RotationXPlus", "RotationYPlus", "RotationZPlus", "PairValid", "MetricSqrt"})
+    EXPECT_EQ(pd->GetArray(name), nullptr) << name;
+  for (const char* name : {"Frame", "Rotation", "SH", "Energy", "Mask", "Constraint"})
+    EXPECT_NE(pd->GetArray(name), nullptr) << name;
+
+  // The warnings of the singularities filters below.
+  std::string warnings;
+  vtkNew<vtkCallbackCommand> onWarning;
+  onWarning->SetClientData(&warnings);
+  onWarning->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+    *static_cast<std::string*>(clientData) += static_cast<const char*>(callData);
+  });
+  vtkNew<vtkMFSingularities> sing;
+  sing->AddObserver(vtkCommand::WarningEvent, onWarning);
+  sing->SetInputConnection(frames->GetOutputPort());
+  sing->SetCoefficientsData(coef);
+  const mftest::UpdateResult r = mftest::update(sing);
+  ASSERT_TRUE(r.succeeded) << r.all();
+  EXPECT_EQ(warnings, "");
+  for (const char* name : {"NumberOfCurves",
+                           "Valence3Curves",
+                           "Valence5Curves",
+                           "Junctions",
+                           "TotalLength",
+                           "MaxResidualAngle",
+                           "LoopsTested"})
+    EXPECT_EQ(field(sing->GetOutput(), name), field(passed.curves, name)) << name;
+  EXPECT_EQ(sing->GetOutput()->GetNumberOfPoints(), passed.curves->GetNumberOfPoints());
+
+  // Without either: the flat grid, with a warning that says where the transports go.
+  vtkNew<vtkMFSingularities> flat;
+  flat->AddObserver(vtkCommand::WarningEvent, onWarning);
+  flat->SetInputConnection(frames->GetOutputPort());
+  const mftest::UpdateResult f = mftest::update(flat);
+  EXPECT_TRUE(f.succeeded) << f.all();
+  EXPECT_NE(warnings.find("no coefficients image is on input 1"), std::string::npos) << warnings;
+
+  // A coefficients image of another grid, or one without transports, is refused.
+  vtkNew<vtkMFSingularities> other;
+  other->SetInputConnection(frames->GetOutputPort());
+  other->SetCoefficientsData(coefficients(mesh, 2, vtkMFRotationCoefficients::RECOVERED));
+  const mftest::UpdateResult o = mftest::update(other);
+  EXPECT_FALSE(o.succeeded);
+  EXPECT_TRUE(o.mentions("is not the frames' voxel grid: 8 x 8 x 8")) << o.all();
+  vtkNew<vtkImageData> bare;
+  bare->CopyStructure(coef);
+  other->SetCoefficientsData(bare);
+  const mftest::UpdateResult b = mftest::update(other);
+  EXPECT_FALSE(b.succeeded);
+  EXPECT_TRUE(b.mentions("the coefficients image has no point array 'RotationXPlus'")) << b.all();
+}
+
 // ---------------------------------------------------------------------------------------------
 // The unit ball with a constant metric: boundary normals from the mesh's boundary faces.
 struct BallGraph
@@ -472,7 +541,8 @@ TEST(FrameField, CommandLine)
                      "/mesh.vtu --steps 5 -o " + dir + "/f.vti");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("frames: 8 x 8 x 8 voxels (512 inside)"), std::string::npos) << r.output;
-  r = mftest::runCli("singularities " + dir + "/f.vti -o " + dir + "/s.vtp");
+  r = mftest::runCli("singularities " + dir + "/f.vti --coefficients " + out +
+                     "/coefficients.vti -o " + dir + "/s.vtp");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("singularities: 0 singular curves"), std::string::npos) << r.output;
   mftest::expectCli(

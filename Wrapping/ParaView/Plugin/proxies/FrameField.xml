@@ -11,8 +11,8 @@
         Laplacian (neighbours transported by the rotation coefficients) followed by the
         projection onto the octahedral variety and, at the boundary, onto frames with one
         vector g-orthogonal to the boundary; coarse to fine over grid levels. Point arrays:
-        Frame, Rotation, SH, Energy, Mask, Constraint, plus the coefficients passed through for
-        Singularities. Field arrays: Iterations, EnergyHistory, FinalEnergy, ... Runs on all
+        Frame, Rotation, SH, Energy, Mask, Constraint, plus (Pass Coefficient Arrays) the
+        coefficients passed through for Singularities. Field arrays: Iterations, EnergyHistory, FinalEnergy, ... Runs on all
         cores (or Thread Number threads), reports progress and can be aborted (the output is
         then the field so far).
       </Documentation>
@@ -219,6 +219,19 @@
           machine's physical memory.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PassCoefficientArrays"
+                         command="SetPassCoefficientArrays"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Pass the input's coefficient arrays (RotationXPlus/YPlus/ZPlus, PairValid, MetricSqrt)
+          to the output, so that Singularities runs on this output alone. Off: the output holds
+          the frame field only (a saved file does not repeat the coefficients image); give
+          Singularities the coefficients on its Coefficients input instead.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Coefficients (mesh input)">
         <Property name="Depth" />
         <Property name="CoefficientScheme" />
@@ -243,6 +256,9 @@
       </PropertyGroup>
       <PropertyGroup label="Memory">
         <Property name="MaximumMemory" />
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="PassCoefficientArrays" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MetricFields" />

@@ -12,7 +12,7 @@
         BoundaryEnds, InteriorEnds, TotalLength, TotalRawLength, MaxHolonomyAngle,
         MaxResidualAngle, ...
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
           <Group name="filters" />
@@ -25,11 +25,31 @@
         <Documentation>
           The output of Frame Field: the point array Rotation (9, row-major R), and optionally
           Mask, the transports RotationXPlus/YPlus/ZPlus and MetricSqrt (without the transports
-          the grid is taken as flat, with a warning). Or tets with one frame each: the cell
+          here or on Coefficients the grid is taken as flat, with a warning). Or tets with one frame each: the cell
           array Frame (9, row-major F, columns = frame vectors, F = A^-1 R in a metric), and
           optionally the field array FaceMatchings (5 integers per row: tet a, tet b, p1 p2 p3
           as in a .perm file; without it the matchings are recomputed from the frames).
         </Documentation>
+      </InputProperty>
+      <InputProperty name="Coefficients"
+                     command="SetInputConnection"
+                     port_index="1"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional: the output of Rotation Coefficients (or a coefficients.vti written by
+          metricfields) on the frames' voxel grid. The transports and MetricSqrt are then taken
+          from it, for frames written without them (Frame Field's Pass Coefficient Arrays off).
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
       </InputProperty>
       <DoubleVectorProperty name="AlignmentThreshold"
                          command="SetAlignmentThreshold"
