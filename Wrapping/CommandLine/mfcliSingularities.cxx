@@ -6,6 +6,9 @@
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
+#include "mfAtomicFile.h"
+#include "mfError.h"
+
 #include "vtkMFSingularities.h"
 
 #include "mfError.h"
@@ -150,7 +153,14 @@ std::string runSingularities(const mfcli::Arguments& args)
   filter->SetInputData(image);
   if (args.has("--coefficients")) {
     filter->SetCoefficientsData(mfcli::readImage(args.string("--coefficients")));
-  } else if (image->GetPointData()->GetArray("Rotation") && !hasTransports(image)) {
+  }
+  try {
+    mf::checkNotProtected(output); // before the refusal below, which is about the data
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure(e.what());
+  }
+  if (!args.has("--coefficients") && image->GetPointData()->GetArray("Rotation") &&
+      !hasTransports(image)) {
     // Every frame field was optimised with transports: without them the curves would be those
     // of a flat grid, silently wrong in a curved metric.
     throw mfcli::Failure("'" + input +
