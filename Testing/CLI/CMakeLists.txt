@@ -88,6 +88,11 @@ mf_cli_test(singularities.no-transports CODE 1 STDERR "has no transports.*--coef
 mf_cli_test(singularities.other-grid CODE 1 STDERR "the coefficients image \\(input 1\\) is not the frames' voxel grid: 4 x 4 x 4"
   DEPENDS frames.coefficients coefficients.depth1
   ARGS singularities frames-l2d.vti --coefficients coeff.vti -o x.vtp)
+mf_cli_test(coefficients.depth2 CODE 0 STDOUT "coefficients: 8 x 8 x 8 voxels"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 2 -o coeff-d2.vti)
+mf_cli_test(singularities.other-mesh CODE 1 STDERR "coeff-d2.vti' was computed from another mesh"
+  DEPENDS frames.coefficients coefficients.depth2
+  ARGS singularities frames-l2d.vti --coefficients coeff-d2.vti -o x.vtp)
 mf_cli_test(frames.all-arrays CODE 0 STDOUT "frames: 8 x 8 x 8 voxels"
   DEPENDS run.box ARGS frames run-l2d/coefficients.vti --all-arrays --steps 5 -o frames-all.vti)
 mf_cli_test(singularities.all-arrays CODE 0 STDOUT "singularities: [0-9]+ singular curves"

@@ -134,6 +134,20 @@ bool hasTransports(vtkImageData* image)
          pd->GetArray("RotationZPlus");
 }
 
+// The coefficients must be those the frames were computed from: the same source mesh and metric
+// (provenance stamps; images without one, from other programs, are not checked).
+void requireSameSource(vtkImageData* frames,
+                       const std::string& framesPath,
+                       vtkImageData* coefficients,
+                       const std::string& coefficientsPath)
+{
+  const mfcli::MeshStamp a = mfcli::stampIn(frames), b = mfcli::stampIn(coefficients);
+  if (!a.empty() && !b.empty() && (a.geometry != b.geometry || a.metric != b.metric)) {
+    throw mfcli::Failure("'" + coefficientsPath + "' was computed from another mesh than '" +
+                         framesPath + "' (their SourceMeshGeometry / SourceMeshMetric differ)");
+  }
+}
+
 std::string runSingularities(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
@@ -152,7 +166,10 @@ std::string runSingularities(const mfcli::Arguments& args)
   mfcli::configureSingularities(args, filter);
   filter->SetInputData(image);
   if (args.has("--coefficients")) {
-    filter->SetCoefficientsData(mfcli::readImage(args.string("--coefficients")));
+    const std::string path = args.string("--coefficients");
+    const vtkSmartPointer<vtkImageData> coefficients = mfcli::readImage(path);
+    requireSameSource(image, input, coefficients, path);
+    filter->SetCoefficientsData(coefficients);
   }
   try {
     mf::checkNotProtected(output); // before the refusal below, which is about the data
