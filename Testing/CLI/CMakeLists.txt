@@ -85,9 +85,11 @@ mf_cli_test(singularities.frames CODE 0 STDOUT "singularities: [0-9]+ singular c
 # frames.vti does not repeat the coefficients: without them the curves would be a flat grid's.
 mf_cli_test(singularities.no-transports CODE 1 STDERR "has no transports.*--coefficients COEFFS.vti"
   DEPENDS frames.coefficients ARGS singularities frames-l2d.vti -o x.vtp)
+mf_cli_test(coefficients.run-depth1 CODE 0 STDOUT "coefficients: 4 x 4 x 4 voxels"
+  DEPENDS run.box ARGS coefficients run-l2d/mesh.vtu --depth 1 -o coeff-run-d1.vti)
 mf_cli_test(singularities.other-grid CODE 1 STDERR "the coefficients image \\(input 1\\) is not the frames' voxel grid: 4 x 4 x 4"
-  DEPENDS frames.coefficients coefficients.depth1
-  ARGS singularities frames-l2d.vti --coefficients coeff.vti -o x.vtp)
+  DEPENDS frames.coefficients coefficients.run-depth1
+  ARGS singularities frames-l2d.vti --coefficients coeff-run-d1.vti -o x.vtp)
 mf_cli_test(coefficients.depth2 CODE 0 STDOUT "coefficients: 8 x 8 x 8 voxels"
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 2 -o coeff-d2.vti)
 mf_cli_test(singularities.other-mesh CODE 1 STDERR "coeff-d2.vti' was computed from another mesh"
