@@ -6,11 +6,9 @@
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
-#include "mfAtomicFile.h"
-#include "mfError.h"
-
 #include "vtkMFSingularities.h"
 
+#include "mfAtomicFile.h"
 #include "mfError.h"
 #include "mfFrameFiles.h"
 
