@@ -30,6 +30,7 @@
 #include "vtkMFRotationCoefficients.h"
 #include "vtkMFSingularities.h"
 
+#include "mfFrameLevels.h"
 #include "mfParallel.h"
 #include "mfRandom.h"
 #include "mfRotation.h"
@@ -105,7 +106,8 @@ double threadSeconds()
 }
 
 // Coupled pairs of a coefficients image (both voxels inside, PairValid) and how many of them
-// have a transport other than the identity (those cost a D(R) v in every Laplacian, twice).
+// have a transport other than the identity up to round-off (mf::isIdentityTransport: those cost a
+// D(R) v in every Laplacian, twice).
 void countTransports(vtkImageData* image, long long* links, long long* rotated)
 {
   int dims[3];
@@ -123,7 +125,9 @@ void countTransports(vtkImageData* image, long long* links, long long* rotated)
           mask->GetComponent(v + stride[a], 0) == 0 || (valid && valid->GetComponent(v, a) == 0))
         continue;
       ++*links;
-      if (q->GetComponent(v, 1) != 0 || q->GetComponent(v, 2) != 0 || q->GetComponent(v, 3) != 0)
+      double t[4];
+      q->GetTuple(v, t);
+      if (!mf::isIdentityTransport(Eigen::Quaterniond(t[0], t[1], t[2], t[3])))
         ++*rotated;
     }
   }

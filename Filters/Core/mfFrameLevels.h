@@ -30,10 +30,15 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
 /// a -> b -> c -> d -> a with all four pairs coupled: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
 double maxLoopHolonomy(const FrameFieldInput& input);
 
-/// Whether a transport quaternion is exactly the identity (the optimiser skips D(R) for it).
+/// Whether a (unit) transport quaternion is the identity up to round-off: |vec(q)| <= 1e-14, a
+/// rotation by at most 2e-14 rad, for which |D(R) - I| <= 8e-14 (|m| <= 4), below the round-off of
+/// applying D(R) itself. The optimiser applies no D(R) for these. Transports that are the
+/// identity in exact arithmetic come out of the segment walk at |vec(q)| ~ 1e-17..1e-15 (cubeM,
+/// 2D-analogue metric, depth 4: 63 % of the pairs, all of those along y; none between 1e-14 and
+/// 1e-10).
 inline bool isIdentityTransport(const Eigen::Quaterniond& q)
 {
-  return q.x() == 0 && q.y() == 0 && q.z() == 0;
+  return q.vec().squaredNorm() <= 1e-28;
 }
 
 /// One level of the solver.
