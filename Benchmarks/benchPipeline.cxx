@@ -279,6 +279,10 @@ int main(int argc, char** argv)
     const double tFrames = bench::seconds(t);
     const double cFrames = bench::cpuSeconds();
     mFrames.stop();
+    if (failed(frames)) {
+      std::printf("depth %d: the frame field failed\n", depth);
+      return 1;
+    }
 
     mSingular.start();
     t = std::chrono::steady_clock::now();

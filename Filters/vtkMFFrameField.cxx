@@ -83,9 +83,12 @@ struct InnerFilterObserver
   }
 };
 
+// 3/4 of the physical memory (MiB), 4096 if it cannot be read. SystemInformation reports the
+// memory only after RunMemoryCheck() (without it the limit was always the 4096 fallback).
 double availableMemoryMiB()
 {
   vtksys::SystemInformation info;
+  info.RunMemoryCheck();
   const double total = static_cast<double>(info.GetTotalPhysicalMemory());
   return total > 0 ? 0.75 * total : 4096.0;
 }

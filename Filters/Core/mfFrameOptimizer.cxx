@@ -15,6 +15,10 @@
 #include <sstream>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace mf {
 namespace {
 // ---- the MBO iteration on one level (the hot loops) -------------------------------------------
@@ -249,6 +253,16 @@ StepStats finishStep(const FrameLevel& L,
   st.projectionSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - projectionStart).count();
   return st;
+}
+
+// Returns the pages of freed blocks to the system: glibc keeps blocks below its (adaptive, up to
+// 32 MiB) mmap threshold in the heap after free(), so the coarser levels' vectors would otherwise
+// stay resident under the finest level's peak.
+void returnFreedMemory()
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 void checkFiniteOption(double v, const char* name, bool positive)
@@ -582,6 +596,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     } else {
       prolongate(*levels[l - 1], w.rot, L, rot, w.x, blocks);
       levels[l - 1].reset(); // a solved level is not read again
+      returnFreedMemory();
     }
     w.rot.swap(rot);
     rot = {};
