@@ -6,9 +6,11 @@
 //
 //   benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset NAME] [--k K]
 //                 [--scheme thesis|recovered|constant] [--threads N] [--single-level]
+//                 [--identity-tolerance T]
 //
 // Default mesh: Testing/Data/cubeM.mesh (21,877 tets; reading it is not timed), scheme
-// mf::kDefaultConnectionScheme (recovered); --threads 0: all cores. Per depth it prints the wall
+// mf::kDefaultConnectionScheme (recovered); --threads 0: all cores; --identity-tolerance: the
+// frame field's IdentityTransportTolerance (default 0). Per depth it prints the wall
 // time of every stage and of the four together, the optimiser's iterations per level, the final
 // energy, the singular curves, and the peak resident memory of that depth: the high-water mark is
 // reset before each stage through /proc/self/clear_refs (Linux), so each figure is the stage's own
@@ -63,7 +65,7 @@ int usage()
   std::fprintf(stderr,
                "usage: benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset "
                "constant|layers2d|layers-iso|radial] [--k K] [--scheme thesis|recovered|constant] "
-               "[--threads N] [--single-level]\n");
+               "[--threads N] [--single-level] [--identity-tolerance T]\n");
   return 2;
 }
 
@@ -106,9 +108,9 @@ double threadSeconds()
 }
 
 // Coupled pairs of a coefficients image (both voxels inside, PairValid) and how many of them
-// have a transport other than the identity up to round-off (mf::isIdentityTransport: those cost a
-// D(R) v in every Laplacian, twice).
-void countTransports(vtkImageData* image, long long* links, long long* rotated)
+// have a transport the optimiser applies as a D(R) v (mf::isIdentityTransport at the given
+// tolerance; twice per Laplacian).
+void countTransports(vtkImageData* image, double tolerance, long long* links, long long* rotated)
 {
   int dims[3];
   image->GetDimensions(dims);
@@ -127,7 +129,8 @@ void countTransports(vtkImageData* image, long long* links, long long* rotated)
       ++*links;
       double t[4];
       q->GetTuple(v, t);
-      if (!mf::isIdentityTransport(Eigen::Quaterniond(t[0], t[1], t[2], t[3])))
+      if (!mf::isIdentityTransport(Eigen::Quaterniond(t[0], t[1], t[2], t[3]),
+                                   tolerance * tolerance))
         ++*rotated;
     }
   }
@@ -185,12 +188,15 @@ int main(int argc, char** argv)
   int steps = 300, preset = vtkMFMetricField::PRESET_LAYERS_2D;
   double k = 10;
   bool singleLevel = false;
+  double identityTolerance = 0;
   const bool parsed = common.parse(argc, argv, [&](const std::string& a, bench::Arguments& args) {
     const char* v = nullptr;
     if (a == "--steps" && (v = args.next())) {
       steps = std::atoi(v);
     } else if (a == "--k" && (v = args.next())) {
       k = std::atof(v);
+    } else if (a == "--identity-tolerance" && (v = args.next())) {
+      identityTolerance = std::atof(v);
     } else if (a == "--single-level") {
       singleLevel = true;
     } else if (a == "--preset" && (v = args.next())) {
@@ -274,6 +280,7 @@ int main(int argc, char** argv)
     frames->SetBoundaryMeshData(metric->GetOutput());
     frames->SetMaximumIterations(steps);
     frames->SetCoarseToFine(!singleLevel);
+    frames->SetIdentityTransportTolerance(identityTolerance);
     bench::applyThreads(frames.Get(), common.threads);
     frames->Update();
     const double tFrames = bench::seconds(t);
@@ -364,7 +371,7 @@ int main(int argc, char** argv)
     vtkDataArray* lp = ff->GetArray("LevelProjectionSeconds");
     vtkDataArray* lsp = ff->GetArray("LevelSettledProjections");
     long long links = 0, rotated = 0;
-    countTransports(coefficients->GetOutput(), &links, &rotated);
+    countTransports(coefficients->GetOutput(), identityTolerance, &links, &rotated);
     std::printf("  transports: %lld coupled pairs, %lld (%.0f %%) not the identity: %.2f D(R) v "
                 "per voxel per Laplacian\n",
                 links,

@@ -266,6 +266,7 @@ mf::FrameOptimizerOptions optimizerOptions(vtkMFFrameField* self, double progres
   opt.relativeTolerance = self->GetRelativeTolerance();
   opt.cgMaxIterations = self->GetCGMaximumIterations();
   opt.cgTolerance = self->GetCGTolerance();
+  opt.identityTolerance = self->GetIdentityTransportTolerance();
   opt.coarseToFine = self->GetCoarseToFine();
   opt.coarsestSize = self->GetCoarsestSize();
   opt.maxCoarseHolonomy = self->GetMaximumCoarseHolonomy();
@@ -415,6 +416,7 @@ vtkMFFrameField::vtkMFFrameField()
   this->RelativeTolerance = defaults.relativeTolerance;
   this->CGMaximumIterations = defaults.cgMaxIterations;
   this->CGTolerance = defaults.cgTolerance;
+  this->IdentityTransportTolerance = defaults.identityTolerance;
   this->CoarseToFine = defaults.coarseToFine;
   this->CoarsestSize = defaults.coarsestSize;
   this->MaximumCoarseHolonomy = defaults.maxCoarseHolonomy;
@@ -558,6 +560,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "RelativeTolerance: " << this->RelativeTolerance << "\n"
      << indent << "CGMaximumIterations: " << this->CGMaximumIterations << "\n"
      << indent << "CGTolerance: " << this->CGTolerance << "\n"
+     << indent << "IdentityTransportTolerance: " << this->IdentityTransportTolerance << "\n"
      << indent << "CoarseToFine: " << this->CoarseToFine << "\n"
      << indent << "CoarsestSize: " << this->CoarsestSize << "\n"
      << indent << "MaximumCoarseHolonomy: " << this->MaximumCoarseHolonomy << "\n"

@@ -143,6 +143,14 @@ public:
   ///@}
 
   ///@{
+  /// Transports with |vec q| <= IdentityTransportTolerance are applied as the identity (default 0:
+  /// only exact ones; 1e-14 skips the round-off identities of the segment walk and about halves
+  /// the optimisation time; mf::FrameOptimizerOptions::identityTolerance).
+  vtkSetClampMacro(IdentityTransportTolerance, double, 0.0, 1e-6);
+  vtkGetMacro(IdentityTransportTolerance, double);
+  ///@}
+
+  ///@{
   /// Coarse to fine (default on): coarsen by 2 while every dimension is even and at least
   /// 2 * CoarsestSize (default 8) and the coarse loop holonomy is at most MaximumCoarseHolonomy
   /// radians (default pi: no limit).
@@ -210,6 +218,7 @@ protected:
   double RelativeTolerance;
   int CGMaximumIterations;
   double CGTolerance;
+  double IdentityTransportTolerance;
   bool CoarseToFine;
   int CoarsestSize;
   double MaximumCoarseHolonomy;

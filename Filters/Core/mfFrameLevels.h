@@ -30,15 +30,13 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& fine);
 /// a -> b -> c -> d -> a with all four pairs coupled: H = R_da R_cd R_bc R_ab. 0 for flat metrics.
 double maxLoopHolonomy(const FrameFieldInput& input);
 
-/// Whether a (unit) transport quaternion is the identity up to round-off: |vec(q)| <= 1e-14, a
-/// rotation by at most 2e-14 rad, for which |D(R) - I| <= 8e-14 (|m| <= 4), below the round-off of
-/// applying D(R) itself. The optimiser applies no D(R) for these. Transports that are the
-/// identity in exact arithmetic come out of the segment walk at |vec(q)| ~ 1e-17..1e-15 (cubeM,
-/// 2D-analogue metric, depth 4: 63 % of the pairs, all of those along y; none between 1e-14 and
-/// 1e-10).
-inline bool isIdentityTransport(const Eigen::Quaterniond& q)
+/// Whether the optimiser applies a (unit) transport quaternion as the identity, without a D(R) v:
+/// |vec q|^2 <= tolerance2 (FrameOptimizerOptions::identityTolerance squared); 0: exactly.
+inline bool isIdentityTransport(const Eigen::Quaterniond& q, double tolerance2)
 {
-  return q.vec().squaredNorm() <= 1e-28;
+  if (tolerance2 > 0)
+    return q.vec().squaredNorm() <= tolerance2;
+  return q.x() == 0 && q.y() == 0 && q.z() == 0;
 }
 
 /// One level of the solver.
@@ -49,6 +47,7 @@ struct FrameLevel
   std::vector<std::uint8_t> links; // neighbour bits (mfVoxelGrid.h)
   std::vector<VoxelKind> kind;
   std::array<double, 3> weight{{1, 1, 1}};
+  double identityTolerance2 = 0; // isIdentityTransport()
   // Constraints: cIndex[v] indexes aligned (Aligned) or fixed (Fixed).
   std::vector<int> cIndex;
   std::vector<AlignedProjector> aligned;

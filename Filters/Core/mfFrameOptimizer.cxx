@@ -58,7 +58,7 @@ inline void forEachTransported(const FrameLevel& L,
       // q = v + e_a, R_qp = T_a[v]^T.
       const Eigen::Quaterniond t = in.transportAt(a, v);
       const SH9& xq = x[static_cast<std::size_t>(v + s)];
-      if (isIdentityTransport(t))
+      if (isIdentityTransport(t, L.identityTolerance2))
         f(L.weight[a], xq);
       else
         f(L.weight[a], WignerD(t).applyTranspose(xq));
@@ -67,7 +67,7 @@ inline void forEachTransported(const FrameLevel& L,
       // q = v - e_a, R_qp = T_a[q].
       const Eigen::Quaterniond t = in.transportAt(a, v - s);
       const SH9& xq = x[static_cast<std::size_t>(v - s)];
-      if (isIdentityTransport(t))
+      if (isIdentityTransport(t, L.identityTolerance2))
         f(L.weight[a], xq);
       else
         f(L.weight[a], WignerD(t).apply(xq));
@@ -220,7 +220,7 @@ StepStats finishStep(const FrameLevel& L,
           const double d2 = (w.x[v] - old).squaredNorm(), y2 = w.x[v].squaredNorm();
           if (d2 <= settled2 * y2)
             acc[3] += 1;
-          if (d2 <= skip2 * y2) {
+          if (skip2 > 0 && d2 <= skip2 * y2) {
             nx = old;
             break;
           }
@@ -494,6 +494,7 @@ void FrameOptimizerOptions::validate() const
   checkFiniteOption(this->relativeTolerance, "relativeTolerance", false);
   checkFiniteOption(this->cgTolerance, "cgTolerance", false);
   checkFiniteOption(this->projectionSkip, "projectionSkip", false);
+  checkFiniteOption(this->identityTolerance, "identityTolerance", false);
   if (this->cgMaxIterations < 1) {
     throw InputError("frame optimiser: cgMaxIterations must be >= 1, got " +
                      std::to_string(this->cgMaxIterations));
@@ -577,6 +578,7 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     FrameLevel& L = *levels[l];
     const long long n = L.size();
     BlockLoop blocks(pf, n);
+    L.identityTolerance2 = opt.identityTolerance * opt.identityTolerance;
     // The coarser level's work vectors go before this level allocates (only its rotations are
     // read by the prolongation), and the levels never solved only gave lambda_1.
     w.x = {};

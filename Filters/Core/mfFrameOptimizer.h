@@ -168,6 +168,15 @@ struct FrameOptimizerOptions
   /// own results. 0: every voxel is projected. The voxels that met the test are counted either
   /// way (FrameFieldLevelReport::settledProjections, at projection.acceptGradient).
   double projectionSkip = 0;
+  /// Transports with |vec q| <= identityTolerance are applied as the identity (no D(R) v, the
+  /// hot loops' main cost); 0: only exact identities. The segment walk leaves the metric's exact
+  /// identities at |vec q| ~ 1e-17..1e-15 (cubeM, 2D analogue, depth 4: 63 % of the pairs, none
+  /// between 1e-14 and 1e-10), and 1e-14 (|D(R) - I| <= 8e-14, the round-off of D(R) v itself)
+  /// skips them: frames CPU at depth 6 about halved, same energy and singular graph
+  /// (benchPipeline --identity-tolerance). Off by default: the field then differs in the last
+  /// bits, which MBO carries into visibly different streamlines on the tiny grids (depths 2, 3)
+  /// of the rendered baselines.
+  double identityTolerance = 0;
   /// Threads: the hook if set, else threadParallelFor(threads).
   ParallelFor parallelFor;
   int threads = 0;

@@ -156,6 +156,18 @@
           Residual reduction of the conjugate-gradient solve of each heat step (0 to 1).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="IdentityTransportTolerance"
+                         command="SetIdentityTransportTolerance"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e-06" />
+        <Documentation>
+          Transports whose quaternion's vector part is at most this long are applied as the
+          identity (0: only exact identities; 1e-14 skips the round-off identities of the segment
+          walk and about halves the optimisation time).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="CoarseToFine"
                          command="SetCoarseToFine"
                          number_of_elements="1"
@@ -244,6 +256,7 @@
         <Property name="RefineTau" />
         <Property name="CGMaximumIterations" />
         <Property name="CGTolerance" />
+        <Property name="IdentityTransportTolerance" />
       </PropertyGroup>
       <PropertyGroup label="Coarse to Fine">
         <Property name="CoarseToFine" />
