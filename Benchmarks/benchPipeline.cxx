@@ -22,7 +22,8 @@
 // Before the depths it measures the machine: a STREAM-like triad a = b + s c over 3 x 128 MiB on
 // the same threads (24 bytes per element counted, as STREAM does), and one D(R) v applied from
 // cached Euler phases (192 bytes per transport, the old optimiser's table) against one applied
-// from the quaternion (32 bytes, what the optimiser reads now), streaming over 2^20 transports.
+// from the quaternion (32 bytes, what the optimiser reads now) and from ZYZ Euler angles (24
+// bytes, 3 cos/sin pairs per application), streaming over 2^20 transports.
 // Per depth, the finest level's heat steps and projections are converted to bytes moved (the
 // model in kHeatBytes...) and GB/s, to compare with the triad.
 #include "benchCommon.h"
@@ -137,20 +138,22 @@ void countTransports(vtkImageData* image, double tolerance, long long* links, lo
 }
 
 // CPU ns per D(R) v over 2^20 random transports (one thread): from cached phases, from
-// quaternions.
-void wignerRates(double* cachedNs, double* onTheFlyNs)
+// quaternions, from ZYZ angles.
+void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs)
 {
   const int n = 1 << 20;
   mf::SplitMix rng(7);
   std::vector<Eigen::Quaterniond> q(n);
   std::vector<mf::WignerD> d(n);
+  std::vector<Eigen::Vector3d> angles(n);
   std::vector<mf::SH9> x(n), y(n);
   for (int i = 0; i < n; ++i) {
     q[i] = mf::randomRotation(rng);
     d[i] = mf::WignerD(q[i]);
+    angles[i] = d[i].eulerAngles();
     x[i] = mf::frameSH(mf::randomRotation(rng));
   }
-  double best[2] = {1e30, 1e30};
+  double best[3] = {1e30, 1e30, 1e30};
   for (int rep = 0; rep < 3; ++rep) {
     double t = threadSeconds();
     for (int i = 0; i < n; ++i)
@@ -160,9 +163,14 @@ void wignerRates(double* cachedNs, double* onTheFlyNs)
     for (int i = 0; i < n; ++i)
       y[i] = mf::WignerD(q[i]).apply(x[i]);
     best[1] = std::min(best[1], (threadSeconds() - t) / n * 1e9);
+    t = threadSeconds();
+    for (int i = 0; i < n; ++i)
+      y[i] = mf::WignerD::fromEulerAngles(angles[i]).apply(x[i]);
+    best[2] = std::min(best[2], (threadSeconds() - t) / n * 1e9);
   }
   *cachedNs = best[0] + 0 * y[n / 2][0];
   *onTheFlyNs = best[1];
+  *anglesNs = best[2];
 }
 
 // Resident memory around one stage: before, the stage's own peak, after (MiB).
@@ -236,15 +244,16 @@ int main(int argc, char** argv)
               singleLevel ? ", single level" : ", coarse to fine");
 
   const double triad = triadGBs(common.threads);
-  double cachedNs = 0, onTheFlyNs = 0;
-  wignerRates(&cachedNs, &onTheFlyNs);
+  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0;
+  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs);
   std::printf("machine: STREAM-like triad %.2f GB/s on %d threads; D(R) v (1 thread, 2^20 "
               "transports streamed, CPU time): %.1f ns from cached phases (192 B each), %.1f ns "
-              "from the quaternion (32 B)\n",
+              "from the quaternion (32 B), %.1f ns from ZYZ angles (24 B)\n",
               triad,
               threadCount,
               cachedNs,
-              onTheFlyNs);
+              onTheFlyNs,
+              anglesNs);
 
   for (int depth = common.firstDepth; depth <= common.lastDepth; ++depth) {
     StageMemory mMetric, mCoefficients, mFrames, mSingular;

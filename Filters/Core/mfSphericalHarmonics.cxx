@@ -533,6 +533,21 @@ WignerD::WignerD(const Eigen::Matrix3d& R)
   eulerPhases(quaternionFromMatrix(R), this->C, this->S);
 }
 
+WignerD WignerD::fromEulerAngles(const Eigen::Vector3d& angles)
+{
+  WignerD d;
+  for (int a = 0; a < 3; ++a)
+    powers(std::cos(angles[a]), std::sin(angles[a]), d.C[a], d.S[a]);
+  return d;
+}
+
+Eigen::Vector3d WignerD::eulerAngles() const
+{
+  return Eigen::Vector3d(std::atan2(this->S[0][0], this->C[0][0]),
+                         std::atan2(this->S[1][0], this->C[1][0]),
+                         std::atan2(this->S[2][0], this->C[2][0]));
+}
+
 SH9 WignerD::apply(const SH9& v) const
 {
   double a[9], b[9];

@@ -51,6 +51,11 @@ public:
   explicit WignerD(const Eigen::Quaterniond& q);
   /// D(R) of a rotation matrix (through quaternionFromMatrix).
   explicit WignerD(const Eigen::Matrix3d& R);
+  /// D(R_z(alpha) R_y(beta) R_z(gamma)) from ZYZ Euler angles (3 cos/sin pairs: the compact
+  /// 3-angle storage of a transport, measured against the quaternion in benchPipeline).
+  static WignerD fromEulerAngles(const Eigen::Vector3d& angles);
+  /// The ZYZ Euler angles (alpha, beta, gamma) of this D(R), each in (-pi, pi].
+  Eigen::Vector3d eulerAngles() const;
 
   /// D(R) v.
   SH9 apply(const SH9& v) const;

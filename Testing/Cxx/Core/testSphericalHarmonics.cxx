@@ -322,6 +322,25 @@ TEST(SphericalHarmonics, FastWignerEqualsMatrixExponential)
   EXPECT_THROW(mf::WignerD(Eigen::Quaterniond(NAN, 0, 0, 1)), mf::InputError);
 }
 
+TEST(SphericalHarmonics, WignerFromEulerAnglesEqualsTheQuaternionForm)
+{
+  double err = 0;
+  for (const auto& q : testRotations()) {
+    const mf::WignerD D(q);
+    const Eigen::Vector3d angles = D.eulerAngles();
+    // R(q) = R_z(alpha) R_y(beta) R_z(gamma), beta in [0, pi].
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(angles[0], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(angles[1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(angles[2], Eigen::Vector3d::UnitZ()))
+                                .toRotationMatrix();
+    EXPECT_LT((R - mf::rotationMatrix(q)).cwiseAbs().maxCoeff(), 1e-14);
+    EXPECT_GE(angles[1], 0.0);
+    err = std::max(
+      err, (mf::WignerD::fromEulerAngles(angles).matrix() - D.matrix()).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(err, 1e-14);
+}
+
 TEST(SphericalHarmonics, FactorsXAndDz)
 {
   Matrix9d X, XT, Z;
