@@ -105,27 +105,6 @@ std::string arrayLabel(vtkDataArray* array)
   return std::string("array '") + (array->GetName() ? array->GetName() : "(unnamed)") + "'";
 }
 
-void throwNonFinite(vtkDataArray* array, vtkIdType point, const double* tuple, int n)
-{
-  std::ostringstream msg;
-  msg.precision(17);
-  msg << "point " << point << ": " << arrayLabel(array) << " has a non-finite value (";
-  for (int k = 0; k < n; ++k) {
-    msg << (k ? ", " : "") << tuple[k];
-  }
-  msg << ")";
-  throw mf::InputError(msg.str());
-}
-
-// A (symmetric, validated) from a user matrix that is g when isMetric, else A itself.
-Eigen::Matrix3d fromUserMatrix(const Eigen::Matrix3d& m,
-                               bool isMetric,
-                               long long point,
-                               const std::string& label)
-{
-  return mf::userMetricSqrt(m, isMetric, point, label);
-}
-
 // Progress of a loop over the points, in 20 steps.
 struct PointProgress
 {
@@ -166,7 +145,7 @@ void constantMetric(const double matrix[9], bool isMetric, vtkDoubleArray* resul
 {
   // Validated once; a negative point id makes the message name the parameter instead.
   const Eigen::Matrix3d a =
-    fromUserMatrix(mf::matrixFromRowMajor9(matrix), isMetric, -1, "ConstantMatrix");
+    mf::userMetricSqrt(mf::matrixFromRowMajor9(matrix), isMetric, -1, "ConstantMatrix");
   double out[9];
   mf::matrixToRowMajor9(a, out);
   for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
@@ -190,14 +169,7 @@ void arrayMetric(vtkDataArray* array,
   double tuple[9], out[9];
   for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
     array->GetTuple(i, tuple);
-    for (int k = 0; k < nc; ++k) {
-      if (!std::isfinite(tuple[k])) {
-        throwNonFinite(array, i, tuple, nc);
-      }
-    }
-    const Eigen::Matrix3d m =
-      nc == 6 ? mf::symmetricFromVtk6(tuple) : mf::matrixFromRowMajor9(tuple);
-    mf::matrixToRowMajor9(fromUserMatrix(m, isMetric, i, label), out);
+    mf::matrixToRowMajor9(mf::metricSqrtFromTuple(tuple, nc, isMetric, i, label), out);
     result->SetTypedTuple(i, out);
     progress(i);
   }
@@ -211,9 +183,11 @@ void sizeFieldMetric(vtkDataArray* array, vtkDoubleArray* result)
         << " components; a size field has 1";
     throw mf::InputError(msg.str());
   }
+  const std::string label = arrayLabel(array);
   double out[9];
   for (vtkIdType i = 0; i < result->GetNumberOfTuples(); ++i) {
-    mf::matrixToRowMajor9(mf::sizeFieldMetricSqrt(array->GetComponent(i, 0), i), out);
+    const double h = array->GetComponent(i, 0);
+    mf::matrixToRowMajor9(mf::metricSqrtFromTuple(&h, 1, false, i, label), out);
     result->SetTypedTuple(i, out);
   }
 }

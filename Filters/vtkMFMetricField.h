@@ -22,8 +22,9 @@
  * cells, exactly degenerate tets, NaN coordinates, empty input and a missing array (RequestData
  * returns 0).
  *
- * @sa mf::presetMetricSqrt, mf::sizeFieldMetricSqrt, mf::metricSqrt (mfMetric.h), the kernel
- *     functions this filter evaluates per point
+ * @sa mf::presetMetricSqrt, mf::metricSqrtFromTuple (arrays and size fields),
+ *     mf::userMetricSqrt (the constant matrix) (mfMetric.h), the kernel functions this
+ *     filter evaluates per point
  */
 #ifndef vtkMFMetricField_h
 #define vtkMFMetricField_h

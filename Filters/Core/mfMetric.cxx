@@ -161,6 +161,38 @@ Eigen::Matrix3d sizeFieldMetricSqrt(double h, long long pointId)
   return Eigen::Matrix3d::Identity() / h;
 }
 
+Eigen::Matrix3d metricSqrtFromTuple(const double* tuple,
+                                    int components,
+                                    bool isMetric,
+                                    long long pointId,
+                                    const std::string& label)
+{
+  if (components == 1) {
+    return sizeFieldMetricSqrt(tuple[0], pointId);
+  }
+  if (components != 6 && components != 9) {
+    std::ostringstream msg;
+    msg << label << " has " << components
+        << " components; a metric array needs 1 (a size field), 6 (XX, YY, ZZ, XY, YZ, XZ) or 9 "
+           "(row-major)";
+    throw InputError(msg.str());
+  }
+  for (int k = 0; k < components; ++k) {
+    if (!std::isfinite(tuple[k])) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "point " << pointId << ": " << label << " has a non-finite value (";
+      for (int j = 0; j < components; ++j) {
+        msg << (j ? ", " : "") << tuple[j];
+      }
+      msg << ")";
+      throw InputError(msg.str());
+    }
+  }
+  const Eigen::Matrix3d m = components == 6 ? symmetricFromVtk6(tuple) : matrixFromRowMajor9(tuple);
+  return userMetricSqrt(m, isMetric, pointId, label);
+}
+
 MetricPreset metricPresetFromName(const std::string& name)
 {
   if (name == "constant") {

@@ -61,6 +61,18 @@ void matrixToRowMajor9(const Eigen::Matrix3d& m, double c[9]);
 /// Throws mf::InputError naming the point if h is not finite or not > 0.
 Eigen::Matrix3d sizeFieldMetricSqrt(double h, long long pointId);
 
+/// A from one tuple of a user point array, the conversion every metric array goes through:
+/// 1 component is a size field h (sizeFieldMetricSqrt); 6 (VTK's tensor order) or 9 (row-major)
+/// go to userMetricSqrt. `label` names the array in messages ("array 'g'"). Throws
+/// mf::InputError naming the point for another component count, a non-finite component and
+/// every matrix userMetricSqrt refuses; what it returns is exactly symmetric and positive
+/// definite, with eigenvalues within [kMinMetricScale, kMaxMetricScale].
+Eigen::Matrix3d metricSqrtFromTuple(const double* tuple,
+                                    int components,
+                                    bool isMetric,
+                                    long long pointId,
+                                    const std::string& label);
+
 /// The experiments of the thesis (MATH.md section 7). Constant is A = I (a general constant
 /// matrix is simply a user matrix). Layers2D: A = I below z = 1/3, diag(h_k(z), 1, h_k(z)) with
 /// h_k(z) = 3z(k-1) - k + 2 in between, diag(k, 1, k) above z = 2/3. LayersIsotropic: the same

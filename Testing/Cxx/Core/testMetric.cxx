@@ -154,6 +154,34 @@ Matrix3d diag(double a, double b, double c)
   return Vector3d(a, b, c).asDiagonal();
 }
 
+TEST(Metric, ArrayTupleConversion)
+{
+  // 1 component: a size field; 6: VTK tensor order; 9: row-major; g (isMetric) or A itself.
+  const double h[1] = {0.5};
+  EXPECT_EQ(mf::metricSqrtFromTuple(h, 1, true, 0, "array 'h'"),
+            Matrix3d(2.0 * Matrix3d::Identity()));
+  const double g6[6] = {4.0, 9.0, 16.0, 0.0, 0.0, 0.0};
+  EXPECT_TRUE(
+    mf::metricSqrtFromTuple(g6, 6, true, 0, "array 'g'").isApprox(diag(2.0, 3.0, 4.0), 1e-15));
+  EXPECT_EQ(mf::metricSqrtFromTuple(g6, 6, false, 0, "array 'A'"), diag(4.0, 9.0, 16.0));
+  const double a9[9] = {2.0, 0.5, 0.0, 0.5, 3.0, 0.0, 0.0, 0.0, 1.0};
+  const Matrix3d a = mf::metricSqrtFromTuple(a9, 9, false, 0, "array 'A'");
+  EXPECT_EQ(a, mf::matrixFromRowMajor9(a9));
+  const Matrix3d g = a * a;
+  double g9[9];
+  mf::matrixToRowMajor9(g, g9);
+  EXPECT_TRUE(mf::metricSqrtFromTuple(g9, 9, true, 0, "array 'g'").isApprox(a, 1e-14));
+
+  expectInputError([&] { mf::metricSqrtFromTuple(g6, 3, true, 5, "array 'v'"); },
+                   {"array 'v' has 3 components"});
+  const double nan6[6] = {1.0, 1.0, 1.0, std::nan(""), 0.0, 0.0};
+  expectInputError([&] { mf::metricSqrtFromTuple(nan6, 6, true, 3, "array 'g'"); },
+                   {"point 3: array 'g' has a non-finite value (1, 1, 1, nan, 0, 0)"});
+  const double notSpd[6] = {1.0, -1.0, 1.0, 0.0, 0.0, 0.0};
+  expectInputError([&] { mf::metricSqrtFromTuple(notSpd, 6, true, 8, "array 'g'"); },
+                   {"point 8", "array 'g' (metric g)", "not positive definite"});
+}
+
 TEST(MetricPreset, Constant)
 {
   EXPECT_EQ(
