@@ -8,12 +8,13 @@
 // run(args) does the work and returns the line the tool prints on success (unless --quiet).
 // Exit codes: 0 success, 1 the input data or the computation failed (message on stderr),
 // 2 usage error (unknown option, missing or malformed value).
+#include "mfcliError.h"
+
 #include "vtkSmartPointer.h"
 
 #include <functional>
 #include <iosfwd>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,20 +28,6 @@ namespace mfcli {
 constexpr int ExitOk = 0;
 constexpr int ExitFailure = 1;
 constexpr int ExitUsage = 2;
-
-/// A usage error: printed with the subcommand's usage, exit code 2.
-class UsageError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
-
-/// A data or processing error: printed as is, exit code 1.
-class Failure : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
 
 struct Option
 {

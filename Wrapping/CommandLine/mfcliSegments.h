@@ -1,11 +1,11 @@
 #ifndef mfcliSegments_h
 #define mfcliSegments_h
-// Segment files of the `walk` and `transport` subcommands, and their text output.
+// The inputs of the `walk` and `transport` subcommands (a mesh and a segment file), and their
+// text output.
 #include "mfcli.h"
+#include "mfcliSegmentFile.h"
 
 #include "mfAtomicFile.h"
-
-#include <Eigen/Core>
 
 #include <cstdio>
 #include <memory>
@@ -13,15 +13,6 @@
 #include <vector>
 
 namespace mfcli {
-struct Segment
-{
-  Eigen::Vector3d q, p;
-};
-
-/// SEGS.txt: one segment per line, "x0 y0 z0 x1 y1 z1"; blank lines and lines starting with '#'
-/// are skipped. Anything else (or a non-finite coordinate) is a Failure naming the line.
-std::vector<Segment> readSegments(const std::string& path);
-
 /// The inputs of `walk` and `transport`: the mesh (the one positional argument) and the segments
 /// of --segments.
 struct SegmentInput
