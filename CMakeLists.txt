@@ -6,12 +6,14 @@ project(MetricFields VERSION 0.1.0 LANGUAGES C CXX)
 # Configurations:
 #   default                        ParaView 5.11's bundled VTK (one build serves C++, Python, plugin)
 #   -DMETRICFIELDS_USE_PARAVIEW=OFF plain VTK >= 9.1 (no plugin)
-#   -DMETRICFIELDS_KERNEL_ONLY=ON   only the VTK-free kernel and its unit tests (sanitizer builds)
+#   -DMETRICFIELDS_KERNEL_ONLY=ON   only the VTK-free kernel and its unit tests
+#   -DMETRICFIELDS_BUILD_FUZZERS=ON the libFuzzer targets of Testing/Fuzz (clang; scripts/fuzz.sh)
 
 option(METRICFIELDS_USE_PARAVIEW "Build against ParaView's bundled VTK and build the plugin" ON)
 option(METRICFIELDS_KERNEL_ONLY "Build only the VTK-free kernel and its tests" OFF)
 option(METRICFIELDS_WRAP_PYTHON "Build the metricfields Python package" ON)
 option(METRICFIELDS_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(METRICFIELDS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -39,6 +41,10 @@ endif()
 
 set(METRICFIELDS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
 add_subdirectory(Filters/Core)
+if(METRICFIELDS_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(Testing/Fuzz)
+endif()
 
 if(METRICFIELDS_KERNEL_ONLY)
   if(BUILD_TESTING)
