@@ -182,6 +182,28 @@ TEST(Metric, ArrayTupleConversion)
                    {"point 8", "array 'g' (metric g)", "not positive definite"});
 }
 
+TEST(Metric, ArrayTupleWithoutFiniteInverseIsRefused)
+{
+  // Found by fuzzing (Testing/Fuzz/fuzzMetricArray): SPD in exact arithmetic, but A or A^-1 is
+  // not finite in double precision: a subnormal size (I / h overflows), a huge one (det A
+  // underflows, so A^-1 overflows), and an A or a g so small that det A underflows. All are
+  // outside the scales [kMinMetricScale, kMaxMetricScale] that A may have.
+  for (const double h : {3.4223896256749e-310, 3.44e161}) {
+    expectInputError([&] { mf::metricSqrtFromTuple(&h, 1, true, 2, "array 'h'"); },
+                     {"point 2: size field h = ", "gives A = I / h outside"});
+  }
+  const double tinyA[6] = {1e-110, 1e-110, 1e-110, 0.0, 0.0, 0.0};
+  expectInputError([&] { mf::metricSqrtFromTuple(tinyA, 6, false, 4, "array 'A'"); },
+                   {"point 4", "array 'A' (A = g^(1/2)) gives A eigenvalues from 1e-110"});
+  const double tinyG[6] = {1e-250, 1e-250, 1e-250, 0.0, 0.0, 0.0};
+  expectInputError([&] { mf::metricSqrtFromTuple(tinyG, 6, true, 6, "array 'g'"); },
+                   {"point 6", "array 'g' (metric g) gives A eigenvalues from 1e-125"});
+  // Scales inside the range are accepted.
+  const double h = 1e20;
+  EXPECT_EQ(mf::metricSqrtFromTuple(&h, 1, true, 0, "array 'h'"),
+            Matrix3d(Matrix3d::Identity() / h));
+}
+
 TEST(MetricPreset, Constant)
 {
   EXPECT_EQ(
