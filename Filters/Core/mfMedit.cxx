@@ -174,11 +174,14 @@ MeditMesh readMedit(const std::string& path)
         tok.fail("only 3D meshes are supported (Dimension " + std::to_string(dim) + ")");
       }
     } else if (keyword == "Vertices") {
+      // A second Vertices section would replace the points that earlier Triangles and Tetrahedra
+      // index into (a tet could then name a vertex that no longer exists).
+      if (sawVertices) {
+        tok.fail("a second Vertices section");
+      }
       const long long n = tok.count("Vertices", 4);
       // The count is only a claim of the file: grow with what is actually read, so that a
       // corrupt count ends in "unexpected end of file" instead of a multi-gigabyte allocation.
-      mesh.vertices.clear();
-      mesh.vertexRefs.clear();
       mesh.vertices.reserve(static_cast<std::size_t>(std::min(n, kReserveLimit)));
       mesh.vertexRefs.reserve(static_cast<std::size_t>(std::min(n, kReserveLimit)));
       for (long long i = 0; i < n; ++i) {

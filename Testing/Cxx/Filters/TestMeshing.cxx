@@ -231,6 +231,21 @@ TEST(MeditReader, CubeVolumeIsOne)
   EXPECT_NEAR(totalVolume(mfvtk::toTetMesh(reader->GetOutput())), 1.0, 1e-12);
 }
 
+TEST(MeditReader, SecondVerticesSectionIsRefused)
+{
+  // Found by the Medit fuzz target's invariant (every element index inside the vertex list): a
+  // second Vertices section replaced the points the tets before it index into.
+  const std::string path =
+    ::testing::TempDir() + "/two-vertices-" + std::to_string(static_cast<long>(getpid())) + ".mesh";
+  {
+    std::ofstream out(path);
+    out << "Vertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 4 0\n"
+           "Vertices\n1\n0 0 0 0\nEnd\n";
+  }
+  mftest::expectInputError([&] { mf::readMedit(path); }, {":10: a second Vertices section"});
+  std::remove(path.c_str());
+}
+
 TEST(MeditReader, BadFilesGiveErrorsNamingTheLine)
 {
   // Per-process name: several build trees may run this test at the same time.
