@@ -64,28 +64,25 @@ Eigen::Matrix3d constraintMetricSqrt(int type,
                                      vtkDataArray* ratio,
                                      vtkIdType id)
 {
-  const int components = array->GetNumberOfComponents();
   double c[9];
   array->GetTuple(id, c);
+  if (type != vtkMFMetricDesign::SIZE) { // A or g: the conversion every user metric array takes
+    return mf::metricSqrtFromTuple(c,
+                                   array->GetNumberOfComponents(),
+                                   type == vtkMFMetricDesign::METRIC,
+                                   id,
+                                   std::string("constraint array '") +
+                                     (array->GetName() ? array->GetName() : "") + "'");
+  }
+  Eigen::Vector3d d = Eigen::Vector3d::UnitX();
+  double r = 1.0;
+  if (direction && ratio) {
+    direction->GetTuple(id, d.data());
+    r = ratio->GetTuple1(id);
+  }
   try {
-    switch (type) {
-      case vtkMFMetricDesign::SIZE: {
-        Eigen::Vector3d d = Eigen::Vector3d::UnitX();
-        double r = 1.0;
-        if (direction && ratio) {
-          direction->GetTuple(id, d.data());
-          r = ratio->GetTuple1(id);
-        }
-        return mf::stretchedMetricSqrt(c[0], d, r);
-      }
-      case vtkMFMetricDesign::METRIC_SQRT:
-        return mf::checkSymmetricPositiveDefinite(
-          mf::matrixFromRowMajor9(c), id, "constraint MetricSqrt");
-      default:
-        return mf::metricSqrtChecked(
-          components == 6 ? mf::symmetricFromVtk6(c) : mf::matrixFromRowMajor9(c), id);
-    }
-  } catch (const mf::InputError& e) {
+    return mf::stretchedMetricSqrt(c[0], d, r);
+  } catch (const mf::InputError& e) { // its messages do not name the point
     std::ostringstream message;
     message << "constraint point " << id << ": " << e.what();
     throw mf::InputError(message.str());
