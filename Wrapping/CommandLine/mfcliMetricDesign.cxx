@@ -10,6 +10,7 @@
 #include "mfError.h"
 #include "mfMedit.h"
 #include "mfMetricDesign.h"
+#include "mfTetMesh.h"
 
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -26,7 +27,6 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -163,21 +163,19 @@ void appendRegion(const std::string& meshPath,
   }
   const mf::MeditMesh medit = mf::readMedit(meshPath);
   // Files also list interior faces (material interfaces, or every face): keep the triangles that
-  // are faces of exactly one tet.
-  std::map<std::array<int, 3>, int> faceCount;
-  for (const auto& tet : medit.tetrahedra) {
-    for (int k = 0; k < 4; ++k) {
-      std::array<int, 3> face{{tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]}};
-      std::sort(face.begin(), face.end());
-      ++faceCount[face];
-    }
+  // are boundary faces of the tets.
+  std::set<std::array<int, 3>> boundary;
+  for (const mf::BoundaryFace& face :
+       mf::TetMesh::create(medit.vertices, medit.tetrahedra).boundaryFaces) {
+    std::array<int, 3> sorted = face.vertices;
+    std::sort(sorted.begin(), sorted.end());
+    boundary.insert(sorted);
   }
   std::set<int> vertices;
   for (std::size_t t = 0; t < medit.triangles.size(); ++t) {
     std::array<int, 3> face = medit.triangles[t];
     std::sort(face.begin(), face.end());
-    const auto found = faceCount.find(face);
-    if (medit.triangleRefs[t] == reference && found != faceCount.end() && found->second == 1) {
+    if (medit.triangleRefs[t] == reference && boundary.count(face) > 0) {
       vertices.insert(medit.triangles[t].begin(), medit.triangles[t].end());
     }
   }
