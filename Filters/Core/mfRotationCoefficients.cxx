@@ -3,93 +3,15 @@
 #include "mfError.h"
 #include "mfMetric.h"
 #include "mfRotation.h"
+#include "mfTransporterPool.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <sstream>
 
 namespace mf {
-namespace {
-// Voxels per block handed to the ParallelFor: small enough to balance three transports per voxel
-// over many threads, large enough that taking a transporter from the pool is free.
-constexpr long long kVoxelsPerBlock = 256;
-
-/// One MeshTransporter per concurrently running block (a transporter holds a walker and scratch
-/// buffers and must not be shared). Which transporter a block gets never changes its results.
-class TransporterPool
-{
-public:
-  TransporterPool(const TetMesh& mesh, const Connection& connection, TransportSettings settings)
-    : Mesh(mesh), Conn(connection), Settings(settings)
-  {
-  }
-
-  std::unique_ptr<MeshTransporter> take()
-  {
-    {
-      std::lock_guard<std::mutex> lock(this->Mutex);
-      if (!this->Free.empty()) {
-        std::unique_ptr<MeshTransporter> t = std::move(this->Free.back());
-        this->Free.pop_back();
-        return t;
-      }
-    }
-    return std::unique_ptr<MeshTransporter>(
-      new MeshTransporter(this->Mesh, this->Conn, this->Settings));
-  }
-
-  void give(std::unique_ptr<MeshTransporter> t)
-  {
-    std::lock_guard<std::mutex> lock(this->Mutex);
-    this->Free.push_back(std::move(t));
-  }
-
-  /// Counters summed over every transporter made (all are back in the pool after a loop).
-  void addStatistics(TransportStats& stats, long long& tetsVisited) const
-  {
-    for (const auto& t : this->Free) {
-      stats += t->statistics();
-      tetsVisited += static_cast<long long>(t->tetsVisited());
-    }
-  }
-
-private:
-  const TetMesh& Mesh;
-  const Connection& Conn;
-  TransportSettings Settings;
-  std::mutex Mutex;
-  std::vector<std::unique_ptr<MeshTransporter>> Free;
-};
-
-/// Runs work(begin, end) over [0, n) in batches; between batches (on this thread) reports
-/// progress from..to and stops if the callback says so. Returns false when stopped.
-template<class Work>
-bool runBatches(long long n,
-                const ParallelFor& parallelFor,
-                const std::function<bool(double)>& progress,
-                double from,
-                double to,
-                const Work& work)
-{
-  const long long batch = std::max<long long>(4096, n / 64);
-  for (long long b0 = 0; b0 < n; b0 += batch) {
-    const long long b1 = std::min(n, b0 + batch);
-    const long long blocks = (b1 - b0 + kVoxelsPerBlock - 1) / kVoxelsPerBlock;
-    parallelFor(blocks, [&](long long b) {
-      const long long begin = b0 + b * kVoxelsPerBlock;
-      work(begin, std::min(b1, begin + kVoxelsPerBlock));
-    });
-    if (progress && !progress(from + (to - from) * double(b1) / double(n))) {
-      return false;
-    }
-  }
-  return true;
-}
-} // namespace
-
 std::array<double, 6> meshBounds(const TetMesh& mesh)
 {
   std::array<double, 6> box;
@@ -198,7 +120,7 @@ RotationCoefficientCounts computeRotationCoefficients(const TetMesh& mesh,
 
   // 1. Locate the voxel centres (exact; the tie rule makes it independent of the cell order).
   const bool located =
-    runBatches(n, parallelFor, options.progress, 0.0, 0.1, [&](long long begin, long long end) {
+    runTransportBatches(n, parallelFor, options.progress, 0.0, 0.1, [&](long long begin, long long end) {
       for (long long v = begin; v < end; ++v) {
         int c[3];
         const Eigen::Vector3d x = centre(v, c);
@@ -222,10 +144,10 @@ RotationCoefficientCounts computeRotationCoefficients(const TetMesh& mesh,
   TransportSettings settings;
   settings.epsilon = options.epsilon;
   settings.maxDepth = options.maximumSubdivisionDepth;
-  TransporterPool pool(mesh, connection, settings);
+  MeshTransporterPool pool(mesh, connection, settings);
   const long long stride[3] = {1, nx, static_cast<long long>(nx) * ny};
   const bool transported =
-    runBatches(n, parallelFor, options.progress, 0.1, 1.0, [&](long long begin, long long end) {
+    runTransportBatches(n, parallelFor, options.progress, 0.1, 1.0, [&](long long begin, long long end) {
       std::unique_ptr<MeshTransporter> transporter = pool.take();
       for (long long v = begin; v < end; ++v) {
         int c[3];
