@@ -82,29 +82,42 @@ void setupConstraints(FrameLevel& L, const std::vector<BoundaryNormals>& normals
       continue;
     }
     ++L.boundaryCount;
-    // Metric directions m = A^-1 n: R_i parallel to m makes g F_i parallel to n (MATH.md 5).
-    const Eigen::Matrix3d A = in.metricAt(v);
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
-    Eigen::Vector3d m[3];
-    for (int k = 0; k < bn.count; ++k)
-      m[k] = ldlt.solve(bn.n[k]).normalized();
-    int second = -1;
-    for (int k = 1; k < bn.count && second < 0; ++k) {
-      if (std::abs(m[0].dot(m[k])) < 0.5) // at least 60 degrees apart
-        second = k;
-    }
-    if (second > 0) {
-      L.kind[static_cast<std::size_t>(v)] = VoxelKind::Fixed;
+    const BoundaryConstraint c = boundaryConstraint(in.metricAt(v), bn);
+    L.kind[static_cast<std::size_t>(v)] = c.kind;
+    if (c.kind == VoxelKind::Fixed) {
       L.cIndex[static_cast<std::size_t>(v)] = static_cast<int>(L.fixedRotation.size());
-      const Eigen::Quaterniond q = fixedFrame(m[0], m[second]);
-      L.fixedRotation.push_back(q);
-      L.fixedSH.push_back(frameSH(q));
+      L.fixedRotation.push_back(c.fixed);
+      L.fixedSH.push_back(frameSH(c.fixed));
     } else {
-      L.kind[static_cast<std::size_t>(v)] = VoxelKind::Aligned;
       L.cIndex[static_cast<std::size_t>(v)] = static_cast<int>(L.aligned.size());
-      L.aligned.emplace_back(m[0]);
+      L.aligned.emplace_back(c.axis);
     }
   }
+}
+
+BoundaryConstraint boundaryConstraint(const Eigen::Matrix3d& A, const BoundaryNormals& bn)
+{
+  BoundaryConstraint c;
+  if (bn.count == 0)
+    return c;
+  // Metric directions m = A^-1 n: R_i parallel to m makes g F_i parallel to n (MATH.md 5).
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  Eigen::Vector3d m[3];
+  for (int k = 0; k < bn.count; ++k)
+    m[k] = ldlt.solve(bn.n[k]).normalized();
+  int second = -1;
+  for (int k = 1; k < bn.count && second < 0; ++k) {
+    if (std::abs(m[0].dot(m[k])) < 0.5) // at least 60 degrees apart
+      second = k;
+  }
+  c.axis = m[0];
+  if (second > 0) {
+    c.kind = VoxelKind::Fixed;
+    c.fixed = fixedFrame(m[0], m[second]);
+  } else {
+    c.kind = VoxelKind::Aligned;
+  }
+  return c;
 }
 
 void applyConstraint(const FrameLevel& L, long long v, Eigen::Quaterniond& rot, SH9& x)

@@ -94,6 +94,17 @@ FrameHierarchy buildFrameHierarchy(const FrameFieldInput& input,
 /// step.
 void setupLinks(FrameLevel& level);
 
+/// The constraint of a frame with metric A and boundary normals bn: Interior without a normal;
+/// Aligned with one axis along m = A^-1 n (normalised) for one normal or normals whose metric
+/// directions are less than 60 degrees apart; Fixed, [m1, m2', m1 x m2'], for two distinct ones.
+struct BoundaryConstraint
+{
+  VoxelKind kind = VoxelKind::Interior;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< m1 (Aligned, Fixed)
+  Eigen::Quaterniond fixed = Eigen::Quaterniond::Identity(); ///< the frame (Fixed)
+};
+BoundaryConstraint boundaryConstraint(const Eigen::Matrix3d& A, const BoundaryNormals& bn);
+
 /// Kinds and boundary constraints from the voxels' normals (one per voxel of the level).
 void setupConstraints(FrameLevel& level, const std::vector<BoundaryNormals>& normals);
 

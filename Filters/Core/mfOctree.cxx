@@ -8,8 +8,7 @@
 #include <sstream>
 
 namespace mf {
-Octree::Octree(const std::array<double, 6>& box, int maxLevel)
-  : Box(box), MaxLevel(maxLevel)
+Octree::Octree(const std::array<double, 6>& box, int maxLevel) : Box(box), MaxLevel(maxLevel)
 {
   if (maxLevel < 1 || maxLevel > 15) {
     throw InputError("octree: the finest level must be in [1, 15] (depth 0 .. 14), got " +

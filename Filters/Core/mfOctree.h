@@ -9,9 +9,9 @@
 // VoxelGrid of a uniform depth-(l - 1) run, so a uniform tree reproduces the uniform grid exactly.
 //
 // A *cut* at level c is the tree as if every node of level c were a leaf: the leaves of level
-// <= c and the nodes of level c. The solver runs coarse to fine over the cuts (mfOctreeOptimizer.h);
-// the cut of a 2:1 balanced tree is 2:1 balanced (two face neighbours of levels a, b keep
-// |min(a, c) - min(b, c)| <= 1).
+// <= c and the nodes of level c. The solver runs coarse to fine over the cuts
+// (mfOctreeOptimizer.h); the cut of a 2:1 balanced tree is 2:1 balanced (two face neighbours of
+// levels a, b keep |min(a, c) - min(b, c)| <= 1).
 #include "mfParallel.h"
 #include "mfVoxelGrid.h"
 

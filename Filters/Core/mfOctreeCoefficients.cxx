@@ -56,9 +56,10 @@ OctreeCoefficients computeOctreeCoefficients(const TetMesh& mesh,
         const int qTet = centreTet[static_cast<std::size_t>(face.lower)];
         if (qTet < 0 || centreTet[static_cast<std::size_t>(face.upper)] < 0)
           continue;
-        const SegmentTransport t = transporter->transport(
-          centre[static_cast<std::size_t>(face.lower)], centre[static_cast<std::size_t>(face.upper)],
-          qTet);
+        const SegmentTransport t =
+          transporter->transport(centre[static_cast<std::size_t>(face.lower)],
+                                 centre[static_cast<std::size_t>(face.upper)],
+                                 qTet);
         if (t.valid) {
           const Eigen::Vector4d q = quaternionFromRotation(t.rotation);
           out.transport[static_cast<std::size_t>(f)] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);

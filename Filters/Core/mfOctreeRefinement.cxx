@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <memory>
+#include <sstream>
 #include <unordered_map>
 
 namespace mf {

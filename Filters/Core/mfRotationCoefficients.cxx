@@ -119,8 +119,8 @@ RotationCoefficientCounts computeRotationCoefficients(const TetMesh& mesh,
   };
 
   // 1. Locate the voxel centres (exact; the tie rule makes it independent of the cell order).
-  const bool located =
-    runTransportBatches(n, parallelFor, options.progress, 0.0, 0.1, [&](long long begin, long long end) {
+  const bool located = runTransportBatches(
+    n, parallelFor, options.progress, 0.0, 0.1, [&](long long begin, long long end) {
       for (long long v = begin; v < end; ++v) {
         int c[3];
         const Eigen::Vector3d x = centre(v, c);
@@ -146,8 +146,8 @@ RotationCoefficientCounts computeRotationCoefficients(const TetMesh& mesh,
   settings.maxDepth = options.maximumSubdivisionDepth;
   MeshTransporterPool pool(mesh, connection, settings);
   const long long stride[3] = {1, nx, static_cast<long long>(nx) * ny};
-  const bool transported =
-    runTransportBatches(n, parallelFor, options.progress, 0.1, 1.0, [&](long long begin, long long end) {
+  const bool transported = runTransportBatches(
+    n, parallelFor, options.progress, 0.1, 1.0, [&](long long begin, long long end) {
       std::unique_ptr<MeshTransporter> transporter = pool.take();
       for (long long v = begin; v < end; ++v) {
         int c[3];

@@ -166,8 +166,8 @@ TEST(Octree, BoundaryAndMetricCriteria)
   const mf::TetMesh mesh = mftest::kuhnCube(2);
   std::vector<std::array<Eigen::Vector3d, 3>> tris;
   for (const auto& f : mesh.boundaryFaces)
-    tris.push_back({mesh.points[f.vertices[0]], mesh.points[f.vertices[1]],
-                    mesh.points[f.vertices[2]]});
+    tris.push_back(
+      {mesh.points[f.vertices[0]], mesh.points[f.vertices[1]], mesh.points[f.vertices[2]]});
   const mf::BoundarySurface surface(tris);
   mf::Octree t({{0, 1, 0, 1, 0, 1}}, 5);
   mf::OctreeRefinementOptions o;

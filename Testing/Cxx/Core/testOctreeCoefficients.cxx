@@ -117,7 +117,8 @@ TEST(OctreeCoefficients, ConstantMetricIsTheIdentityAndTheVoidIsNotCrossed)
   }
   const mf::TetMesh mesh = mf::TetMesh::create(cube.points, tets);
   const mf::Connection conn(
-    mesh, std::vector<Eigen::Matrix3d>(mesh.points.size(), Eigen::Matrix3d::Identity()),
+    mesh,
+    std::vector<Eigen::Matrix3d>(mesh.points.size(), Eigen::Matrix3d::Identity()),
     mf::ConnectionScheme::Thesis);
   const mf::Octree t = cornerTree(cube);
   const mf::OctreeLeaves leaves = mf::octreeLeaves(t, t.maxLevel());
