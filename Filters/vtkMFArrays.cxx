@@ -3,6 +3,7 @@
 #include "mfError.h"
 
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
@@ -55,6 +56,18 @@ vtkDataArray* imagePointArray(vtkImageData* image,
     throw mf::InputError(msg.str());
   }
   return a;
+}
+
+const double* doubleValues(vtkDataArray* array, std::vector<double>& copy)
+{
+  if (vtkDoubleArray* d = vtkDoubleArray::SafeDownCast(array))
+    return d->GetPointer(0);
+  const vtkIdType n = array->GetNumberOfValues();
+  copy.resize(static_cast<std::size_t>(n));
+  const int comps = array->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < n; ++i)
+    copy[static_cast<std::size_t>(i)] = array->GetComponent(i / comps, static_cast<int>(i % comps));
+  return copy.data();
 }
 
 void addFieldValue(vtkFieldData* fieldData, vtkDataArray* array, const char* name, double value)

@@ -5,6 +5,8 @@
 // checked, and every problem worded, the same way.
 #include "mfVoxelGrid.h"
 
+#include <vector>
+
 class vtkDataArray;
 class vtkFieldData;
 class vtkImageData;
@@ -22,6 +24,11 @@ vtkDataArray* imagePointArray(vtkImageData* image,
                               int components,
                               const char* imageKind,
                               const char* expectedFrom);
+
+/// The values of `array` as doubles for a kernel that reads them in place: its own memory when it
+/// is a double array (no copy: the per-voxel coefficient arrays are the largest inputs), else
+/// `copy`, filled with its values. Valid while the array (or `copy`) lives.
+const double* doubleValues(vtkDataArray* array, std::vector<double>& copy);
 
 /// Adds the one-tuple field array `name` = value (`array`: an empty array of the wanted type).
 void addFieldValue(vtkFieldData* fieldData, vtkDataArray* array, const char* name, double value);

@@ -24,8 +24,8 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
-
 #include <sstream>
 #include <string>
 #include <vector>
@@ -86,14 +86,18 @@ FrameArrays frameArrays(vtkImageData* image, vtkImageData* coefficients)
   return arrays;
 }
 
-// The kernel's input, decoded from the arrays.
+// The kernel's input: the rotations and the mask decoded (33 bytes per voxel), the transports and
+// A read in place from their double arrays (copied only for other array types), so that this
+// stage does not hold a second copy of the coefficients (168 bytes per voxel).
 struct FramesInput
 {
   mf::VoxelGrid grid;
   std::vector<Eigen::Quaterniond> rotations;
   std::vector<unsigned char> mask;
-  std::vector<Eigen::Quaterniond> transports; ///< 3 per voxel; empty for a flat grid
-  std::vector<Eigen::Matrix3d> metric;        ///< empty without MetricSqrt
+  mf::TransportArrays transports; ///< all null for a flat grid
+  const double* metric = nullptr; ///< row-major A, 9 per voxel; null without MetricSqrt
+  std::array<std::vector<double>, 3> transportCopy; ///< values of non-double transport arrays
+  std::vector<double> metricCopy;                   ///< values of a non-double MetricSqrt
 };
 
 Eigen::Quaterniond checkedRotation(vtkDataArray* rotation, vtkIdType v)
@@ -111,50 +115,34 @@ Eigen::Quaterniond checkedRotation(vtkDataArray* rotation, vtkIdType v)
   return mf::quaternionFromMatrix(R);
 }
 
-FramesInput decodeFrames(vtkImageData* image, mf::VoxelGrid grid, const FrameArrays& arrays)
+void decodeFrames(vtkImageData* image, const FrameArrays& arrays, FramesInput& in)
 {
-  FramesInput in;
-  in.grid = grid;
   const vtkIdType n = image->GetNumberOfPoints();
-  const bool curved = arrays.curved();
   in.rotations.resize(static_cast<std::size_t>(n));
   in.mask.assign(static_cast<std::size_t>(n), 1);
-  if (curved)
-    in.transports.resize(static_cast<std::size_t>(3 * n));
-  if (arrays.metric)
-    in.metric.resize(static_cast<std::size_t>(n));
   for (vtkIdType v = 0; v < n; ++v) {
     if (arrays.mask)
       in.mask[v] = arrays.mask->GetComponent(v, 0) != 0 ? 1 : 0;
-    if (!in.mask[v])
-      continue;
-    in.rotations[v] = checkedRotation(arrays.rotation, v);
-    if (curved) {
-      for (int a = 0; a < 3; ++a) {
-        double q[4];
-        arrays.transport[a]->GetTuple(v, q);
-        in.transports[3 * v + a] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-      }
-    }
-    if (arrays.metric) {
-      double m9[9];
-      arrays.metric->GetTuple(v, m9);
-      in.metric[v] = mf::matrixFromRowMajor9(m9);
-    }
+    if (in.mask[v])
+      in.rotations[v] = checkedRotation(arrays.rotation, v);
   }
-  return in;
+  if (arrays.curved()) {
+    for (int a = 0; a < 3; ++a)
+      in.transports.axis[a] = mfvtk::doubleValues(arrays.transport[a], in.transportCopy[a]);
+  }
+  if (arrays.metric)
+    in.metric = mfvtk::doubleValues(arrays.metric, in.metricCopy);
 }
 
 mf::SingularityOptions extractionOptions(const FramesInput& in, double alignmentThreshold)
 {
   mf::SingularityOptions options;
   options.alignmentThreshold = alignmentThreshold;
-  if (!in.metric.empty()) {
+  if (const double* metric = in.metric) {
     // Frame axes R_i are coordinates in the g-orthonormal basis A^-1 e_i: a world direction d
     // is A d there.
-    const std::vector<Eigen::Matrix3d>& metric = in.metric;
-    options.localDirection = [&metric](int v, const Eigen::Vector3d& d) {
-      return Eigen::Vector3d(metric[static_cast<std::size_t>(v)] * d);
+    options.localDirection = [metric](int v, const Eigen::Vector3d& d) {
+      return Eigen::Vector3d(mf::matrixFromRowMajor9(metric + 9 * static_cast<std::size_t>(v)) * d);
     };
   }
   return options;
@@ -173,10 +161,12 @@ mf::SingularNetwork voxelNetwork(vtkImageData* image,
     checkSameGrid(grid, coefficients);
   const FrameArrays arrays = frameArrays(image, coefficients);
   flat = !arrays.curved();
-  const FramesInput in = decodeFrames(image, grid, arrays);
+  FramesInput in;
+  in.grid = grid;
+  decodeFrames(image, arrays, in);
   const mf::SingularityOptions options = extractionOptions(in, alignmentThreshold);
   const mf::SingularityGraph edges =
-    mf::extractSingularities(in.grid, in.rotations, in.mask, in.transports, options);
+    mf::extractSingularitiesInPlace(in.grid, in.rotations, in.mask, in.transports, options);
   summary = {edges.loopsTested, edges.edgeCounts, edges.maxHolonomyAngle, edges.maxResidualAngle};
   return mf::voxelSingularNetwork(edges, in.grid, in.rotations, in.mask, options);
 }

@@ -221,8 +221,18 @@ struct FieldOnGrid
   const VoxelGrid& grid;
   const std::vector<Eigen::Quaterniond>& rotations;
   const std::vector<unsigned char>& mask;
-  const std::vector<Eigen::Quaterniond>& transports; // empty = flat
+  const std::vector<Eigen::Quaterniond>& transports; // 3 per voxel, or empty
+  const TransportArrays& arrays;                     // in place, used when transports is empty
   bool inside(int v) const { return mask.empty() || mask[v] != 0; }
+  bool curved() const { return !transports.empty() || !arrays.flat(); }
+  /// R_{v, v + e_a}.
+  Eigen::Quaterniond transport(int v, int a) const
+  {
+    if (!transports.empty())
+      return transports[3 * (size_t)v + a];
+    const double* t = arrays.axis[a] + 4 * (size_t)v;
+    return Eigen::Quaterniond(t[0], t[1], t[2], t[3]);
+  }
 };
 
 // Throws mf::InputError on inconsistent sizes, bad spacing or options, or an unusable rotation.
@@ -256,6 +266,10 @@ void validateField(const FieldOnGrid& f, const SingularityOptions& options)
     msg << "singularities: mask has " << f.mask.size() << " entries for " << count << " voxels";
     throw InputError(msg.str());
   }
+  if (!f.transports.empty() && !f.arrays.flat())
+    throw InputError("singularities: transports given both as a vector and in place");
+  if (!f.arrays.flat() && (!f.arrays.axis[0] || !f.arrays.axis[1] || !f.arrays.axis[2]))
+    throw InputError("singularities: the in-place transports need all three axes");
   if (!f.transports.empty() && (long long)f.transports.size() != 3 * count) {
     std::ostringstream msg;
     msg << "singularities: " << f.transports.size() << " transports for " << count
@@ -298,8 +312,8 @@ std::vector<signed char> matchPairs(const FieldOnGrid& f, double* minTrace)
           if (!f.inside(w))
             continue;
           Eigen::Quaterniond m = f.rotations[v].conjugate();
-          if (!f.transports.empty()) {
-            const Eigen::Quaterniond& t = f.transports[3 * (size_t)v + a];
+          if (f.curved()) {
+            const Eigen::Quaterniond t = f.transport(v, a);
             if (!usableQuaternion(t)) {
               throw InputError("singularities: the transport from " + voxelName(grid, v, false) +
                                " along axis " + std::to_string(a) + " is zero or not finite");
@@ -359,7 +373,6 @@ void testLoops(const FieldOnGrid& f,
   const int nx = grid.dims[0], ny = grid.dims[1], nz = grid.dims[2];
   const int stride[3] = {1, nx, nx * ny};
   const Group& G = group();
-  const std::vector<Eigen::Quaterniond>& transports = f.transports;
   const int b = (a + 1) % 3, c = (a + 2) % 3;
   Eigen::Vector3d nuWorld = Eigen::Vector3d::Zero();
   nuWorld[a] = 1;
@@ -378,12 +391,11 @@ void testLoops(const FieldOnGrid& f,
         const int g32 = match[3 * (size_t)v3 + b], g03 = match[3 * (size_t)v0 + c];
         const int gl = G.product[G.product[G.product[g01][g12]][G.inverse[g32]]][G.inverse[g03]];
         double holonomy = 0;
-        if (!transports.empty()) {
+        if (f.curved()) {
           // H = R_30 R_23 R_12 R_01 with R_23 = T(v3, b)^T, R_30 = T(v0, c)^T.
-          const Eigen::Quaterniond H = transports[3 * (size_t)v0 + c].conjugate() *
-                                       transports[3 * (size_t)v3 + b].conjugate() *
-                                       transports[3 * (size_t)v1 + c] *
-                                       transports[3 * (size_t)v0 + b];
+          const Eigen::Quaterniond H = f.transport(v0, c).conjugate() *
+                                       f.transport(v3, b).conjugate() * f.transport(v1, c) *
+                                       f.transport(v0, b);
           const double n2 = H.coeffs().squaredNorm();
           if (n2 > 0)
             *maxHolonomySin2 = std::max(*maxHolonomySin2, H.vec().squaredNorm() / n2);
@@ -411,15 +423,11 @@ void testLoops(const FieldOnGrid& f,
         out.totalLength += e.length;
       }
 }
-} // namespace
 
-SingularityGraph extractSingularities(const VoxelGrid& grid,
-                                      const std::vector<Eigen::Quaterniond>& rotations,
-                                      const std::vector<unsigned char>& mask,
-                                      const std::vector<Eigen::Quaterniond>& transports,
-                                      const SingularityOptions& options)
+// extractSingularities of either transport form.
+SingularityGraph extract(const FieldOnGrid& field, const SingularityOptions& options)
 {
-  const FieldOnGrid field{grid, rotations, mask, transports};
+  const VoxelGrid& grid = field.grid;
   validateField(field, options);
   double minTrace;
   const std::vector<signed char> match = matchPairs(field, &minTrace);
@@ -431,5 +439,26 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
     testLoops(field, match, options, a, pointOf, &maxHolonomySin2, out);
   out.maxHolonomyAngle = 2 * std::asin(std::sqrt(std::min(1.0, maxHolonomySin2)));
   return out;
+}
+} // namespace
+
+SingularityGraph extractSingularities(const VoxelGrid& grid,
+                                      const std::vector<Eigen::Quaterniond>& rotations,
+                                      const std::vector<unsigned char>& mask,
+                                      const std::vector<Eigen::Quaterniond>& transports,
+                                      const SingularityOptions& options)
+{
+  const TransportArrays none;
+  return extract(FieldOnGrid{grid, rotations, mask, transports, none}, options);
+}
+
+SingularityGraph extractSingularitiesInPlace(const VoxelGrid& grid,
+                                             const std::vector<Eigen::Quaterniond>& rotations,
+                                             const std::vector<unsigned char>& mask,
+                                             const TransportArrays& transports,
+                                             const SingularityOptions& options)
+{
+  const std::vector<Eigen::Quaterniond> none;
+  return extract(FieldOnGrid{grid, rotations, mask, none, transports}, options);
 }
 } // namespace mf

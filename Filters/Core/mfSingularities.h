@@ -124,6 +124,16 @@ struct SingularityGraph
   double maxResidualAngle = 0; ///< largest matching residual over the matched pairs
 };
 
+/// The transports read in place from the caller's arrays instead of a vector of quaternions:
+/// R_{v, v + e_a} is the quaternion (w, x, y, z) at axis[a] + 4 v (vtkMFSingularities reads the
+/// coefficients image's RotationXPlus/YPlus/ZPlus double arrays there, which saves a copy of 96
+/// bytes per voxel). Each array holds 4 values per voxel of the grid; all null = flat grid.
+struct TransportArrays
+{
+  std::array<const double*, 3> axis{{nullptr, nullptr, nullptr}};
+  bool flat() const { return !axis[0] && !axis[1] && !axis[2]; }
+};
+
 /// Finds the singular edges of a voxel frame field (their curves and nodes: mfSingularGraph.h).
 ///  rotations:  one unit (or any nonzero) quaternion per voxel (only masked-in ones are read);
 ///  mask:       one entry per voxel, nonzero = in the domain; empty = every voxel;
@@ -136,6 +146,14 @@ SingularityGraph extractSingularities(const VoxelGrid& grid,
                                       const std::vector<unsigned char>& mask,
                                       const std::vector<Eigen::Quaterniond>& transports,
                                       const SingularityOptions& options = SingularityOptions());
+/// The same with the transports read in place (all three arrays set, or none: flat); the values
+/// and the result are those of the vector form.
+SingularityGraph extractSingularitiesInPlace(
+  const VoxelGrid& grid,
+  const std::vector<Eigen::Quaterniond>& rotations,
+  const std::vector<unsigned char>& mask,
+  const TransportArrays& transports,
+  const SingularityOptions& options = SingularityOptions());
 } // namespace mf
 
 #endif

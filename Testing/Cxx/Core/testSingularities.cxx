@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -379,6 +380,38 @@ TEST(Singularities, ConstantFieldIsRegular)
   EXPECT_LT(s.maxResidualAngle, 1e-7);
 }
 
+// The transports of T (3 per voxel) read in place from three (w, x, y, z) arrays give exactly
+// the graph s of the vector form.
+void expectSameAsInPlace(const mf::VoxelGrid& g,
+                         const std::vector<Eigen::Quaterniond>& R,
+                         const std::vector<Eigen::Quaterniond>& T,
+                         const mf::SingularityGraph& s)
+{
+  std::array<std::vector<double>, 3> values;
+  mf::TransportArrays arrays;
+  for (int a = 0; a < 3; ++a) {
+    for (size_t v = 0; v < R.size(); ++v) {
+      const Eigen::Quaterniond& t = T[3 * v + a];
+      values[a].insert(values[a].end(), {t.w(), t.x(), t.y(), t.z()});
+    }
+    arrays.axis[a] = values[a].data();
+  }
+  const mf::SingularityGraph p = mf::extractSingularitiesInPlace(g, R, {}, arrays);
+  EXPECT_EQ(p.loopsTested, s.loopsTested);
+  EXPECT_EQ(p.edgeCounts, s.edgeCounts);
+  EXPECT_EQ(p.maxHolonomyAngle, s.maxHolonomyAngle);
+  EXPECT_EQ(p.maxResidualAngle, s.maxResidualAngle);
+  ASSERT_EQ(p.edges.size(), s.edges.size());
+  for (size_t e = 0; e < s.edges.size(); ++e) {
+    EXPECT_EQ(p.edges[e].voxel, s.edges[e].voxel);
+    EXPECT_EQ(p.edges[e].loop.element, s.edges[e].loop.element);
+    EXPECT_EQ(p.edges[e].holonomyAngle, s.edges[e].holonomyAngle);
+  }
+  // Two of the three axes in place is refused (not read as flat).
+  arrays.axis[1] = nullptr;
+  EXPECT_THROW(mf::extractSingularitiesInPlace(g, R, {}, arrays), mf::InputError);
+}
+
 TEST(Singularities, SmallHolonomyIsAbsorbed)
 {
   // Curved transports: T_x = I, T_y = R_z(-eps), T_z = R_y(eps) (constant W of the conformal
@@ -411,6 +444,7 @@ TEST(Singularities, SmallHolonomyIsAbsorbed)
           T[3 * v + 2] = Tz;
         }
     const mf::SingularityGraph s = mf::extractSingularities(g, R, {}, T);
+    expectSameAsInPlace(g, R, T, s);
     const double expected = Eigen::AngleAxisd(Tz.conjugate() * Ty.conjugate() * Tz * Ty).angle();
     EXPECT_GT(expected, 0.9 * eps * eps);
     EXPECT_NEAR(s.maxHolonomyAngle, expected, 1e-12);
