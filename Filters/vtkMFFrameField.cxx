@@ -3,6 +3,7 @@
 #include "vtkMFArrays.h"
 #include "vtkMFRotationCoefficients.h"
 #include "vtkMFThreads.h"
+#include "vtkMFVoxelLayout.h"
 
 #include "mfBoundarySurface.h"
 #include "mfConnection.h"
@@ -34,6 +35,7 @@
 #include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <new>
@@ -104,17 +106,27 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
 {
   const int depth = self->GetDepth();
   if (depth < 0 || depth > 10) {
-    throw mf::InputError("Depth must be in [0, 10] (2^(Depth+1) voxels per axis); got " +
+    throw mf::InputError("Depth must be in [0, 10] (2^(Depth+1) voxels along the longest side); "
+                         "got " +
                          std::to_string(depth) + ".");
   }
-  const double voxels = std::pow(8.0, depth + 1);
+  const mf::VoxelLayout layout = mfvtk::voxelLayoutOf(self);
+  std::array<double, 6> box;
+  mesh->GetBounds(box.data());
+  const mf::VoxelGrid grid = mf::layVoxelGrid(box, layout);
+  const double voxels = static_cast<double>(grid.voxelCount());
   const double need = vtkMFFrameField::EstimateMemory(voxels, true);
   if (need > limit) {
     std::ostringstream msg;
-    msg << "depth " << depth << " means " << voxels << " voxels and needs about "
-        << std::lround(need) << " MiB, more than the limit of " << std::lround(limit)
+    if (layout.voxelSize > 0)
+      msg << "voxel size " << layout.voxelSize;
+    else
+      msg << "depth " << depth;
+    msg << " means " << grid.dims[0] << " x " << grid.dims[1] << " x " << grid.dims[2] << " = "
+        << voxels << " voxels and needs about " << std::lround(need)
+        << " MiB, more than the limit of " << std::lround(limit)
         << " MiB (MaximumMemory; 0 = 3/4 of the physical memory); refused before allocating. Use "
-           "a smaller Depth.";
+           "a smaller Depth or a larger VoxelSize.";
     throw mf::InputError(msg.str());
   }
   vtkNew<vtkMFRotationCoefficients> coef;
@@ -122,6 +134,8 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
   copy->ShallowCopy(mesh);
   coef->SetInputData(copy);
   coef->SetDepth(depth);
+  coef->SetVoxelSize(layout.voxelSize);
+  coef->SetStretchedVoxels(layout.stretched);
   coef->SetScheme(self->GetCoefficientScheme());
   coef->SetUseAllCores(self->GetUseAllCores());
   coef->SetThreadNumber(self->GetThreadNumber());
@@ -481,15 +495,19 @@ int vtkMFFrameField::RequestInformation(vtkInformation*,
       outInfo->CopyEntry(inInfo, vtkDataObject::SPACING());
     return 1;
   }
-  // Mesh input: the extent follows from Depth; origin and spacing from the mesh (RequestData).
+  // Mesh input: the grid the internal coefficients will have (cubic voxels: from the mesh's box).
   if (this->Depth < 0 || this->Depth > 10) {
-    vtkErrorMacro("Depth must be in [0, 10] (2^(Depth+1) voxels per axis); got " << this->Depth
-                                                                                 << ".");
+    vtkErrorMacro("Depth must be in [0, 10] (2^(Depth+1) voxels along the longest side); got "
+                  << this->Depth << ".");
     return 0;
   }
-  const int n = 1 << (this->Depth + 1);
-  const int extent[6] = {0, n - 1, 0, n - 1, 0, n - 1};
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  try {
+    mfvtk::setGridInformation(
+      outInfo, mfvtk::informationGrid(this, inputVector, mfvtk::voxelLayoutOf(this), nullptr));
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
   return 1;
 }
 
@@ -552,6 +570,8 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Depth: " << this->Depth << "\n"
+     << indent << "VoxelSize: " << this->VoxelSize << "\n"
+     << indent << "StretchedVoxels: " << this->StretchedVoxels << "\n"
      << indent << "CoefficientScheme: " << this->CoefficientScheme << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "TauMultiplier: " << this->TauMultiplier << "\n"

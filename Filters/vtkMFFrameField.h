@@ -83,10 +83,23 @@ public:
   ///@}
 
   ///@{
-  /// Grid depth d (2^(d+1) voxels per axis) when port 0 is a mesh. Default 4. Values outside
-  /// [0, 10] are refused.
+  /// Grid depth d when port 0 is a mesh: 2^(d+1) voxels along the longest side of its bounding
+  /// box, cubic voxels (vtkMFRotationCoefficients). Default 4. Values outside [0, 10] are refused.
   vtkSetMacro(Depth, int);
   vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// Mesh input: the edge length of the cubic voxels; > 0 overrides Depth. Default 0.
+  vtkSetMacro(VoxelSize, double);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /// Mesh input: 2^(Depth+1) voxels along every axis, stretched to the box. Default off.
+  vtkSetMacro(StretchedVoxels, bool);
+  vtkGetMacro(StretchedVoxels, bool);
+  vtkBooleanMacro(StretchedVoxels, bool);
   ///@}
 
   ///@{
@@ -209,6 +222,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Depth = 4;
+  double VoxelSize = 0.0;
+  bool StretchedVoxels = false;
   // The constructor sets these from the kernel's defaults.
   int CoefficientScheme;
   int MaximumIterations;

@@ -3,6 +3,7 @@
 #include "vtkMFArrays.h"
 #include "vtkMFTetMeshConversion.h"
 #include "vtkMFThreads.h"
+#include "vtkMFVoxelLayout.h"
 
 #include "mfConnection.h"
 #include "mfError.h"
@@ -39,7 +40,6 @@
 vtkStandardNewMacro(vtkMFRotationCoefficients);
 
 namespace {
-constexpr int kMaximumDepth = 10; // 2048^3 voxels: far beyond any machine; refuse, don't clamp
 const char* const kRotationNames[3] = {"RotationXPlus", "RotationYPlus", "RotationZPlus"};
 
 static_assert(vtkMFRotationCoefficients::THESIS == static_cast<int>(mf::ConnectionScheme::Thesis) &&
@@ -98,7 +98,7 @@ mf::RotationCoefficientOptions kernelOptions(vtkMFRotationCoefficients* self)
 
 /// The field data: the voxel box, the parameters, the counts.
 void addFieldData(vtkMFRotationCoefficients* self,
-                  const std::array<double, 6>& box,
+                  const mf::VoxelGrid& grid,
                   const mf::RotationCoefficientCounts& result,
                   vtkImageData* output)
 {
@@ -106,13 +106,16 @@ void addFieldData(vtkMFRotationCoefficients* self,
   vtkNew<vtkDoubleArray> boundsArray;
   boundsArray->SetName("VoxelBounds");
   boundsArray->SetNumberOfTuples(6);
-  for (int c = 0; c < 6; ++c) {
-    boundsArray->SetValue(c, box[c]);
+  const Eigen::Vector3d lo = grid.corner(0, 0, 0);
+  const Eigen::Vector3d hi = grid.corner(grid.dims[0], grid.dims[1], grid.dims[2]);
+  for (int a = 0; a < 3; ++a) {
+    boundsArray->SetValue(2 * a, lo[a]);
+    boundsArray->SetValue(2 * a + 1, hi[a]);
   }
   fd->AddArray(boundsArray);
-  const int* d = self->GetDimensions();
-  const bool explicitDims = d[0] > 0 && d[1] > 0 && d[2] > 0;
-  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Depth", explicitDims ? -1 : self->GetDepth());
+  const mf::VoxelLayout layout = mfvtk::voxelLayoutOf(self);
+  const bool fromDepth = layout.dimensions[0] == 0 && layout.voxelSize == 0;
+  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Depth", fromDepth ? self->GetDepth() : -1);
   mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "Epsilon", self->GetEpsilon());
   vtkNew<vtkStringArray> scheme;
   scheme->SetName("ConnectionScheme");
@@ -142,6 +145,8 @@ void vtkMFRotationCoefficients::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Depth: " << this->Depth << "\n";
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "StretchedVoxels: " << this->StretchedVoxels << "\n";
   os << indent << "Dimensions: " << this->Dimensions[0] << " " << this->Dimensions[1] << " "
      << this->Dimensions[2] << "\n";
   os << indent << "UseCustomBounds: " << this->UseCustomBounds << "\n";
@@ -163,26 +168,8 @@ int vtkMFRotationCoefficients::FillInputPortInformation(int, vtkInformation* inf
   return 1;
 }
 
-bool vtkMFRotationCoefficients::ComputeGridDimensions(int dims[3])
+bool vtkMFRotationCoefficients::CheckVoxelCount(const int dims[3])
 {
-  const bool explicitDims =
-    this->Dimensions[0] > 0 && this->Dimensions[1] > 0 && this->Dimensions[2] > 0;
-  if (explicitDims) {
-    std::copy(this->Dimensions, this->Dimensions + 3, dims);
-  } else {
-    if (this->Dimensions[0] != 0 || this->Dimensions[1] != 0 || this->Dimensions[2] != 0) {
-      vtkErrorMacro("Dimensions must be all > 0 (explicit voxel counts) or all 0 (use Depth); got "
-                    << this->Dimensions[0] << " " << this->Dimensions[1] << " "
-                    << this->Dimensions[2] << ".");
-      return false;
-    }
-    if (this->Depth < 0 || this->Depth > kMaximumDepth) {
-      vtkErrorMacro("Depth " << this->Depth << " is outside [0, " << kMaximumDepth
-                             << "] (depth d means 2^(d+1) voxels per axis).");
-      return false;
-    }
-    dims[0] = dims[1] = dims[2] = 2 << this->Depth;
-  }
   const double voxels = static_cast<double>(dims[0]) * dims[1] * dims[2];
   if (voxels > static_cast<double>(this->MaximumNumberOfVoxels)) {
     vtkErrorMacro("The grid " << dims[0] << " x " << dims[1] << " x " << dims[2] << " has "
@@ -195,36 +182,34 @@ bool vtkMFRotationCoefficients::ComputeGridDimensions(int dims[3])
 }
 
 int vtkMFRotationCoefficients::RequestInformation(vtkInformation*,
-                                                  vtkInformationVector**,
+                                                  vtkInformationVector** inputVector,
                                                   vtkInformationVector* outputVector)
 {
-  // The extent depends only on the parameters; origin and spacing depend on the mesh's bounding
-  // box (known in RequestData) unless custom bounds are given.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  int dims[3];
-  if (!this->ComputeGridDimensions(dims)) {
+  // With cubic voxels the extent depends on the mesh's bounding box (the input is brought up to
+  // date for it); otherwise only on the parameters, and origin and spacing follow the mesh's box
+  // in RequestData unless custom bounds are given.
+  if (!this->ValidateParameters()) {
     return 0;
   }
-  const int extent[6] = {0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1};
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  double origin[3] = {0.0, 0.0, 0.0}, spacing[3] = {1.0, 1.0, 1.0};
-  if (this->UseCustomBounds) {
-    for (int a = 0; a < 3; ++a) {
-      spacing[a] = (this->Bounds[2 * a + 1] - this->Bounds[2 * a]) / dims[a];
-      origin[a] = this->Bounds[2 * a] + 0.5 * spacing[a];
-    }
+  mf::VoxelGrid grid;
+  try {
+    grid = mfvtk::informationGrid(
+      this, inputVector, mfvtk::voxelLayoutOf(this), this->UseCustomBounds ? this->Bounds : nullptr);
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
   }
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  if (!this->CheckVoxelCount(grid.dims.data())) {
+    return 0;
+  }
+  mfvtk::setGridInformation(outputVector->GetInformationObject(0), grid);
   return 1;
 }
 
-bool vtkMFRotationCoefficients::ValidateParameters(int dims[3])
+bool vtkMFRotationCoefficients::ValidateParameters()
 {
-  if (!this->ComputeGridDimensions(dims)) {
-    return false;
-  }
   try {
+    mfvtk::voxelLayoutOf(this).validate();
     kernelOptions(this).validate();
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
@@ -250,8 +235,7 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
-  int dims[3];
-  if (!this->ValidateParameters(dims)) { // before anything large is allocated
+  if (!this->ValidateParameters()) { // before anything large is allocated
     return 0;
   }
 
@@ -278,7 +262,18 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
   } else {
     box = mf::meshBounds(mesh);
   }
-  const mf::VoxelGrid grid = mf::voxelGridOverBox(box, {{dims[0], dims[1], dims[2]}});
+  mf::VoxelGrid grid;
+  try {
+    grid = mf::layVoxelGrid(box, mfvtk::voxelLayoutOf(this));
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  if (!this->CheckVoxelCount(grid.dims.data())) {
+    return 0;
+  }
+  // Announced in RequestInformation from the same box; set again in case the input changed since.
+  mfvtk::setGridInformation(outputVector->GetInformationObject(0), grid);
   const mf::RotationCoefficientArrays arrays = allocateOutput(grid, output);
   mf::RotationCoefficientCounts result;
   try {
@@ -298,7 +293,7 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
                     << this->MaximumSubdivisionDepth << " without meeting Epsilon = "
                     << this->Epsilon << " (W is rough at this scale, or Epsilon is too small).");
   }
-  addFieldData(this, box, result, output);
+  addFieldData(this, grid, result, output);
   this->UpdateProgress(1.0);
   return 1;
 }

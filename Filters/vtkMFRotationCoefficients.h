@@ -8,9 +8,13 @@
  *
  * Output: a vtkImageData whose POINTS ARE THE VOXEL CENTRES (point data; voxel (i, j, k) is point
  * i + nx (j + ny k)). The voxel grid covers the mesh's bounding box, or Bounds when
- * UseCustomBounds is on, with Depth d meaning 2^(d+1) voxels per axis (MATH.md section 5), or
- * Dimensions voxels when all three are > 0. Origin = box minimum + half a voxel, spacing = box
- * extent / voxels. Point arrays:
+ * UseCustomBounds is on (the box; MATH.md section 5), with cubic voxels by default
+ * (mfVoxelLayout.h): the voxel size h is VoxelSize, or from Depth d the longest side of the box
+ * over 2^(d+1); every axis gets the voxels it needs to cover the box, padded for the optimiser's
+ * coarse-to-fine levels, the padding split evenly on both sides (on a cube: 2^(d+1) voxels per
+ * axis, exactly the box). With StretchedVoxels (2^(d+1) voxels along every axis) or Dimensions
+ * (when all three are > 0) the voxels are stretched to fit the box: origin = box minimum + half a
+ * voxel, spacing = box extent / voxels. Point arrays:
  *  - `RotationXPlus`, `RotationYPlus`, `RotationZPlus` (double, 4 components, unit quaternion
  *    w, x, y, z with w >= 0): R_qp from this voxel q to its +x / +y / +z neighbour p, so that
  *    parallel frames satisfy R(p) = R_qp R(q). The reverse is the transpose (the conjugate
@@ -22,8 +26,8 @@
  *  - `Mask` (unsigned char): 1 where the voxel centre lies in the closed domain (exact location).
  *  - `MetricSqrt` (double, 9, row-major): A at the voxel centre as the chosen Scheme sees it (the
  *    linear interpolant, or the tet's centroid value for CONSTANT_METRIC); zero outside the domain.
- * Field data: `VoxelBounds` (6: the voxel box, VTK order), `Depth` (-1 when Dimensions were
- * given), `Epsilon`, `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the
+ * Field data: `VoxelBounds` (6: the box the voxels cover, VTK order; with cubic voxels it
+ * includes the padding), `Depth` (-1 when Dimensions or VoxelSize were given), `Epsilon`, `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the
  * grid that are not valid), and the diagnostics `SubdivisionCapHits`, `WEvaluations`,
  * `TetsVisited` (summed over all transports).
  *
@@ -61,15 +65,31 @@ public:
   };
 
   ///@{
-  /// Grid depth d: 2^(d+1) voxels per axis (depth 0: the box split once). Used when Dimensions
-  /// is not set. Values outside [0, 10] are refused in RequestData (not silently clamped).
-  /// Default 4 (32^3 voxels).
+  /// Grid depth d: 2^(d+1) voxels along the longest side of the box (along every axis with
+  /// StretchedVoxels; depth 0: the box split once). Used when neither VoxelSize nor Dimensions is
+  /// set. Values outside [0, 10] are refused (not silently clamped). Default 4 (32^3 voxels on a
+  /// cube).
   vtkSetMacro(Depth, int);
   vtkGetMacro(Depth, int);
   ///@}
 
   ///@{
-  /// Explicit voxel counts per axis; used instead of Depth when all three are > 0. Default 0 0 0.
+  /// The edge length of the cubic voxels; > 0 overrides Depth. Default 0 (from Depth).
+  vtkSetMacro(VoxelSize, double);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /// 2^(Depth+1) voxels along every axis, stretched to the box (the grids before cubic voxels;
+  /// on a non-cubic box the voxels are then non-cubic). Default off.
+  vtkSetMacro(StretchedVoxels, bool);
+  vtkGetMacro(StretchedVoxels, bool);
+  vtkBooleanMacro(StretchedVoxels, bool);
+  ///@}
+
+  ///@{
+  /// Explicit voxel counts per axis, stretched to the box; used instead of Depth when all three
+  /// are > 0. Default 0 0 0.
   vtkSetVector3Macro(Dimensions, int);
   vtkGetVector3Macro(Dimensions, int);
   ///@}
@@ -132,13 +152,15 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Voxels per axis from Depth / Dimensions; false (with an error) if they are unusable.
-  bool ComputeGridDimensions(int dims[3]);
-  /// The grid dimensions, Epsilon, MaximumSubdivisionDepth and Bounds; false (with an error) if
-  /// any is unusable.
-  bool ValidateParameters(int dims[3]);
+  /// False (with an error) if the grid has more than MaximumNumberOfVoxels voxels.
+  bool CheckVoxelCount(const int dims[3]);
+  /// The layout, Epsilon, MaximumSubdivisionDepth and Bounds; false (with an error) if any is
+  /// unusable.
+  bool ValidateParameters();
 
   int Depth = 4;
+  double VoxelSize = 0.0;
+  bool StretchedVoxels = false;
   int Dimensions[3] = {0, 0, 0};
   bool UseCustomBounds = false;
   double Bounds[6] = {0.0, 1.0, 0.0, 1.0, 0.0, 1.0};

@@ -43,6 +43,7 @@
 #include "mfParallel.h"
 #include "mfSphericalHarmonics.h"
 #include "mfVoxelGrid.h"
+#include "mfVoxelLayout.h" // kDefaultCoarsestSize
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -149,7 +150,7 @@ struct FrameOptimizerOptions
   /// the refinement levels repair it (see the schedule note above); pi / 8 keeps only coarse
   /// levels on which the octahedral matching is unambiguous.
   bool coarseToFine = true;
-  int coarsestSize = 8;
+  int coarsestSize = kDefaultCoarsestSize;
   double maxCoarseHolonomy = 3.14159265358979323846;
   InitialField initialField = InitialField::Identity;
   unsigned long long seed = 1;

@@ -28,17 +28,6 @@ std::array<double, 6> meshBounds(const TetMesh& mesh)
   return box;
 }
 
-VoxelGrid voxelGridOverBox(const std::array<double, 6>& box, const std::array<int, 3>& dims)
-{
-  VoxelGrid grid;
-  grid.dims = dims;
-  for (int a = 0; a < 3; ++a) {
-    grid.spacing[a] = (box[2 * a + 1] - box[2 * a]) / dims[a];
-    grid.origin[a] = box[2 * a] + 0.5 * grid.spacing[a];
-  }
-  return grid;
-}
-
 void RotationCoefficientOptions::validate() const
 {
   if (!(this->epsilon > 0.0) || !std::isfinite(this->epsilon)) {

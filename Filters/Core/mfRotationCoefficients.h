@@ -14,6 +14,7 @@
 #include "mfConnection.h"
 #include "mfParallel.h"
 #include "mfVoxelGrid.h"
+#include "mfVoxelLayout.h" // voxelGridOverBox, layVoxelGrid: the grids this is computed on
 #include "mfTetMesh.h"
 #include "mfTransport.h"
 
@@ -25,10 +26,6 @@ namespace mf {
 
 /// The box (xmin, xmax, ymin, ymax, zmin, zmax) of the mesh's points.
 std::array<double, 6> meshBounds(const TetMesh& mesh);
-
-/// The grid of dims voxels covering box (VTK order): spacing = extent / dims, origin = the centre
-/// of voxel (0, 0, 0) = box minimum + half a voxel.
-VoxelGrid voxelGridOverBox(const std::array<double, 6>& box, const std::array<int, 3>& dims);
 
 struct RotationCoefficientOptions
 {

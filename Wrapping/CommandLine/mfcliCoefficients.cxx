@@ -24,8 +24,15 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
   if (args.has("--depth") && args.has("--dimensions")) {
     throw UsageError("give either --depth or --dimensions, not both");
   }
+  if (args.has("--dimensions") && (args.has("--voxel-size") || args.has("--stretched"))) {
+    throw UsageError("--dimensions gives the voxel counts: it does not go with --voxel-size or "
+                     "--stretched");
+  }
   const mf::ConnectionScheme connection = scheme(args);
-  filter->SetDepth(depth(args, kDefaultDepth));
+  const GridChoice grid = gridChoice(args, kDefaultDepth);
+  filter->SetDepth(grid.depth);
+  filter->SetVoxelSize(grid.voxelSize);
+  filter->SetStretchedVoxels(grid.stretched);
   if (args.has("--dimensions")) {
     const std::vector<double> d = args.reals("--dimensions");
     for (double v : d) {
@@ -69,9 +76,13 @@ std::string runCoefficients(const mfcli::Arguments& args)
 std::vector<mfcli::Option> options()
 {
   return {
-    mfcli::withDefault(
-      "--depth", "D", "2^(D+1) voxels per axis over the mesh's bounding box", mfcli::kDefaultDepth),
-    {"--dimensions", 3, "NX NY NZ", "explicit voxel counts instead of --depth"},
+    mfcli::withDefault("--depth",
+                       "D",
+                       "cubic voxels, 2^(D+1) along the longest side of the mesh's bounding box",
+                       mfcli::kDefaultDepth),
+    mfcli::voxelLayoutOptions()[0],
+    mfcli::voxelLayoutOptions()[1],
+    {"--dimensions", 3, "NX NY NZ", "explicit voxel counts instead of --depth (stretched)"},
     {"--bounds", 6, "X0 Y0 Z0 X1 Y1 Z1", "voxel box corners (default: the mesh's bounding box)"},
     mfcli::epsilonOption(),
     mfcli::schemeOption(),
@@ -82,7 +93,8 @@ std::vector<mfcli::Option> options()
 mfcli::Registrar registrar(
   {"coefficients",
    "rotation coefficients to the +x/+y/+z neighbour of every voxel (image point data)",
-   "  metricfields coefficients MESH.vtu [--depth D | --dimensions NX NY NZ]\n"
+   "  metricfields coefficients MESH.vtu [--depth D [--stretched] | --voxel-size H |\n"
+   "                            --dimensions NX NY NZ]\n"
    "                            [--bounds X0 Y0 Z0 X1 Y1 Z1] [--eps E]\n"
    "                            [--scheme thesis|recovered|constant] -o COEFFS.vti",
    options(),

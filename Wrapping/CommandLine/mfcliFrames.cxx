@@ -94,6 +94,10 @@ std::string runFrames(const mfcli::Arguments& args)
       throw mfcli::UsageError(
         "--depth and --scheme apply to a mesh input (a .vti image has its grid and transports)");
     }
+    if (args.has("--voxel-size") || args.has("--stretched")) {
+      throw mfcli::UsageError("--voxel-size and --stretched apply to a mesh input (a .vti image "
+                              "has its grid)");
+    }
     const vtkSmartPointer<vtkImageData> image = mfcli::readImage(input);
     filter->SetInputData(image);
     stamp = mfcli::stampIn(image);
@@ -107,7 +111,10 @@ std::string runFrames(const mfcli::Arguments& args)
     if (args.has("--mesh")) {
       throw mfcli::UsageError("--mesh applies to a .vti input (a mesh input is its own boundary)");
     }
-    filter->SetDepth(mfcli::depth(args, mfcli::kDefaultDepth));
+    const mfcli::GridChoice grid = mfcli::gridChoice(args, mfcli::kDefaultDepth);
+    filter->SetDepth(grid.depth);
+    filter->SetVoxelSize(grid.voxelSize);
+    filter->SetStretchedVoxels(grid.stretched);
     filter->SetCoefficientScheme(static_cast<int>(mfcli::scheme(args)));
     const vtkSmartPointer<vtkUnstructuredGrid> mesh = mfcli::readMesh(input);
     stamp = mfcli::stampOf(mesh);
@@ -125,7 +132,12 @@ std::string runFrames(const mfcli::Arguments& args)
 std::vector<mfcli::Option> options()
 {
   const std::vector<mfcli::Option> meshInput = {
-    mfcli::withDefault("--depth", "D", "mesh input: 2^(D+1) voxels per axis", mfcli::kDefaultDepth),
+    mfcli::withDefault("--depth",
+                       "D",
+                       "mesh input: cubic voxels, 2^(D+1) along the longest side",
+                       mfcli::kDefaultDepth),
+    mfcli::voxelLayoutOptions("mesh input")[0],
+    mfcli::voxelLayoutOptions("mesh input")[1],
     mfcli::schemeOption("mesh input"),
     {"--mesh", 1, "MESH", ".vti input: tet mesh whose boundary gives the normals"},
   };

@@ -77,9 +77,43 @@ int depth(const Arguments& args, int fallback)
 {
   const long long d = args.integer("--depth", fallback);
   if (d < 0 || d > 10) {
-    throw UsageError("--depth must be between 0 and 10 (2^(D+1) voxels per axis)");
+    throw UsageError("--depth must be between 0 and 10 (2^(D+1) voxels along the longest side)");
   }
   return static_cast<int>(d);
+}
+
+GridChoice gridChoice(const Arguments& args, int fallback)
+{
+  GridChoice g;
+  g.depth = depth(args, fallback);
+  g.stretched = args.has("--stretched");
+  if (args.has("--voxel-size")) {
+    if (args.has("--depth") || g.stretched) {
+      throw UsageError("--voxel-size gives cubic voxels of that size: it does not go with --depth "
+                       "or --stretched");
+    }
+    g.voxelSize = args.real("--voxel-size", 0.0);
+    if (!(g.voxelSize > 0.0) || !std::isfinite(g.voxelSize)) {
+      throw UsageError("--voxel-size must be finite and > 0, got " + number(g.voxelSize));
+    }
+  }
+  return g;
+}
+
+std::vector<Option> voxelLayoutOptions(const std::string& context)
+{
+  const std::string prefix = context.empty() ? "" : context + ": ";
+  return {
+    {"--voxel-size",
+     1,
+     "H",
+     prefix + "cubic voxels of edge H (instead of --depth; the axes get the voxels they need)"},
+    {"--stretched",
+     0,
+     "",
+     prefix + "2^(D+1) voxels along every axis, stretched to the box (non-cubic on a non-cubic "
+              "box)"},
+  };
 }
 
 Option epsilonOption()

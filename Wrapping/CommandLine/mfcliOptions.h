@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace mfcli {
-/// 2^(D+1) voxels per axis: the default --depth of `coefficients` and of `frames` on a mesh
+/// 2^(D+1) voxels along the longest side: the default --depth of `coefficients` and of `frames` on a mesh
 /// (`run` requires --depth).
 constexpr int kDefaultDepth = 4;
 
@@ -41,6 +41,19 @@ mf::MetricPreset preset(const Arguments& args);
 
 /// --depth D between 0 and 10, `fallback` without one; UsageError otherwise.
 int depth(const Arguments& args, int fallback);
+
+/// How a grid is laid over a mesh (mfVoxelLayout.h): --depth, --voxel-size, --stretched.
+struct GridChoice
+{
+  int depth = kDefaultDepth;
+  double voxelSize = 0; ///< 0: from depth
+  bool stretched = false;
+};
+/// --depth (`fallback` without one), --voxel-size H (finite, > 0) and --stretched; UsageError
+/// for a bad value or --voxel-size with --depth or --stretched.
+GridChoice gridChoice(const Arguments& args, int fallback);
+/// --voxel-size and --stretched (`context`: "" or a prefix such as "mesh input").
+std::vector<Option> voxelLayoutOptions(const std::string& context = "");
 
 /// --eps E, the transport subdivision tolerance (default mf::kDefaultTransportEpsilon).
 Option epsilonOption();

@@ -15,6 +15,10 @@
 #include "vtkMFRotationCoefficients.h"
 #include "vtkMFSingularities.h"
 #include "vtkMFTetrahedralize.h"
+#include "vtkMFVoxelLayout.h"
+
+#include "mfError.h"
+#include "mfVoxelLayout.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkImageData.h"
@@ -22,6 +26,8 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -58,8 +64,9 @@ void configure(const mfcli::Arguments& args, Pipeline& p)
   }
   args.required("--preset"); // the one metric source of `run`
   mfcli::configureMetric(args, p.metric);
-  if (!args.has("--depth")) {
-    throw mfcli::UsageError("--depth D is required, between 0 and 10 (2^(D+1) voxels per axis)");
+  if (!args.has("--depth") && !args.has("--voxel-size")) {
+    throw mfcli::UsageError("--depth D is required, between 0 and 10 (2^(D+1) voxels along the "
+                            "longest side), or --voxel-size H");
   }
   mfcli::configureCoefficients(args, p.coefficients);
   p.frames->SetDepth(p.coefficients->GetDepth()); // for the memory estimate
@@ -82,29 +89,70 @@ vtkSmartPointer<vtkUnstructuredGrid> meshStep(const mfcli::Arguments& args, Pipe
   return p.mesher->GetOutput();
 }
 
-// Refuses before the coefficients allocate anything if the whole pipeline cannot fit.
-void checkMemory(Pipeline& p)
+// The grid the coefficients will lay over a mesh of bounding box `bounds` (or their --bounds).
+mf::VoxelGrid plannedGrid(Pipeline& p, const double bounds[6])
 {
-  const int depth = p.coefficients->GetDepth();
-  const double voxels = std::pow(8.0, static_cast<double>(depth + 1));
-  const double need = vtkMFFrameField::EstimateMemory(voxels, true);
+  vtkMFRotationCoefficients* c = p.coefficients;
+  std::array<double, 6> box;
+  std::copy(bounds, bounds + 6, box.begin());
+  if (c->GetUseCustomBounds())
+    std::copy(c->GetBounds(), c->GetBounds() + 6, box.begin());
+  try {
+    return mf::layVoxelGrid(box, mfvtk::voxelLayoutOf(c));
+  } catch (const mf::InputError& e) {
+    throw mfcli::Failure(e.what());
+  }
+}
+
+// The bounding box of the input, without meshing it (--dry-run): the --box, the mesh file's
+// points, or the surface's (the tets of a surface fill it).
+std::array<double, 6> inputBounds(const mfcli::Arguments& args)
+{
+  std::array<double, 6> box;
+  if (args.has("--box")) {
+    const std::vector<double> b = args.reals("--box");
+    box = {{b[0], b[3], b[1], b[4], b[2], b[5]}};
+  } else if (isMeshFile(args.positional[0])) {
+    mfcli::readMesh(args.positional[0])->GetBounds(box.data());
+  } else {
+    mfcli::readSurface(args.positional[0])->GetBounds(box.data());
+  }
+  return box;
+}
+
+std::string gridWords(const mf::VoxelGrid& g)
+{
+  std::ostringstream s;
+  s << g.dims[0] << " x " << g.dims[1] << " x " << g.dims[2] << " = " << g.voxelCount()
+    << " voxels";
+  return s.str();
+}
+
+// Refuses before the coefficients allocate anything if the whole pipeline cannot fit.
+void checkMemory(Pipeline& p, const mf::VoxelGrid& grid)
+{
+  const double need = vtkMFFrameField::EstimateMemory(static_cast<double>(grid.voxelCount()), true);
   const double limit = p.frames->GetMaximumMemory();
   if (limit > 0 && need > limit) {
     std::ostringstream msg;
-    msg << "depth " << depth << " needs about " << std::lround(need)
+    msg << "the grid " << gridWords(grid) << " needs about " << std::lround(need)
         << " MiB, more than --max-memory " << limit << " MiB";
     throw mfcli::Failure(msg.str());
   }
 }
 
 // --dry-run: the estimate checkMemory and the frame filter compare with the limit.
-std::string dryRun(Pipeline& p)
+std::string dryRun(Pipeline& p, const mf::VoxelGrid& grid)
 {
-  const int depth = p.coefficients->GetDepth();
-  const double voxels = std::pow(8.0, static_cast<double>(depth + 1));
+  const double voxels = static_cast<double>(grid.voxelCount());
   std::ostringstream s;
-  s << "run --dry-run: depth " << depth << " = " << std::llround(voxels)
-    << " voxels, estimated peak memory "
+  s << "run --dry-run: ";
+  if (p.coefficients->GetVoxelSize() > 0)
+    s << "voxel size " << p.coefficients->GetVoxelSize();
+  else
+    s << "depth " << p.coefficients->GetDepth();
+  s << ": " << gridWords(grid) << " (spacing " << grid.spacing[0] << " " << grid.spacing[1] << " "
+    << grid.spacing[2] << "), estimated peak memory "
     << std::lround(vtkMFFrameField::EstimateMemory(voxels, true)) << " MiB";
   if (p.frames->GetMaximumMemory() > 0)
     s << " (--max-memory " << p.frames->GetMaximumMemory() << " MiB)";
@@ -216,8 +264,10 @@ std::string runPipeline(const mfcli::Arguments& args)
   Pipeline p;
   configure(args, p);
   if (args.has("--dry-run")) {
-    checkMemory(p);
-    return dryRun(p);
+    const std::array<double, 6> box = inputBounds(args);
+    const mf::VoxelGrid grid = plannedGrid(p, box.data());
+    checkMemory(p, grid);
+    return dryRun(p, grid);
   }
   // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
   const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
@@ -235,7 +285,7 @@ std::string runPipeline(const mfcli::Arguments& args)
   times.write(folder, withMetric, "mesh.vtu");
 
   // 3. coefficients
-  checkMemory(p);
+  checkMemory(p, plannedGrid(p, withMetric->GetBounds()));
   p.coefficients->SetInputData(withMetric);
   vtkImageData* coefficients = step<vtkImageData>(p.coefficients, "coefficients", stamp, times);
   // --no-intermediates: the coefficients stay in memory only; mesh.vtu is still written, `export`
@@ -276,7 +326,9 @@ std::vector<mfcli::Option> options()
     mfcli::meshOptions(),
     mfcli::presetOptions(),
     {
-      {"--depth", 1, "D", "2^(D+1) voxels per axis (required)"},
+      {"--depth", 1, "D", "cubic voxels, 2^(D+1) along the longest side (or --voxel-size)"},
+      mfcli::voxelLayoutOptions()[0],
+      mfcli::voxelLayoutOptions()[1],
       mfcli::schemeOption(),
       mfcli::epsilonOption(),
     },
@@ -291,7 +343,7 @@ std::vector<mfcli::Option> options()
       "",
       "no coefficients.vti (frames.vti then holds the transports, for `singularities`)"},
      {"--timings", 0, "", "print each stage's compute and write time"},
-     {"--dry-run", 0, "", "print the depth's memory estimate and exit (no -o needed)"}},
+     {"--dry-run", 0, "", "print the grid and its memory estimate and exit (no -o needed)"}},
   });
 }
 
@@ -300,6 +352,8 @@ mfcli::Registrar registrar(
    "the whole pipeline: mesh, metric, coefficients, frames, singularities",
    "  metricfields run --box X0 Y0 Z0 X1 Y1 Z1 --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
    "  metricfields run MESH|SURFACE --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
+   "  (--voxel-size H instead of --depth D: cubic voxels of edge H; --stretched: 2^(D+1) voxels\n"
+   "  along every axis, the grids before cubic voxels)\n"
    "  (add --no-intermediates to skip coefficients.vti, --timings for the stage times)",
    options(),
    runPipeline});

@@ -1,0 +1,153 @@
+#include "mfVoxelLayout.h"
+
+#include "mfError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace mf {
+namespace {
+constexpr double kMaximumAxisVoxels = 1 << 20;
+
+void checkBox(const std::array<double, 6>& box)
+{
+  for (int a = 0; a < 3; ++a) {
+    const double lo = box[2 * a], hi = box[2 * a + 1];
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo <= hi)) {
+      std::ostringstream msg;
+      msg << "the voxel box must be finite with min <= max on every axis; axis " << a << " has ["
+          << lo << ", " << hi << "]";
+      throw InputError(msg.str());
+    }
+  }
+}
+} // namespace
+
+void VoxelLayout::validate() const
+{
+  const bool explicitDims = this->dimensions[0] > 0 && this->dimensions[1] > 0 &&
+                            this->dimensions[2] > 0;
+  if (!explicitDims &&
+      (this->dimensions[0] != 0 || this->dimensions[1] != 0 || this->dimensions[2] != 0)) {
+    std::ostringstream msg;
+    msg << "Dimensions must be all > 0 (explicit voxel counts) or all 0 (use Depth or VoxelSize); "
+           "got "
+        << this->dimensions[0] << " " << this->dimensions[1] << " " << this->dimensions[2] << ".";
+    throw InputError(msg.str());
+  }
+  if (!(this->voxelSize >= 0) || !std::isfinite(this->voxelSize)) {
+    std::ostringstream msg;
+    msg << "VoxelSize must be finite and > 0 (or 0: from Depth); got " << this->voxelSize << ".";
+    throw InputError(msg.str());
+  }
+  if (this->voxelSize > 0 && (this->stretched || explicitDims)) {
+    throw InputError("VoxelSize gives cubic voxels: it does not go with stretched voxels or "
+                     "explicit Dimensions");
+  }
+  if (!explicitDims && this->voxelSize == 0 &&
+      (this->depth < 0 || this->depth > kMaximumVoxelDepth)) {
+    std::ostringstream msg;
+    msg << "Depth " << this->depth << " is outside [0, " << kMaximumVoxelDepth
+        << "] (depth d means 2^(d+1) voxels along the longest side).";
+    throw InputError(msg.str());
+  }
+  if (this->coarsestSize < 1) {
+    throw InputError("the coarsest size of the voxel layout must be >= 1, got " +
+                     std::to_string(this->coarsestSize));
+  }
+}
+
+bool VoxelLayout::cubic() const
+{
+  return !this->stretched &&
+         !(this->dimensions[0] > 0 && this->dimensions[1] > 0 && this->dimensions[2] > 0);
+}
+
+VoxelGrid voxelGridOverBox(const std::array<double, 6>& box, const std::array<int, 3>& dims)
+{
+  VoxelGrid grid;
+  grid.dims = dims;
+  for (int a = 0; a < 3; ++a) {
+    grid.spacing[a] = (box[2 * a + 1] - box[2 * a]) / dims[a];
+    grid.origin[a] = box[2 * a] + 0.5 * grid.spacing[a];
+  }
+  return grid;
+}
+
+std::array<int, 3> cubicVoxelCounts(const std::array<double, 6>& box, double h, int coarsestSize)
+{
+  checkBox(box);
+  if (!(h > 0) || !std::isfinite(h)) {
+    std::ostringstream msg;
+    msg << "the voxel size must be finite and > 0; got " << h;
+    throw InputError(msg.str());
+  }
+  std::array<long long, 3> n{{1, 1, 1}};
+  for (int a = 0; a < 3; ++a) {
+    // A billionth of a voxel is rounding (extent / h of a box side that is a multiple of h), not
+    // a voxel more.
+    const double need = std::ceil((box[2 * a + 1] - box[2 * a]) / h - 1e-9);
+    if (!(need <= kMaximumAxisVoxels)) {
+      std::ostringstream msg;
+      msg << "voxel size " << h << " needs " << need << " voxels along axis " << a
+          << ", more than " << kMaximumAxisVoxels;
+      throw InputError(msg.str());
+    }
+    n[a] = std::max(1LL, static_cast<long long>(need));
+  }
+  // k: the halvings the shortest axis allows (coarsestSize 2^k <= its count).
+  int k = 64;
+  for (int a = 0; a < 3; ++a) {
+    int ka = 0;
+    while (static_cast<long long>(coarsestSize) << (ka + 1) <= n[a])
+      ++ka;
+    k = std::min(k, ka);
+  }
+  const long long block = 1LL << k;
+  std::array<int, 3> dims;
+  for (int a = 0; a < 3; ++a)
+    dims[a] = static_cast<int>((n[a] + block - 1) / block * block);
+  return dims;
+}
+
+double voxelSizeForDepth(const std::array<double, 6>& box, int depth)
+{
+  checkBox(box);
+  double longest = 0;
+  for (int a = 0; a < 3; ++a)
+    longest = std::max(longest, box[2 * a + 1] - box[2 * a]);
+  return longest / std::ldexp(1.0, depth + 1);
+}
+
+VoxelGrid layVoxelGrid(const std::array<double, 6>& box, const VoxelLayout& layout)
+{
+  layout.validate();
+  checkBox(box);
+  if (!layout.cubic()) {
+    std::array<int, 3> dims = layout.dimensions;
+    if (layout.stretched)
+      dims[0] = dims[1] = dims[2] = 2 << layout.depth;
+    for (int a = 0; a < 3; ++a)
+      if (!(box[2 * a + 1] > box[2 * a]))
+        throw InputError("the voxel box has zero extent along axis " + std::to_string(a) +
+                         ": stretched voxels need a box of positive extent on every axis");
+    return voxelGridOverBox(box, dims);
+  }
+  const double h = layout.voxelSize > 0 ? layout.voxelSize : voxelSizeForDepth(box, layout.depth);
+  if (!(h > 0))
+    throw InputError("the voxel box has zero extent along every axis: give a box (or a mesh) of "
+                     "positive size");
+  VoxelGrid grid;
+  grid.dims = cubicVoxelCounts(box, h, layout.coarsestSize);
+  for (int a = 0; a < 3; ++a) {
+    // Where the box is a whole number of voxels the padding is exactly 0 and the grid is the
+    // stretched one's bit for bit (a cube).
+    const double padding = grid.dims[a] * h - (box[2 * a + 1] - box[2 * a]);
+    grid.spacing[a] = h;
+    grid.origin[a] = box[2 * a] - 0.5 * padding + 0.5 * h;
+  }
+  return grid;
+}
+} // namespace mf
