@@ -426,6 +426,11 @@ class TestPipeline(unittest.TestCase):
         info = coefficients.GetDataInformation()
         self.assertEqual(info.GetDataClassName(), "vtkImageData")
         self.assertEqual(info.GetNumberOfPoints(), 4 ** 3)  # depth 1: 2^2 voxels per axis
+        coefficients.VoxelSize = 0.125  # cubic voxels of that edge: 8 along each side of the box
+        coefficients.UpdatePipeline()
+        self.assertEqual(coefficients.GetDataInformation().GetNumberOfPoints(), 8 ** 3)
+        coefficients.VoxelSize = 0
+        coefficients.UpdatePipeline()
         self.assertEqual(coefficients.PointData["Mask"].GetRange(), (1.0, 1.0))
         for name in ("RotationXPlus", "RotationYPlus", "RotationZPlus"):
             q = coefficients.PointData[name]

@@ -379,6 +379,32 @@ def quaternion_matrices(q):
 
 
 class TestRotationCoefficients(unittest.TestCase):
+    def test_cubic_voxels_on_a_non_cubic_box(self):
+        # The unit lattice scaled to 1 x 0.5 x 0.25: at depth 5 the voxels are cubic, 64 x 32 x 16
+        # of them (StretchedVoxels: the 64^3 of before); VoxelSize sets the edge directly.
+        grid = util.lattice_grid(2)
+        points = grid.GetPoints()
+        for i in range(points.GetNumberOfPoints()):
+            x, y, z = points.GetPoint(i)
+            points.SetPoint(i, x, 0.5 * y, 0.25 * z)
+        metric = metricfields.vtkMFMetricField()
+        metric.SetInputData(grid)
+        metric.SetPreset(metricfields.vtkMFMetricField.PRESET_CONSTANT)
+        coefficients = metricfields.vtkMFRotationCoefficients()
+        coefficients.SetInputConnection(metric.GetOutputPort())
+        coefficients.SetDepth(5)
+        coefficients.Update()
+        image = coefficients.GetOutput()
+        self.assertEqual(image.GetDimensions(), (64, 32, 16))
+        self.assertEqual(image.GetSpacing(), (1 / 64,) * 3)
+        coefficients.StretchedVoxelsOn()
+        coefficients.Update()
+        self.assertEqual(coefficients.GetOutput().GetDimensions(), (64, 64, 64))
+        coefficients.StretchedVoxelsOff()
+        coefficients.SetVoxelSize(0.125)
+        coefficients.Update()
+        self.assertEqual(coefficients.GetOutput().GetDimensions(), (8, 4, 2))
+
     def test_layered_metric_transport_closed_form(self):
         # Layers 2D (k = 10) on a 6^3 Kuhn lattice: the layer planes z = 1/3, 2/3 are lattice
         # planes, so between them the linear A = diag(h, 1, h), h = 27 z - 8, is exact and W = 0

@@ -14,12 +14,14 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -474,6 +476,56 @@ TEST(RotationCoefficients, CustomBoundsAndDimensions)
     }
   }
   EXPECT_EQ(inside, 4 * 3 * 2);
+}
+
+TEST(RotationCoefficients, CubicVoxelsOverANonCubicBoxThroughAPipeline)
+{
+  // A 1 x 0.5 x 0.25 box at depth 5: 64 x 32 x 16 voxels of one size (not 64^3 stretched ones),
+  // announced before RequestData (the extent depends on the mesh, which the metric filter
+  // upstream has not produced yet), and again when the mesh changes.
+  const double lo[3] = {0, 0, 0}, hi[3] = {1, 0.5, 0.25}, hi2[3] = {0.5, 1, 0.5};
+  vtkNew<vtkMFMetricField> metric;
+  metric->SetInputData(mftest::latticeGrid(4, false, lo, hi));
+  metric->SetSourceToPreset();
+  metric->SetPreset(vtkMFMetricField::PRESET_CONSTANT);
+  vtkNew<vtkMFRotationCoefficients> filter;
+  filter->SetInputConnection(metric->GetOutputPort());
+  filter->SetDepth(5);
+  auto wholeExtent = [&]() {
+    filter->UpdateInformation();
+    int e[6];
+    filter->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), e);
+    return std::array<int, 3>{{e[1] + 1, e[3] + 1, e[5] + 1}};
+  };
+  auto grid = [&](bool cubic = true) {
+    EXPECT_TRUE(mftest::update(filter).succeeded);
+    std::array<int, 3> dims;
+    filter->GetOutput()->GetDimensions(dims.data());
+    double spacing[3];
+    filter->GetOutput()->GetSpacing(spacing);
+    EXPECT_EQ(spacing[0] == spacing[1] && spacing[0] == spacing[2], cubic);
+    return dims;
+  };
+  EXPECT_EQ(wholeExtent(), (std::array<int, 3>{{64, 32, 16}}));
+  EXPECT_EQ(grid(), (std::array<int, 3>{{64, 32, 16}}));
+  EXPECT_EQ(filter->GetOutput()->GetSpacing()[0], 1.0 / 64);
+  vtkFieldData* fd = filter->GetOutput()->GetFieldData();
+  EXPECT_EQ(fd->GetArray("VoxelBounds")->GetTuple1(1), 1.0);
+  EXPECT_EQ(fd->GetArray("VoxelBounds")->GetTuple1(3), 0.5);
+  EXPECT_EQ(fd->GetArray("VoxelBounds")->GetTuple1(5), 0.25);
+  EXPECT_EQ(fd->GetArray("Depth")->GetTuple1(0), 5.0);
+  metric->SetInputData(mftest::latticeGrid(4, false, lo, hi2));
+  EXPECT_EQ(wholeExtent(), (std::array<int, 3>{{32, 64, 32}}));
+  EXPECT_EQ(grid(), (std::array<int, 3>{{32, 64, 32}}));
+  // The grids of before on request; a voxel size instead of a depth.
+  filter->StretchedVoxelsOn();
+  EXPECT_EQ(grid(false), (std::array<int, 3>{{64, 64, 64}}));
+  filter->StretchedVoxelsOff();
+  filter->SetVoxelSize(0.125);
+  EXPECT_EQ(grid(), (std::array<int, 3>{{4, 8, 4}}));
+  EXPECT_EQ(filter->GetOutput()->GetFieldData()->GetArray("Depth")->GetTuple1(0), -1.0);
+  filter->SetVoxelSize(-1);
+  mftest::expectFailure(filter, "VoxelSize must be finite and > 0");
 }
 
 TEST(RotationCoefficients, UsesThreadsAndCanBeAborted)

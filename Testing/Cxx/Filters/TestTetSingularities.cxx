@@ -2,8 +2,8 @@
 // field with one straight singular line gives one valence curve between two boundary ends, with the
 // cells and arrays as for voxel frames; listed face matchings (FaceMatchings) are used instead of
 // the recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a
-// box and on a rotated box gives no singular curve, neither on the voxels nor exported to the tets,
-// and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
+// box, on a rotated box and on a 1 x 0.5 x 0.25 box (cubic voxels) gives no singular curve,
+// neither on the voxels nor exported to the tets, and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
 #include "vtkMFMeditReader.h"
 #include "vtkMFSingularities.h"
 
@@ -226,6 +226,22 @@ TEST(TetSingularities, ConstantMetricOnABoxAndARotatedBoxHasNoCurve)
                            "0 junctions, 0 boundary ends, 0 interior ends";
   expectGraphOnVoxelsAndTets(kDataDir + "/cubeS.mesh", 3, dir + "/box", none);
   expectGraphOnVoxelsAndTets(dir + "/rotated.vtu", 3, dir + "/rotated", none);
+  // The same tets scaled to 1 x 0.5 x 0.25 at depth 5: cubic voxels, 64 x 32 x 16 of them.
+  vtkNew<vtkUnstructuredGrid> flat;
+  flat->DeepCopy(reader->GetOutput());
+  for (vtkIdType i = 0; i < flat->GetNumberOfPoints(); ++i) {
+    double p[3];
+    flat->GetPoint(i, p);
+    const double q[3] = {p[0], 0.5 * p[1], 0.25 * p[2]};
+    flat->GetPoints()->SetPoint(i, q);
+  }
+  writer->SetInputData(flat);
+  writer->SetFileName((dir + "/flat.vtu").c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  expectGraphOnVoxelsAndTets(dir + "/flat.vtu", 5, dir + "/flat", none);
+  mftest::expectCli("frames " + dir + "/flat/mesh.vtu --depth 5 --steps 1 -o " + dir + "/f.vti",
+                    0,
+                    "frames: 64 x 32 x 16 voxels");
   std::filesystem::remove_all(dir);
 }
 

@@ -66,8 +66,28 @@
                          default_values="4">
         <IntRangeDomain name="range" min="0" max="10" />
         <Documentation>
-          Grid depth d (2^(d+1) voxels per axis) when Input is a mesh; ignored for a coefficients
-          image.
+          Grid depth d when Input is a mesh: cubic voxels, 2^(d+1) along the longest side of its
+          bounding box; ignored for a coefficients image.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VoxelSize"
+                            command="SetVoxelSize"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Mesh input: Edge length of the cubic voxels; positive values override Depth (0: from
+          Depth, the longest side of the bounding box over 2^(Depth+1)).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="StretchedVoxels"
+                         command="SetStretchedVoxels"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Mesh input: 2^(Depth+1) voxels along every axis, stretched to the box (the grids before
+          cubic voxels; non-cubic voxels on a non-cubic box).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CoefficientScheme"
@@ -246,6 +266,8 @@
       </IntVectorProperty>
       <PropertyGroup label="Coefficients (mesh input)">
         <Property name="Depth" />
+        <Property name="VoxelSize" />
+        <Property name="StretchedVoxels" />
         <Property name="CoefficientScheme" />
       </PropertyGroup>
       <PropertyGroup label="Iterations">

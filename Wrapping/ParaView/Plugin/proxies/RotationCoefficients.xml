@@ -51,8 +51,29 @@
                          default_values="4">
         <IntRangeDomain name="range" min="0" max="10" />
         <Documentation>
-          Grid depth d: 2^(d+1) voxels per axis (0: the box split once; 4: 32^3 voxels). Used
-          unless all three Dimensions are positive.
+          Grid depth d: cubic voxels, 2^(d+1) along the longest side of the box (0: split once;
+          4: 32^3 voxels on a cube); the other axes get the voxels they need, padded for the
+          coarse-to-fine levels. Used unless VoxelSize or all three Dimensions are positive.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VoxelSize"
+                            command="SetVoxelSize"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Edge length of the cubic voxels; positive values override Depth (0: from
+          Depth, the longest side of the bounding box over 2^(Depth+1)).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="StretchedVoxels"
+                         command="SetStretchedVoxels"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          2^(Depth+1) voxels along every axis, stretched to the box (the grids before
+          cubic voxels; non-cubic voxels on a non-cubic box).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Dimensions"
@@ -61,7 +82,8 @@
                          default_values="0 0 0">
         <IntRangeDomain name="range" min="0 0 0" max="256 256 256" />
         <Documentation>
-          Explicit voxel counts per axis, used instead of Depth when all three are positive.
+          Explicit voxel counts per axis, stretched to the box, used instead of Depth when all
+          three are positive.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UseCustomBounds"
@@ -135,6 +157,8 @@
       </IntVectorProperty>
       <PropertyGroup label="Grid">
         <Property name="Depth" />
+        <Property name="VoxelSize" />
+        <Property name="StretchedVoxels" />
         <Property name="Dimensions" />
         <Property name="UseCustomBounds" />
         <Property name="Bounds" />
