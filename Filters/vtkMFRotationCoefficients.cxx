@@ -193,8 +193,10 @@ int vtkMFRotationCoefficients::RequestInformation(vtkInformation*,
   }
   mf::VoxelGrid grid;
   try {
-    grid = mfvtk::informationGrid(
-      this, inputVector, mfvtk::voxelLayoutOf(this), this->UseCustomBounds ? this->Bounds : nullptr);
+    grid = mfvtk::informationGrid(this,
+                                  inputVector,
+                                  mfvtk::voxelLayoutOf(this),
+                                  this->UseCustomBounds ? this->Bounds : nullptr);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;

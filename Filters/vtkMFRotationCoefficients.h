@@ -27,9 +27,10 @@
  *  - `MetricSqrt` (double, 9, row-major): A at the voxel centre as the chosen Scheme sees it (the
  *    linear interpolant, or the tet's centroid value for CONSTANT_METRIC); zero outside the domain.
  * Field data: `VoxelBounds` (6: the box the voxels cover, VTK order; with cubic voxels it
- * includes the padding), `Depth` (-1 when Dimensions or VoxelSize were given), `Epsilon`, `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the
- * grid that are not valid), and the diagnostics `SubdivisionCapHits`, `WEvaluations`,
- * `TetsVisited` (summed over all transports).
+ * includes the padding), `Depth` (-1 when Dimensions or VoxelSize were given), `Epsilon`,
+ * `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the grid that are not valid),
+ * and the diagnostics `SubdivisionCapHits`, `WEvaluations`, `TetsVisited` (summed over all
+ * transports).
  *
  * Each transport runs the exact segment walk through the mesh and integrates every piece with
  * the trapezoid + Rodrigues rule and recursive midpoint subdivision to tolerance Epsilon

@@ -334,10 +334,17 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
     check("MetricSqrt at the vertices is the preset's closed form", err < 1e-12,
           "max error %g" % err)
 
-    # The voxel grid: 2^(depth+1) voxels per axis over the mesh's bounding box.
+    # The voxel grid: cubic voxels, 2^(depth+1) of them along the longest side of the mesh's
+    # bounding box, the other axes covered by as many as they need (README, "Command line").
     n = 2 ** (args.depth + 1)
-    check("voxel grid is 2^(depth+1) per axis", frames.GetDimensions() == (n, n, n),
-          str(frames.GetDimensions()))
+    dims, spacing = frames.GetDimensions(), frames.GetSpacing()
+    b = mesh.GetBounds()
+    extent = [b[1] - b[0], b[3] - b[2], b[5] - b[4]]
+    check("voxel grid: cubic voxels, 2^(depth+1) along the longest side",
+          max(dims) == n and dims[int(np.argmax(extent))] == n
+          and spacing[0] == spacing[1] == spacing[2], "%s, spacing %s" % (dims, spacing))
+    check("voxel grid covers the bounding box",
+          all(dims[a] * spacing[a] >= extent[a] * (1 - 1e-12) for a in range(3)), str(dims))
     mask = points_of(frames, "Mask").astype(bool)
     check("some voxel centres lie in the domain", mask.any())
     if not args.mesh:
@@ -427,7 +434,7 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
     if glyphs is not None:
         # One box of 6 faces per sampled inside voxel.
         stride = glyph_stride(args.depth)
-        sub = mask.reshape(n, n, n)[::stride, ::stride, ::stride]  # (k, j, i) order: C reshape
+        sub = mask.reshape(dims[::-1])[::stride, ::stride, ::stride]  # (k, j, i): C reshape
         check("one glyph box per sampled voxel", glyphs.GetNumberOfCells() == 6 * sub.sum(),
               "%d cells for %d voxels" % (glyphs.GetNumberOfCells(), sub.sum()))
     if picture is not None:
@@ -580,7 +587,8 @@ def main(argv=None):
     parser.add_argument("--k", type=float, default=10.0,
                         help="layer contrast of the layered and radial presets (default 10)")
     parser.add_argument("--depth", type=int, default=4,
-                        help="2^(depth+1) voxels per axis (default 4: 32^3)")
+                        help="2^(depth+1) cubic voxels along the longest side (default 4: "
+                             "32^3 on the cube)")
     parser.add_argument("--steps", type=int, default=300,
                         help="maximum diffusion steps per grid level (default 300)")
     parser.add_argument("--mesh", help="a Medit .mesh or VTK .vtu tetrahedral mesh instead of the"

@@ -13,10 +13,10 @@
 // count or the scheduling; the counters are integer sums (and a maximum).
 #include "mfConnection.h"
 #include "mfParallel.h"
-#include "mfVoxelGrid.h"
-#include "mfVoxelLayout.h" // voxelGridOverBox, layVoxelGrid: the grids this is computed on
 #include "mfTetMesh.h"
 #include "mfTransport.h"
+#include "mfVoxelGrid.h"
+#include "mfVoxelLayout.h" // voxelGridOverBox, layVoxelGrid: the grids this is computed on
 
 #include <array>
 #include <functional>

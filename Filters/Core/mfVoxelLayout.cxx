@@ -27,8 +27,8 @@ void checkBox(const std::array<double, 6>& box)
 
 void VoxelLayout::validate() const
 {
-  const bool explicitDims = this->dimensions[0] > 0 && this->dimensions[1] > 0 &&
-                            this->dimensions[2] > 0;
+  const bool explicitDims =
+    this->dimensions[0] > 0 && this->dimensions[1] > 0 && this->dimensions[2] > 0;
   if (!explicitDims &&
       (this->dimensions[0] != 0 || this->dimensions[1] != 0 || this->dimensions[2] != 0)) {
     std::ostringstream msg;
@@ -91,8 +91,8 @@ std::array<int, 3> cubicVoxelCounts(const std::array<double, 6>& box, double h, 
     const double need = std::ceil((box[2 * a + 1] - box[2 * a]) / h - 1e-9);
     if (!(need <= kMaximumAxisVoxels)) {
       std::ostringstream msg;
-      msg << "voxel size " << h << " needs " << need << " voxels along axis " << a
-          << ", more than " << kMaximumAxisVoxels;
+      msg << "voxel size " << h << " needs " << need << " voxels along axis " << a << ", more than "
+          << kMaximumAxisVoxels;
       throw InputError(msg.str());
     }
     n[a] = std::max(1LL, static_cast<long long>(need));

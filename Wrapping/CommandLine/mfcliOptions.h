@@ -13,7 +13,8 @@
 #include <vector>
 
 namespace mfcli {
-/// 2^(D+1) voxels along the longest side: the default --depth of `coefficients` and of `frames` on a mesh
+/// 2^(D+1) voxels along the longest side: the default --depth of `coefficients` and of `frames` on
+/// a mesh
 /// (`run` requires --depth).
 constexpr int kDefaultDepth = 4;
 

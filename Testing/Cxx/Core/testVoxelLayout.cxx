@@ -18,7 +18,8 @@ mf::VoxelLayout depth(int d)
   return layout;
 }
 
-// The levels the optimiser builds on `grid` (all inside, flat): how far the padding lets it coarsen.
+// The levels the optimiser builds on `grid` (all inside, flat): how far the padding lets it
+// coarsen.
 std::size_t levels(const mf::VoxelGrid& grid)
 {
   mf::FrameFieldInput in;
@@ -126,12 +127,21 @@ TEST(VoxelLayout, BadLayoutsAreRefusedWithTheirName)
   layout = mf::VoxelLayout();
   layout.dimensions = {{4, 0, 4}};
   mftest::expectInputError([&] { mf::layVoxelGrid(unit, layout); }, {"Dimensions must be all"});
-  mftest::expectInputError([&] { mf::layVoxelGrid({{0, 1, 0, std::nan(""), 0, 1}}, depth(2)); },
-                           {"axis 1"});
-  mftest::expectInputError([&] { mf::layVoxelGrid({{0, 0, 0, 0, 1, 1}}, depth(2)); },
-                           {"zero extent along every axis"});
+  mftest::expectInputError(
+    [&] {
+      mf::layVoxelGrid({{0, 1, 0, std::nan(""), 0, 1}}, depth(2));
+    },
+    {"axis 1"});
+  mftest::expectInputError(
+    [&] {
+      mf::layVoxelGrid({{0, 0, 0, 0, 1, 1}}, depth(2));
+    },
+    {"zero extent along every axis"});
   layout = depth(2);
   layout.stretched = true;
-  mftest::expectInputError([&] { mf::layVoxelGrid({{0, 1, 0, 0, 0, 1}}, layout); },
-                           {"zero extent along axis 1"});
+  mftest::expectInputError(
+    [&] {
+      mf::layVoxelGrid({{0, 1, 0, 0, 0, 1}}, layout);
+    },
+    {"zero extent along axis 1"});
 }

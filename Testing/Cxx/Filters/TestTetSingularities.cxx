@@ -3,7 +3,8 @@
 // cells and arrays as for voxel frames; listed face matchings (FaceMatchings) are used instead of
 // the recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a
 // box, on a rotated box and on a 1 x 0.5 x 0.25 box (cubic voxels) gives no singular curve,
-// neither on the voxels nor exported to the tets, and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
+// neither on the voxels nor exported to the tets, and the exported ball has the voxel graph's 8
+// junctions and 20 valence-3 curves.
 #include "vtkMFMeditReader.h"
 #include "vtkMFSingularities.h"
 
