@@ -151,6 +151,10 @@ void fillSingularGraphFieldData(vtkFieldData* fd,
   real("LoopsTested", static_cast<double>(edges.loopsTested));
   real("MaxHolonomyAngle", edges.maxHolonomyAngle);
   real("MaxResidualAngle", edges.maxResidualAngle);
+  if (edges.huggingEdges >= 0) {
+    count("BoundaryHuggingEdges", static_cast<double>(edges.huggingEdges));
+    real("SingularEdgeLength", edges.edgeLength);
+  }
   vtkNew<vtkIntArray> edgeCounts;
   edgeCounts->SetName("SingularEdges");
   edgeCounts->SetNumberOfComponents(mf::SingularityTypeCount);

@@ -19,6 +19,10 @@ struct SingularEdgeSummary
   std::array<int, mf::SingularityTypeCount> edgeCounts{{}};
   double maxHolonomyAngle = 0;
   double maxResidualAngle = 0;
+  /// Per-tet fields: singular edges that hug the boundary (mf::TetSingularEdge); -1: not counted.
+  long long huggingEdges = -1;
+  /// Per-tet fields: the summed length of the singular edges.
+  double edgeLength = 0;
 };
 
 /// Nodes as vertex cells (point i = node i), then one polyline per curve through its smoothed

@@ -215,7 +215,12 @@ mf::SingularNetwork tetNetwork(vtkUnstructuredGrid* input,
            : mf::matchTetFrames(mesh, frames);
   const mf::TetSingularities edges =
     mf::extractTetSingularities(mesh, frames, matchings, alignmentThreshold);
-  summary = {edges.loopsTested, edges.edgeCounts, 0.0, edges.maxResidualAngle};
+  summary = {edges.loopsTested,
+             edges.edgeCounts,
+             0.0,
+             edges.maxResidualAngle,
+             edges.huggingEdges,
+             edges.totalLength};
   return mf::tetSingularNetwork(mesh, frames, edges);
 }
 } // namespace

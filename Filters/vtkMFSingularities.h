@@ -54,7 +54,9 @@
  * `OtherCurves`, `Junctions`, `BoundaryEnds`, `InteriorEnds`, `TotalLength` (geometric),
  * `TotalRawLength`, `Valence3Length`, `Valence5Length`, `SingularEdges` (6 components: edge counts
  * per loop type, index 0 unused), `LoopsTested`, `MaxHolonomyAngle`, `MaxResidualAngle` (radians;
- * residuals near 45 degrees mean the field is too coarse for the metric there).
+ * residuals near 45 degrees mean the field is too coarse for the metric there); for a per-tet
+ * field also `BoundaryHuggingEdges` (singular edges that touch the boundary or whose midpoint is
+ * closer to it than their length) and `SingularEdgeLength` (their summed length).
  *
  * @sa mf::extractSingularities (mfSingularities.h), mf::extractTetSingularities and
  * mf::tetSingularNetwork (mfTetSingularities.h), mf::voxelSingularNetwork and

@@ -1,5 +1,6 @@
 #include "mfTetSingularities.h"
 
+#include "mfBoundarySurface.h"
 #include "mfError.h"
 
 #include <Eigen/Dense>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -66,6 +68,45 @@ void checkCount(std::size_t count, const TetMesh& mesh, const char* what)
   if (count != static_cast<std::size_t>(mesh.numberOfTets()))
     throw InputError("tet singularities: " + std::to_string(count) + " " + what + " for " +
                      std::to_string(mesh.numberOfTets()) + " tets");
+}
+
+/// 1 for the points on a boundary face.
+std::vector<unsigned char> boundaryPoints(const TetMesh& mesh)
+{
+  std::vector<unsigned char> boundary(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  for (const BoundaryFace& f : mesh.boundaryFaces)
+    for (const int p : f.vertices)
+      boundary[static_cast<std::size_t>(p)] = 1;
+  return boundary;
+}
+
+/// Sets hugsBoundary and huggingEdges (the header's definition): the surface's bucket grid is
+/// built only when some singular edge does not touch the boundary.
+void markHuggingEdges(const TetMesh& mesh, TetSingularities& out)
+{
+  const std::vector<unsigned char> onBoundary = boundaryPoints(mesh);
+  std::unique_ptr<BoundarySurface> surface;
+  for (TetSingularEdge& e : out.edges) {
+    e.hugsBoundary = onBoundary[static_cast<std::size_t>(e.points[0])] ||
+                     onBoundary[static_cast<std::size_t>(e.points[1])];
+    if (!e.hugsBoundary) {
+      if (!surface) {
+        std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+        triangles.reserve(mesh.boundaryFaces.size());
+        for (const BoundaryFace& f : mesh.boundaryFaces)
+          triangles.push_back({{mesh.points[static_cast<std::size_t>(f.vertices[0])],
+                                mesh.points[static_cast<std::size_t>(f.vertices[1])],
+                                mesh.points[static_cast<std::size_t>(f.vertices[2])]}});
+        surface.reset(new BoundarySurface(std::move(triangles)));
+      }
+      const Eigen::Vector3d mid = 0.5 * (mesh.points[static_cast<std::size_t>(e.points[0])] +
+                                         mesh.points[static_cast<std::size_t>(e.points[1])]);
+      double distance = 0;
+      surface->nearestNormals(mid, 0.0, &distance);
+      e.hugsBoundary = distance < e.length;
+    }
+    out.huggingEdges += e.hugsBoundary ? 1 : 0;
+  }
 }
 } // namespace
 
@@ -255,6 +296,7 @@ TetSingularities extractTetSingularities(const TetMesh& mesh,
     out.edges.push_back(edge);
   }
   out.meanEdgeLength = edges.empty() ? 0 : lengths / static_cast<double>(edges.size());
+  markHuggingEdges(mesh, out);
   return out;
 }
 
@@ -264,10 +306,7 @@ SingularNetwork tetSingularNetwork(const TetMesh& mesh,
 {
   SingularNetwork net;
   net.lengthUnit = edges.meanEdgeLength;
-  std::vector<unsigned char> boundary(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
-  for (const BoundaryFace& f : mesh.boundaryFaces)
-    for (const int p : f.vertices)
-      boundary[static_cast<std::size_t>(p)] = 1;
+  const std::vector<unsigned char> boundary = boundaryPoints(mesh);
   std::vector<int> index(static_cast<std::size_t>(mesh.numberOfPoints()), -1);
   const auto pointOf = [&](int p) {
     int& i = index[static_cast<std::size_t>(p)];

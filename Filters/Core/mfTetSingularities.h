@@ -21,6 +21,10 @@
 // G_loop = G_(t0 t1) G_(t1 t2) ... G_(t(m-1) t0), the voxel loops' convention, classified with
 // classifyLoop() in the frame of t_0 with the normal A_(t0) (v - u). Edges on the boundary have
 // no closed ring and are not tested.
+//
+// Hugging. A singular edge hugs the boundary when it touches it (a point on a boundary face) or
+// its midpoint is closer to the boundary surface than the edge's own length: the share of such
+// edges tells curves that run along the surface from curves through the interior.
 #include "mfFrameFiles.h"
 #include "mfSingularGraph.h"
 #include "mfSingularities.h"
@@ -64,6 +68,7 @@ struct TetSingularEdge
   int ringSize = 0;                    ///< tets around the edge
   LoopClassification loop;
   double length = 0;
+  bool hugsBoundary = false; ///< touches the boundary or lies within its length of it
 };
 
 struct TetSingularities
@@ -72,6 +77,7 @@ struct TetSingularities
   long long loopsTested = 0;                            ///< interior edges
   std::array<int, SingularityTypeCount> edgeCounts{{}}; ///< per SingularityType (Regular: 0)
   double totalLength = 0;
+  long long huggingEdges = 0;  ///< singular edges that hug the boundary (see above)
   double meanEdgeLength = 0;   ///< over every edge of the mesh
   double maxResidualAngle = 0; ///< largest angle between R_a G_ab and R_b over interior faces
 };

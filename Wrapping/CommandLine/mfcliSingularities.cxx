@@ -122,7 +122,8 @@ std::string runTetSingularities(const mfcli::Arguments& args, const std::string&
   mfcli::configureSingularities(args, filter);
   filter->SetInputData(tets);
   vtkPolyData* curves = mfcli::runStep<vtkPolyData>(filter, "singularities", output);
-  return "singularities: " + mfcli::singularitySummary(curves) + " -> " + output;
+  return "singularities: " + mfcli::singularitySummary(curves) + "; " +
+         mfcli::tetEdgeSummary(curves) + " -> " + output;
 }
 
 bool hasTransports(vtkImageData* image)

@@ -82,4 +82,21 @@ std::string singularitySummary(vtkPolyData* curves)
     << " deg";
   return s.str();
 }
+
+std::string tetEdgeSummary(vtkPolyData* curves)
+{
+  vtkDataArray* counts = curves->GetFieldData()->GetArray("SingularEdges");
+  double edges = 0;
+  for (int c = 0; counts && c < counts->GetNumberOfComponents(); ++c)
+    edges += counts->GetComponent(0, c);
+  const double hugging = fieldValue(curves, "BoundaryHuggingEdges");
+  const double length = fieldValue(curves, "SingularEdgeLength");
+  const double ends = fieldValue(curves, "BoundaryEnds");
+  std::ostringstream s;
+  s << edges << " singular edges of length " << length << ", "
+    << std::lround(edges > 0 ? 100.0 * hugging / edges : 0.0) << " % hugging the boundary ("
+    << hugging << "), " << (length > 0 ? ends / length : 0.0)
+    << " boundary ends per unit singular edge length";
+  return s.str();
+}
 } // namespace mfcli

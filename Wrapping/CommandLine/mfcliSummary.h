@@ -22,6 +22,9 @@ std::string frameSummary(vtkImageData* frames);
 std::string curveSummary(vtkPolyData* curves);
 /// curveSummary and ", largest matching residual R deg".
 std::string singularitySummary(vtkPolyData* curves);
+/// Per-tet fields: "E singular edges of length L, P % hugging the boundary (H), B boundary ends
+/// per unit singular edge length" (the columns of a comparison with other tet-based tools).
+std::string tetEdgeSummary(vtkPolyData* curves);
 } // namespace mfcli
 
 #endif

@@ -2,7 +2,8 @@
 // one straight singular line must give one curve of the line's valence (the same convention as
 // the voxel loops: +azimuth/4 is valence 3), of about the line's length, between two boundary
 // ends, whatever the metric part of the frames and the octahedral labelling of each tet; .perm
-// matchings give the same edges as the matchings recomputed from the frames.
+// matchings give the same edges as the matchings recomputed from the frames; the edges that hug
+// the boundary are those the closed-form distance to a box finds.
 #include "mfError.h"
 #include "mfMedit.h"
 #include "mfSingularGraph.h"
@@ -131,6 +132,42 @@ TEST(TetSingularities, SlopedLinesOnAnUnstructuredMeshAreOneCurveOfTheirLength)
         g, sign > 0 ? mf::SingularityType::Valence3 : mf::SingularityType::Valence5, length, 0.05);
       EXPECT_GT(g.curves[0].rawLength, g.curves[0].length);
     }
+}
+
+TEST(TetSingularities, HuggingEdgesTouchTheBoundaryOrLieWithinTheirLengthOfIt)
+{
+  // On the unit cube the distance to the boundary is min(x, 1 - x, y, 1 - y, z, 1 - z): the
+  // hugging edges of a line through the middle and of one along the bottom face, counted from
+  // that closed form, must be those the kernel finds with its surface queries.
+  const mf::TetMesh mesh = meshFile("cubeS.mesh");
+  const auto boxDistance = [](const Eigen::Vector3d& x) {
+    return std::min({x.x(), 1 - x.x(), x.y(), 1 - x.y(), x.z(), 1 - x.z()});
+  };
+  struct Line
+  {
+    Eigen::Vector3d c, d;
+  };
+  const Line lines[] = {{Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(1, 2, 0)},
+                        {Eigen::Vector3d(0.5, 0.5, 0.04), Eigen::Vector3d(1, 2, 0)}};
+  std::vector<double> shares;
+  for (const Line& line : lines) {
+    mf::TetSingularities edges;
+    graphOf(mesh, lineFrames(mesh, line.c, line.d, 1.0), &edges);
+    ASSERT_GT(edges.edges.size(), 5u);
+    long long expected = 0;
+    for (const mf::TetSingularEdge& e : edges.edges) {
+      const Eigen::Vector3d a = mesh.points[e.points[0]], b = mesh.points[e.points[1]];
+      const bool hugs =
+        boxDistance(a) == 0 || boxDistance(b) == 0 || boxDistance(0.5 * (a + b)) < (b - a).norm();
+      EXPECT_EQ(e.hugsBoundary, hugs) << "edge " << e.points[0] << " " << e.points[1];
+      expected += hugs ? 1 : 0;
+    }
+    EXPECT_EQ(edges.huggingEdges, expected);
+    shares.push_back(double(edges.huggingEdges) / double(edges.edges.size()));
+  }
+  // Through the middle only the ends hug; along the bottom face nearly every edge does.
+  EXPECT_LT(shares[0], 0.3);
+  EXPECT_GT(shares[1], 0.9);
 }
 
 TEST(TetSingularities, MetricAndLabellingOfTheFramesDoNotChangeTheEdges)

@@ -1,0 +1,70 @@
+#!/bin/bash
+# The singular edges of MetricFields's frame field on the tets of any .mesh, counted the way
+# tet-based frame-field tools count them, as a Markdown table (docs/real-parts.md):
+#   run MESH --preset constant --depth D, export --perm to the same tets, then
+#   singularities TETS.mesh --fra X.fra --perm X.perm.
+# With --peer DIR, DIR/NAME.fra (another tool's per-tet field on the tets of NAME.mesh, in mesh
+# order) is analysed the same way (matchings: the nearest of the 24 rotations).
+#
+#   scripts/tet-field-table.sh [--build DIR] [--depths "4 5"] [--peer DIR] [--out DIR] MESH...
+#
+# Columns: singular edges; curves; summed length of the singular edges; share of the singular
+# edges that hug the boundary (touch it, or their midpoint is closer to it than their length);
+# boundary ends of the curves, and per unit of singular edge length; wall time of `run`.
+set -euo pipefail
+BUILD=build
+DEPTHS="4 5"
+PEER=""
+OUT=${TMPDIR:-/tmp}/tet-field-table
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) BUILD=$2; shift 2 ;;
+    --depths) DEPTHS=$2; shift 2 ;;
+    --peer) PEER=$2; shift 2 ;;
+    --out) OUT=$2; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -*) echo "unknown option $1" >&2; exit 2 ;;
+    *) break ;;
+  esac
+done
+[ $# -gt 0 ] || { echo "usage: $0 [--build DIR] [--depths \"4 5\"] [--peer DIR] MESH..." >&2; exit 2; }
+M="$BUILD/bin/metricfields"
+[ -x "$M" ] || { echo "no $M (build first, or give --build DIR)" >&2; exit 2; }
+mkdir -p "$OUT"
+
+# The summary line of `singularities` on tets -> the table's cells.
+row() { # NAME TOOL SUMMARY SECONDS
+  local name=$1 tool=$2 line=$3 seconds=$4
+  local curves ends edges length hugging share perlength
+  curves=$(sed -E 's/.*singularities: ([0-9]+) singular curves.*/\1/' <<<"$line")
+  ends=$(sed -E 's/.* ([0-9]+) boundary ends,.*/\1/' <<<"$line")
+  edges=$(sed -E 's/.*; ([0-9]+) singular edges of length.*/\1/' <<<"$line")
+  length=$(sed -E 's/.* singular edges of length ([0-9.e+-]+),.*/\1/' <<<"$line")
+  share=$(sed -E 's/.*, ([0-9]+) % hugging the boundary.*/\1/' <<<"$line")
+  hugging=$(sed -E 's/.*% hugging the boundary \(([0-9]+)\).*/\1/' <<<"$line")
+  perlength=$(sed -E 's/.*\), ([0-9.e+-]+) boundary ends per unit.*/\1/' <<<"$line")
+  printf '| %s | %s | %s | %s | %.3g | %s %% (%s) | %s | %.3g | %s |\n' \
+    "$name" "$tool" "$edges" "$curves" "$length" "$share" "$hugging" "$ends" "$perlength" "$seconds"
+}
+
+now() { date +%s.%N; }
+
+echo "| mesh | field | singular edges | curves | length | hugging | boundary ends | ends per length | run time |"
+echo "|---|---|---|---|---|---|---|---|---|"
+for mesh in "$@"; do
+  name=$(basename "$mesh" .mesh)
+  for d in $DEPTHS; do
+    base="$OUT/$name-d$d"
+    t0=$(now)
+    "$M" run "$mesh" --preset constant --depth "$d" --no-intermediates -o "$base" --quiet
+    t1=$(now)
+    "$M" export "$base/frames.vti" "$base/mesh.vtu" --perm -o "$base.fra" --quiet
+    line=$("$M" singularities "$base.mesh" --fra "$base.fra" --perm "$base.perm" \
+      -o "$base-tets.vtp")
+    row "$name" "MetricFields d$d" "$line" "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")"
+  done
+  if [ -n "$PEER" ] && [ -f "$PEER/$name.fra" ]; then
+    line=$("$M" singularities "$mesh" --fra "$PEER/$name.fra" -o "$OUT/$name-peer-tets.vtp")
+    row "$name" "peer" "$line" "-"
+  fi
+done
