@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -94,6 +95,31 @@ mf::RotationCoefficientOptions kernelOptions(vtkMFRotationCoefficients* self)
 #endif
   };
   return options;
+}
+
+/// grid = lay(); false (with an error) if it throws mf::InputError or the grid has more than
+/// MaximumNumberOfVoxels voxels.
+bool layGrid(vtkMFRotationCoefficients* self,
+             const std::function<mf::VoxelGrid()>& lay,
+             mf::VoxelGrid& grid)
+{
+  try {
+    grid = lay();
+  } catch (const mf::InputError& e) {
+    vtkErrorWithObjectMacro(self, << e.what());
+    return false;
+  }
+  const std::array<int, 3>& d = grid.dims;
+  const double voxels = static_cast<double>(d[0]) * d[1] * d[2];
+  if (voxels > static_cast<double>(self->GetMaximumNumberOfVoxels())) {
+    vtkErrorWithObjectMacro(self,
+                            "The grid " << d[0] << " x " << d[1] << " x " << d[2] << " has "
+                                        << voxels << " voxels, more than MaximumNumberOfVoxels = "
+                                        << self->GetMaximumNumberOfVoxels()
+                                        << " (about 170 bytes each); refusing before allocating.");
+    return false;
+  }
+  return true;
 }
 
 /// The field data: the voxel box, the parameters, the counts.
@@ -168,19 +194,6 @@ int vtkMFRotationCoefficients::FillInputPortInformation(int, vtkInformation* inf
   return 1;
 }
 
-bool vtkMFRotationCoefficients::CheckVoxelCount(const int dims[3])
-{
-  const double voxels = static_cast<double>(dims[0]) * dims[1] * dims[2];
-  if (voxels > static_cast<double>(this->MaximumNumberOfVoxels)) {
-    vtkErrorMacro("The grid " << dims[0] << " x " << dims[1] << " x " << dims[2] << " has "
-                              << voxels << " voxels, more than MaximumNumberOfVoxels = "
-                              << this->MaximumNumberOfVoxels << " (about 170 bytes each); "
-                              << "refusing before allocating.");
-    return false;
-  }
-  return true;
-}
-
 int vtkMFRotationCoefficients::RequestInformation(vtkInformation*,
                                                   vtkInformationVector** inputVector,
                                                   vtkInformationVector* outputVector)
@@ -192,16 +205,15 @@ int vtkMFRotationCoefficients::RequestInformation(vtkInformation*,
     return 0;
   }
   mf::VoxelGrid grid;
-  try {
-    grid = mfvtk::informationGrid(this,
-                                  inputVector,
-                                  mfvtk::voxelLayoutOf(this),
-                                  this->UseCustomBounds ? this->Bounds : nullptr);
-  } catch (const mf::InputError& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
-  if (!this->CheckVoxelCount(grid.dims.data())) {
+  if (!layGrid(
+        this,
+        [&] {
+          return mfvtk::informationGrid(this,
+                                        inputVector,
+                                        mfvtk::voxelLayoutOf(this),
+                                        this->UseCustomBounds ? this->Bounds : nullptr);
+        },
+        grid)) {
     return 0;
   }
   mfvtk::setGridInformation(outputVector->GetInformationObject(0), grid);
@@ -265,13 +277,8 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
     box = mf::meshBounds(mesh);
   }
   mf::VoxelGrid grid;
-  try {
-    grid = mf::layVoxelGrid(box, mfvtk::voxelLayoutOf(this));
-  } catch (const mf::InputError& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
-  }
-  if (!this->CheckVoxelCount(grid.dims.data())) {
+  if (!layGrid(
+        this, [&] { return mf::layVoxelGrid(box, mfvtk::voxelLayoutOf(this)); }, grid)) {
     return 0;
   }
   // Announced in RequestInformation from the same box; set again in case the input changed since.

@@ -153,8 +153,6 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// False (with an error) if the grid has more than MaximumNumberOfVoxels voxels.
-  bool CheckVoxelCount(const int dims[3]);
   /// The layout, Epsilon, MaximumSubdivisionDepth and Bounds; false (with an error) if any is
   /// unusable.
   bool ValidateParameters();
