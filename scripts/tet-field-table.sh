@@ -6,7 +6,9 @@
 # With --peer DIR, DIR/NAME.fra (another tool's per-tet field on the tets of NAME.mesh, in mesh
 # order) is analysed the same way (matchings: the nearest of the 24 rotations).
 #
-#   scripts/tet-field-table.sh [--build DIR] [--depths "4 5"] [--peer DIR] [--out DIR] MESH...
+#   scripts/tet-field-table.sh [--build DIR] [--depths "4 5"] [--peer DIR] [--out DIR]
+#                              [--run-args "ARGS"] MESH...
+# (--run-args: more options for `run`, e.g. "--stretched" for the grids before cubic voxels.)
 #
 # Columns: singular edges; curves; summed length of the singular edges; share of the singular
 # edges that hug the boundary (touch it, or their midpoint is closer to it than their length);
@@ -15,6 +17,7 @@ set -euo pipefail
 BUILD=build
 DEPTHS="4 5"
 PEER=""
+RUNARGS=""
 OUT=${TMPDIR:-/tmp}/tet-field-table
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -22,7 +25,8 @@ while [ $# -gt 0 ]; do
     --depths) DEPTHS=$2; shift 2 ;;
     --peer) PEER=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --run-args) RUNARGS=$2; shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -52,16 +56,17 @@ now() { date +%s.%N; }
 echo "| mesh | field | singular edges | curves | length | hugging | boundary ends | ends per length | run time |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for mesh in "$@"; do
-  name=$(basename "$mesh" .mesh)
+  name=$(basename "$mesh"); name=${name%.*}
   for d in $DEPTHS; do
     base="$OUT/$name-d$d"
     t0=$(now)
-    "$M" run "$mesh" --preset constant --depth "$d" --no-intermediates -o "$base" --quiet
+    # shellcheck disable=SC2086 # RUNARGS is a list of options
+    "$M" run "$mesh" --preset constant --depth "$d" $RUNARGS --no-intermediates -o "$base" --quiet
     t1=$(now)
     "$M" export "$base/frames.vti" "$base/mesh.vtu" --perm -o "$base.fra" --quiet
     line=$("$M" singularities "$base.mesh" --fra "$base.fra" --perm "$base.perm" \
       -o "$base-tets.vtp")
-    row "$name" "MetricFields d$d" "$line" "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")"
+    row "$name" "MetricFields d$d${RUNARGS:+ $RUNARGS}" "$line" "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")"
   done
   if [ -n "$PEER" ] && [ -f "$PEER/$name.fra" ]; then
     line=$("$M" singularities "$mesh" --fra "$PEER/$name.fra" -o "$OUT/$name-peer-tets.vtp")
