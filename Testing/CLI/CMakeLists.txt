@@ -57,6 +57,16 @@ mf_cli_test(coefficients.scheme CODE 0 STDOUT "scheme recovered" DEPENDS coeffic
   ARGS coefficients coeff-cube-l2d.vtu --dimensions 3 4 5 --scheme recovered -o coeff-r.vti)
 mf_cli_test(coefficients.no-metric CODE 1 STDERR "missing point array 'MetricSqrt'"
   DEPENDS coefficients.mesh ARGS coefficients coeff-cube.vtu --depth 1 -o x.vti)
+mf_cli_test(coefficients.voxel-size CODE 0 STDOUT "coefficients: 5 x 5 x 5 voxels, 125 inside"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --voxel-size 0.2 -o coeff-h.vti)
+mf_cli_test(coefficients.voxel-size-and-depth CODE 2 STDERR "--voxel-size .* does not go with --depth"
+  DEPENDS coefficients.metric
+  ARGS coefficients coeff-cube-l2d.vtu --voxel-size 0.2 --depth 2 -o x.vti)
+mf_cli_test(coefficients.stretched-and-dimensions CODE 2 STDERR "--dimensions .* does not go with"
+  DEPENDS coefficients.metric
+  ARGS coefficients coeff-cube-l2d.vtu --stretched --dimensions 2 2 2 -o x.vti)
+mf_cli_test(coefficients.bad-voxel-size CODE 2 STDERR "--voxel-size must be finite and > 0"
+  DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --voxel-size -1 -o x.vti)
 mf_cli_test(coefficients.bad-depth CODE 2 STDERR "--depth must be between 0 and 10"
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 12 -o x.vti)
 mf_cli_test(coefficients.bad-scheme CODE 2 STDERR "unknown connection scheme 'fancy'"
@@ -118,6 +128,13 @@ mf_cli_test(run.no-intermediates-singularities CODE 0 STDOUT "singularities: [0-
   DEPENDS run.no-intermediates ARGS singularities run-noint/frames.vti -o run-noint-curves.vtp)
 mf_cli_test(run.no-depth CODE 2 STDERR "--depth D is required"
   ARGS run --box 0 0 0 1 1 1 --preset constant -o x)
+# The real voxel count: cubic voxels on a 1 x 0.5 x 0.25 box (the 64^3 of before with --stretched).
+mf_cli_test(run.dry-run-cubic CODE 0 STDOUT "depth 5: 64 x 32 x 16 = 32768 voxels"
+  ARGS run --box 0 0 0 1 0.5 0.25 --preset constant --depth 5 --dry-run)
+mf_cli_test(run.dry-run-stretched CODE 0 STDOUT "depth 5: 64 x 64 x 64 = 262144 voxels"
+  ARGS run --box 0 0 0 1 0.5 0.25 --preset constant --depth 5 --stretched --dry-run)
+mf_cli_test(run.max-memory-cubic CODE 1 STDERR "the grid 256 x 128 x 64 = 2097152 voxels needs about"
+  ARGS run --box 0 0 0 1 0.5 0.25 --preset constant --depth 7 --max-memory 100 --dry-run)
 mf_cli_test(run.bad-preset CODE 2 STDERR "preset"
   ARGS run --box 0 0 0 1 1 1 --preset wavy --depth 1 -o x)
 

@@ -17,10 +17,12 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -168,6 +170,46 @@ TEST(FrameField, MeshInputRunsTheCoefficientsInternally)
   b->GetOrigin(ob);
   for (int k = 0; k < 3; ++k)
     EXPECT_EQ(oa[k], ob[k]);
+}
+
+TEST(FrameField, MeshInputThroughAPipelineAnnouncesTheCubicGrid)
+{
+  // octopus-low (box 0.99 x 0.74 x 0.55) at depth 3: cubic voxels of 0.99 / 16, 16 x 12 x 9 of
+  // them (12 and 9 allow no halving: nothing padded). The extent is known before the reader
+  // upstream has run, and the field equals the one on the coefficients image.
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((kDataDir + "/octopus-low.mesh").c_str());
+  vtkNew<vtkMFMetricField> metric;
+  metric->SetInputConnection(reader->GetOutputPort());
+  metric->SetSourceToPreset();
+  metric->SetPreset(vtkMFMetricField::PRESET_CONSTANT);
+  vtkNew<vtkMFFrameField> frames;
+  frames->SetInputConnection(metric->GetOutputPort());
+  frames->SetDepth(3);
+  frames->SetMaximumIterations(20);
+  frames->UpdateInformation();
+  int extent[6];
+  frames->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  EXPECT_EQ(extent[1] + 1, 16);
+  EXPECT_EQ(extent[3] + 1, 12);
+  EXPECT_EQ(extent[5] + 1, 9);
+  ASSERT_TRUE(mftest::update(frames).succeeded);
+  int dims[3];
+  frames->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 16);
+  EXPECT_EQ(dims[1], 12);
+  EXPECT_EQ(dims[2], 9);
+  double spacing[3];
+  frames->GetOutput()->GetSpacing(spacing);
+  EXPECT_EQ(spacing[0], spacing[1]);
+  EXPECT_EQ(spacing[0], spacing[2]);
+  auto coef = coefficients(metric->GetOutput(), 3, vtkMFRotationCoefficients::RECOVERED);
+  vtkNew<vtkMFFrameField> onImage;
+  onImage->SetInputData(coef);
+  onImage->SetBoundaryMeshData(metric->GetOutput());
+  onImage->SetMaximumIterations(20);
+  ASSERT_TRUE(mftest::update(onImage).succeeded);
+  EXPECT_EQ(field(frames->GetOutput(), "FinalEnergy"), field(onImage->GetOutput(), "FinalEnergy"));
 }
 
 TEST(FrameField, FramesAreMetricOrthonormalAndAbortable)
