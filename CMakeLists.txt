@@ -62,7 +62,7 @@ set(METRICFIELDS_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonSystem CommonMisc CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersSources FiltersFlowPaths FiltersModeling
   IOCore IOLegacy IOXML IOGeometry IOPLY IOImage
-  ImagingCore
+  ImagingCore jsoncpp
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   TestingCore TestingRendering)
 if(METRICFIELDS_WRAP_PYTHON)

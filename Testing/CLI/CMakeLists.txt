@@ -193,6 +193,11 @@ if(MF_CLI_PYTHON)
     COMMAND "${MF_CLI_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/TestRunFolderFaults.py" -v)
   set_tests_properties(cli.run-folder-faults PROPERTIES LABELS "cli" TIMEOUT 300
     ENVIRONMENT "METRICFIELDS=$<TARGET_FILE:metricfields>;MF_DATA=${MF_DATA};MF_WORK=${MF_CLI_WORK}")
+  # verify: a run folder against its manifest (tampered, missing, extra, mixed files).
+  add_test(NAME cli.verify
+    COMMAND "${MF_CLI_PYTHON}" -B "${CMAKE_CURRENT_SOURCE_DIR}/TestRunFolderVerify.py" -v)
+  set_tests_properties(cli.verify PROPERTIES LABELS "cli" TIMEOUT 300
+    ENVIRONMENT "METRICFIELDS=$<TARGET_FILE:metricfields>;MF_WORK=${MF_CLI_WORK}")
 endif()
 
 # metric design (regexes avoid ';', the CMake list separator, which would cut them short; values

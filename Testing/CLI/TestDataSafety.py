@@ -103,6 +103,36 @@ class DataSafety(unittest.TestCase):
         self.assertIn("the output folder 'base' is in use by pid %d" % os.getpid(), r.stderr)
         self.assertEqual(snapshot(os.path.join(WORK, "base")), before)
 
+    def test_stages_refuse_a_locked_run_folder(self):
+        # A stage writing into a run folder takes the lock `run` takes: while another process
+        # holds it, each refuses before it writes anything.
+        before = snapshot(os.path.join(WORK, "base"))
+        stages = [("coefficients", "base/mesh.vtu", "--depth", "1", "-o", "base/coefficients.vti"),
+                  ("frames", "base/coefficients.vti", "--mesh", "base/mesh.vtu", "--steps", "1",
+                   "-o", "base/frames.vti"),
+                  ("singularities", "base/frames.vti", "--coefficients", "base/coefficients.vti",
+                   "-o", "base/singularities.vtp"),
+                  ("export", "base/frames.vti", "base/mesh.vtu", "-o", "base/base.fra"),
+                  ("metric", "base/mesh.vtu", "--preset", "constant", "-o", "base/metric.vtu")]
+        with open(os.path.join(WORK, "base", ".metricfields.lock"), "r+") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            lock.truncate(0)
+            lock.write("%d\n" % os.getpid())
+            lock.flush()
+            for args in stages:
+                r = run(*args)
+                self.assertEqual(r.returncode, 1, "%s: %s" % (args, r.stderr))
+                self.assertIn("metricfields %s: error: the output folder 'base' is in use by pid "
+                              "%d (another metricfields command is writing it)"
+                              % (args[0], os.getpid()), r.stderr)
+        self.assertEqual(snapshot(os.path.join(WORK, "base")), before)
+        # Unlocked, the same stage writes into the folder (and leaves the lock file's pid its own).
+        r = run("singularities", "base/frames.vti", "--coefficients", "base/coefficients.vti",
+                "-o", "base/staged.vtp")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.exists(os.path.join(WORK, "base", "staged.vtp")))
+        os.remove(os.path.join(WORK, "base", "staged.vtp"))
+
     def test_concurrent_runs_do_not_mix(self):
         args = [PROGRAM, "run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", "0.0005",
                 "--preset", "layers2d", "--depth", "3", "--quiet", "-o", "both"]

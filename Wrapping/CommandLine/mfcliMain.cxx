@@ -1,5 +1,6 @@
 // Entry point of the `metricfields` tool: global options, subcommand dispatch, help.
 #include "mfcli.h"
+#include "mfcliRunFolder.h"
 #include "mfcliSignals.h"
 
 #include "mfInputFile.h"
@@ -11,6 +12,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace mfcli {
@@ -282,6 +284,12 @@ int main(int argc, char* argv[])
       return mfcli::ExitOk;
     }
     applyGlobalOptions(args);
+    // A command writing into a run folder holds its lock from before it reads its inputs until
+    // its files are in place. `run` locks its -o, the folder itself (here its parent would be).
+    std::unique_ptr<mfcli::FolderLock> lock;
+    if (args.has("-o") && command->name != "run") {
+      lock = mfcli::FolderLock::ofFolderOf(args.string("-o"));
+    }
     mfcli::info(command->run(args));
     return mfcli::ExitOk;
   } catch (const mfcli::UsageError& e) {

@@ -93,6 +93,61 @@ const std::vector<std::string>& RunFolder::outputNames()
   return names;
 }
 
+FolderLock::FolderLock(const std::string& folder)
+{
+  const std::string lock = folder + "/" + RunFolder::kLock;
+  this->Descriptor = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (this->Descriptor < 0) {
+    throw Failure("cannot lock the output folder '" + folder + "': " + std::strerror(errno));
+  }
+  if (::flock(this->Descriptor, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    const std::string holder = holderOf(this->Descriptor);
+    ::close(this->Descriptor);
+    if (error == EWOULDBLOCK) {
+      throw Failure("the output folder '" + folder + "' is in use by pid " + holder +
+                    " (another metricfields command is writing it); wait for it or choose "
+                    "another -o");
+    }
+    throw Failure("cannot lock the output folder '" + folder + "': " + std::strerror(error));
+  }
+  const std::string pid = std::to_string(static_cast<long>(::getpid())) + "\n";
+  if (::ftruncate(this->Descriptor, 0) != 0 ||
+      ::pwrite(this->Descriptor, pid.data(), pid.size(), 0) < 0) {
+    // Only the message of a refused second writer would lack the pid; the lock itself holds.
+  }
+}
+
+FolderLock::~FolderLock()
+{
+  ::close(this->Descriptor);
+}
+
+std::unique_ptr<FolderLock> FolderLock::ofFolderOf(const std::string& path)
+{
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::string folder = parent.empty() ? "." : parent.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(folder + "/" + RunFolder::kLock, ec) &&
+      !std::filesystem::exists(folder + "/" + RunFolder::kManifest, ec)) {
+    return nullptr;
+  }
+  return std::make_unique<FolderLock>(folder);
+}
+
+bool FolderLock::isHeld(const std::string& folder, std::string& pid)
+{
+  const std::string lock = folder + "/" + RunFolder::kLock;
+  const int fd = ::open(lock.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    return false;
+  }
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  pid = held ? holderOf(fd) : "";
+  ::close(fd); // releases the shared lock if it was taken
+  return held;
+}
+
 RunFolder::RunFolder(const std::string& folder) : Folder(folder)
 {
   std::error_code ec;
@@ -101,28 +156,7 @@ RunFolder::RunFolder(const std::string& folder) : Folder(folder)
   if (ec) {
     throw Failure("cannot create the output folder '" + folder + "': " + ec.message());
   }
-  const std::string lock = folder + "/" + kLock;
-  this->LockDescriptor = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (this->LockDescriptor < 0) {
-    throw Failure("cannot lock the output folder '" + folder + "': " + std::strerror(errno));
-  }
-  if (::flock(this->LockDescriptor, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    const std::string holder = holderOf(this->LockDescriptor);
-    ::close(this->LockDescriptor);
-    this->LockDescriptor = -1;
-    this->Created = false;
-    if (error == EWOULDBLOCK) {
-      throw Failure("the output folder '" + folder + "' is in use by pid " + holder +
-                    " (another metricfields run is writing it); wait for it or choose another -o");
-    }
-    throw Failure("cannot lock the output folder '" + folder + "': " + std::strerror(error));
-  }
-  const std::string pid = std::to_string(static_cast<long>(::getpid())) + "\n";
-  if (::ftruncate(this->LockDescriptor, 0) != 0 ||
-      ::pwrite(this->LockDescriptor, pid.data(), pid.size(), 0) < 0) {
-    // Only the message of a refused second run would lack the pid; the lock itself holds.
-  }
+  this->Lock = std::make_unique<FolderLock>(folder);
   mf::removeStaleTemporaries(folder);
 }
 
@@ -132,9 +166,6 @@ RunFolder::~RunFolder()
   if (this->Created && !this->Committed) {
     ::unlink((this->Folder + "/" + kLock).c_str());
     ::rmdir(this->Folder.c_str()); // only if empty: nothing else of value is removed
-  }
-  if (this->LockDescriptor >= 0) {
-    ::close(this->LockDescriptor);
   }
 }
 

@@ -3,7 +3,9 @@
 // The output folder of `run`, written as one transaction so that it always holds one complete run:
 //
 // - .metricfields.lock: flock()ed while a run writes the folder (a second run is refused with the
-//   pid of the first); the file itself stays, the lock goes with the process.
+//   pid of the first); the file itself stays, the lock goes with the process. Every other
+//   command whose -o lies in a run folder takes the same lock (FolderLock::ofFolderOf), so that
+//   a stage cannot replace one of the files while a run commits, nor two stages race.
 // - Each output is written to a temporary in the folder (mf::AtomicFile) and fsynced; nothing
 //   under a final name changes until commit().
 // - commit() removes manifest.json, renames every new file over its final name, deletes the
@@ -25,6 +27,28 @@ class vtkDataObject;
 
 namespace mfcli {
 class Arguments;
+
+/// An exclusive flock() on FOLDER/.metricfields.lock that holds the writer's pid (for the message
+/// that refuses a second writer); released by the destructor.
+class FolderLock
+{
+public:
+  /// Creates the lock file if needed and locks it; Failure "the output folder 'F' is in use by
+  /// pid N" if another process holds it.
+  explicit FolderLock(const std::string& folder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+  /// The lock of the folder `path` lies in if that folder is a run folder (it has a lock file or
+  /// a manifest), else null: other folders get no lock file.
+  static std::unique_ptr<FolderLock> ofFolderOf(const std::string& path);
+  /// Whether a run folder's lock is held by a process now, and that process's pid if so.
+  static bool isHeld(const std::string& folder, std::string& pid);
+
+private:
+  int Descriptor = -1;
+};
 
 class RunFolder
 {
@@ -57,7 +81,7 @@ private:
     std::string hash;
   };
   std::string Folder;
-  int LockDescriptor = -1;
+  std::unique_ptr<FolderLock> Lock;
   bool Created = false;
   bool Committed = false;
   std::vector<Pending> Files;
