@@ -13,6 +13,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetSurfaceFilter.h"
@@ -26,6 +27,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -235,18 +237,23 @@ mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
   return in;
 }
 
-// Boundary triangles of a tet mesh (its outer surface; triangles only).
-mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh)
+// Boundary triangles of a tet mesh (its outer surface; triangles only), each with the vertex of
+// its tet off the face (orients it outward exactly, mf::classifyFeatureEdges).
+mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh, double featureAngle)
 {
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputData(mesh);
+  surface->PassThroughCellIdsOn();
   surface->Update();
   vtkPolyData* poly = surface->GetOutput();
+  vtkDataArray* cellIds = poly->GetCellData()->GetArray(surface->GetOriginalCellIdsName());
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  std::vector<Eigen::Vector3d> inside;
   vtkCellArray* polys = poly->GetPolys();
-  vtkNew<vtkIdList> ids;
+  vtkNew<vtkIdList> ids, tet;
   polys->InitTraversal();
   vtkIdType cell = 0;
+  const vtkIdType firstPoly = poly->GetNumberOfVerts() + poly->GetNumberOfLines();
   while (polys->GetNextCell(ids)) {
     if (ids->GetNumberOfIds() != 3) {
       std::ostringstream msg;
@@ -261,12 +268,29 @@ mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh)
       t[k] = Eigen::Vector3d(p[0], p[1], p[2]);
     }
     triangles.push_back(t);
+    // The tet's vertex that is none of the face's (by coordinates: the surface renumbers points).
+    if (cellIds) {
+      mesh->GetCellPoints(static_cast<vtkIdType>(cellIds->GetComponent(firstPoly + cell, 0)), tet);
+      for (vtkIdType k = 0; k < tet->GetNumberOfIds(); ++k) {
+        double p[3];
+        mesh->GetPoint(tet->GetId(k), p);
+        const Eigen::Vector3d x(p[0], p[1], p[2]);
+        if (x != t[0] && x != t[1] && x != t[2]) {
+          inside.push_back(x);
+          break;
+        }
+      }
+    }
     ++cell;
   }
   if (triangles.empty()) {
     throw mf::InputError("boundary mesh: it has no boundary faces (no tetrahedra?)");
   }
-  return mf::BoundarySurface(std::move(triangles));
+  if (inside.size() != triangles.size())
+    inside.clear(); // not a plain tet mesh: orient by propagation instead
+  mf::FeatureEdgeOptions features;
+  features.featureAngle = featureAngle;
+  return mf::BoundarySurface(std::move(triangles), features, inside);
 }
 
 // The filter's settings for the kernel; progress is mapped to [progressFrom, 1].
@@ -371,6 +395,51 @@ void fillPointData(vtkImageData* output,
   pd->SetActiveScalars("Energy");
 }
 
+// The feature edges (lines) and corners (vertices) of the boundary surface.
+void fillFeatureEdges(vtkPolyData* out, const mf::FeatureEdges& f, double featureAngle)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::vector<vtkIdType> id(f.points.size(), -1);
+  auto point = [&](int v) {
+    if (id[static_cast<std::size_t>(v)] < 0)
+      id[static_cast<std::size_t>(v)] =
+        points->InsertNextPoint(f.points[static_cast<std::size_t>(v)].data());
+    return id[static_cast<std::size_t>(v)];
+  };
+  vtkNew<vtkCellArray> verts, lines;
+  vtkNew<vtkUnsignedCharArray> kind;
+  vtkNew<vtkDoubleArray> dihedral;
+  kind->SetName("FeatureKind");
+  dihedral->SetName("Dihedral");
+  // VTK orders cell data vertices first, then lines.
+  for (int c : f.corners) {
+    const vtkIdType p = point(c);
+    verts->InsertNextCell(1, &p);
+    kind->InsertNextValue(5);
+    dihedral->InsertNextValue(0.0);
+  }
+  for (int e : f.featureEdges) {
+    const mf::SurfaceEdge& edge = f.edges[static_cast<std::size_t>(e)];
+    const vtkIdType p[2] = {point(edge.vertices[0]), point(edge.vertices[1])};
+    lines->InsertNextCell(2, p);
+    kind->InsertNextValue(static_cast<unsigned char>(edge.kind));
+    dihedral->InsertNextValue(edge.dihedral);
+  }
+  out->SetPoints(points);
+  out->SetVerts(verts);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(kind);
+  out->GetCellData()->AddArray(dihedral);
+  out->GetCellData()->SetActiveScalars("FeatureKind");
+  vtkFieldData* fd = out->GetFieldData();
+  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "ConvexEdges", f.count(mf::FeatureKind::Convex));
+  mfvtk::addFieldValue(
+    fd, vtkNew<vtkIntArray>(), "ConcaveEdges", f.count(mf::FeatureKind::Concave));
+  mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Corners", static_cast<int>(f.corners.size()));
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "FeatureAngle", featureAngle);
+}
+
 // The optimisation report, after the input image's field data.
 void fillFieldData(vtkFieldData* fd,
                    vtkFieldData* inputFieldData,
@@ -436,8 +505,20 @@ vtkMFFrameField::vtkMFFrameField()
   this->MaximumCoarseHolonomy = defaults.maxCoarseHolonomy;
   this->InitialField = static_cast<int>(defaults.initialField);
   this->Seed = static_cast<int>(defaults.seed);
+  this->FeatureAngle = mf::FeatureEdgeOptions().featureAngle;
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkPolyData* vtkMFFrameField::GetFeatureEdges()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+int vtkMFFrameField::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
 }
 
 void vtkMFFrameField::SetBoundaryMeshData(vtkDataObject* mesh)
@@ -532,7 +613,9 @@ int vtkMFFrameField::RequestData(vtkInformation*,
   vtkDataObject* input0 = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* boundaryMesh = vtkUnstructuredGrid::GetData(inputVector[1], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkPolyData* features = vtkPolyData::GetData(outputVector, 1);
   output->Initialize();
+  features->Initialize();
 
   vtkSmartPointer<vtkImageData> coefficients = vtkImageData::SafeDownCast(input0);
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::SafeDownCast(input0);
@@ -543,6 +626,7 @@ int vtkMFFrameField::RequestData(vtkInformation*,
   const double limit = this->MaximumMemory > 0 ? this->MaximumMemory : availableMemoryMiB();
   const double progressCoefficients = mesh ? 0.4 : 0.0;
   try {
+    mf::FeatureEdgeOptions{this->FeatureAngle}.validate();
     if (mesh) {
       boundaryMesh = mesh;
       coefficients = computeCoefficients(this, mesh, limit, progressCoefficients);
@@ -553,7 +637,8 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     checkOptimizationMemory(coefficients, limit);
     mf::FrameFieldInput in = decodeCoefficients(coefficients);
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
-      in.surface = boundarySurface(boundaryMesh);
+      in.surface = boundarySurface(boundaryMesh, this->FeatureAngle);
+      fillFeatureEdges(features, in.surface.features(), this->FeatureAngle);
     }
     mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
     fillPointData(output, coefficients, in, result, this->PassCoefficientArrays);
@@ -572,6 +657,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Depth: " << this->Depth << "\n"
      << indent << "VoxelSize: " << this->VoxelSize << "\n"
      << indent << "StretchedVoxels: " << this->StretchedVoxels << "\n"
+     << indent << "FeatureAngle: " << this->FeatureAngle << "\n"
      << indent << "CoefficientScheme: " << this->CoefficientScheme << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "TauMultiplier: " << this->TauMultiplier << "\n"

@@ -31,6 +31,12 @@
  *    output alone. In memory this shares the arrays (no copy); it matters for a written file,
  *    which then repeats the coefficients image (`metricfields` writes them once, in
  *    coefficients.vti, and gives vtkMFSingularities that image on its second input).
+ * Output port 1 (vtkPolyData): the sharp features of the boundary mesh that fix frames
+ * (mf::classifyFeatureEdges, docs/sharp-features.md): one line per feature edge of the surface
+ * and one vertex per feature corner, cell data `FeatureKind` (unsigned char: 1 convex edge,
+ * 2 concave edge, 5 corner) and `Dihedral` (interior dihedral angle in degrees; 0 for corners);
+ * field data `ConvexEdges`, `ConcaveEdges`, `Corners`, `FeatureAngle`. Empty without a mesh.
+ *
  * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
  * `LevelCGIterations`, `LevelSeconds` (wall time per level), `LevelHeatSeconds` and
@@ -61,6 +67,7 @@
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkPolyData;
 
 class METRICFIELDSFILTERS_EXPORT vtkMFFrameField : public vtkImageAlgorithm
 {
@@ -121,6 +128,18 @@ public:
     this->SetCoefficientScheme(vtkMFConnection::CONSTANT_METRIC);
   }
   ///@}
+
+  ///@{
+  /// Sharp features of the boundary mesh (mf::FeatureEdgeOptions::featureAngle): an edge whose
+  /// faces' normals are at least FeatureAngle degrees apart (and not folded beyond 135) is a
+  /// convex or concave feature edge and fixes the frames of the voxels it crosses. Default 45
+  /// (the dihedral rounded to the nearest multiple of 90). Values outside [1, 89] are refused.
+  vtkSetMacro(FeatureAngle, double);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  /// The feature edges and corners (output port 1).
+  vtkPolyData* GetFeatureEdges();
 
   ///@{
   /// Diffusion steps (MBO iterations) per grid level, at most. Default 300.
@@ -217,6 +236,7 @@ protected:
   vtkMFFrameField();
   ~vtkMFFrameField() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -224,6 +244,7 @@ protected:
   int Depth = 4;
   double VoxelSize = 0.0;
   bool StretchedVoxels = false;
+  double FeatureAngle;
   // The constructor sets these from the kernel's defaults.
   int CoefficientScheme;
   int MaximumIterations;

@@ -2,6 +2,7 @@
 
 #include "mfError.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -65,6 +66,65 @@ Eigen::Vector3d canonicalLine(Eigen::Vector3d n)
   return n;
 }
 
+// The part of triangle (a, b, c) inside the closed box (Sutherland-Hodgman against its six
+// planes); its area.
+double clippedArea(const std::array<Eigen::Vector3d, 3>& T, const Eigen::AlignedBox3d& box)
+{
+  std::vector<Eigen::Vector3d> poly(T.begin(), T.end()), next;
+  for (int a = 0; a < 3 && !poly.empty(); ++a)
+    for (int side = 0; side < 2 && !poly.empty(); ++side) {
+      const double bound = side == 0 ? box.min()[a] : box.max()[a];
+      auto inside = [&](const Eigen::Vector3d& p) {
+        return side == 0 ? p[a] >= bound : p[a] <= bound;
+      };
+      next.clear();
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Eigen::Vector3d& p = poly[i];
+        const Eigen::Vector3d& q = poly[(i + 1) % poly.size()];
+        const bool pin = inside(p), qin = inside(q);
+        if (pin)
+          next.push_back(p);
+        if (pin != qin) {
+          const double t = (bound - p[a]) / (q[a] - p[a]);
+          Eigen::Vector3d x = p + t * (q - p);
+          x[a] = bound;
+          next.push_back(x);
+        }
+      }
+      poly.swap(next);
+    }
+  if (poly.size() < 3)
+    return 0;
+  Eigen::Vector3d twice = Eigen::Vector3d::Zero();
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i)
+    twice += (poly[i] - poly[0]).cross(poly[i + 1] - poly[0]);
+  return 0.5 * twice.norm();
+}
+
+// Length of the part of segment (p, q) inside the closed box (Liang-Barsky); -1 when it misses.
+double clippedLength(const Eigen::Vector3d& p,
+                     const Eigen::Vector3d& q,
+                     const Eigen::AlignedBox3d& box)
+{
+  double t0 = 0, t1 = 1;
+  const Eigen::Vector3d d = q - p;
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0) {
+      if (p[a] < box.min()[a] || p[a] > box.max()[a])
+        return -1;
+      continue;
+    }
+    double ta = (box.min()[a] - p[a]) / d[a], tb = (box.max()[a] - p[a]) / d[a];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1)
+      return -1;
+  }
+  return (t1 - t0) * d.norm();
+}
+
 } // namespace
 
 std::vector<BoundaryNormals> maskBoundaryNormals(const VoxelGrid& g,
@@ -86,14 +146,17 @@ std::vector<BoundaryNormals> maskBoundaryNormals(const VoxelGrid& g,
   return out;
 }
 
-BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles)
-  : Triangles(std::move(triangles))
+BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles,
+                                 const FeatureEdgeOptions& featureOptions,
+                                 const std::vector<Eigen::Vector3d>& insidePoints)
 {
+  auto d = std::make_shared<Data>();
+  d->triangles = std::move(triangles);
   Eigen::AlignedBox3d box;
-  this->Normals.resize(this->Triangles.size());
+  d->normals.resize(d->triangles.size());
   double meanEdge = 0;
-  for (std::size_t t = 0; t < this->Triangles.size(); ++t) {
-    const auto& T = this->Triangles[t];
+  for (std::size_t t = 0; t < d->triangles.size(); ++t) {
+    const auto& T = d->triangles[t];
     const Eigen::Vector3d c = (T[1] - T[0]).cross(T[2] - T[0]);
     const double len = c.norm();
     if (!(T[0].allFinite() && T[1].allFinite() && T[2].allFinite()) || !(len > 0)) {
@@ -103,47 +166,144 @@ BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> tri
           << (len > 0 ? "not finite" : "degenerate (zero area)");
       throw InputError(msg.str());
     }
-    this->Normals[t] = canonicalLine(c / len);
+    d->normals[t] = canonicalLine(c / len);
     for (const auto& p : T)
       box.extend(p);
     meanEdge += (T[1] - T[0]).norm() + (T[2] - T[1]).norm() + (T[0] - T[2]).norm();
   }
-  if (this->Triangles.empty())
+  if (d->triangles.empty()) {
+    this->D = std::move(d);
     return;
-  meanEdge /= 3.0 * static_cast<double>(this->Triangles.size());
+  }
+  d->features = classifyFeatureEdges(d->triangles, featureOptions, insidePoints);
+  d->cornerOf.assign(d->features.points.size(), -1);
+  for (std::size_t k = 0; k < d->features.corners.size(); ++k)
+    d->cornerOf[static_cast<std::size_t>(d->features.corners[k])] = static_cast<int>(k);
+  meanEdge /= 3.0 * static_cast<double>(d->triangles.size());
   // Cells about two mean edges wide, at most 64 per axis.
   const Eigen::Vector3d ext = box.sizes();
-  this->Cell = std::max(2 * meanEdge, ext.maxCoeff() / 64);
-  if (!(this->Cell > 0))
-    this->Cell = 1;
-  this->Lower = box.min();
+  d->cell = std::max(2 * meanEdge, ext.maxCoeff() / 64);
+  if (!(d->cell > 0))
+    d->cell = 1;
+  d->lower = box.min();
   for (int a = 0; a < 3; ++a)
-    this->Cells[a] = std::max(1, static_cast<int>(std::ceil(ext[a] / this->Cell)) + 1);
-  const long long nc = static_cast<long long>(this->Cells[0]) * this->Cells[1] * this->Cells[2];
+    d->cells[a] = std::max(1, static_cast<int>(std::ceil(ext[a] / d->cell)) + 1);
+  const long long nc = static_cast<long long>(d->cells[0]) * d->cells[1] * d->cells[2];
   std::vector<std::vector<int>> lists(static_cast<std::size_t>(nc));
-  for (std::size_t t = 0; t < this->Triangles.size(); ++t) {
+  for (std::size_t t = 0; t < d->triangles.size(); ++t) {
     Eigen::AlignedBox3d tb;
-    for (const auto& p : this->Triangles[t])
+    for (const auto& p : d->triangles[t])
       tb.extend(p);
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::clamp(
-        static_cast<int>((tb.min()[a] - this->Lower[a]) / this->Cell), 0, this->Cells[a] - 1);
-      hi[a] = std::clamp(
-        static_cast<int>((tb.max()[a] - this->Lower[a]) / this->Cell), 0, this->Cells[a] - 1);
+      lo[a] =
+        std::clamp(static_cast<int>((tb.min()[a] - d->lower[a]) / d->cell), 0, d->cells[a] - 1);
+      hi[a] =
+        std::clamp(static_cast<int>((tb.max()[a] - d->lower[a]) / d->cell), 0, d->cells[a] - 1);
     }
     for (int k = lo[2]; k <= hi[2]; ++k)
       for (int j = lo[1]; j <= hi[1]; ++j)
         for (int i = lo[0]; i <= hi[0]; ++i)
-          lists[i + this->Cells[0] * (j + static_cast<long long>(this->Cells[1]) * k)].push_back(
+          lists[i + d->cells[0] * (j + static_cast<long long>(d->cells[1]) * k)].push_back(
             static_cast<int>(t));
   }
-  this->CellStart.assign(static_cast<std::size_t>(nc + 1), 0);
+  d->cellStart.assign(static_cast<std::size_t>(nc + 1), 0);
   for (long long c = 0; c < nc; ++c)
-    this->CellStart[c + 1] = this->CellStart[c] + static_cast<int>(lists[c].size());
-  this->CellItems.reserve(static_cast<std::size_t>(this->CellStart[nc]));
+    d->cellStart[c + 1] = d->cellStart[c] + static_cast<int>(lists[c].size());
+  d->cellItems.reserve(static_cast<std::size_t>(d->cellStart[nc]));
   for (const auto& l : lists)
-    this->CellItems.insert(this->CellItems.end(), l.begin(), l.end());
+    d->cellItems.insert(d->cellItems.end(), l.begin(), l.end());
+  this->D = std::move(d);
+}
+
+const FeatureEdges& BoundarySurface::features() const
+{
+  static const FeatureEdges none;
+  return this->D ? this->D->features : none;
+}
+
+BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) const
+{
+  BoundaryNormals out;
+  if (this->empty())
+    return out;
+  const Data& d = *this->D;
+  // Candidate triangles: those listed in the cells the box overlaps (a triangle in several cells
+  // once).
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    const double l = std::floor((box.min()[a] - d.lower[a]) / d.cell);
+    const double h = std::floor((box.max()[a] - d.lower[a]) / d.cell);
+    if (h < 0 || l > d.cells[a] - 1)
+      return out;
+    lo[a] = static_cast<int>(std::max(0.0, l));
+    hi[a] = static_cast<int>(std::min<double>(d.cells[a] - 1, h));
+  }
+  std::vector<int> candidates;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        const long long c = i + d.cells[0] * (j + static_cast<long long>(d.cells[1]) * k);
+        candidates.insert(candidates.end(),
+                          d.cellItems.begin() + d.cellStart[c],
+                          d.cellItems.begin() + d.cellStart[c + 1]);
+      }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  const FeatureEdges& f = d.features;
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  int corner = -1, edge = -1;
+  double edgeLength = -1;
+  for (int t : candidates) {
+    const auto& T = d.triangles[static_cast<std::size_t>(t)];
+    Eigen::AlignedBox3d tb;
+    for (const auto& p : T)
+      tb.extend(p);
+    if (!tb.intersects(box))
+      continue;
+    const double area = clippedArea(T, box);
+    tensor += area * d.normals[static_cast<std::size_t>(t)] *
+              d.normals[static_cast<std::size_t>(t)].transpose();
+    for (int k = 0; k < 3; ++k) {
+      const int v = f.triangles[static_cast<std::size_t>(t)][k];
+      const int c = d.cornerOf[static_cast<std::size_t>(v)];
+      if (c >= 0 && box.contains(f.points[static_cast<std::size_t>(v)]) &&
+          (corner < 0 || v < f.corners[corner]))
+        corner = c;
+      const int e = f.triangleEdges[static_cast<std::size_t>(t)][k];
+      if (!f.edges[static_cast<std::size_t>(e)].isFeature())
+        continue;
+      const auto& ev = f.edges[static_cast<std::size_t>(e)].vertices;
+      const double len = clippedLength(
+        f.points[static_cast<std::size_t>(ev[0])], f.points[static_cast<std::size_t>(ev[1])], box);
+      if (len >= 0 && (len > edgeLength || (len == edgeLength && e < edge))) {
+        edgeLength = len;
+        edge = e;
+      }
+    }
+  }
+  if (corner >= 0)
+    edge = f.cornerEdges[static_cast<std::size_t>(corner)];
+  if (edge >= 0) {
+    const auto& faces = f.edges[static_cast<std::size_t>(edge)].faces;
+    out.count = 2;
+    out.n[0] = d.normals[static_cast<std::size_t>(faces[0])];
+    out.n[1] = d.normals[static_cast<std::size_t>(faces[1])];
+    return out;
+  }
+  if (tensor.trace() > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
+    out.count = 1;
+    out.n[0] = canonicalLine(eig.eigenvectors().col(2).normalized());
+  }
+  return out;
+}
+
+Eigen::AlignedBox3d voxelBox(const VoxelGrid& g, long long v)
+{
+  const Eigen::Vector3d c = voxelCentre(g, v);
+  const Eigen::Vector3d half = (0.5 + 1e-6) * g.spacing;
+  return Eigen::AlignedBox3d(c - half, c + half);
 }
 
 BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
@@ -151,21 +311,22 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
                                                 double* distance) const
 {
   BoundaryNormals out;
-  if (this->Triangles.empty())
+  if (this->empty())
     return out;
+  const Data& d = *this->D;
   // Search shells of cells around x's (clamped) cell. After shell k, every unvisited triangle
   // lies entirely in cells at Chebyshev index > k, hence farther than k * Cell - (distance from x
   // to its cell, which is 0 inside the grid or measured by `outside`).
   int home[3];
   double outside = 0;
   for (int a = 0; a < 3; ++a) {
-    const double u = (x[a] - this->Lower[a]) / this->Cell;
+    const double u = (x[a] - d.lower[a]) / d.cell;
     const int c = static_cast<int>(std::floor(u));
-    home[a] = std::clamp(c, 0, this->Cells[a] - 1);
+    home[a] = std::clamp(c, 0, d.cells[a] - 1);
     if (u < 0)
-      outside = std::max(outside, -u * this->Cell);
-    if (u > this->Cells[a])
-      outside = std::max(outside, (u - this->Cells[a]) * this->Cell);
+      outside = std::max(outside, -u * d.cell);
+    if (u > d.cells[a])
+      outside = std::max(outside, (u - d.cells[a]) * d.cell);
   }
   struct Hit
   {
@@ -174,7 +335,7 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
   };
   std::vector<Hit> hits;
   double best = std::numeric_limits<double>::infinity();
-  const int maxShell = std::max({this->Cells[0], this->Cells[1], this->Cells[2]});
+  const int maxShell = std::max({d.cells[0], d.cells[1], d.cells[2]});
   for (int k = 0; k <= maxShell; ++k) {
     for (int dk = -k; dk <= k; ++dk)
       for (int dj = -k; dj <= k; ++dj)
@@ -182,13 +343,12 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
           if (std::max({std::abs(di), std::abs(dj), std::abs(dk)}) != k)
             continue;
           const int i = home[0] + di, j = home[1] + dj, l = home[2] + dk;
-          if (i < 0 || j < 0 || l < 0 || i >= this->Cells[0] || j >= this->Cells[1] ||
-              l >= this->Cells[2])
+          if (i < 0 || j < 0 || l < 0 || i >= d.cells[0] || j >= d.cells[1] || l >= d.cells[2])
             continue;
-          const long long c = i + this->Cells[0] * (j + static_cast<long long>(this->Cells[1]) * l);
-          for (int s = this->CellStart[c]; s < this->CellStart[c + 1]; ++s) {
-            const int t = this->CellItems[s];
-            const auto& T = this->Triangles[t];
+          const long long c = i + d.cells[0] * (j + static_cast<long long>(d.cells[1]) * l);
+          for (int s = d.cellStart[c]; s < d.cellStart[c + 1]; ++s) {
+            const int t = d.cellItems[s];
+            const auto& T = d.triangles[t];
             const double d = (closestOnTriangle(x, T[0], T[1], T[2]) - x).norm();
             if (d <= best + tieTolerance) {
               hits.push_back({d, t});
@@ -196,7 +356,7 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
             }
           }
         }
-    if (best + tieTolerance < k * this->Cell - outside)
+    if (best + tieTolerance < k * d.cell - outside)
       break;
   }
   // Keep ties, order them independently of the triangle order, merge near-parallel normals.
@@ -208,11 +368,11 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
   std::sort(ties.begin(), ties.end(), [&](const Hit& a, const Hit& b) {
     if (a.d != b.d)
       return a.d < b.d;
-    return lexLess(this->Normals[a.t], this->Normals[b.t]);
+    return lexLess(d.normals[a.t], d.normals[b.t]);
   });
   const double cos30 = 0.86602540378443864676;
   for (const Hit& h : ties) {
-    const Eigen::Vector3d& n = this->Normals[h.t];
+    const Eigen::Vector3d& n = d.normals[h.t];
     bool merged = false;
     for (int k = 0; k < out.count; ++k)
       merged = merged || std::abs(out.n[k].dot(n)) > cos30;
@@ -230,20 +390,14 @@ std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
                                                     const ParallelFor& parallelFor)
 {
   std::vector<BoundaryNormals> out(static_cast<std::size_t>(g.voxelCount()));
-  const double tie = 1e-6 * g.spacing.minCoeff();
   const ParallelFor pf = parallelFor ? parallelFor : threadParallelFor();
   BlockLoop blocks(pf, g.voxelCount());
   blocks.run([&](long long b, long long e) {
     for (long long v = b; v < e; ++v) {
-      if (isBoundaryVoxel(g, mask, v))
-        out[v] = surface.nearestNormals(voxelCentre(g, v), tie);
+      if (mask[static_cast<std::size_t>(v)])
+        out[static_cast<std::size_t>(v)] = surface.boxNormals(voxelBox(g, v));
     }
   });
-  // A boundary voxel must get a normal even if the surface is degenerate around it.
-  for (long long v = 0; v < g.voxelCount(); ++v) {
-    if (isBoundaryVoxel(g, mask, v) && out[v].count == 0)
-      throw InputError("boundary surface: no triangle found near boundary " + voxelName(g, v));
-  }
   return out;
 }
 

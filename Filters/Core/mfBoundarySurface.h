@@ -1,18 +1,24 @@
 #ifndef mfBoundarySurface_h
 #define mfBoundarySurface_h
-// The boundary normals that constrain the frames of boundary voxels (MATH.md section 5): from the
-// nearest triangles of the domain's boundary surface (a bucket grid over the boundary faces of
-// the tet mesh), or from the voxel mask alone when there is no surface.
+// The boundary normals that constrain the frames of boundary voxels (MATH.md section 5,
+// docs/sharp-features.md): from the part of the domain's boundary surface inside each voxel (a
+// bucket grid over the boundary faces of the tet mesh), or from the voxel mask alone when there
+// is no surface.
+#include "mfFeatureEdges.h"
 #include "mfParallel.h"
 #include "mfVoxelGrid.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace mf {
-/// Unit boundary normals (Euclidean, either sign) of one voxel: count 0 (interior), 1, 2 or 3.
+/// Unit boundary normals (Euclidean, either sign) of one voxel: count 0 (interior), 1 (one axis
+/// along n[0]), 2 or 3 (a feature edge or corner, or an edge or corner of the mask: the frame is
+/// fixed by n[0] and n[1]).
 struct BoundaryNormals
 {
   int count = 0;
@@ -24,16 +30,33 @@ struct BoundaryNormals
 std::vector<BoundaryNormals> maskBoundaryNormals(const VoxelGrid& grid,
                                                  const std::vector<unsigned char>& mask);
 
-/// Nearest-triangle queries on a triangulated boundary surface (the boundary faces of a tet mesh).
-/// Triangle orientation does not matter (a frame is aligned with a line, not a direction).
+/// Queries on a triangulated boundary surface (the boundary faces of a tet mesh): its sharp
+/// features (mfFeatureEdges.h), the normals of the part inside a box, nearest triangles.
+/// Triangle orientation does not matter (a frame is aligned with a line, not a direction). Copies
+/// share the (immutable) data.
 class BoundarySurface
 {
 public:
   BoundarySurface() = default;
-  /// Throws mf::InputError on a non-finite or degenerate (zero-area) triangle, naming it.
-  explicit BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles);
+  /// Throws mf::InputError on a non-finite or degenerate (zero-area) triangle, naming it, or on
+  /// what classifyFeatureEdges() refuses. insidePoints: see classifyFeatureEdges().
+  explicit BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> triangles,
+                           const FeatureEdgeOptions& features = FeatureEdgeOptions(),
+                           const std::vector<Eigen::Vector3d>& insidePoints = {});
 
-  bool empty() const { return this->Triangles.empty(); }
+  bool empty() const { return !this->D || this->D->triangles.empty(); }
+  /// The classified edges (triangle t of the constructor is triangle t there).
+  const FeatureEdges& features() const;
+
+  /// The normals of the surface inside the closed box: a feature corner inside it fixes the frame
+  /// by the two normals of its corner edge (lowest point id first); else the feature edge with the
+  /// longest piece inside (lowest edge id on ties) by its two faces' normals; else the
+  /// area-weighted mean line of the triangles' pieces inside (the dominant eigenvector of
+  /// sum area_t n_t n_t^T: smooth across the faces of a coarse surface, and one face's normal
+  /// where two orthogonal faces share the box); count 0 when the surface misses the box (or only
+  /// touches it with zero area and no feature).
+  BoundaryNormals boxNormals(const Eigen::AlignedBox3d& box) const;
+
   /// Unit normals of the triangles nearest to x: every triangle within `tieTolerance` of the
   /// smallest distance counts, normals closer than 30 degrees to an earlier one are merged, and
   /// the result (at most 3, nearest first, ties in lexicographic normal order) is independent of
@@ -43,18 +66,30 @@ public:
                                  double* distance = nullptr) const;
 
 private:
-  std::vector<std::array<Eigen::Vector3d, 3>> Triangles;
-  std::vector<Eigen::Vector3d> Normals;
-  // Uniform bucket grid over the triangles' bounding boxes.
-  Eigen::Vector3d Lower = Eigen::Vector3d::Zero();
-  double Cell = 1;
-  std::array<int, 3> Cells{{0, 0, 0}};
-  std::vector<int> CellStart; // CSR: triangles of cell c at CellItems[CellStart[c] .. c+1]
-  std::vector<int> CellItems;
+  struct Data
+  {
+    std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+    std::vector<Eigen::Vector3d> normals;
+    FeatureEdges features;
+    std::vector<int> cornerOf; // per welded point: its index in features.corners, or -1
+    // Uniform bucket grid over the triangles' bounding boxes.
+    Eigen::Vector3d lower = Eigen::Vector3d::Zero();
+    double cell = 1;
+    std::array<int, 3> cells{{0, 0, 0}};
+    std::vector<int> cellStart; // CSR: triangles of cell c at cellItems[cellStart[c] .. c+1]
+    std::vector<int> cellItems;
+  };
+  std::shared_ptr<const Data> D;
 };
 
-/// Normals of the boundary voxels from the nearest triangles of `surface` (ties within 1e-6 of the
-/// smallest voxel spacing), empty normals elsewhere.
+/// The closed box of voxel v, grown by 1e-6 of its size on every side so that a surface lying on
+/// the grid planes (an axis-aligned box meshed over the grid's bounding box) counts for the voxels
+/// on both sides despite the round-off of the grid coordinates.
+Eigen::AlignedBox3d voxelBox(const VoxelGrid& grid, long long v);
+
+/// Normals of the voxels inside the domain whose box (voxelBox()) the surface crosses
+/// (BoundarySurface::boxNormals()), empty normals elsewhere: these are the boundary voxels, not
+/// those with a masked neighbour.
 std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& grid,
                                                     const std::vector<unsigned char>& mask,
                                                     const BoundarySurface& surface,

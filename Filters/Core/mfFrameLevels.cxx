@@ -1,6 +1,7 @@
 #include "mfFrameLevels.h"
 
 #include "mfError.h"
+#include "mfFeatureEdges.h"
 
 #include <Eigen/Cholesky>
 
@@ -13,13 +14,14 @@ namespace mf {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Frame of a voxel with two or three distinct normals: axes m1 and m2 orthogonalised, in the
-// metric.
+// Frame of a voxel fixed by two normals (a feature edge or corner): the metric directions m1 and
+// m2 orthonormalised symmetrically (neither face is preferred when they are not orthogonal).
 Eigen::Quaterniond fixedFrame(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2)
 {
   Eigen::Matrix3d R;
-  const Eigen::Vector3d e1 = m1.normalized();
-  const Eigen::Vector3d e2 = (m2 - e1 * e1.dot(m2)).normalized();
+  const auto pair = orthonormalPair(m1.normalized(), m2.normalized());
+  const Eigen::Vector3d& e1 = pair[0];
+  const Eigen::Vector3d& e2 = pair[1];
   R.col(0) = e1;
   R.col(1) = e2;
   R.col(2) = e1.cross(e2);
@@ -105,15 +107,12 @@ BoundaryConstraint boundaryConstraint(const Eigen::Matrix3d& A, const BoundaryNo
   Eigen::Vector3d m[3];
   for (int k = 0; k < bn.count; ++k)
     m[k] = ldlt.solve(bn.n[k]).normalized();
-  int second = -1;
-  for (int k = 1; k < bn.count && second < 0; ++k) {
-    if (std::abs(m[0].dot(m[k])) < 0.5) // at least 60 degrees apart
-      second = k;
-  }
   c.axis = m[0];
-  if (second > 0) {
+  // Two normals only where the source says the frame is fixed (a classified feature edge or
+  // corner of the surface, an edge or corner of the mask); parallel ones cannot fix it.
+  if (bn.count >= 2 && std::abs(m[0].dot(m[1])) < 1 - 1e-12) {
     c.kind = VoxelKind::Fixed;
-    c.fixed = fixedFrame(m[0], m[second]);
+    c.fixed = fixedFrame(m[0], m[1]);
   } else {
     c.kind = VoxelKind::Aligned;
   }

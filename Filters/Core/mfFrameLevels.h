@@ -95,8 +95,9 @@ FrameHierarchy buildFrameHierarchy(const FrameFieldInput& input,
 void setupLinks(FrameLevel& level);
 
 /// The constraint of a frame with metric A and boundary normals bn: Interior without a normal;
-/// Aligned with one axis along m = A^-1 n (normalised) for one normal or normals whose metric
-/// directions are less than 60 degrees apart; Fixed, [m1, m2', m1 x m2'], for two distinct ones.
+/// Aligned with one axis along m = A^-1 n (normalised) for one normal; Fixed, [e1, e2, e1 x e2]
+/// with (e1, e2) = orthonormalPair(m1, m2), for two or more (the sources give two only on sharp
+/// features, mfBoundarySurface.h).
 struct BoundaryConstraint
 {
   VoxelKind kind = VoxelKind::Interior;

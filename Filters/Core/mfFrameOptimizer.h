@@ -33,9 +33,11 @@
 //    mfFrameLevels.h). The coarsest level starts from the identity frame (or a seeded random
 //    field).
 //  * Boundary alignment in the metric (MATH.md section 5): on a boundary voxel one frame axis is
-//    parallel to m = A^(-1) n (so that g F_i is parallel to the normal n). A voxel with two
-//    boundary normals whose metric directions are at least 60 degrees apart (box edges and
-//    corners) gets the fully fixed frame [m1, m2', m1 x m2'] (m2' = m2 orthogonalised).
+//    parallel to m = A^(-1) n (so that g F_i is parallel to the normal n). The boundary voxels
+//    are those whose box the surface crosses, n the area-weighted mean line of the surface inside
+//    (mfBoundarySurface.h). Only a voxel on a classified sharp feature (mfFeatureEdges.h: convex
+//    or concave edge, corner) gets a fully fixed frame [e1, e2, e1 x e2], (e1, e2) the two faces'
+//    m orthonormalised symmetrically; without a surface, the mask's edges and corners do.
 //
 // VTK-free; threads through the ParallelFor hook (std::thread by default). Deterministic: every
 // reduction sums fixed blocks in a fixed order, so results do not depend on the thread count.
@@ -60,7 +62,7 @@ enum class VoxelKind : unsigned char
   Masked = 0,   ///< outside the domain: skipped, identity frame in the output
   Interior = 1, ///< free frame
   Aligned = 2,  ///< boundary: one axis along A^-1 n, free rotation about it
-  Fixed = 3     ///< boundary with two distinct normals: the frame is determined
+  Fixed = 3     ///< on a sharp feature edge or corner: the frame is determined
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -83,7 +85,8 @@ struct FrameFieldInput
   std::array<std::vector<unsigned char>, 3> pairValid;
   /// A = g^(1/2) at the voxel centres (read where inside; SPD).
   std::vector<Eigen::Matrix3d> metricSqrt;
-  /// Boundary normals source: a surface (normals at every level from the nearest triangles), or,
+  /// Boundary normals source: a surface (normals at every level from the surface inside each
+  /// voxel, fixed frames on its sharp features), or,
   /// when it is empty, maskBoundaryNormals() at every level.
   BoundarySurface surface;
 

@@ -28,6 +28,10 @@ std::vector<Option> frameOptions()
       "--refine-tau", "R", "finer levels: tau = R / s^E in grid units", d->GetRefineTau()),
     withDefault(
       "--tolerance", "T", "early stop: relative energy or field change", d->GetRelativeTolerance()),
+    withDefault("--feature-angle",
+                "DEG",
+                "sharp feature edges (fully fixed frames): faces' normals at least DEG apart",
+                d->GetFeatureAngle()),
     {"--single-level", 0, "", "no coarse-to-fine (slower)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
     {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},
@@ -64,6 +68,11 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
     throw UsageError("--tolerance must be in [0, 1]");
   }
   filter->SetRelativeTolerance(tol);
+  const double feature = args.real("--feature-angle", filter->GetFeatureAngle());
+  if (!(feature >= 1 && feature <= 89)) {
+    throw UsageError("--feature-angle must be in [1, 89] degrees, got " + number(feature));
+  }
+  filter->SetFeatureAngle(feature);
   filter->SetCoarseToFine(!args.has("--single-level"));
   if (args.has("--random-start")) {
     filter->SetInitialField(vtkMFFrameField::INITIAL_RANDOM);

@@ -301,6 +301,8 @@ std::string runPipeline(const mfcli::Arguments& args)
     p.frames->SetPassCoefficientArrays(true);
   vtkImageData* field = step<vtkImageData>(p.frames, "frames", stamp, times);
   times.write(folder, mfcli::framesForFile(field), "frames.vti");
+  // The sharp features that fixed frames, for checking the classification in ParaView.
+  times.write(folder, p.frames->GetFeatureEdges(), "features.vtp");
 
   // 5. singularities, with the transports from the coefficients
   p.singularities->SetInputData(field);
@@ -337,7 +339,8 @@ std::vector<mfcli::Option> options()
     {{"-o",
       1,
       "OUTDIR",
-      "folder for mesh.vtu, coefficients.vti, frames.vti, singularities.vtp, manifest.json"},
+      "folder for mesh.vtu, coefficients.vti, frames.vti, features.vtp, singularities.vtp, "
+      "manifest.json"},
      {"--no-intermediates",
       0,
       "",

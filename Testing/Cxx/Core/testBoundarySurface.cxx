@@ -1,8 +1,12 @@
 // Tests of mfBoundarySurface: nearest-triangle normals of a cube surface (faces, edges, corners,
-// far outside), independent of the triangle order, and the rejection of degenerate triangles.
+// far outside), independent of the triangle order, and the rejection of degenerate triangles;
+// box normals (feature corners and edges fix frames, faces give one area-weighted normal, boxes
+// the surface misses none) on a cube, a rotated cube and a coarse cylinder; the boundary voxels
+// of a grid are those the surface crosses.
 #include "mfBoundarySurface.h"
 #include "mfError.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -59,5 +63,141 @@ TEST(BoundarySurface, NearestBoundaryNormalsOfACubeSurface)
   std::vector<std::array<Vector3d, 3>> degenerate(1);
   degenerate[0] = {{Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitX()}};
   EXPECT_THROW(mf::BoundarySurface{degenerate}, mf::InputError);
+}
+std::vector<std::array<Vector3d, 3>> unitCube(
+  const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity())
+{
+  std::vector<std::array<Vector3d, 3>> tris;
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      Vector3d p[4];
+      for (int k = 0; k < 4; ++k) {
+        p[k] = Vector3d::Zero();
+        p[k][a] = side;
+        p[k][b] = (k == 1 || k == 2) ? 1 : 0;
+        p[k][c] = (k >= 2) ? 1 : 0;
+        p[k] = R * p[k];
+      }
+      tris.push_back({{p[0], p[1], p[2]}});
+      tris.push_back({{p[0], p[2], p[3]}});
+    }
+  return tris;
+}
+
+Eigen::AlignedBox3d cubeAt(const Vector3d& c, double half)
+{
+  return Eigen::AlignedBox3d(c - Vector3d::Constant(half), c + Vector3d::Constant(half));
+}
+
+TEST(BoundarySurface, BoxNormalsFixFramesOnlyOnFeatures)
+{
+  const mf::BoundarySurface s(unitCube());
+  EXPECT_EQ(s.features().count(mf::FeatureKind::Convex), 12);
+  // A corner, an edge, a face, the interior, outside.
+  const mf::BoundaryNormals corner = s.boxNormals(cubeAt(Vector3d(0.05, 0.05, 0.05), 0.1));
+  ASSERT_EQ(corner.count, 2);
+  EXPECT_EQ(corner.n[0].dot(corner.n[1]), 0);
+  const mf::BoundaryNormals edge = s.boxNormals(cubeAt(Vector3d(0.05, 0.5, 0.05), 0.1));
+  ASSERT_EQ(edge.count, 2);
+  EXPECT_EQ(std::abs(edge.n[0].x()) + std::abs(edge.n[1].x()), 1);
+  EXPECT_EQ(std::abs(edge.n[0].z()) + std::abs(edge.n[1].z()), 1);
+  const mf::BoundaryNormals face = s.boxNormals(cubeAt(Vector3d(0.5, 0.45, 0.05), 0.1));
+  ASSERT_EQ(face.count, 1);
+  EXPECT_NEAR(std::abs(face.n[0].z()), 1, 1e-15);
+  EXPECT_EQ(s.boxNormals(cubeAt(Vector3d(0.5, 0.5, 0.5), 0.2)).count, 0);
+  EXPECT_EQ(s.boxNormals(cubeAt(Vector3d(2, 0.5, 0.5), 0.2)).count, 0);
+  // A box touching the face z = 0 only from below (closed boxes): the face is inside it.
+  EXPECT_EQ(
+    s.boxNormals(Eigen::AlignedBox3d(Vector3d(0.4, 0.4, -0.2), Vector3d(0.6, 0.6, 0))).count, 1);
+}
+
+TEST(BoundarySurface, BoxNormalsOfARotatedCubeAreItsAxes)
+{
+  const Eigen::Matrix3d R =
+    Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const mf::BoundarySurface s(unitCube(R));
+  EXPECT_EQ(s.features().count(mf::FeatureKind::Convex), 12);
+  EXPECT_EQ(s.features().corners.size(), 8u);
+  // Boxes of half-width h: fixed exactly when they meet a feature edge, i.e. never farther than
+  // h sqrt(3) from one, always when closer than h.
+  const double h = 0.05;
+  const mf::FeatureEdges& f = s.features();
+  auto edgeDistance = [&](const Vector3d& p) {
+    double d = 1e300;
+    for (int e : f.featureEdges) {
+      const Vector3d& a = f.points[f.edges[e].vertices[0]];
+      const Vector3d& b = f.points[f.edges[e].vertices[1]];
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (a + t * (b - a) - p).norm());
+    }
+    return d;
+  };
+  int fixed = 0, aligned = 0;
+  for (int i = -10; i <= 20; ++i)
+    for (int j = -10; j <= 20; ++j)
+      for (int k = -10; k <= 20; ++k) {
+        const Vector3d c = 0.1 * Vector3d(i, j, k);
+        const mf::BoundaryNormals bn = s.boxNormals(cubeAt(c, h));
+        // Every normal is one of the rotated axes (the two faces of an edge are never averaged).
+        for (int n = 0; n < bn.count; ++n)
+          EXPECT_NEAR((R.transpose() * bn.n[n]).cwiseAbs().maxCoeff(), 1, 1e-12);
+        const double d = edgeDistance(c);
+        if (bn.count == 2) {
+          ++fixed;
+          EXPECT_LE(d, h * std::sqrt(3.0));
+        } else {
+          EXPECT_GE(d, h);
+        }
+        aligned += bn.count == 1;
+      }
+  EXPECT_GT(fixed, 100);
+  EXPECT_GT(aligned, 2 * fixed);
+}
+
+TEST(BoundarySurface, BoxNormalsAreAreaWeightedAcrossCoarseFaces)
+{
+  // The side of a prism over a regular 8-gon (no feature between side faces, 45 degrees apart
+  // would be one with plain rounding: use a 12-gon, 30 degrees): a box centred on a vertical
+  // edge of the side sees both faces equally, and its normal is the bisector.
+  const int n = 12;
+  const double pi = 3.14159265358979323846;
+  std::vector<std::array<Vector3d, 3>> tris;
+  std::vector<Vector3d> ring;
+  for (int i = 0; i < n; ++i)
+    ring.emplace_back(std::cos(2 * pi * i / n), std::sin(2 * pi * i / n), 0);
+  const Vector3d up(0, 0, 1);
+  for (int i = 0; i < n; ++i) {
+    const Vector3d& a = ring[i];
+    const Vector3d& b = ring[(i + 1) % n];
+    tris.push_back({{a, b, b + up}});
+    tris.push_back({{a, b + up, a + up}});
+    tris.push_back({{Vector3d::Zero(), b, a}});
+    tris.push_back({{up, a + up, b + up}});
+  }
+  const mf::BoundarySurface s(tris);
+  EXPECT_EQ(s.features().count(mf::FeatureKind::Convex), 2 * n);
+  const mf::BoundaryNormals bn = s.boxNormals(cubeAt(Vector3d(1, 0, 0.5), 0.05));
+  ASSERT_EQ(bn.count, 1);
+  EXPECT_NEAR(std::abs(bn.n[0].x()), 1, 1e-12);
+}
+
+TEST(BoundarySurface, BoundaryVoxelsAreThoseTheSurfaceCrosses)
+{
+  // A 4^3 grid over the unit cube (voxel boxes [i/4, (i+1)/4]): the 56 outer voxels are boundary
+  // voxels, edges and corners fixed (24 + 8), faces aligned (24); the 8 inner ones interior.
+  mf::VoxelGrid g;
+  g.dims = {{4, 4, 4}};
+  g.spacing = Vector3d::Constant(0.25);
+  g.origin = Vector3d::Constant(0.125);
+  const std::vector<unsigned char> mask(64, 1);
+  const std::vector<mf::BoundaryNormals> bn =
+    mf::surfaceBoundaryNormals(g, mask, mf::BoundarySurface(unitCube()));
+  int counts[3] = {0, 0, 0};
+  for (const auto& b : bn)
+    ++counts[std::min(b.count, 2)];
+  EXPECT_EQ(counts[0], 8);
+  EXPECT_EQ(counts[1], 24);
+  EXPECT_EQ(counts[2], 32);
 }
 } // namespace

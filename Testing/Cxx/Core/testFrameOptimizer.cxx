@@ -528,12 +528,11 @@ BallRun runBall(int n)
   }
   run.result = mf::optimizeFrameField(in);
   run.graph = singularities(in, run.result);
-  // Boundary voxels have one frame axis along the nearest facet normal.
+  // Boundary voxels have one frame axis along the mean normal of the surface inside them.
   for (long long v = 0; v < in.grid.voxelCount(); ++v) {
     if (run.result.kind[v] != mf::VoxelKind::Aligned)
       continue;
-    const mf::BoundaryNormals bn =
-      in.surface.nearestNormals(mf::voxelCentre(in.grid, v), 1e-6 * in.grid.spacing[0]);
+    const mf::BoundaryNormals bn = in.surface.boxNormals(mf::voxelBox(in.grid, v));
     const Matrix3d R = rot(run.result.rotation[v]);
     EXPECT_NEAR((R.transpose() * bn.n[0]).cwiseAbs().maxCoeff(), 1.0, 1e-9);
   }

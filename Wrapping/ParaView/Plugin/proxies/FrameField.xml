@@ -90,6 +90,19 @@
           cubic voxels; non-cubic voxels on a non-cubic box).
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle"
+                            command="SetFeatureAngle"
+                            number_of_elements="1"
+                            default_values="45">
+        <DoubleRangeDomain name="range" min="1" max="89" />
+        <Documentation>
+          Sharp features of the boundary mesh: an edge whose faces' normals are at least this
+          many degrees apart (and not folded beyond 135) is a convex or concave feature edge;
+          the voxels it crosses get fully fixed frames (both faces' normals are frame axes).
+          45: the dihedral angle rounded to the nearest multiple of 90 degrees. The second
+          output shows the classified edges (FeatureKind 1 convex, 2 concave, 5 corner).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="CoefficientScheme"
                          command="SetCoefficientScheme"
                          number_of_elements="1"
@@ -264,6 +277,8 @@
           Singularities the coefficients on its Coefficients input instead.
         </Documentation>
       </IntVectorProperty>
+      <OutputPort name="Frames" index="0" />
+      <OutputPort name="Feature Edges" index="1" />
       <PropertyGroup label="Coefficients (mesh input)">
         <Property name="Depth" />
         <Property name="VoxelSize" />
@@ -279,6 +294,9 @@
         <Property name="CGMaximumIterations" />
         <Property name="CGTolerance" />
         <Property name="IdentityTransportTolerance" />
+      </PropertyGroup>
+      <PropertyGroup label="Boundary">
+        <Property name="FeatureAngle" />
       </PropertyGroup>
       <PropertyGroup label="Coarse to Fine">
         <Property name="CoarseToFine" />
