@@ -254,6 +254,9 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
   Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
   int corner = -1, edge = -1;
   double edgeLength = -1;
+  // Whether every piece inside has the same normal (a planar face: then it is the normal, exactly).
+  bool planar = true;
+  int first = -1;
   for (int t : candidates) {
     const auto& T = d.triangles[static_cast<std::size_t>(t)];
     Eigen::AlignedBox3d tb;
@@ -262,8 +265,12 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
     if (!tb.intersects(box))
       continue;
     const double area = clippedArea(T, box);
-    tensor += area * d.normals[static_cast<std::size_t>(t)] *
-              d.normals[static_cast<std::size_t>(t)].transpose();
+    const Eigen::Vector3d& n = d.normals[static_cast<std::size_t>(t)];
+    tensor += area * n * n.transpose();
+    if (area > 0) {
+      planar = planar && (first < 0 || n == d.normals[static_cast<std::size_t>(first)]);
+      first = first < 0 ? t : first;
+    }
     for (int k = 0; k < 3; ++k) {
       const int v = f.triangles[static_cast<std::size_t>(t)][k];
       const int c = d.cornerOf[static_cast<std::size_t>(v)];
@@ -289,12 +296,18 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
     out.count = 2;
     out.n[0] = d.normals[static_cast<std::size_t>(faces[0])];
     out.n[1] = d.normals[static_cast<std::size_t>(faces[1])];
+    if (lexLess(out.n[1], out.n[0])) // an order independent of the triangle ids
+      std::swap(out.n[0], out.n[1]);
     return out;
   }
   if (tensor.trace() > 0) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
     out.count = 1;
-    out.n[0] = canonicalLine(eig.eigenvectors().col(2).normalized());
+    if (planar) {
+      out.n[0] = d.normals[static_cast<std::size_t>(first)];
+    } else {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
+      out.n[0] = canonicalLine(eig.eigenvectors().col(2).normalized());
+    }
   }
   return out;
 }

@@ -164,6 +164,8 @@ std::array<Eigen::Vector3d, 2> orthonormalPair(const Eigen::Vector3d& a, const E
 {
   // (a + b) and (a - b) are orthogonal for unit a, b; rotating them by 45 degrees back gives the
   // pair nearest to (a, b) in the Frobenius norm (the polar factor of [a b]).
+  if (a.dot(b) == 0)
+    return {{a, b}}; // exactly, rather than rounded through the bisectors
   const Eigen::Vector3d u = (a + b).normalized(), w = (a - b).normalized();
   const double s = std::sqrt(0.5);
   return {{s * (u + w), s * (u - w)}};

@@ -1,0 +1,65 @@
+"""Writes the sharp-feature test parts of docs/sharp-features.md as OFF surfaces.
+
+    /usr/bin/python3 scripts/make-test-parts.py gear OUT.off [teeth] [root_radius] [tip_radius] [height]
+    /usr/bin/python3 scripts/make-test-parts.py rotated-box OUT.off
+
+gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
+a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
+from 90 and 180. Caps are fanned from their centre point.
+rotated-box: the box [0,1] x [0,0.5] x [0,0.25] turned by 0.7 rad about (1, 2, 3).
+Then: metricfields mesh OUT.off [--max-volume V] -o OUT.mesh
+"""
+import math
+import sys
+
+kind, out = sys.argv[1], sys.argv[2]
+
+
+def write(verts, faces):
+    with open(out, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(verts), len(faces)))
+        for v in verts:
+            f.write("%.17g %.17g %.17g\n" % tuple(v))
+        for t in faces:
+            f.write("3 %d %d %d\n" % tuple(t))
+    print("wrote", out, len(verts), "vertices", len(faces), "triangles")
+
+
+if kind == "rotated-box":
+    x, y, z = (c / math.sqrt(14) for c in (1, 2, 3))
+    c, s = math.cos(0.7), math.sin(0.7)
+    R = [[c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+         [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s],
+         [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)]]
+    size = (1.0, 0.5, 0.25)
+    corners = [(i * size[0], j * size[1], k * size[2]) for k in (0, 1) for j in (0, 1) for i in (0, 1)]
+    verts = [[sum(R[r][q] * p[q] for q in range(3)) for r in range(3)] for p in corners]
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    write(verts, [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))])
+    sys.exit(0)
+
+teeth = int(sys.argv[3]) if len(sys.argv) > 3 else 12
+r_root = float(sys.argv[4]) if len(sys.argv) > 4 else 0.8
+r_tip = float(sys.argv[5]) if len(sys.argv) > 5 else 1.0
+height = float(sys.argv[6]) if len(sys.argv) > 6 else 0.4
+
+# Per tooth period: root arc (2 segments), rising flank, tip (1 segment), falling flank.
+profile = []
+period = 2 * math.pi / teeth
+for k in range(teeth):
+    a0 = k * period
+    for f, r in ((0.0, r_root), (0.2, r_root), (0.4, r_root), (0.55, r_tip), (0.85, r_tip)):
+        a = a0 + f * period
+        profile.append((r * math.cos(a), r * math.sin(a)))
+n = len(profile)
+verts = [(x, y, 0.0) for x, y in profile] + [(x, y, height) for x, y in profile]
+verts += [(0.0, 0.0, 0.0), (0.0, 0.0, height)]
+cb, ct = 2 * n, 2 * n + 1
+faces = []
+for i in range(n):
+    j = (i + 1) % n
+    faces.append((i, j, n + j))
+    faces.append((i, n + j, n + i))
+    faces.append((cb, j, i))
+    faces.append((ct, n + i, n + j))
+write(verts, faces)
