@@ -9,11 +9,10 @@ singular curves: valence 3 green, valence 5 magenta, other black (Valence of the
 import sys
 
 from vtkmodules.vtkCommonCore import vtkLookupTable
-from vtkmodules.vtkFiltersCore import vtkTubeFilter
-from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkCommonCore import vtkIntArray
+from vtkmodules.vtkFiltersCore import vtkGlyph3D, vtkThreshold, vtkTubeFilter
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter, vtkGeometryFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkFiltersCore import vtkGlyph3D, vtkThreshold
-from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
@@ -39,14 +38,20 @@ size = mesh.GetLength()
 
 ren = vtkRenderer()
 ren.SetBackground(1, 1, 1)
-m = vtkPolyDataMapper()
-m.SetInputConnection(surface.GetOutputPort())
-m.ScalarVisibilityOff()
-a = vtkActor()
-a.SetMapper(m)
-a.GetProperty().SetColor(0.8, 0.8, 0.8)
-a.GetProperty().SetOpacity(0.25)
-ren.AddActor(a)
+
+
+def plain(port, color, opacity=1.0):
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(port)
+    mapper.ScalarVisibilityOff()
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*color)
+    actor.GetProperty().SetOpacity(opacity)
+    ren.AddActor(actor)
+
+
+plain(surface.GetOutputPort(), (0.8, 0.8, 0.8), 0.25)
 
 
 def tubes(poly, radius, array, table):
@@ -77,51 +82,44 @@ def table(colors):
 
 
 features = read(vtkXMLPolyDataReader(), features_file)
-lines = vtkGeometryFilter()  # the feature lines without the corner vertices
-th = vtkThreshold()
-th.SetInputData(features)
-th.SetInputArrayToProcess(0, 0, 0, 1, "FeatureKind")
-th.SetLowerThreshold(1)
-th.SetUpperThreshold(2)
-lines.SetInputConnection(th.GetOutputPort())
-lines.Update()
+alive = []
+
+
+def kinds(low, high):
+    """The cells of features.vtp whose FeatureKind is in [low, high], as polydata."""
+    th = vtkThreshold()
+    th.SetInputData(features)
+    th.SetInputArrayToProcess(0, 0, 0, 1, "FeatureKind")
+    th.SetLowerThreshold(low)
+    th.SetUpperThreshold(high)
+    geometry = vtkGeometryFilter()
+    geometry.SetInputConnection(th.GetOutputPort())
+    geometry.Update()
+    alive.append(geometry)  # an output port does not keep its filter alive
+    return geometry
+
+
 grey = (0.5, 0.5, 0.5)
-tubes(lines.GetOutput(), 0.002 * size, "FeatureKind", table([grey, (0.85, 0.1, 0.1), (0.1, 0.3, 0.9)]))
+tubes(kinds(1, 2).GetOutput(), 0.002 * size, "FeatureKind",
+      table([grey, (0.85, 0.1, 0.1), (0.1, 0.3, 0.9)]))
 ball = vtkSphereSource()
 ball.SetRadius(0.006 * size)
-corners = vtkThreshold()
-corners.SetInputData(features)
-corners.SetInputArrayToProcess(0, 0, 0, 1, "FeatureKind")
-corners.SetLowerThreshold(5)
-corners.SetUpperThreshold(5)
-cg = vtkGeometryFilter()
-cg.SetInputConnection(corners.GetOutputPort())
 g = vtkGlyph3D()
-g.SetInputConnection(cg.GetOutputPort())
+g.SetInputConnection(kinds(5, 5).GetOutputPort())
 g.SetSourceConnection(ball.GetOutputPort())
 g.ScalingOff()
-gm = vtkPolyDataMapper()
-gm.SetInputConnection(g.GetOutputPort())
-gm.ScalarVisibilityOff()
-ga = vtkActor()
-ga.SetMapper(gm)
-ga.GetProperty().SetColor(0.95, 0.8, 0.1)
-ren.AddActor(ga)
+plain(g.GetOutputPort(), (0.95, 0.8, 0.1))
 
 curves = read(vtkXMLPolyDataReader(), curves_file)
 # Valence 3 -> 1, 5 -> 2, anything else -> 0.
 val = curves.GetCellData().GetArray("Valence")
-from vtkmodules.vtkCommonCore import vtkIntArray
 code = vtkIntArray()
 code.SetName("Code")
 for i in range(curves.GetNumberOfCells()):
     v = int(val.GetTuple1(i)) if val else 0
     code.InsertNextValue(1 if v == 3 else 2 if v == 5 else 0)
 curves.GetCellData().AddArray(code)
-curves_lines = vtkGeometryFilter()
-curves_lines.SetInputData(curves)
-curves_lines.Update()
-tubes(curves_lines.GetOutput(), 0.004 * size, "Code",
+tubes(curves, 0.004 * size, "Code",
       table([(0, 0, 0), (0.1, 0.7, 0.2), (0.8, 0.1, 0.8)]))
 
 win = vtkRenderWindow()

@@ -17,9 +17,9 @@
 namespace {
 using Eigen::Vector3d;
 
-TEST(BoundarySurface, NearestBoundaryNormalsOfACubeSurface)
+std::vector<std::array<Vector3d, 3>> unitCube(
+  const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity())
 {
-  // The 12 triangles of the unit cube, in two different orders.
   std::vector<std::array<Vector3d, 3>> tris;
   for (int a = 0; a < 3; ++a)
     for (int side = 0; side < 2; ++side) {
@@ -30,10 +30,18 @@ TEST(BoundarySurface, NearestBoundaryNormalsOfACubeSurface)
         p[k][a] = side;
         p[k][b] = (k == 1 || k == 2) ? 1 : 0;
         p[k][c] = (k >= 2) ? 1 : 0;
+        p[k] = R * p[k];
       }
       tris.push_back({{p[0], p[1], p[2]}});
       tris.push_back({{p[0], p[2], p[3]}});
     }
+  return tris;
+}
+
+TEST(BoundarySurface, NearestBoundaryNormalsOfACubeSurface)
+{
+  // The 12 triangles of the unit cube, in two different orders.
+  const std::vector<std::array<Vector3d, 3>> tris = unitCube();
   std::vector<std::array<Vector3d, 3>> shuffled = tris;
   std::reverse(shuffled.begin(), shuffled.end());
   std::swap(shuffled[0][0], shuffled[0][2]);
@@ -64,27 +72,6 @@ TEST(BoundarySurface, NearestBoundaryNormalsOfACubeSurface)
   degenerate[0] = {{Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitX()}};
   EXPECT_THROW(mf::BoundarySurface{degenerate}, mf::InputError);
 }
-std::vector<std::array<Vector3d, 3>> unitCube(
-  const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity())
-{
-  std::vector<std::array<Vector3d, 3>> tris;
-  for (int a = 0; a < 3; ++a)
-    for (int side = 0; side < 2; ++side) {
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      Vector3d p[4];
-      for (int k = 0; k < 4; ++k) {
-        p[k] = Vector3d::Zero();
-        p[k][a] = side;
-        p[k][b] = (k == 1 || k == 2) ? 1 : 0;
-        p[k][c] = (k >= 2) ? 1 : 0;
-        p[k] = R * p[k];
-      }
-      tris.push_back({{p[0], p[1], p[2]}});
-      tris.push_back({{p[0], p[2], p[3]}});
-    }
-  return tris;
-}
-
 Eigen::AlignedBox3d cubeAt(const Vector3d& c, double half)
 {
   return Eigen::AlignedBox3d(c - Vector3d::Constant(half), c + Vector3d::Constant(half));
