@@ -14,7 +14,7 @@ import unittest
 
 PROGRAM = os.environ["METRICFIELDS"]
 WORK = os.path.join(os.environ["MF_WORK"], "verify")
-FILES = ["mesh.vtu", "coefficients.vti", "frames.vti", "singularities.vtp"]
+FILES = ["mesh.vtu", "coefficients.vti", "frames.vti", "features.vtp", "singularities.vtp"]
 
 
 def run(*args):
@@ -65,9 +65,10 @@ class Verify(unittest.TestCase):
         v = verdicts(r.stdout)
         for name in FILES:
             self.assertEqual(v[name], "OK", r.stdout)
-        self.assertIn("coefficients.vti, frames.vti, singularities.vtp computed from mesh.vtu",
+        self.assertIn("coefficients.vti, frames.vti, features.vtp, singularities.vtp computed "
+                      "from mesh.vtu",
                       v["provenance"])
-        self.assertIn("'run' holds one consistent run: 4 files", r.stdout)
+        self.assertIn("'run' holds one consistent run: 5 files", r.stdout)
 
     def test_one_byte_changed_is_modified(self):
         folder = self.copy("tampered")
@@ -116,7 +117,7 @@ class Verify(unittest.TestCase):
         self.assertFails(r, "frames.vti provenance: computed from another mesh than mesh.vtu")
         v = verdicts(r.stdout)
         self.assertEqual(v["frames.vti"], "OK")  # as listed: only the stamp tells
-        self.assertIn("coefficients.vti, singularities.vtp computed from mesh.vtu",
+        self.assertIn("coefficients.vti, features.vtp, singularities.vtp computed from mesh.vtu",
                       v["provenance"])
 
     def test_no_manifest(self):

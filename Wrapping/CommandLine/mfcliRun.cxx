@@ -302,6 +302,7 @@ std::string runPipeline(const mfcli::Arguments& args)
   vtkImageData* field = step<vtkImageData>(p.frames, "frames", stamp, times);
   times.write(folder, mfcli::framesForFile(field), "frames.vti");
   // The sharp features that fixed frames, for checking the classification in ParaView.
+  mfcli::stamp(p.frames->GetFeatureEdges(), stamp);
   times.write(folder, p.frames->GetFeatureEdges(), "features.vtp");
 
   // 5. singularities, with the transports from the coefficients

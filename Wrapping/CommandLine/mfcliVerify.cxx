@@ -163,7 +163,7 @@ void checkProvenance(const std::string& folder, const Json::Value& manifest, Rep
                 shortHash(listed["geometry"].asString()) + ")");
   }
   std::vector<std::string> same;
-  for (const char* name : {"coefficients.vti", "frames.vti", "singularities.vtp"}) {
+  for (const char* name : {"coefficients.vti", "frames.vti", "features.vtp", "singularities.vtp"}) {
     const std::string path = folder + "/" + name;
     if (!fs::is_regular_file(path, ec)) {
       continue;
