@@ -9,7 +9,8 @@
 
 namespace mf {
 namespace {
-constexpr double kMaximumAxisVoxels = 1 << 20;
+constexpr long long kMaximumAxisVoxels = 1 << 20;
+constexpr double kMinimumExtent = 1e-30, kMaximumExtent = 1e30;
 
 void checkBox(const std::array<double, 6>& box)
 {
@@ -21,6 +22,22 @@ void checkBox(const std::array<double, 6>& box)
           << lo << ", " << hi << "]";
       throw InputError(msg.str());
     }
+  }
+  // The exact predicates of the segment walk under- or overflow beyond (the range `mesh --box`
+  // accepts): a box of 1e-200 made the transports crawl through subnormal arithmetic.
+  double longest = 0, scale = 0;
+  for (int a = 0; a < 3; ++a) {
+    longest = std::max(longest, box[2 * a + 1] - box[2 * a]);
+    scale = std::max({scale, std::abs(box[2 * a]), std::abs(box[2 * a + 1])});
+  }
+  if (longest > 0 &&
+      (longest < kMinimumExtent || longest > kMaximumExtent || scale > kMaximumExtent)) {
+    std::ostringstream msg;
+    msg << "the voxel box [" << box[0] << ", " << box[1] << "] x [" << box[2] << ", " << box[3]
+        << "] x [" << box[4] << ", " << box[5] << "] is out of range: its longest side and its "
+        << "coordinates must lie within [" << kMinimumExtent << ", " << kMaximumExtent
+        << "] (the exact predicates under- or overflow beyond)";
+    throw InputError(msg.str());
   }
 }
 } // namespace
@@ -89,7 +106,7 @@ std::array<int, 3> cubicVoxelCounts(const std::array<double, 6>& box, double h, 
     // A billionth of a voxel is rounding (extent / h of a box side that is a multiple of h), not
     // a voxel more.
     const double need = std::ceil((box[2 * a + 1] - box[2 * a]) / h - 1e-9);
-    if (!(need <= kMaximumAxisVoxels)) {
+    if (!(need <= static_cast<double>(kMaximumAxisVoxels))) {
       std::ostringstream msg;
       msg << "voxel size " << h << " needs " << need << " voxels along axis " << a << ", more than "
           << kMaximumAxisVoxels;
@@ -136,6 +153,17 @@ VoxelGrid layVoxelGrid(const std::array<double, 6>& box, const VoxelLayout& layo
     return voxelGridOverBox(box, dims);
   }
   const double h = layout.voxelSize > 0 ? layout.voxelSize : voxelSizeForDepth(box, layout.depth);
+  // Coarser than depth 0 (two voxels along the longest side) is no field: one voxel, and a huge h
+  // loses the box in the padding's round-off (h = 1e300 put the voxel's centre at the box corner).
+  const double coarsest = voxelSizeForDepth(box, 0);
+  if (layout.voxelSize > 0 && coarsest > 0 && layout.voxelSize > coarsest * (1 + 1e-9)) {
+    std::ostringstream msg;
+    msg << "the voxel size " << layout.voxelSize
+        << " (VoxelSize, --voxel-size) is larger than half "
+        << "the longest side of the box, " << coarsest << ": depth 0's two voxels along it are the "
+        << "coarsest grid";
+    throw InputError(msg.str());
+  }
   if (!(h > 0))
     throw InputError("the voxel box has zero extent along every axis: give a box (or a mesh) of "
                      "positive size");

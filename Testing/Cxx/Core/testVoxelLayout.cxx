@@ -145,3 +145,30 @@ TEST(VoxelLayout, BadLayoutsAreRefusedWithTheirName)
     },
     {"zero extent along axis 1"});
 }
+
+TEST(VoxelLayout, VoxelSizeCoarserThanDepthZeroIsRefused)
+{
+  // Depth 0 (h = half the longest side, 2 x 1 x 1 here) is the coarsest grid; a larger h gave one
+  // voxel, and h = 1e300 put its centre at the box corner (the padding's round-off).
+  const Box box{{0, 1, 0, 0.5, 0, 0.25}};
+  mf::VoxelLayout layout;
+  layout.voxelSize = 0.5;
+  EXPECT_EQ(mf::layVoxelGrid(box, layout).dims, (std::array<int, 3>{{2, 1, 1}}));
+  for (double h : {0.51, 1.0, 1e300}) {
+    layout.voxelSize = h;
+    mftest::expectInputError([&] { mf::layVoxelGrid(box, layout); },
+                             {"is larger than half the longest side of the box, 0.5"});
+  }
+}
+
+TEST(VoxelLayout, BoxOutsideThePredicatesRangeIsRefused)
+{
+  // A 1e-200 box made the transports crawl through subnormal arithmetic (minutes for 64 voxels).
+  for (const Box& box : {Box{{0, 1e-200, 0, 1e-200, 0, 1e-200}},
+                         Box{{0, 1e31, 0, 1, 0, 1}},
+                         Box{{1e31, 1e31 + 1e20, 0, 1, 0, 1}}}) {
+    mftest::expectInputError([&] { mf::layVoxelGrid(box, depth(2)); },
+                             {"is out of range", "within [1e-30, 1e+30]"});
+  }
+  EXPECT_EQ(mf::layVoxelGrid({{0, 1e-29, 0, 1e-29, 0, 1e-29}}, depth(1)).dims[0], 4);
+}
