@@ -18,6 +18,7 @@
 #include "vtkMFVoxelLayout.h"
 
 #include "mfError.h"
+#include "mfInputFile.h"
 #include "mfVoxelLayout.h"
 
 #include "vtkAlgorithm.h"
@@ -128,15 +129,31 @@ std::string gridWords(const mf::VoxelGrid& g)
   return s.str();
 }
 
-// Refuses before the coefficients allocate anything if the whole pipeline cannot fit.
+// Refuses before anything is computed a grid that a later stage would refuse: more voxels than
+// the coefficients accept, or more memory than the limit the frame filter applies (--max-memory,
+// else 3/4 of the RAM), so that --dry-run says what the run will do.
 void checkMemory(Pipeline& p, const mf::VoxelGrid& grid)
 {
-  const double need = vtkMFFrameField::EstimateMemory(static_cast<double>(grid.voxelCount()), true);
-  const double limit = p.frames->GetMaximumMemory();
-  if (limit > 0 && need > limit) {
+  const double voxels = static_cast<double>(grid.voxelCount());
+  const double cap = static_cast<double>(p.coefficients->GetMaximumNumberOfVoxels());
+  if (voxels > cap) {
+    std::ostringstream msg;
+    msg << "the grid " << gridWords(grid) << " has more than the " << std::llround(cap)
+        << " voxels the coefficients accept (MaximumNumberOfVoxels): use a smaller --depth or a "
+           "larger --voxel-size";
+    throw mfcli::Failure(msg.str());
+  }
+  const double need = vtkMFFrameField::EstimateMemory(voxels, true);
+  const double given = p.frames->GetMaximumMemory();
+  const double limit = given > 0 ? given : mf::defaultMemoryLimit() / (1024.0 * 1024.0);
+  if (need > limit) {
     std::ostringstream msg;
     msg << "the grid " << gridWords(grid) << " needs about " << std::lround(need)
-        << " MiB, more than --max-memory " << limit << " MiB";
+        << " MiB, more than ";
+    if (given > 0)
+      msg << "--max-memory " << given << " MiB";
+    else
+      msg << "the limit of " << std::lround(limit) << " MiB (3/4 of the RAM; --max-memory sets it)";
     throw mfcli::Failure(msg.str());
   }
 }
@@ -156,6 +173,9 @@ std::string dryRun(Pipeline& p, const mf::VoxelGrid& grid)
     << std::lround(vtkMFFrameField::EstimateMemory(voxels, true)) << " MiB";
   if (p.frames->GetMaximumMemory() > 0)
     s << " (--max-memory " << p.frames->GetMaximumMemory() << " MiB)";
+  else
+    s << " (limit " << std::lround(mf::defaultMemoryLimit() / (1024.0 * 1024.0))
+      << " MiB, 3/4 of the RAM)";
   s << "; nothing computed";
   return s.str();
 }
@@ -269,8 +289,12 @@ std::string runPipeline(const mfcli::Arguments& args)
     checkMemory(p, grid);
     return dryRun(p, grid);
   }
+  // A box's grid is known before meshing it; any other as soon as its tets are there.
+  if (args.has("--box"))
+    checkMemory(p, plannedGrid(p, inputBounds(args).data()));
   // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
   const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
+  checkMemory(p, plannedGrid(p, mesh->GetBounds()));
   times.computed("mesh");
   const std::string outdir = args.required("-o");
   mfcli::RunFolder folder(outdir);
@@ -285,7 +309,6 @@ std::string runPipeline(const mfcli::Arguments& args)
   times.write(folder, withMetric, "mesh.vtu");
 
   // 3. coefficients
-  checkMemory(p, plannedGrid(p, withMetric->GetBounds()));
   p.coefficients->SetInputData(withMetric);
   vtkImageData* coefficients = step<vtkImageData>(p.coefficients, "coefficients", stamp, times);
   // --no-intermediates: the coefficients stay in memory only; mesh.vtu is still written, `export`
