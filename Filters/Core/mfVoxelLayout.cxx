@@ -12,7 +12,9 @@ namespace {
 constexpr long long kMaximumAxisVoxels = 1 << 20;
 constexpr double kMinimumExtent = 1e-30, kMaximumExtent = 1e30;
 
-void checkBox(const std::array<double, 6>& box)
+} // namespace
+
+void checkVoxelBox(const std::array<double, 6>& box)
 {
   for (int a = 0; a < 3; ++a) {
     const double lo = box[2 * a], hi = box[2 * a + 1];
@@ -40,7 +42,6 @@ void checkBox(const std::array<double, 6>& box)
     throw InputError(msg.str());
   }
 }
-} // namespace
 
 void VoxelLayout::validate() const
 {
@@ -95,7 +96,7 @@ VoxelGrid voxelGridOverBox(const std::array<double, 6>& box, const std::array<in
 
 std::array<int, 3> cubicVoxelCounts(const std::array<double, 6>& box, double h, int coarsestSize)
 {
-  checkBox(box);
+  checkVoxelBox(box);
   if (!(h > 0) || !std::isfinite(h)) {
     std::ostringstream msg;
     msg << "the voxel size must be finite and > 0; got " << h;
@@ -131,7 +132,7 @@ std::array<int, 3> cubicVoxelCounts(const std::array<double, 6>& box, double h, 
 
 double voxelSizeForDepth(const std::array<double, 6>& box, int depth)
 {
-  checkBox(box);
+  checkVoxelBox(box);
   double longest = 0;
   for (int a = 0; a < 3; ++a)
     longest = std::max(longest, box[2 * a + 1] - box[2 * a]);
@@ -141,7 +142,7 @@ double voxelSizeForDepth(const std::array<double, 6>& box, int depth)
 VoxelGrid layVoxelGrid(const std::array<double, 6>& box, const VoxelLayout& layout)
 {
   layout.validate();
-  checkBox(box);
+  checkVoxelBox(box);
   if (!layout.cubic()) {
     std::array<int, 3> dims = layout.dimensions;
     if (layout.stretched)

@@ -44,6 +44,12 @@ struct VoxelLayout
   bool cubic() const;
 };
 
+/// Throws mf::InputError unless box (xmin, xmax, ymin, ymax, zmin, zmax) is finite with min <= max
+/// on every axis and, unless it is a point, its longest side and coordinates lie within
+/// [1e-30, 1e30] (the range of `mesh --box`, where the exact predicates neither under- nor
+/// overflow).
+void checkVoxelBox(const std::array<double, 6>& box);
+
 /// The grid of dims voxels covering box (xmin, xmax, ymin, ymax, zmin, zmax): spacing = extent /
 /// dims, origin = the centre of voxel (0, 0, 0) = box minimum + half a voxel.
 VoxelGrid voxelGridOverBox(const std::array<double, 6>& box, const std::array<int, 3>& dims);

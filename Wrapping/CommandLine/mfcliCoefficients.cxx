@@ -9,6 +9,8 @@
 #include "vtkMFRotationCoefficients.h"
 
 #include "mfConnection.h"
+#include "mfError.h"
+#include "mfVoxelLayout.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -44,6 +46,19 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
   }
   if (args.has("--bounds")) {
     const std::vector<double> b = args.reals("--bounds");
+    // A bad box is a bad option value (before: exit 1 from the filter, or minutes of subnormal
+    // arithmetic for a 1e-200 box).
+    for (int a = 0; a < 3; ++a) {
+      if (!(b[a] < b[a + 3])) {
+        throw UsageError("--bounds: axis " + std::to_string(a) + " has [" + number(b[a]) + ", " +
+                         number(b[a + 3]) + "]; every axis needs min < max");
+      }
+    }
+    try {
+      mf::checkVoxelBox({{b[0], b[3], b[1], b[4], b[2], b[5]}});
+    } catch (const mf::InputError& e) {
+      throw UsageError(std::string("--bounds: ") + e.what());
+    }
     filter->SetUseCustomBounds(true);
     filter->SetBounds(b[0], b[3], b[1], b[4], b[2], b[5]);
   }
