@@ -107,7 +107,7 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
                                                   double progressTo)
 {
   const int depth = self->GetDepth();
-  if (depth < 0 || depth > 10) {
+  if (!(self->GetVoxelSize() > 0) && (depth < 0 || depth > 10)) {
     throw mf::InputError("Depth must be in [0, 10] (2^(Depth+1) voxels along the longest side); "
                          "got " +
                          std::to_string(depth) + ".");
@@ -577,7 +577,8 @@ int vtkMFFrameField::RequestInformation(vtkInformation*,
     return 1;
   }
   // Mesh input: the grid the internal coefficients will have (cubic voxels: from the mesh's box).
-  if (this->Depth < 0 || this->Depth > 10) {
+  // Depth is unused when VoxelSize is given (mf::VoxelLayout::validate checks the rest).
+  if (!(this->VoxelSize > 0) && (this->Depth < 0 || this->Depth > 10)) {
     vtkErrorMacro("Depth must be in [0, 10] (2^(Depth+1) voxels along the longest side); got "
                   << this->Depth << ".");
     return 0;

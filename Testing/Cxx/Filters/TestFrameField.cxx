@@ -554,6 +554,22 @@ TEST(FrameField, BadInputIsRefusedWithAClearMessage)
   expectFailure(mesh, "depth 9 means", 0, 9);
   expectFailure(mesh, "refused before allocating", 1.0, 3);
   expectFailure(mesh, "Depth must be in [0, 10]", 0, 11);
+  {
+    // VoxelSize set: Depth is unused, so an out-of-range one does not matter (as in
+    // vtkMFRotationCoefficients); before, the frame filter refused it.
+    vtkNew<vtkMFFrameField> frames;
+    frames->SetInputData(mesh);
+    frames->SetDepth(-1);
+    frames->SetVoxelSize(0.5);
+    frames->SetMaximumIterations(1);
+    const mftest::UpdateResult r = mftest::update(frames);
+    EXPECT_TRUE(r.succeeded) << r.all();
+    int dims[3];
+    frames->GetOutput()->GetDimensions(dims);
+    EXPECT_EQ(dims[0] * dims[1] * dims[2], 8);
+    frames->SetVoxelSize(1e300);
+    EXPECT_TRUE(mftest::update(frames).mentions("is larger than half the longest side"));
+  }
   // A mesh without MetricSqrt: the coefficients' own message.
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
