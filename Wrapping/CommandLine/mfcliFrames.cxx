@@ -79,8 +79,11 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
     filter->SetSeed(static_cast<int>(args.integer("--random-start", 1)));
   }
   const double memory = args.real("--max-memory", 0.0);
-  if (!(memory >= 0)) {
-    throw UsageError("--max-memory must be >= 0 (MiB; 0 = 3/4 of the physical memory)");
+  // The filter clamps to 1e12 MiB: inf or 1e300 would be printed back as a limit never given.
+  if (!(memory >= 0 && memory <= 1e12)) {
+    throw UsageError(
+      "--max-memory must be in [0, 1e12] (MiB; 0 = 3/4 of the physical memory), got " +
+      number(memory));
   }
   filter->SetMaximumMemory(memory);
   // The coefficient arrays live in the coefficients image; only asked for, they are repeated.
