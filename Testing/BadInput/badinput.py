@@ -117,6 +117,9 @@ def write_inputs(d):
         '<PointData><DataArray type="String" Name="Label" format="ascii">'
         "97 0 98 0 99 0 100 0</DataArray></PointData>\n"))
     put("one-tet.vtu", one_tet_vtu())
+    put("one-tet-metric.vtu", one_tet_vtu(  # A = I: what coefficients and frames on a mesh need
+        '<PointData><DataArray type="Float64" Name="MetricSqrt" NumberOfComponents="9" '
+        'format="ascii">' + " ".join(["1 0 0 0 1 0 0 0 1"] * 4) + "</DataArray></PointData>\n"))
     tet = [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)]
     put("two-components.vtu", tets_vtu(tet + [(x + 3, y, z) for x, y, z in tet],
                                        [(0, 1, 2, 3), (4, 5, 6, 7)]))
@@ -131,6 +134,7 @@ def write_inputs(d):
 
 # ---- cases -------------------------------------------------------------------------------------
 # (name, arguments, exit code, message substring). Paths starting with "@" are inputs.
+RUN_BOX = ["run", "--box", "0", "0", "0", "1", "1", "1", "--preset", "constant"]
 MATRIX = ["--matrix"] + ["1", "0", "0", "0", "1", "0", "0", "0", "1"]
 CASES = [
     # declared sizes (SIGABRT inside VTK's readers before)
@@ -222,6 +226,67 @@ CASES = [
                          "--eps", "0", "-o", "o.txt"], 2, "--eps must be finite and > 0"),
     ("eps-0-coefficients", ["coefficients", "@one-tet.vtu", "--eps", "0", "-o", "o.vti"],
      2, "--eps must be finite and > 0"),
+    # the voxel grid: --depth, --voxel-size, --stretched, --bounds, --max-memory (a value that is
+    # bad whatever the mesh is a usage error; one too coarse or too fine for this mesh is exit 1)
+    *[("voxel-size-" + name, RUN_BOX + ["--voxel-size", value, "--dry-run"],
+       2, "--voxel-size must be finite and > 0, got " + value)
+      for name, value in (("0", "0"), ("negative", "-0.1"), ("nan", "nan"), ("inf", "inf"))],
+    ("voxel-size-1e309", RUN_BOX + ["--voxel-size", "1e309", "--dry-run"],
+     2, "option --voxel-size expects a number, got '1e309'"),
+    ("voxel-size-1e300", RUN_BOX + ["--voxel-size", "1e300", "--dry-run"],
+     1, "the voxel size 1e+300 (VoxelSize, --voxel-size) is larger than half the longest side of "
+        "the box, 0.5"),
+    ("voxel-size-1e-300", RUN_BOX + ["--voxel-size", "1e-300", "--dry-run"],
+     1, "voxel size 1e-300 needs 1e+300 voxels along axis 0, more than 1048576"),
+    ("voxel-size-tiny-dry-run", RUN_BOX + ["--voxel-size", "1e-3", "--dry-run"],
+     1, "the grid 1024 x 1024 x 1024 = 1073741824 voxels has more than the 16777216 voxels the "
+        "coefficients accept"),
+    ("voxel-size-tiny-run", RUN_BOX + ["--voxel-size", "1e-3", "-o", "out"],
+     1, "has more than the 16777216 voxels the coefficients accept"),
+    ("depth-8-dry-run", RUN_BOX + ["--depth", "8", "--dry-run"],
+     1, "the grid 512 x 512 x 512 = 134217728 voxels has more than the 16777216"),
+    ("voxel-size-and-stretched", RUN_BOX + ["--voxel-size", "0.1", "--stretched", "--dry-run"],
+     2, "--voxel-size gives cubic voxels of that size: it does not go with --depth or --stretched"),
+    ("voxel-size-and-depth", RUN_BOX + ["--voxel-size", "0.1", "--depth", "3", "--dry-run"],
+     2, "it does not go with --depth or --stretched"),
+    ("stretched-without-depth", RUN_BOX + ["--stretched", "--dry-run"],
+     2, "--depth D is required"),
+    ("depth-11", RUN_BOX + ["--depth", "11", "--dry-run"], 2, "--depth must be between 0 and 10"),
+    ("depth-negative", RUN_BOX + ["--depth", "-1", "--stretched", "--dry-run"],
+     2, "--depth must be between 0 and 10"),
+    ("depth-fraction", RUN_BOX + ["--depth", "3.5", "--dry-run"],
+     2, "option --depth expects an integer, got '3.5'"),
+    ("max-memory-nan", RUN_BOX + ["--depth", "2", "--max-memory", "nan", "--dry-run"],
+     2, "--max-memory must be in [0, 1e12] (MiB; 0 = 3/4 of the physical memory), got nan"),
+    ("max-memory-1e300", RUN_BOX + ["--depth", "2", "--max-memory", "1e300", "--dry-run"],
+     2, "--max-memory must be in [0, 1e12]"),
+    ("coefficients-voxel-size-1e300", ["coefficients", "@one-tet-metric.vtu", "--voxel-size",
+                                       "1e300", "-o", "o.vti"],
+     1, "is larger than half the longest side of the box, 0.5"),
+    ("coefficients-voxel-size-1e-4", ["coefficients", "@one-tet-metric.vtu", "--voxel-size",
+                                      "1e-4", "-o", "o.vti"],
+     1, "The grid 10240 x 10240 x 10240 has 1.07374e+12 voxels, more than MaximumNumberOfVoxels"),
+    ("coefficients-voxel-size-and-dimensions", ["coefficients", "@one-tet-metric.vtu",
+                                                "--voxel-size", "0.1", "--dimensions", "2", "2",
+                                                "2", "-o", "o.vti"],
+     2, "--dimensions gives the voxel counts: it does not go with --voxel-size or --stretched"),
+    ("coefficients-stretched-and-dimensions", ["coefficients", "@one-tet-metric.vtu",
+                                               "--stretched", "--dimensions", "2", "2", "2", "-o",
+                                               "o.vti"], 2, "it does not go with --voxel-size"),
+    ("bounds-1e-200", ["coefficients", "@one-tet-metric.vtu", "--bounds", "0", "0", "0", "1e-200",
+                       "1e-200", "1e-200", "-o", "o.vti"],
+     2, "--bounds: the voxel box [0, 1e-200] x [0, 1e-200] x [0, 1e-200] is out of range"),
+    ("bounds-inverted", ["coefficients", "@one-tet-metric.vtu", "--bounds", "1", "0", "0", "0", "1",
+                         "1", "-o", "o.vti"],
+     2, "--bounds: axis 0 has [1, 0]; every axis needs min < max"),
+    ("bounds-nan", ["coefficients", "@one-tet-metric.vtu", "--bounds", "0", "0", "0", "1", "nan",
+                    "1", "-o", "o.vti"], 2, "--bounds: axis 1 has [0, nan]"),
+    ("frames-voxel-size-1e300", ["frames", "@one-tet-metric.vtu", "--voxel-size", "1e300", "-o",
+                                 "o.vti"], 1, "is larger than half the longest side of the box"),
+    ("frames-voxel-size-tiny", ["frames", "@one-tet-metric.vtu", "--voxel-size", "1e-4", "-o",
+                                "o.vti"], 1, "refused before allocating"),
+    ("frames-image-voxel-size", ["frames", "@huge-extent.vti", "--voxel-size", "0.1", "-o",
+                                 "o.vti"], 2, "--voxel-size and --stretched apply to a mesh input"),
     # data problems: exit 1, the reason on the first line
     ("frames-mesh-without-metric", ["frames", "@one-tet.vtu", "--depth", "1", "-o", "o.vti"],
      1, "error: rotation coefficients failed: missing point array 'MetricSqrt'"),
