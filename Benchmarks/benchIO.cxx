@@ -5,7 +5,8 @@
 // the coefficient arrays, Frame and Rotation float32, mfcliFramesFile.h), then per setting writes
 // it with vtkXMLImageDataWriter and reads it back with vtkXMLImageDataReader:
 //   zlib, lz4, none   inline binary (base64), as the CLI writes (mfcliXMLWriter.h; lz4 is its
-//                     choice), with that compressor;
+//                     choice), with that compressor at compression level 1 (fastest), 5 (VTK's
+//                     default) or 9;
 //   appended lz4      appended raw data: whether it reads back with the system expat (VTK issue
 //                     19258) decides whether the CLI may leave inline binary.
 //
@@ -48,6 +49,7 @@ struct Setting
 {
   const char* name;
   int compressor;
+  int level; ///< vtkXMLWriterBase::SetCompressionLevel, 1 (fastest) to 9; for LZ4 10 - acceleration
   bool appended;
 };
 
@@ -119,10 +121,14 @@ int main(int argc, char** argv)
               bench::seconds(t0),
               threadCount);
 
-  const Setting settings[] = {{"zlib", vtkXMLWriterBase::ZLIB, false},
-                              {"lz4", vtkXMLWriterBase::LZ4, false},
-                              {"none", vtkXMLWriterBase::NONE, false},
-                              {"appended lz4", vtkXMLWriterBase::LZ4, true}};
+  const int cli = mfcli::kXMLCompressionLevel;
+  const Setting settings[] = {{"zlib 5", vtkXMLWriterBase::ZLIB, 5, false},
+                              {"zlib 1", vtkXMLWriterBase::ZLIB, 1, false},
+                              {"lz4 9", vtkXMLWriterBase::LZ4, 9, false},
+                              {"lz4 5", vtkXMLWriterBase::LZ4, 5, false},
+                              {"lz4 1", vtkXMLWriterBase::LZ4, 1, false},
+                              {"none", vtkXMLWriterBase::NONE, cli, false},
+                              {"appended lz4", vtkXMLWriterBase::LZ4, cli, true}};
   const std::string path = out + "/benchIO-frames.vti";
   for (const Setting& s : settings) {
     double write = 1e300, read = 1e300, writeCpu = 1e300, readCpu = 1e300;
@@ -131,7 +137,7 @@ int main(int argc, char** argv)
       vtkNew<vtkXMLImageDataWriter> writer;
       writer->SetInputData(image);
       writer->SetFileName(path.c_str());
-      mfcli::configureXMLWriter(writer, s.compressor);
+      mfcli::configureXMLWriter(writer, s.compressor, s.level);
       if (s.appended)
         writer->SetDataModeToAppended();
       auto t = std::chrono::steady_clock::now();

@@ -85,6 +85,29 @@ class DataSafety(unittest.TestCase):
             self.assertRegex(r.stderr, r"cannot write '.*base/[a-z]+\.vt[iup]': .*File too large")
             self.assertEqual(snapshot(os.path.join(WORK, "base")), before)
 
+    def test_background_writes(self):
+        # run writes coefficients.vti and frames.vti on a worker thread: the file is byte for
+        # byte what the stage command writes on its own thread from the same mesh.
+        r = run("coefficients", "base/mesh.vtu", "--depth", "2", "-o", "staged-coefficients.vti")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(digest(os.path.join(WORK, "staged-coefficients.vti")),
+                         digest(os.path.join(WORK, "base", "coefficients.vti")))
+        # A background write that fails (a file size limit below the larger background file
+        # only) fails the run with its file named, and leaves the previous run as it was.
+        sizes = {n: os.path.getsize(os.path.join(WORK, "base", n))
+                 for n in ("mesh.vtu", "coefficients.vti", "frames.vti", "singularities.vtp")}
+        largest = max(("coefficients.vti", "frames.vti"), key=sizes.get)
+        others = max(size for name, size in sizes.items() if name != largest)
+        self.assertGreater(sizes[largest], others + 1024)
+        before = snapshot(os.path.join(WORK, "base"))
+        r = run("run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", "0.01", "--preset",
+                "layers2d", "--depth", "2", "-o", "base", fsize=(sizes[largest] + others) // 2)
+        self.assertNoCrash(r)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertRegex(r.stderr, r"run: error: cannot write 'base/%s': .*File too large"
+                         % largest.replace(".", r"\."))
+        self.assertEqual(snapshot(os.path.join(WORK, "base")), before)
+
     def test_failed_run_leaves_no_new_folder(self):
         r = run("run", "nonexistent.mesh", "--preset", "constant", "--depth", "1", "-o", "never")
         self.assertEqual(r.returncode, 1, r.stderr)

@@ -92,6 +92,10 @@ void write(vtkDataObject* data, const std::string& path);
 /// The bytes of `data` as the VTK format of `path`'s extension (.vtu, .vti, .vtp, .vtk), written
 /// to `out`; Failure on an unsupported extension or a writer error.
 void writeData(vtkDataObject* data, const std::string& path, std::ostream& out);
+/// VTK's error or warning text without its "ERROR: In FILE, line N ... Class (0x...): " prefix.
+std::string vtkMessageText(const char* text);
+/// The Failure of a writer of `path` that reported `errors` (VTK message texts).
+Failure writeFailure(const std::string& path, const std::vector<std::string>& errors);
 /// Reads any VTK XML file (.vtu, .vti, .vtp).
 vtkSmartPointer<vtkDataObject> readXML(const std::string& path);
 /// A VTK XML image (.vti); Failure if the file holds something else.

@@ -40,6 +40,34 @@
 #include <unistd.h>
 
 namespace mfcli {
+std::string vtkMessageText(const char* text)
+{
+  std::string s = text ? text : "";
+  const auto newline = s.find('\n');
+  if (s.compare(0, 3, "ERR") == 0 || s.compare(0, 4, "Warn") == 0) {
+    const auto close = s.find("): ", newline == std::string::npos ? 0 : newline);
+    if (close != std::string::npos) {
+      s = s.substr(close + 3);
+    }
+  }
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
+    s.pop_back();
+  }
+  return s;
+}
+
+Failure writeFailure(const std::string& path, const std::vector<std::string>& errors)
+{
+  std::string msg = "cannot write '" + path + "'";
+  for (const auto& e : errors) {
+    // The executive's follow-up dump carries no information beyond the writer's own message.
+    if (e.find("returned failure for request") == std::string::npos) {
+      msg += "\n" + e;
+    }
+  }
+  return Failure(msg);
+}
+
 namespace {
 // Collects VTK's error and warning text during one update so that the CLI can print just the
 // message (without VTK's file/line/pointer prefix) and decide the exit status.
@@ -57,21 +85,7 @@ public:
   std::vector<std::string> Warnings;
 
 private:
-  static std::string strip(const char* text)
-  {
-    std::string s = text ? text : "";
-    const auto newline = s.find('\n');
-    if (s.compare(0, 3, "ERR") == 0 || s.compare(0, 4, "Warn") == 0) {
-      const auto close = s.find("): ", newline == std::string::npos ? 0 : newline);
-      if (close != std::string::npos) {
-        s = s.substr(close + 3);
-      }
-    }
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) {
-      s.pop_back();
-    }
-    return s;
-  }
+  static std::string strip(const char* text) { return vtkMessageText(text); }
 };
 vtkStandardNewMacro(CollectingOutputWindow);
 
@@ -108,14 +122,7 @@ void runWriter(Writer* writer, const std::string& path)
     errors = collector->Errors;
   }
   if (!ok || !errors.empty()) {
-    std::string msg = "cannot write '" + path + "'";
-    for (const auto& e : errors) {
-      // The executive's follow-up dump carries no information beyond the writer's own message.
-      if (e.find("returned failure for request") == std::string::npos) {
-        msg += "\n" + e;
-      }
-    }
-    throw Failure(msg);
+    throw writeFailure(path, errors);
   }
 }
 

@@ -184,7 +184,10 @@ std::string dryRun(Pipeline& p, const mf::VoxelGrid& grid)
 // folder's fsynced temporary and the manifest's hash; the commit's renames and manifest on a row
 // of their own), so that the I/O share of a run stays visible. The CPU time (all threads) tells on
 // a loaded machine what the stage costs: writing is single-threaded, so there its CPU time is its
-// idle wall time.
+// idle wall time. A background write counts on its stage's row only for its setup on this
+// thread, and on the "wait" row for the time the run waited for it before the commit; its own
+// wall and CPU time (overlapping the later stages, whose CPU column includes it) are listed below
+// the table.
 class StageTimes
 {
 public:
@@ -193,11 +196,24 @@ public:
   {
     this->rows.push_back({stage, this->lap(), {0.0, 0.0}});
   }
-  /// Writes `data` as the run folder's file `name`: the last stage's write time.
+  /// Writes `data` as the run folder's file `name`: adds to the last stage's write time.
   void write(mfcli::RunFolder& folder, vtkDataObject* data, const std::string& name)
   {
     folder.write(data, name);
-    this->rows.back().write = this->lap();
+    this->rows.back().write += this->lap();
+  }
+  /// Starts writing `image` as the run folder's file `name` on a worker thread.
+  void writeInBackground(mfcli::RunFolder& folder, vtkImageData* image, const std::string& name)
+  {
+    folder.writeInBackground(image, name);
+    this->rows.back().write += this->lap();
+  }
+  /// Waits for the folder's background writes (the "wait" row).
+  void waited(mfcli::RunFolder& folder)
+  {
+    folder.finish();
+    this->rows.push_back({"wait", {0.0, 0.0}, this->lap()});
+    this->background = folder.backgroundTimes();
   }
   /// The time since the last mark was the folder's commit (renames, manifest).
   void committed() { this->rows.push_back({"commit", {0.0, 0.0}, this->lap()}); }
@@ -220,6 +236,10 @@ public:
     }
     row("total", compute, write);
     const double wall = this->wall();
+    for (const mfcli::RunFolder::BackgroundTime& b : this->background) {
+      s << "in the background: " << std::left << std::setw(18) << b.name << std::right
+        << std::setprecision(3) << b.wall << " s (cpu " << b.cpu << " s)\n";
+    }
     s << "wall " << wall << " s, writing " << std::setprecision(1)
       << (wall > 0 ? 100.0 * write.wall / wall : 0.0) << " % of it";
     return s.str();
@@ -259,6 +279,7 @@ private:
   Clock::time_point start = Clock::now(), last = start;
   double lastCpu = cpuSeconds();
   std::vector<Row> rows;
+  std::vector<mfcli::RunFolder::BackgroundTime> background;
 };
 
 // Runs a step's filter as stage `stage` and stamps its output with the mesh it derives from;
@@ -313,8 +334,10 @@ std::string runPipeline(const mfcli::Arguments& args)
   vtkImageData* coefficients = step<vtkImageData>(p.coefficients, "coefficients", stamp, times);
   // --no-intermediates: the coefficients stay in memory only; mesh.vtu is still written, `export`
   // needs it.
+  // coefficients.vti and frames.vti are written while the next stage computes (both only read
+  // the images); the run waits for them before its commit.
   if (intermediates)
-    times.write(folder, coefficients, "coefficients.vti");
+    times.writeInBackground(folder, coefficients, "coefficients.vti");
 
   // 4. frames (boundary normals from the mesh's boundary faces). The coefficient arrays go into
   // frames.vti only when coefficients.vti does not hold them (or with --all-arrays).
@@ -323,7 +346,7 @@ std::string runPipeline(const mfcli::Arguments& args)
   if (!intermediates)
     p.frames->SetPassCoefficientArrays(true);
   vtkImageData* field = step<vtkImageData>(p.frames, "frames", stamp, times);
-  times.write(folder, mfcli::framesForFile(field), "frames.vti");
+  times.writeInBackground(folder, mfcli::framesForFile(field), "frames.vti");
   // The sharp features that fixed frames, for checking the classification in ParaView.
   mfcli::stamp(p.frames->GetFeatureEdges(), stamp);
   times.write(folder, p.frames->GetFeatureEdges(), "features.vtp");
@@ -333,6 +356,7 @@ std::string runPipeline(const mfcli::Arguments& args)
   p.singularities->SetCoefficientsData(coefficients);
   vtkPolyData* curves = step<vtkPolyData>(p.singularities, "singularities", stamp, times);
   times.write(folder, curves, "singularities.vtp");
+  times.waited(folder);
 
   folder.commit("run", args, stamp);
   times.committed();

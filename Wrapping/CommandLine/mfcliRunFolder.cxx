@@ -1,14 +1,26 @@
 #include "mfcliRunFolder.h"
 #include "mfcli.h"
 #include "mfcliSignals.h"
+#include "mfcliXMLWriter.h"
 
 #include "mfError.h"
 #include "mfHash.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <sstream>
 #include <system_error>
@@ -83,6 +95,60 @@ std::string holderOf(int fd)
   pid.erase(std::remove_if(pid.begin(), pid.end(), [](char c) { return c < '0' || c > '9'; }),
             pid.end());
   return pid.empty() ? "?" : pid;
+}
+
+// An image with `image`'s structure and (copied) field data whose point and cell arrays are new
+// array objects on the same memory: a writer on another thread caches ranges in, and updates
+// the pipeline information of, these objects only.
+vtkSmartPointer<vtkImageData> aliasOf(vtkImageData* image)
+{
+  auto alias = vtkSmartPointer<vtkImageData>::New();
+  alias->CopyStructure(image);
+  alias->GetFieldData()->DeepCopy(image->GetFieldData());
+  const std::pair<vtkDataSetAttributes*, vtkDataSetAttributes*> parts[] = {
+    {image->GetPointData(), alias->GetPointData()}, {image->GetCellData(), alias->GetCellData()}};
+  for (const auto& [from, to] : parts) {
+    for (int i = 0; i < from->GetNumberOfArrays(); ++i) {
+      vtkAbstractArray* a = from->GetAbstractArray(i);
+      vtkSmartPointer<vtkAbstractArray> b = vtk::TakeSmartPointer(a->NewInstance());
+      auto* values = vtkDataArray::SafeDownCast(a);
+      if (values && values->HasStandardMemoryLayout()) {
+        b->SetNumberOfComponents(a->GetNumberOfComponents());
+        b->SetName(a->GetName());
+        b->CopyComponentNames(a);
+        b->SetVoidArray(a->GetVoidPointer(0), a->GetNumberOfValues(), /*save: not ours*/ 1);
+      } else {
+        b->DeepCopy(a); // string arrays and the like: small
+      }
+      if (a->HasInformation()) {
+        b->CopyInformation(a->GetInformation(), /*deep*/ 1);
+      }
+      to->AddArray(b);
+    }
+    for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t) {
+      if (vtkAbstractArray* active = from->GetAbstractAttribute(t)) {
+        to->SetActiveAttribute(active->GetName(), t);
+      }
+    }
+  }
+  return alias;
+}
+
+// Collects a background writer's error texts (ErrorEvent) and drops its warnings: an object
+// with such observers reports to them instead of the process-wide output window.
+void collectError(vtkObject*, unsigned long event, void* clientData, void* callData)
+{
+  if (event == vtkCommand::ErrorEvent && callData) {
+    static_cast<std::vector<std::string>*>(clientData)
+      ->push_back(vtkMessageText(static_cast<const char*>(callData)));
+  }
+}
+
+double threadCpuSeconds()
+{
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 } // namespace
 
@@ -162,6 +228,11 @@ RunFolder::RunFolder(const std::string& folder) : Folder(folder)
 
 RunFolder::~RunFolder()
 {
+  for (Pending& f : this->Files) {
+    if (f.done.valid()) {
+      f.done.wait(); // a failed run: its error, if any, is not the one being reported
+    }
+  }
   this->Files.clear(); // removes the temporaries of an uncommitted run
   if (this->Created && !this->Committed) {
     ::unlink((this->Folder + "/" + kLock).c_str());
@@ -171,21 +242,104 @@ RunFolder::~RunFolder()
 
 void RunFolder::write(vtkDataObject* data, const std::string& name)
 {
+  this->checkBackground();
   const std::string path = this->Folder + "/" + name;
   try {
     auto file = std::make_unique<mf::AtomicFile>(path);
     writeData(data, path, file->stream());
     file->sync();
-    const long long bytes = sizeOf(file->temporaryPath());
-    std::string hash = mf::hashFile(file->temporaryPath());
-    this->Files.push_back({name, std::move(file), bytes, std::move(hash)});
+    Pending& f = this->Files.emplace_back();
+    f.name = name;
+    f.bytes = sizeOf(file->temporaryPath());
+    f.hash = mf::hashFile(file->temporaryPath());
+    f.file = std::move(file);
   } catch (const mf::InputError& e) {
     throw Failure(e.what());
   }
 }
 
+void RunFolder::writeInBackground(vtkImageData* image, const std::string& name)
+{
+  this->checkBackground();
+  const std::string path = this->Folder + "/" + name;
+  auto file = std::unique_ptr<mf::AtomicFile>();
+  try {
+    file = std::make_unique<mf::AtomicFile>(path);
+  } catch (const mf::InputError& e) {
+    throw Failure(e.what());
+  }
+  Pending& f = this->Files.emplace_back();
+  f.name = name;
+  f.file = std::move(file);
+  f.source = image;
+  f.writer = newXMLWriter(aliasOf(image), f.file->stream());
+  vtkNew<vtkCallbackCommand> collect;
+  collect->SetCallback(collectError);
+  collect->SetClientData(&f.errors);
+  for (vtkObject* o : {static_cast<vtkObject*>(f.writer.Get()),
+                       static_cast<vtkObject*>(f.writer->GetExecutive())}) {
+    o->AddObserver(vtkCommand::ErrorEvent, collect);
+    o->AddObserver(vtkCommand::WarningEvent, collect);
+  }
+  // Only the writer's own objects are touched on the worker; they are released on this thread.
+  f.done = std::async(std::launch::async, [&f, path] {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu = threadCpuSeconds();
+    const int ok = f.writer->Write();
+    if (!ok || !f.errors.empty()) {
+      throw writeFailure(path, f.errors);
+    }
+    try {
+      f.file->sync();
+      f.bytes = sizeOf(f.file->temporaryPath());
+      f.hash = mf::hashFile(f.file->temporaryPath());
+    } catch (const mf::InputError& e) {
+      throw Failure(e.what());
+    }
+    f.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    f.cpu = threadCpuSeconds() - cpu;
+  });
+}
+
+void RunFolder::join(Pending& f)
+{
+  f.done.get(); // waits; rethrows the worker's Failure
+  f.writer = nullptr;
+  f.source = nullptr;
+}
+
+void RunFolder::checkBackground()
+{
+  for (Pending& f : this->Files) {
+    if (f.done.valid() && f.done.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      this->join(f);
+    }
+  }
+}
+
+void RunFolder::finish()
+{
+  for (Pending& f : this->Files) {
+    if (f.done.valid()) {
+      this->join(f);
+    }
+  }
+}
+
+std::vector<RunFolder::BackgroundTime> RunFolder::backgroundTimes() const
+{
+  std::vector<BackgroundTime> times;
+  for (const Pending& f : this->Files) {
+    if (f.wall >= 0) {
+      times.push_back({f.name, f.wall, f.cpu});
+    }
+  }
+  return times;
+}
+
 void RunFolder::commit(const std::string& command, const Arguments& args, const MeshStamp& mesh)
 {
+  this->finish();
   std::vector<std::string> words = {command};
   words.insert(words.end(), args.positional.begin(), args.positional.end());
   std::string parameters;

@@ -13,17 +13,27 @@
 //   --no-intermediates) and writes manifest.json last: program version, command, parameters,
 //   inputs and the size and BLAKE2b-256 of every file. SIGINT/SIGTERM wait until it is done.
 //
+// The two large images (coefficients.vti, frames.vti) are encoded and written on a worker thread
+// while the next stage computes (writeInBackground); commit() waits for them first, and a failed
+// background write fails the run like any other.
+//
 // An interrupted or failed run leaves the previous run (its files and manifest) as it was. Only a
 // crash inside commit() itself (power loss, SIGKILL; a few milliseconds) can leave a mix, and
 // then manifest.json is missing or its hashes do not match.
 #include "mfAtomicFile.h"
 #include "mfcliProvenance.h"
 
+#include "vtkSmartPointer.h"
+
+#include <future>
+#include <list>
 #include <memory>
 #include <string>
 #include <vector>
 
 class vtkDataObject;
+class vtkImageData;
+class vtkXMLWriter;
 
 namespace mfcli {
 class Arguments;
@@ -69,7 +79,22 @@ public:
 
   /// Writes `data` as `name` (one of outputNames()) to a temporary; it replaces `name` at commit.
   void write(vtkDataObject* data, const std::string& name);
-  /// Makes the written files the folder's content, manifest last (see above).
+  /// As write(), but only the setup runs on the caller's thread; encoding, writing, fsync and hash
+  /// run on a worker thread. `image`'s arrays must stay unchanged until finish(): the writer gets
+  /// an image of its own whose array objects alias their memory, so that its range caching and
+  /// pipeline bookkeeping never touch an object the caller's filters use meanwhile, and its
+  /// errors go to its own observers, not to the process-wide window mfcli::update collects from.
+  void writeInBackground(vtkImageData* image, const std::string& name);
+  /// Waits for the background writes; Failure with the first failed one's message.
+  void finish();
+  struct BackgroundTime
+  {
+    std::string name;
+    double wall, cpu; ///< of the worker thread
+  };
+  /// The background writes that finish() has waited for.
+  std::vector<BackgroundTime> backgroundTimes() const;
+  /// Makes the written files the folder's content, manifest last (see above); finish() first.
   void commit(const std::string& command, const Arguments& args, const MeshStamp& mesh);
 
 private:
@@ -77,14 +102,25 @@ private:
   {
     std::string name;
     std::unique_ptr<mf::AtomicFile> file;
-    long long bytes;
+    long long bytes = 0;
     std::string hash;
+    // Background writes only: the caller's image (its memory), the writer and its errors, until
+    // done has been waited for; then the worker's wall and CPU seconds.
+    vtkSmartPointer<vtkDataObject> source;
+    vtkSmartPointer<vtkXMLWriter> writer;
+    std::vector<std::string> errors;
+    std::future<void> done;
+    double wall = -1, cpu = 0;
   };
+  /// Failure if a background write has already failed (does not wait).
+  void checkBackground();
+  /// Waits for f's background write and releases its writer and source; rethrows its Failure.
+  static void join(Pending& f);
   std::string Folder;
   std::unique_ptr<FolderLock> Lock;
   bool Created = false;
   bool Committed = false;
-  std::vector<Pending> Files;
+  std::list<Pending> Files; // a list: the workers hold references to their entries
 };
 } // namespace mfcli
 

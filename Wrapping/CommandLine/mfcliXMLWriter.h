@@ -19,18 +19,25 @@
 
 namespace mfcli {
 /// Sets `writer` to the CLI's XML output: inline binary data with `compressor` (default LZ4).
-/// LZ4 rather than zlib: on a depth-5 frames.vti, LZ4 writes about 8x faster than zlib and reads
-/// faster, for a file about 10 % larger (benchIO prints the numbers).
+/// LZ4 rather than zlib: on a depth-5 frames.vti, LZ4 writes about 3x faster than zlib and reads
+/// faster, for a file about 10 % larger (benchIO prints the numbers). The level (`level`, VTK's
+/// 1-9; for LZ4 10 - acceleration) does not change the time: levels 1, 5 and 9 and no compressor
+/// at all all take 0.77-0.79 s of CPU there (the base64 encoding dominates), level 9 is 2 % smaller
+/// than 5. VTK's default 5 is kept until a level is measured on coefficients.vti too.
 ///
 /// Inline binary rather than appended raw data: ParaView 5.11's VTK cannot read appended XML back
 /// with Debian 12's patched expat (VTK issue 19258). This can go (appended raw data is smaller and
 /// faster still) once a file written with SetDataModeToAppended() reads back through
 /// vtkXMLImageDataReader linked against the system expat: benchIO's "appended" row tries exactly
 /// that and prints whether the round trip worked.
-inline void configureXMLWriter(vtkXMLWriterBase* writer, int compressor = vtkXMLWriterBase::LZ4)
+constexpr int kXMLCompressionLevel = 5;
+inline void configureXMLWriter(vtkXMLWriterBase* writer,
+                               int compressor = vtkXMLWriterBase::LZ4,
+                               int level = kXMLCompressionLevel)
 {
   writer->SetDataModeToBinary();
   writer->SetCompressorType(compressor);
+  writer->SetCompressionLevel(level);
 }
 
 /// A VTK XML writer that writes to a stream it is given. ParaView 5.11's vtkXMLWriter only keeps
