@@ -120,6 +120,27 @@ class Verify(unittest.TestCase):
         self.assertIn("coefficients.vti, features.vtp, singularities.vtp computed from mesh.vtu",
                       v["provenance"])
 
+    def test_rerun_replaces_stale_features(self):
+        # features.vtp of another mesh planted in the folder: a rerun replaces it, lists the new
+        # one in manifest.json, and verify passes it.
+        folder = self.copy("stale-features")
+        path = os.path.join(WORK, folder, "features.vtp")
+        shutil.copy(os.path.join(WORK, "other", "features.vtp"), path)
+        stale = blake(path)
+        r = run("run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", "0.01",
+                "--preset", "layers2d", "--depth", "2", "--quiet", "-o", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(blake(path), blake(os.path.join(WORK, "run", "features.vtp")))
+        self.assertNotEqual(blake(path), stale)
+        with open(os.path.join(WORK, folder, "manifest.json")) as f:
+            listed = {e["name"]: e for e in json.load(f)["files"]}
+        self.assertEqual(sorted(listed), sorted(FILES))
+        self.assertEqual(listed["features.vtp"]["blake2b-256"], blake(path))
+        self.assertEqual(listed["features.vtp"]["bytes"], os.path.getsize(path))
+        r = run("verify", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(verdicts(r.stdout)["features.vtp"], "OK", r.stdout)
+
     def test_no_manifest(self):
         folder = self.copy("no-manifest")
         os.remove(os.path.join(WORK, folder, "manifest.json"))

@@ -155,8 +155,17 @@ double threadCpuSeconds()
 const std::vector<std::string>& RunFolder::outputNames()
 {
   static const std::vector<std::string> names = {
-    "mesh.vtu", "coefficients.vti", "frames.vti", "singularities.vtp", kManifest};
+    "mesh.vtu", "coefficients.vti", "frames.vti", "features.vtp", "singularities.vtp", kManifest};
   return names;
+}
+
+void RunFolder::checkName(const std::string& name)
+{
+  const std::vector<std::string>& names = outputNames();
+  // A name outside the list would never be removed by a later run that does not write it.
+  if (name == kManifest || std::find(names.begin(), names.end(), name) == names.end()) {
+    throw Failure("internal error: '" + name + "' is not one of a run folder's output names");
+  }
 }
 
 FolderLock::FolderLock(const std::string& folder)
@@ -242,6 +251,7 @@ RunFolder::~RunFolder()
 
 void RunFolder::write(vtkDataObject* data, const std::string& name)
 {
+  checkName(name);
   this->checkBackground();
   const std::string path = this->Folder + "/" + name;
   try {
@@ -260,6 +270,7 @@ void RunFolder::write(vtkDataObject* data, const std::string& name)
 
 void RunFolder::writeInBackground(vtkImageData* image, const std::string& name)
 {
+  checkName(name);
   this->checkBackground();
   const std::string path = this->Folder + "/" + name;
   auto file = std::unique_ptr<mf::AtomicFile>();

@@ -63,7 +63,8 @@ private:
 class RunFolder
 {
 public:
-  /// Every file name a run may write (the manifest included).
+  /// Every file name a run may write (the manifest included); write() refuses any other, so that
+  /// commit() removes each output an earlier run left and this one did not write.
   static const std::vector<std::string>& outputNames();
   static constexpr const char* kManifest = "manifest.json";
   static constexpr const char* kLock = ".metricfields.lock";
@@ -112,6 +113,8 @@ private:
     std::future<void> done;
     double wall = -1, cpu = 0;
   };
+  /// Failure (an internal error) unless `name` is one of outputNames() other than the manifest.
+  static void checkName(const std::string& name);
   /// Failure if a background write has already failed (does not wait).
   void checkBackground();
   /// Waits for f's background write and releases its writer and source; rethrows its Failure.

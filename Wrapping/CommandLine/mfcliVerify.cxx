@@ -163,7 +163,10 @@ void checkProvenance(const std::string& folder, const Json::Value& manifest, Rep
                 shortHash(listed["geometry"].asString()) + ")");
   }
   std::vector<std::string> same;
-  for (const char* name : {"coefficients.vti", "frames.vti", "features.vtp", "singularities.vtp"}) {
+  for (const std::string& name : mfcli::RunFolder::outputNames()) {
+    if (name == "mesh.vtu" || name == mfcli::RunFolder::kManifest) {
+      continue; // the reference itself, and the one file without a stamp
+    }
     const std::string path = folder + "/" + name;
     if (!fs::is_regular_file(path, ec)) {
       continue;
