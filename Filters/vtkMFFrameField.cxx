@@ -331,6 +331,14 @@ mf::FrameFieldResult optimize(const mf::FrameFieldInput& in, const mf::FrameOpti
 
 // ---- 4. the output ---------------------------------------------------------------------------
 
+// Frees v's memory (v = {} would not: it assigns an empty initializer list and keeps the
+// capacity).
+template<class T>
+void release(std::vector<T>& v)
+{
+  std::vector<T>().swap(v);
+}
+
 // Frame, Rotation, SH, Energy, Mask, Constraint, and (passCoefficients) the coefficients. Each
 // result vector is freed as soon as its array is filled, so that the result and the output are not
 // held twice (the output arrays are the largest part of the run's memory).
@@ -352,18 +360,18 @@ void fillPointData(vtkImageData* output,
   make(sh, "SH", 9);
   for (vtkIdType v = 0; v < n; ++v)
     sh->SetTypedTuple(v, result.sh[v].data());
-  result.sh = {};
+  release(result.sh);
   make(energy, "Energy", 1);
   for (vtkIdType v = 0; v < n; ++v)
     energy->SetValue(v, result.localEnergy[v]);
-  result.localEnergy = {};
+  release(result.localEnergy);
   make(mask, "Mask", 1);
   make(constraint, "Constraint", 1);
   for (vtkIdType v = 0; v < n; ++v) {
     mask->SetValue(v, in.mask[v]);
     constraint->SetValue(v, static_cast<unsigned char>(result.kind[v]));
   }
-  result.kind = {};
+  release(result.kind);
   make(frame, "Frame", 9);
   make(rotation, "Rotation", 9);
   for (vtkIdType v = 0; v < n; ++v) {
@@ -378,7 +386,7 @@ void fillPointData(vtkImageData* output,
     frame->SetTypedTuple(v, f9);
     rotation->SetTypedTuple(v, r9);
   }
-  result.rotation = {};
+  release(result.rotation);
   vtkPointData* pd = output->GetPointData();
   pd->AddArray(frame);
   pd->AddArray(rotation);

@@ -377,6 +377,14 @@ FrameFieldLevelReport iterateLevel(const FrameLevel& L,
   return rep;
 }
 
+// Frees v's memory (v = {} would not: it assigns an empty initializer list and keeps the
+// capacity).
+template<class T>
+void release(std::vector<T>& v)
+{
+  std::vector<T>().swap(v);
+}
+
 // The finest level's field, kinds and energies into the result (identity / zero where masked).
 void finishResult(const FrameLevel& F,
                   Workspace& w,
@@ -384,9 +392,9 @@ void finishResult(const FrameLevel& F,
                   FrameFieldResult& result)
 {
   BlockLoop blocks(pf, F.size());
-  w.r = {}; // the heat step's vectors are done: free them before the result allocates
-  w.p = {};
-  w.q = {};
+  release(w.r); // the heat step's vectors are done: free them before the result allocates
+  release(w.p);
+  release(w.q);
   result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
   result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
   result.kind = F.kind;
@@ -581,10 +589,10 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     L.identityTolerance2 = opt.identityTolerance * opt.identityTolerance;
     // The coarser level's work vectors go before this level allocates (only its rotations are
     // read by the prolongation), and the levels never solved only gave lambda_1.
-    w.x = {};
-    w.r = {};
-    w.p = {};
-    w.q = {};
+    release(w.x);
+    release(w.r);
+    release(w.p);
+    release(w.q);
     if (l == first) {
       for (int c = 0; c < first; ++c)
         levels[c].reset();
@@ -598,10 +606,10 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     } else {
       prolongate(*levels[l - 1], w.rot, L, rot, w.x, blocks);
       levels[l - 1].reset(); // a solved level is not read again
-      returnFreedMemory();
     }
     w.rot.swap(rot);
-    rot = {};
+    release(rot);
+    returnFreedMemory();
     w.r.assign(w.x.size(), SH9::Zero());
     w.p.assign(w.x.size(), SH9::Zero());
     w.q.assign(w.x.size(), SH9::Zero());
