@@ -6,11 +6,12 @@
 //
 //   benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset NAME] [--k K]
 //                 [--scheme thesis|recovered|constant] [--threads N] [--single-level]
-//                 [--identity-tolerance T]
+//                 [--identity-tolerance T] [--single-precision]
 //
 // Default mesh: Testing/Data/cubeM.mesh (21,877 tets; reading it is not timed), scheme
 // mf::kDefaultConnectionScheme (recovered); --threads 0: all cores; --identity-tolerance: the
-// frame field's IdentityTransportTolerance (default 0). Per depth it prints the wall
+// frame field's IdentityTransportTolerance (default 0); --single-precision: its SinglePrecision.
+// Per depth it prints the wall
 // time of every stage and of the four together, the optimiser's iterations per level, the final
 // energy, the singular curves, and the peak resident memory of that depth: the high-water mark is
 // reset before each stage through /proc/self/clear_refs (Linux), so each figure is the stage's own
@@ -66,7 +67,7 @@ int usage()
   std::fprintf(stderr,
                "usage: benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset "
                "constant|layers2d|layers-iso|radial] [--k K] [--scheme thesis|recovered|constant] "
-               "[--threads N] [--single-level] [--identity-tolerance T]\n");
+               "[--threads N] [--single-level] [--identity-tolerance T] [--single-precision]\n");
   return 2;
 }
 
@@ -195,7 +196,7 @@ int main(int argc, char** argv)
   bench::CommonOptions common(5, 6);
   int steps = 300, preset = vtkMFMetricField::PRESET_LAYERS_2D;
   double k = 10;
-  bool singleLevel = false;
+  bool singleLevel = false, singlePrecision = false;
   double identityTolerance = 0;
   const bool parsed = common.parse(argc, argv, [&](const std::string& a, bench::Arguments& args) {
     const char* v = nullptr;
@@ -207,6 +208,8 @@ int main(int argc, char** argv)
       identityTolerance = std::atof(v);
     } else if (a == "--single-level") {
       singleLevel = true;
+    } else if (a == "--single-precision") {
+      singlePrecision = true;
     } else if (a == "--preset" && (v = args.next())) {
       const std::string p = v;
       preset = p == "constant"     ? vtkMFMetricField::PRESET_CONSTANT
@@ -232,7 +235,7 @@ int main(int argc, char** argv)
     return 1;
   std::printf("mesh %s: %lld points, %lld tets; preset %d, k = %g, scheme %s, %d "
               "threads, up to "
-              "%d steps per level%s\n",
+              "%d steps per level%s%s\n",
               common.mesh.c_str(),
               static_cast<long long>(mesh->GetNumberOfPoints()),
               static_cast<long long>(mesh->GetNumberOfCells()),
@@ -241,7 +244,8 @@ int main(int argc, char** argv)
               bench::schemeName(common.scheme),
               threadCount,
               steps,
-              singleLevel ? ", single level" : ", coarse to fine");
+              singleLevel ? ", single level" : ", coarse to fine",
+              singlePrecision ? ", single precision" : "");
 
   const double triad = triadGBs(common.threads);
   double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0;
@@ -290,6 +294,7 @@ int main(int argc, char** argv)
     frames->SetMaximumIterations(steps);
     frames->SetCoarseToFine(!singleLevel);
     frames->SetIdentityTransportTolerance(identityTolerance);
+    frames->SetSinglePrecision(singlePrecision);
     bench::applyThreads(frames.Get(), common.threads);
     frames->Update();
     const double tFrames = bench::seconds(t);
@@ -371,7 +376,7 @@ int main(int argc, char** argv)
                 mSingular.before,
                 mSingular.peak,
                 mSingular.after,
-                vtkMFFrameField::EstimateMemory(static_cast<double>(n), true));
+                vtkMFFrameField::EstimateMemory(static_cast<double>(n), true, singlePrecision));
     // The finest level's rates against the triad (voxels of the whole grid: masked ones are
     // swept too).
     const vtkIdType f = li->GetNumberOfTuples() - 1;

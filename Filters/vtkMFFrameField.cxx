@@ -20,6 +20,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -117,7 +118,7 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
   mesh->GetBounds(box.data());
   const mf::VoxelGrid grid = mf::layVoxelGrid(box, layout);
   const double voxels = static_cast<double>(grid.voxelCount());
-  const double need = vtkMFFrameField::EstimateMemory(voxels, true);
+  const double need = vtkMFFrameField::EstimateMemory(voxels, true, self->GetSinglePrecision());
   if (need > limit) {
     std::ostringstream msg;
     if (layout.voxelSize > 0)
@@ -165,12 +166,12 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
 }
 
 // Refuses a coefficients grid too large for the optimisation before anything is allocated.
-void checkOptimizationMemory(vtkImageData* coefficients, double limit)
+void checkOptimizationMemory(vtkImageData* coefficients, double limit, bool singlePrecision)
 {
   int dims[3];
   coefficients->GetDimensions(dims);
   const double voxels = static_cast<double>(dims[0]) * dims[1] * dims[2];
-  const double need = vtkMFFrameField::EstimateMemory(voxels, false);
+  const double need = vtkMFFrameField::EstimateMemory(voxels, false, singlePrecision);
   if (need > limit) {
     std::ostringstream msg;
     msg << "the grid " << dims[0] << " x " << dims[1] << " x " << dims[2] << " needs about "
@@ -305,6 +306,7 @@ mf::FrameOptimizerOptions optimizerOptions(vtkMFFrameField* self, double progres
   opt.cgMaxIterations = self->GetCGMaximumIterations();
   opt.cgTolerance = self->GetCGTolerance();
   opt.identityTolerance = self->GetIdentityTransportTolerance();
+  opt.singlePrecision = self->GetSinglePrecision();
   opt.coarseToFine = self->GetCoarseToFine();
   opt.coarsestSize = self->GetCoarsestSize();
   opt.maxCoarseHolonomy = self->GetMaximumCoarseHolonomy();
@@ -339,14 +341,16 @@ void release(std::vector<T>& v)
   std::vector<T>().swap(v);
 }
 
-// Frame, Rotation, SH, Energy, Mask, Constraint, and (passCoefficients) the coefficients. Each
-// result vector is freed as soon as its array is filled, so that the result and the output are not
-// held twice (the output arrays are the largest part of the run's memory).
+// Frame, Rotation (float arrays with singlePrecision), SH, Energy, Mask, Constraint, and
+// (passCoefficients) the coefficients. Each result vector is freed as soon as its array is filled,
+// so that the result and the output are not held twice (the output arrays are the largest part of
+// the run's memory).
 void fillPointData(vtkImageData* output,
                    vtkImageData* coefficients,
                    const mf::FrameFieldInput& in,
                    mf::FrameFieldResult& result,
-                   bool passCoefficients)
+                   bool passCoefficients,
+                   bool singlePrecision)
 {
   output->CopyStructure(coefficients);
   const vtkIdType n = coefficients->GetNumberOfPoints();
@@ -355,8 +359,16 @@ void fillPointData(vtkImageData* output,
     a->SetNumberOfComponents(comps);
     a->SetNumberOfTuples(n);
   };
-  vtkNew<vtkDoubleArray> frame, rotation, sh, energy;
+  vtkNew<vtkDoubleArray> sh, energy;
   vtkNew<vtkUnsignedCharArray> mask, constraint;
+  vtkSmartPointer<vtkDataArray> frame, rotation;
+  if (singlePrecision) {
+    frame = vtkSmartPointer<vtkFloatArray>::New();
+    rotation = vtkSmartPointer<vtkFloatArray>::New();
+  } else {
+    frame = vtkSmartPointer<vtkDoubleArray>::New();
+    rotation = vtkSmartPointer<vtkDoubleArray>::New();
+  }
   make(sh, "SH", 9);
   for (vtkIdType v = 0; v < n; ++v)
     sh->SetTypedTuple(v, result.sh[v].data());
@@ -383,8 +395,8 @@ void fillPointData(vtkImageData* output,
     } else {
       std::fill(f9, f9 + 9, 0.0);
     }
-    frame->SetTypedTuple(v, f9);
-    rotation->SetTypedTuple(v, r9);
+    frame->SetTuple(v, f9);
+    rotation->SetTuple(v, r9);
   }
   release(result.rotation);
   vtkPointData* pd = output->GetPointData();
@@ -539,18 +551,21 @@ void vtkMFFrameField::SetBoundaryMeshConnection(vtkAlgorithmOutput* output)
   this->SetInputConnection(1, output);
 }
 
-double vtkMFFrameField::EstimateMemory(double voxels, bool withCoefficients)
+double vtkMFFrameField::EstimateMemory(double voxels, bool withCoefficients, bool singlePrecision)
 {
-  // The peak is the optimiser's (mf::frameOptimizerBytes): the decoded input adds the mask and
-  // PairValid (4 B per voxel; the transports and A are read in place), the output arrays (226 B)
-  // are filled after the optimiser's work vectors are freed and stay below it. The coefficients
-  // image (172 B: 3 quaternions, A, Mask, PairValid) counts when it is computed here, and 40 MiB
-  // for the process itself (libraries, the mesh), so that the estimate is of the resident peak
-  // (benchPipeline prints both).
-  const double perVoxel = 4.0 + (withCoefficients ? 172.0 : 0.0);
-  const double bytes = voxels * perVoxel +
-                       mf::frameOptimizerBytes(static_cast<long long>(std::min(voxels, 9e18))) +
-                       40.0 * 1024 * 1024;
+  // The larger of the optimiser's peak (mf::frameOptimizerBytes, plus the decoded mask and
+  // PairValid: 4 B per voxel; the transports and A are read in place) and the output's (226 B per
+  // voxel, 154 B with float Frame and Rotation, filled after the optimiser's work vectors are
+  // freed), plus what vtkMFSingularities adds to the output (40 B). The coefficients image (172 B:
+  // 3 quaternions, A, Mask, PairValid) counts when it is computed here, and 40 MiB for the process
+  // itself (libraries, the mesh), so that the estimate is of the resident peak (benchPipeline
+  // prints both).
+  const double n = std::min(voxels, 9e18);
+  const double optimizer =
+    4.0 * n + mf::frameOptimizerBytes(static_cast<long long>(n), singlePrecision);
+  const double output = (singlePrecision ? 154.0 + 40.0 : 226.0 + 40.0) * n;
+  const double bytes =
+    n * (withCoefficients ? 172.0 : 0.0) + std::max(optimizer, output) + 40.0 * 1024 * 1024;
   return bytes / (1024.0 * 1024.0);
 }
 
@@ -643,14 +658,15 @@ int vtkMFFrameField::RequestData(vtkInformation*,
         return 1; // aborted
       }
     }
-    checkOptimizationMemory(coefficients, limit);
+    checkOptimizationMemory(coefficients, limit, this->SinglePrecision);
     mf::FrameFieldInput in = decodeCoefficients(coefficients);
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
       in.surface = boundarySurface(boundaryMesh, this->FeatureAngle);
       fillFeatureEdges(features, in.surface.features(), this->FeatureAngle);
     }
     mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
-    fillPointData(output, coefficients, in, result, this->PassCoefficientArrays);
+    fillPointData(
+      output, coefficients, in, result, this->PassCoefficientArrays, this->SinglePrecision);
     fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
@@ -676,6 +692,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "CGMaximumIterations: " << this->CGMaximumIterations << "\n"
      << indent << "CGTolerance: " << this->CGTolerance << "\n"
      << indent << "IdentityTransportTolerance: " << this->IdentityTransportTolerance << "\n"
+     << indent << "SinglePrecision: " << this->SinglePrecision << "\n"
      << indent << "CoarseToFine: " << this->CoarseToFine << "\n"
      << indent << "CoarsestSize: " << this->CoarsestSize << "\n"
      << indent << "MaximumCoarseHolonomy: " << this->MaximumCoarseHolonomy << "\n"

@@ -183,6 +183,17 @@ public:
   ///@}
 
   ///@{
+  /// Single precision (default off; mf::FrameOptimizerOptions::singlePrecision): the optimiser
+  /// stores its work vectors as floats (computing in double) and the output's `Frame` and
+  /// `Rotation` are float arrays (as metricfields writes them anyway), which lowers the peak
+  /// memory by about a third (docs/memory.md). The field then differs beyond its last bits from
+  /// the double one: the same singular graph and energy within 0.1 % on the thesis experiments.
+  vtkSetMacro(SinglePrecision, bool);
+  vtkGetMacro(SinglePrecision, bool);
+  vtkBooleanMacro(SinglePrecision, bool);
+  ///@}
+
+  ///@{
   /// Coarse to fine (default on): coarsen by 2 while every dimension is even and at least
   /// 2 * CoarsestSize (default 8) and the coarse loop holonomy is at most MaximumCoarseHolonomy
   /// radians (default pi: no limit).
@@ -229,8 +240,8 @@ public:
   ///@}
 
   /// Estimated peak memory in MiB for a grid of `voxels` voxels, with (`withCoefficients`) or
-  /// without computing the coefficients here.
-  static double EstimateMemory(double voxels, bool withCoefficients);
+  /// without computing the coefficients here, in double or single precision.
+  static double EstimateMemory(double voxels, bool withCoefficients, bool singlePrecision = false);
 
 protected:
   vtkMFFrameField();
@@ -255,6 +266,7 @@ protected:
   int CGMaximumIterations;
   double CGTolerance;
   double IdentityTransportTolerance;
+  bool SinglePrecision = false;
   bool CoarseToFine;
   int CoarsestSize;
   double MaximumCoarseHolonomy;

@@ -14,6 +14,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -22,6 +23,27 @@
 namespace mf {
 namespace {
 // ---- the MBO iteration on one level (the hot loops) -------------------------------------------
+// The work vectors are stored as SH9 (double) or, with FrameOptimizerOptions::singlePrecision,
+// as SH9f; every operation reads them into doubles (load) and rounds its result once when it
+// stores it (store), so that the double path is the plain arithmetic.
+using SH9f = Eigen::Matrix<float, 9, 1>;
+inline const SH9& load(const SH9& v)
+{
+  return v;
+}
+inline SH9 load(const SH9f& v)
+{
+  return v.cast<double>();
+}
+inline void store(SH9& to, const SH9& v)
+{
+  to = v;
+}
+inline void store(SH9f& to, const SH9& v)
+{
+  to = v.cast<float>();
+}
+
 // Restricts the tangent space of a constrained voxel: aligned frames move in span(b0, b1), fixed
 // ones not at all.
 inline void constrain(const FrameLevel& L, long long v, SH9& u)
@@ -43,9 +65,9 @@ inline void constrain(const FrameLevel& L, long long v, SH9& u)
 // v by D(R_qp) (q the neighbour, p = v), built on the fly from the input's quaternion (SH-FACTS
 // s3: the Euler phases cost about as much as one application, and reading 32 bytes per pair
 // instead of 192 cached ones is what the loop is bound by; benchPipeline measures both).
-template<class F>
+template<class V, class F>
 inline void forEachTransported(const FrameLevel& L,
-                               const std::vector<SH9>& x,
+                               const std::vector<V>& x,
                                long long v,
                                const F& f)
 {
@@ -57,7 +79,7 @@ inline void forEachTransported(const FrameLevel& L,
     if (plusLink(l, a)) {
       // q = v + e_a, R_qp = T_a[v]^T.
       const Eigen::Quaterniond t = in.transportAt(a, v);
-      const SH9& xq = x[static_cast<std::size_t>(v + s)];
+      const auto& xq = load(x[static_cast<std::size_t>(v + s)]);
       if (isIdentityTransport(t, L.identityTolerance2))
         f(L.weight[a], xq);
       else
@@ -66,7 +88,7 @@ inline void forEachTransported(const FrameLevel& L,
     if (minusLink(l, a)) {
       // q = v - e_a, R_qp = T_a[q].
       const Eigen::Quaterniond t = in.transportAt(a, v - s);
-      const SH9& xq = x[static_cast<std::size_t>(v - s)];
+      const auto& xq = load(x[static_cast<std::size_t>(v - s)]);
       if (isIdentityTransport(t, L.identityTolerance2))
         f(L.weight[a], xq);
       else
@@ -76,9 +98,10 @@ inline void forEachTransported(const FrameLevel& L,
 }
 
 // (L x)_v = degree_v x_v - sum_links w D(R_qp) x_q.
-inline SH9 laplacian(const FrameLevel& L, const std::vector<SH9>& x, long long v)
+template<class V>
+inline SH9 laplacian(const FrameLevel& L, const std::vector<V>& x, long long v)
 {
-  SH9 out = L.degree(v) * x[static_cast<std::size_t>(v)];
+  SH9 out = L.degree(v) * load(x[static_cast<std::size_t>(v)]);
   forEachTransported(L, x, v, [&](double w, const SH9& t) { out -= w * t; });
   return out;
 }
@@ -86,16 +109,19 @@ inline SH9 laplacian(const FrameLevel& L, const std::vector<SH9>& x, long long v
 // The level's field x (projected; during the heat step's CG the iterate y, which starts at x and
 // is projected back into x, so that one vector holds both: the projection recomputes the old
 // x = D(R) x_ref from the voxel's rotation for the change it reports), CG's residual r, direction
-// p and q = (I + tau L) p, and the rotations: 4 x 72 + 32 bytes per voxel.
+// p and q = (I + tau L) p, and the rotations: 4 x 72 (single precision: 4 x 36) + 32 bytes per
+// voxel. The rotations stay double: they are the result.
+template<class V>
 struct Workspace
 {
-  std::vector<SH9> x, r, p, q;
+  std::vector<V> x, r, p, q;
   std::vector<Eigen::Quaterniond> rot;
 };
 
 // Energy of x (direct sum of squared differences) and optionally the local energies.
+template<class V>
 double levelEnergy(const FrameLevel& L,
-                   const std::vector<SH9>& x,
+                   const std::vector<V>& x,
                    const BlockLoop& blocks,
                    std::vector<double>* local)
 {
@@ -107,8 +133,9 @@ double levelEnergy(const FrameLevel& L,
         continue;
       }
       double ev = 0;
+      const auto& xv = load(x[v]);
       forEachTransported(
-        L, x, v, [&](double w, const SH9& t) { ev += w * (t - x[v]).squaredNorm(); });
+        L, x, v, [&](double w, const SH9& t) { ev += w * (t - xv).squaredNorm(); });
       if (local)
         (*local)[v] = 0.5 * ev;
       acc[0] += 0.5 * ev;
@@ -128,7 +155,12 @@ struct StepStats
 // Start of an MBO iteration: warm start y = x of the heat step (I + tau L) y = x, residual
 // r = -tau P L x, p = z = r / (1 + tau deg) (Jacobi). The same pass gives the energy of x (direct
 // sum of squared differences, robust near 0), returned; *rz = r . z.
-double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop& blocks, double* rz)
+template<class V>
+double startStep(const FrameLevel& L,
+                 Workspace<V>& w,
+                 double tau,
+                 const BlockLoop& blocks,
+                 double* rz)
 {
   const auto a0 = blocks.sum<2>([&](long long b, long long e, double* acc) {
     for (long long v = b; v < e; ++v) {
@@ -137,18 +169,19 @@ double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop&
         w.p[v].setZero();
         continue;
       }
-      SH9 lx = L.degree(v) * w.x[v];
+      const auto& xv = load(w.x[v]);
+      SH9 lx = L.degree(v) * xv;
       double ev = 0;
       forEachTransported(L, w.x, v, [&](double wt, const SH9& t) {
         lx -= wt * t;
-        ev += wt * (t - w.x[v]).squaredNorm();
+        ev += wt * (t - xv).squaredNorm();
       });
       acc[0] += 0.5 * ev;
       SH9 r = -tau * lx;
       constrain(L, v, r);
-      w.r[v] = r;
+      store(w.r[v], r);
       const double d = 1 + tau * L.degree(v);
-      w.p[v] = r / d;
+      store(w.p[v], r / d);
       acc[1] += r.squaredNorm() / d;
     }
   });
@@ -157,8 +190,9 @@ double startStep(const FrameLevel& L, Workspace& w, double tau, const BlockLoop&
 }
 
 // Rest of the iteration: PCG on the constrained space, then projection of every voxel.
+template<class V>
 StepStats finishStep(const FrameLevel& L,
-                     Workspace& w,
+                     Workspace<V>& w,
                      double tau,
                      double rz,
                      const FrameOptimizerOptions& opt,
@@ -173,10 +207,11 @@ StepStats finishStep(const FrameLevel& L,
           w.q[v].setZero();
           continue;
         }
-        SH9 q = w.p[v] + tau * laplacian(L, w.p, v);
+        const auto& pv = load(w.p[v]);
+        SH9 q = pv + tau * laplacian(L, w.p, v);
         constrain(L, v, q);
-        w.q[v] = q;
-        acc[0] += w.p[v].dot(q);
+        store(w.q[v], q);
+        acc[0] += pv.dot(q);
       }
     });
     if (!(a1[0] > 0))
@@ -186,9 +221,9 @@ StepStats finishStep(const FrameLevel& L,
       for (long long v = b; v < e; ++v) {
         if (!L.inside(v))
           continue;
-        w.x[v] += alpha * w.p[v]; // the iterate y (see Workspace)
-        w.r[v] -= alpha * w.q[v];
-        acc[0] += w.r[v].squaredNorm() / (1 + tau * L.degree(v));
+        store(w.x[v], load(w.x[v]) + alpha * load(w.p[v])); // the iterate y (see Workspace)
+        store(w.r[v], load(w.r[v]) - alpha * load(w.q[v]));
+        acc[0] += load(w.r[v]).squaredNorm() / (1 + tau * L.degree(v));
       }
     });
     ++st.cgIterations;
@@ -199,7 +234,7 @@ StepStats finishStep(const FrameLevel& L,
     blocks.run([&](long long b, long long e) {
       for (long long v = b; v < e; ++v) {
         if (L.inside(v))
-          w.p[v] = w.r[v] / (1 + tau * L.degree(v)) + beta * w.p[v];
+          store(w.p[v], load(w.r[v]) / (1 + tau * L.degree(v)) + beta * load(w.p[v]));
       }
     });
   }
@@ -213,18 +248,19 @@ StepStats finishStep(const FrameLevel& L,
       if (!L.inside(v))
         continue;
       // w.x[v] is y here; fixed voxels were not moved by the heat step (constrain()).
+      const SH9 y = load(w.x[v]);
       SH9 nx, old;
       switch (L.kind[v]) {
         case VoxelKind::Interior: {
           old = frameSH(w.rot[v]);
-          const double d2 = (w.x[v] - old).squaredNorm(), y2 = w.x[v].squaredNorm();
+          const double d2 = (y - old).squaredNorm(), y2 = y.squaredNorm();
           if (d2 <= settled2 * y2)
             acc[3] += 1;
           if (skip2 > 0 && d2 <= skip2 * y2) {
             nx = old;
             break;
           }
-          const OctahedralProjection p = projectOctahedralWarm(w.x[v], w.rot[v], opt.projection);
+          const OctahedralProjection p = projectOctahedralWarm(y, w.rot[v], opt.projection);
           w.rot[v] = p.rotation;
           nx = p.sh;
           if (!p.warmAccepted)
@@ -233,17 +269,17 @@ StepStats finishStep(const FrameLevel& L,
         }
         case VoxelKind::Aligned: {
           old = frameSH(w.rot[v]);
-          const AlignedProjection p = L.aligned[L.cIndex[v]].project(w.x[v]);
+          const AlignedProjection p = L.aligned[L.cIndex[v]].project(y);
           w.rot[v] = p.rotation;
           nx = p.sh;
           break;
         }
         default:
-          old = nx = w.x[v];
+          old = nx = y;
       }
       acc[0] += (nx - old).squaredNorm();
       acc[1] += old.squaredNorm();
-      w.x[v] = nx;
+      store(w.x[v], nx);
     }
   });
   st.change2 = a3[0];
@@ -322,8 +358,9 @@ struct LevelSchedule
 
 // MBO iterations on one level until convergence, maxIterations or an abort (result.aborted),
 // appending to result.energyHistory. The report's dims, iteration counts and energies.
+template<class V>
 FrameFieldLevelReport iterateLevel(const FrameLevel& L,
-                                   Workspace& w,
+                                   Workspace<V>& w,
                                    const FrameOptimizerOptions& opt,
                                    const LevelSchedule& schedule,
                                    const BlockLoop& blocks,
@@ -385,9 +422,24 @@ void release(std::vector<T>& v)
   std::vector<T>().swap(v);
 }
 
+// The starting field of a level (double) as the work vector x.
+void takeField(std::vector<SH9>& x, std::vector<SH9>&& from)
+{
+  x = std::move(from);
+}
+void takeField(std::vector<SH9f>& x, std::vector<SH9>&& from)
+{
+  x.resize(from.size());
+  for (std::size_t v = 0; v < from.size(); ++v)
+    x[v] = from[v].cast<float>();
+  release(from);
+}
+
 // The finest level's field, kinds and energies into the result (identity / zero where masked).
+
+template<class V>
 void finishResult(const FrameLevel& F,
-                  Workspace& w,
+                  Workspace<V>& w,
                   const ParallelFor& pf,
                   FrameFieldResult& result)
 {
@@ -399,13 +451,83 @@ void finishResult(const FrameLevel& F,
   result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
   result.kind = F.kind;
   result.rotation = std::move(w.rot);
-  result.sh = std::move(w.x);
+  if constexpr (std::is_same_v<V, SH9>) {
+    result.sh = std::move(w.x);
+  } else {
+    result.sh.resize(w.x.size());
+    for (std::size_t v = 0; v < w.x.size(); ++v)
+      result.sh[v] = load(w.x[v]);
+    release(w.x);
+  }
   for (long long v = 0; v < F.size(); ++v) {
     if (!F.inside(v)) {
       result.rotation[v] = Eigen::Quaterniond::Identity();
       result.sh[v].setZero();
     }
   }
+}
+// The levels first..finest (coarse to fine) with work vectors of type V, into result.
+template<class V>
+void solveLevels(FrameHierarchy& hierarchy,
+                 int first,
+                 double lambdaCoarsest,
+                 const FrameOptimizerOptions& opt,
+                 const ParallelFor& pf,
+                 FrameFieldResult& result)
+{
+  auto& levels = hierarchy.levels;
+  const int finest = static_cast<int>(levels.size()) - 1;
+  const bool given = !opt.initialRotation.empty();
+  LevelSchedule schedule;
+  schedule.totalWork = 0;
+  for (int l = first; l <= finest; ++l)
+    schedule.totalWork += static_cast<double>(levels[l]->size());
+
+  Workspace<V> w;
+  for (int l = first; l <= finest; ++l) {
+    const auto levelStart = std::chrono::steady_clock::now();
+    FrameLevel& L = *levels[l];
+    const long long n = L.size();
+    BlockLoop blocks(pf, n);
+    L.identityTolerance2 = opt.identityTolerance * opt.identityTolerance;
+    // The coarser level's work vectors go before this level allocates (only its rotations are
+    // read by the prolongation), and the levels never solved only gave lambda_1.
+    release(w.x);
+    release(w.r);
+    release(w.p);
+    release(w.q);
+    if (l == first) {
+      for (int c = 0; c < first; ++c)
+        levels[c].reset();
+    }
+    setupLevel(L, pf);
+    std::vector<Eigen::Quaterniond> rot(static_cast<std::size_t>(n),
+                                        Eigen::Quaterniond::Identity());
+    std::vector<SH9> x(static_cast<std::size_t>(n), SH9::Zero());
+    if (l == first) {
+      initialField(L, opt, rot, x);
+    } else {
+      prolongate(*levels[l - 1], w.rot, L, rot, x, blocks);
+      levels[l - 1].reset(); // a solved level is not read again
+    }
+    w.rot.swap(rot);
+    release(rot);
+    takeField(w.x, std::move(x));
+    returnFreedMemory();
+    w.r.assign(w.x.size(), V::Zero());
+    w.p.assign(w.x.size(), V::Zero());
+    w.q.assign(w.x.size(), V::Zero());
+
+    schedule.palmer = l == first && !given;
+    schedule.lambda1 = lambdaCoarsest / std::pow(4.0, l);
+    FrameFieldLevelReport rep = iterateLevel(L, w, opt, schedule, blocks, result);
+    rep.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
+    result.totalIterations += rep.iterations;
+    result.levels.push_back(rep);
+    schedule.doneWork += static_cast<double>(n);
+  }
+  finishResult(*levels[finest], w, pf, result);
 }
 } // namespace
 
@@ -513,14 +635,14 @@ void FrameOptimizerOptions::validate() const
   }
 }
 
-double frameOptimizerBytes(long long voxels)
+double frameOptimizerBytes(long long voxels, bool singlePrecision)
 {
   // Per voxel of the finest level (coarser levels are freed before it allocates, so they do not
-  // add to the peak): the work vectors x, r, p, q (4 x 72) and the rotations (32), the link,
-  // kind and constraint-index bytes (6), an aligned projector (464 bytes) for the boundary voxels
-  // (at most ~10 % of a depth >= 4 grid: 46). The result (rotations and x moved, 9 bytes more)
-  // follows after r, p, q are freed. Transports and A are read from the input in place.
-  const double perVoxel = 4 * 72 + 32 + 6 + 46;
+  // add to the peak): the work vectors x, r, p, q (4 x 72, or 4 x 36) and the rotations (32), the
+  // link, kind and constraint-index bytes (6), an aligned projector (464 bytes) for the boundary
+  // voxels (at most ~10 % of a depth >= 4 grid: 46). The result (rotations and x moved, 9 bytes
+  // more) follows after r, p, q are freed. Transports and A are read from the input in place.
+  const double perVoxel = 4 * (singlePrecision ? 36 : 72) + 32 + 6 + 46;
   return static_cast<double>(voxels) * perVoxel + (1 << 20);
 }
 
@@ -575,55 +697,10 @@ FrameFieldResult optimizeFrameField(const FrameFieldInput& input, const FrameOpt
     coarsest.grid(), coarsest.in->mask, coarsest.links, coarsest.weight, coarsest.degrees());
 
   FrameFieldResult result;
-  LevelSchedule schedule;
-  schedule.totalWork = 0;
-  for (int l = first; l <= finest; ++l)
-    schedule.totalWork += static_cast<double>(levels[l]->size());
-
-  Workspace w;
-  for (int l = first; l <= finest; ++l) {
-    const auto levelStart = std::chrono::steady_clock::now();
-    FrameLevel& L = *levels[l];
-    const long long n = L.size();
-    BlockLoop blocks(pf, n);
-    L.identityTolerance2 = opt.identityTolerance * opt.identityTolerance;
-    // The coarser level's work vectors go before this level allocates (only its rotations are
-    // read by the prolongation), and the levels never solved only gave lambda_1.
-    release(w.x);
-    release(w.r);
-    release(w.p);
-    release(w.q);
-    if (l == first) {
-      for (int c = 0; c < first; ++c)
-        levels[c].reset();
-    }
-    setupLevel(L, pf);
-    std::vector<Eigen::Quaterniond> rot(static_cast<std::size_t>(n),
-                                        Eigen::Quaterniond::Identity());
-    w.x.assign(static_cast<std::size_t>(n), SH9::Zero());
-    if (l == first) {
-      initialField(L, opt, rot, w.x);
-    } else {
-      prolongate(*levels[l - 1], w.rot, L, rot, w.x, blocks);
-      levels[l - 1].reset(); // a solved level is not read again
-    }
-    w.rot.swap(rot);
-    release(rot);
-    returnFreedMemory();
-    w.r.assign(w.x.size(), SH9::Zero());
-    w.p.assign(w.x.size(), SH9::Zero());
-    w.q.assign(w.x.size(), SH9::Zero());
-
-    schedule.palmer = l == first && !given;
-    schedule.lambda1 = lambdaCoarsest / std::pow(4.0, l);
-    FrameFieldLevelReport rep = iterateLevel(L, w, opt, schedule, blocks, result);
-    rep.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
-    result.totalIterations += rep.iterations;
-    result.levels.push_back(rep);
-    schedule.doneWork += static_cast<double>(n);
-  }
-  finishResult(*levels[finest], w, pf, result);
+  if (opt.singlePrecision)
+    solveLevels<SH9f>(hierarchy, first, lambdaCoarsest, opt, pf, result);
+  else
+    solveLevels<SH9>(hierarchy, first, lambdaCoarsest, opt, pf, result);
   return result;
 }
 } // namespace mf

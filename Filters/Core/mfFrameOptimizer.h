@@ -181,6 +181,12 @@ struct FrameOptimizerOptions
   /// bits, which MBO carries into visibly different streamlines on the tiny grids (depths 2, 3)
   /// of the rendered baselines.
   double identityTolerance = 0;
+  /// Store the work vectors x, r, p, q in single precision (36 instead of 72 bytes each per voxel;
+  /// every operation still computes in double and rounds once when it stores). The rotations and
+  /// the result stay double. Off by default: it changes the field beyond its last bits (the
+  /// rendered baselines of the depth-2/3 grids differ); measured on the thesis experiments at
+  /// depths 4-6 in benchPipeline --single-precision (docs/memory.md).
+  bool singlePrecision = false;
   /// Threads: the hook if set, else threadParallelFor(threads).
   ParallelFor parallelFor;
   int threads = 0;
@@ -235,9 +241,9 @@ double frameFieldEnergy(const FrameFieldInput& input,
                         const std::vector<Eigen::Quaterniond>& rotation);
 
 /// Bytes the optimiser allocates at its peak for a grid of `voxels` voxels (the finest level's
-/// work vectors; measured in benchPipeline), so that callers can refuse too large grids before
-/// allocating anything.
-double frameOptimizerBytes(long long voxels);
+/// work vectors, in single precision with `singlePrecision`; measured in benchPipeline), so that
+/// callers can refuse too large grids before allocating anything.
+double frameOptimizerBytes(long long voxels, bool singlePrecision = false);
 } // namespace mf
 
 #endif

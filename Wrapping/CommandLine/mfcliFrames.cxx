@@ -33,6 +33,10 @@ std::vector<Option> frameOptions()
                 "sharp feature edges (fully fixed frames): faces' normals at least DEG apart",
                 d->GetFeatureAngle()),
     {"--single-level", 0, "", "no coarse-to-fine (slower)"},
+    {"--single-precision",
+     0,
+     "",
+     "float work vectors and Frame/Rotation arrays: about a third less memory (docs/memory.md)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
     {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},
     {"--all-arrays",
@@ -74,6 +78,7 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
   }
   filter->SetFeatureAngle(feature);
   filter->SetCoarseToFine(!args.has("--single-level"));
+  filter->SetSinglePrecision(args.has("--single-precision"));
   if (args.has("--random-start")) {
     filter->SetInitialField(vtkMFFrameField::INITIAL_RANDOM);
     filter->SetSeed(static_cast<int>(args.integer("--random-start", 1)));

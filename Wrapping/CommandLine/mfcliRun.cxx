@@ -143,7 +143,7 @@ void checkMemory(Pipeline& p, const mf::VoxelGrid& grid)
            "larger --voxel-size";
     throw mfcli::Failure(msg.str());
   }
-  const double need = vtkMFFrameField::EstimateMemory(voxels, true);
+  const double need = vtkMFFrameField::EstimateMemory(voxels, true, p.frames->GetSinglePrecision());
   const double given = p.frames->GetMaximumMemory();
   const double limit = given > 0 ? given : mf::defaultMemoryLimit() / (1024.0 * 1024.0);
   if (need > limit) {
@@ -170,7 +170,8 @@ std::string dryRun(Pipeline& p, const mf::VoxelGrid& grid)
     s << "depth " << p.coefficients->GetDepth();
   s << ": " << gridWords(grid) << " (spacing " << grid.spacing[0] << " " << grid.spacing[1] << " "
     << grid.spacing[2] << "), estimated peak memory "
-    << std::lround(vtkMFFrameField::EstimateMemory(voxels, true)) << " MiB";
+    << std::lround(vtkMFFrameField::EstimateMemory(voxels, true, p.frames->GetSinglePrecision()))
+    << " MiB";
   if (p.frames->GetMaximumMemory() > 0)
     s << " (--max-memory " << p.frames->GetMaximumMemory() << " MiB)";
   else

@@ -709,4 +709,25 @@ TEST(FrameOptimizer, MemoryEstimateGrowsLinearly)
   const double a = mf::frameOptimizerBytes(1 << 15), b = mf::frameOptimizerBytes(1 << 18);
   EXPECT_GT(a, 320.0 * (1 << 15)); // at least the four work vectors and the rotations
   EXPECT_NEAR((b - (1 << 20)) / (a - (1 << 20)), 8.0, 1e-9);
+  // Single precision: the four work vectors take 36 instead of 72 bytes.
+  EXPECT_EQ(a - mf::frameOptimizerBytes(1 << 15, true), 4 * 36.0 * (1 << 15));
+}
+
+TEST(FrameOptimizer, SinglePrecisionKeepsTheGraphAndTheEnergy)
+{
+  // Float work vectors (computing in double): the thesis layers at k = 10 end with the same
+  // singular curves and an energy within 0.1 % of the double run's.
+  const mf::FrameFieldInput in = layers2D(32, 10);
+  mf::FrameOptimizerOptions single;
+  single.singlePrecision = true;
+  const mf::FrameFieldResult d = mf::optimizeFrameField(in), f = mf::optimizeFrameField(in, single);
+  EXPECT_NEAR(f.finalEnergy, d.finalEnergy, 1e-3 * d.finalEnergy);
+  EXPECT_NE(f.finalEnergy, d.finalEnergy); // the option is not a no-op
+  EXPECT_NEAR(mf::frameFieldEnergy(in, f.rotation), f.finalEnergy, 1e-6 * f.finalEnergy);
+  const mf::SingularGraph gd = graphOf(in, d), gf = graphOf(in, f);
+  ASSERT_EQ(gf.curves.size(), gd.curves.size());
+  for (std::size_t c = 0; c < gd.curves.size(); ++c) {
+    EXPECT_EQ(gf.curves[c].type, gd.curves[c].type) << "curve " << c;
+    EXPECT_NEAR(gf.curves[c].length, gd.curves[c].length, 1e-3 * gd.curves[c].length);
+  }
 }

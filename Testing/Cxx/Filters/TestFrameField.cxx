@@ -69,10 +69,11 @@ struct Pipeline
   vtkSmartPointer<vtkPolyData> curves;
 };
 
-Pipeline run(vtkImageData* coef, vtkUnstructuredGrid* boundary)
+Pipeline run(vtkImageData* coef, vtkUnstructuredGrid* boundary, bool singlePrecision = false)
 {
   vtkNew<vtkMFFrameField> frames;
   frames->SetInputData(coef);
+  frames->SetSinglePrecision(singlePrecision);
   if (boundary)
     frames->SetBoundaryMeshData(boundary);
   const mftest::UpdateResult r = mftest::update(frames);
@@ -210,6 +211,33 @@ TEST(FrameField, MeshInputThroughAPipelineAnnouncesTheCubicGrid)
   onImage->SetMaximumIterations(20);
   ASSERT_TRUE(mftest::update(onImage).succeeded);
   EXPECT_EQ(field(frames->GetOutput(), "FinalEnergy"), field(onImage->GetOutput(), "FinalEnergy"));
+}
+
+TEST(FrameField, SinglePrecisionGivesFloatFramesAndTheSameCurves)
+{
+  auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
+  auto coef = coefficients(mesh, 3, vtkMFRotationCoefficients::RECOVERED);
+  const Pipeline d = run(coef, mesh), f = run(coef, mesh, true);
+  vtkPointData* pd = f.frames->GetPointData();
+  EXPECT_EQ(pd->GetArray("Frame")->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(pd->GetArray("Rotation")->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(pd->GetArray("SH")->GetDataType(), VTK_DOUBLE);
+  vtkDataArray* F = pd->GetArray("Frame");
+  vtkDataArray* R = pd->GetArray("Rotation");
+  vtkDataArray* A = pd->GetArray("MetricSqrt");
+  for (vtkIdType v = 0; v < f.frames->GetNumberOfPoints(); ++v) {
+    // F = A^-1 R and R a rotation, to float precision.
+    const Eigen::Matrix3d r = rowMajor(R, v);
+    EXPECT_LT((rowMajor(A, v) * rowMajor(F, v) - r).norm(), 1e-6) << v;
+    EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 1e-6) << v;
+  }
+  EXPECT_NEAR(field(f.frames, "FinalEnergy"),
+              field(d.frames, "FinalEnergy"),
+              1e-3 * field(d.frames, "FinalEnergy"));
+  for (const char* name : {"NumberOfCurves", "Valence3Curves", "Valence5Curves", "Junctions"})
+    EXPECT_EQ(field(f.curves, name), field(d.curves, name)) << name;
+  EXPECT_LT(vtkMFFrameField::EstimateMemory(1 << 21, true, true),
+            0.75 * vtkMFFrameField::EstimateMemory(1 << 21, true));
 }
 
 TEST(FrameField, FramesAreMetricOrthonormalAndAbortable)
