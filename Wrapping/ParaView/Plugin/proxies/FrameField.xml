@@ -264,6 +264,18 @@
           machine's physical memory.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SinglePrecision"
+                         command="SetSinglePrecision"
+                         number_of_elements="1"
+                         panel_visibility="advanced"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Store the optimiser's work vectors in single precision and write Frame and Rotation as
+          float arrays: about a third less memory; the field differs beyond its last bits (same
+          singular curves, energy within 0.1 % on the thesis experiments).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PassCoefficientArrays"
                          command="SetPassCoefficientArrays"
                          number_of_elements="1"
@@ -309,6 +321,7 @@
       </PropertyGroup>
       <PropertyGroup label="Memory">
         <Property name="MaximumMemory" />
+        <Property name="SinglePrecision" />
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="PassCoefficientArrays" />
