@@ -11,6 +11,7 @@ set(classes
   vtkMFRotationCoefficients
   vtkMFFrameField
   vtkMFSingularities
+  vtkMFAdaptiveFrameField
   )
 
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).

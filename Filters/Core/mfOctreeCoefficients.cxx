@@ -3,6 +3,8 @@
 #include "mfRotation.h"
 #include "mfTransporterPool.h"
 
+#include <algorithm>
+
 namespace mf {
 OctreeCoefficients computeOctreeCoefficients(const TetMesh& mesh,
                                              const Connection& connection,
@@ -40,7 +42,18 @@ OctreeCoefficients computeOctreeCoefficients(const TetMesh& mesh,
     return out;
   }
 
-  // 2. One transport per face, lower centre to upper centre.
+  // 2. Only the faces between two inside leaves couple anything: the others are dropped here
+  // (half the faces of a boundary-refined tree straddle the surface).
+  out.faces.erase(std::remove_if(out.faces.begin(),
+                                 out.faces.end(),
+                                 [&](const OctreeFace& f) {
+                                   return centreTet[static_cast<std::size_t>(f.lower)] < 0 ||
+                                          centreTet[static_cast<std::size_t>(f.upper)] < 0;
+                                 }),
+                  out.faces.end());
+  out.faces.shrink_to_fit();
+
+  // 3. One transport per face, lower centre to upper centre.
   const long long nf = static_cast<long long>(out.faces.size());
   out.transport.assign(static_cast<std::size_t>(nf), Eigen::Quaterniond::Identity());
   out.faceValid.assign(static_cast<std::size_t>(nf), 0);

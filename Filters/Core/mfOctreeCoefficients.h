@@ -24,6 +24,8 @@
 namespace mf {
 struct OctreeCoefficients : RotationCoefficientCounts
 {
+  /// The faces of octreeFaces() whose two leaf centres lie in the domain (invalidPairs: those
+  /// of them whose segment leaves it).
   std::vector<OctreeFace> faces;
   /// Per leaf: 1 where its centre lies in the closed domain (exact location, as the voxel mask).
   std::vector<unsigned char> mask;

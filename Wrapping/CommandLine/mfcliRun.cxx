@@ -10,6 +10,7 @@
 #include "mfcliSteps.h"
 #include "mfcliSummary.h"
 
+#include "vtkMFAdaptiveFrameField.h"
 #include "vtkMFFrameField.h"
 #include "vtkMFMetricField.h"
 #include "vtkMFRotationCoefficients.h"
@@ -47,6 +48,7 @@ struct Pipeline
   vtkNew<vtkMFRotationCoefficients> coefficients;
   vtkNew<vtkMFFrameField> frames;
   vtkNew<vtkMFSingularities> singularities;
+  vtkNew<vtkMFAdaptiveFrameField> adaptive;
 };
 
 bool isMeshFile(const std::string& path)
@@ -65,6 +67,11 @@ void configure(const mfcli::Arguments& args, Pipeline& p)
   }
   args.required("--preset"); // the one metric source of `run`
   mfcli::configureMetric(args, p.metric);
+  if (args.has("--adaptive")) {
+    mfcli::configureAdaptive(args, p.adaptive);
+    mfcli::configureMesher(args, p.mesher);
+    return;
+  }
   if (!args.has("--depth") && !args.has("--voxel-size")) {
     throw mfcli::UsageError("--depth D is required, between 0 and 10 (2^(D+1) voxels along the "
                             "longest side), or --voxel-size H");
@@ -298,6 +305,37 @@ T* step(vtkAlgorithm* filter,
   return output;
 }
 
+// run --adaptive after the metric: the octree's leaves, the field resampled to a uniform grid
+// and the singular graph, from one filter.
+std::string adaptiveSteps(const mfcli::Arguments& args,
+                          Pipeline& p,
+                          vtkUnstructuredGrid* withMetric,
+                          const mfcli::MeshStamp& stamp,
+                          mfcli::RunFolder& folder,
+                          StageTimes& times)
+{
+  p.adaptive->SetInputData(withMetric);
+  vtkUnstructuredGrid* leaves = step<vtkUnstructuredGrid>(p.adaptive, "adaptive", stamp, times);
+  vtkImageData* image = p.adaptive->GetResampledOutput();
+  vtkPolyData* curves = p.adaptive->GetSingularGraphOutput();
+  mfcli::stamp(image, stamp);
+  mfcli::stamp(curves, stamp);
+  times.write(folder, leaves, "leaves.vtu");
+  times.write(folder, mfcli::framesForFile(image), "frames.vti");
+  times.write(folder, curves, "singularities.vtp");
+  folder.commit("run", args, stamp);
+  times.committed();
+  if (args.has("--timings"))
+    mfcli::info(times.table());
+  std::ostringstream s;
+  s << "run --adaptive: " << std::llround(mfcli::fieldValue(leaves, "Leaves")) << " leaves ("
+    << leaves->GetNumberOfCells() << " inside), " << mfcli::fieldValue(leaves, "Iterations")
+    << " iterations, final energy " << mfcli::fieldValue(leaves, "FinalEnergy") << ", "
+    << mfcli::curveSummary(curves) << ", wall " << std::fixed << std::setprecision(2)
+    << times.wall() << " s -> " << args.required("-o");
+  return s.str();
+}
+
 std::string runPipeline(const mfcli::Arguments& args)
 {
   StageTimes times;
@@ -305,6 +343,9 @@ std::string runPipeline(const mfcli::Arguments& args)
     args.required("-o");
   Pipeline p;
   configure(args, p);
+  if (args.has("--dry-run") && args.has("--adaptive"))
+    throw mfcli::UsageError(
+      "--dry-run estimates the uniform grid; it does not apply to --adaptive");
   if (args.has("--dry-run")) {
     const std::array<double, 6> box = inputBounds(args);
     const mf::VoxelGrid grid = plannedGrid(p, box.data());
@@ -329,6 +370,8 @@ std::string runPipeline(const mfcli::Arguments& args)
   const mfcli::MeshStamp stamp = mfcli::stampOf(withMetric);
   times.computed("metric");
   times.write(folder, withMetric, "mesh.vtu");
+  if (args.has("--adaptive"))
+    return adaptiveSteps(args, p, withMetric, stamp, folder, times);
 
   // 3. coefficients
   p.coefficients->SetInputData(withMetric);
@@ -385,6 +428,7 @@ std::vector<mfcli::Option> options()
     },
     mfcli::frameOptions(),
     mfcli::singularityOptions(),
+    mfcli::adaptiveOptions(),
     {{"-o",
       1,
       "OUTDIR",
@@ -406,6 +450,8 @@ mfcli::Registrar registrar(
    "  metricfields run MESH|SURFACE --preset P [--k K] --depth D [--steps N] -o OUTDIR\n"
    "  (--voxel-size H instead of --depth D: cubic voxels of edge H; --stretched: 2^(D+1) voxels\n"
    "  along every axis, the grids before cubic voxels)\n"
+   "  metricfields run MESH|SURFACE --preset P --adaptive --depth D [--boundary-depth D]\n"
+   "      [--interior-depth D] [--metric-depth D] [--singular-depth D] -o OUTDIR\n"
    "  (add --no-intermediates to skip coefficients.vti, --timings for the stage times)",
    options(),
    runPipeline});

@@ -16,6 +16,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkMFAdaptiveFrameField;
 class vtkMFFrameField;
 class vtkMFMetricDesign;
 class vtkMFMetricField;
@@ -82,6 +83,13 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter);
 /// its own).
 std::vector<Option> singularityOptions();
 void configureSingularities(const Arguments& args, vtkMFSingularities* filter);
+
+// ---- adaptive frames (mfcliAdaptive.cxx) -------------------------------------------------------
+/// --adaptive and the refinement criteria: --interior-depth, --boundary-depth, --boundary-band,
+/// --metric-depth, --metric-threshold, --singular-depth, --singular-band, --resample-depth.
+std::vector<Option> adaptiveOptions();
+/// --depth (the finest, 0..12), the criteria, --eps, --scheme, --steps and --threads.
+void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter);
 } // namespace mfcli
 
 #endif

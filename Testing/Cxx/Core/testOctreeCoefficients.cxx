@@ -1,6 +1,6 @@
 // Tests of mfOctreeCoefficients: a same-level face gets bit for bit the uniform grid's coefficient;
 // a coarse-fine face the closed-form transport of A = diag(h(z), 1, h(z)) along its oblique
-// centre-to-centre segment; the identity for a constant metric; faces leaving the domain invalid.
+// centre-to-centre segment; the identity for a constant metric; only faces between inside leaves.
 #include "mfOctreeCoefficients.h"
 
 #include "mfTestMeshes.h"
@@ -123,12 +123,15 @@ TEST(OctreeCoefficients, ConstantMetricIsTheIdentityAndTheVoidIsNotCrossed)
   const mf::Octree t = cornerTree(cube);
   const mf::OctreeLeaves leaves = mf::octreeLeaves(t, t.maxLevel());
   const mf::OctreeCoefficients c = mf::computeOctreeCoefficients(mesh, conn, t, leaves);
+  auto inVoid = [](const Eigen::Vector3d& x) { return x[0] > 0.5 && x[1] > 0.5; };
+  long long inside = 0;
+  for (const mf::OctreeFace& f : mf::octreeFaces(t, leaves))
+    inside += !inVoid(t.centre(leaves.nodes[f.lower])) && !inVoid(t.centre(leaves.nodes[f.upper]));
+  EXPECT_EQ(static_cast<long long>(c.faces.size()), inside);
   long long valid = 0, invalid = 0;
   for (std::size_t f = 0; f < c.faces.size(); ++f) {
-    const Eigen::Vector3d q = t.centre(leaves.nodes[c.faces[f].lower]);
-    const Eigen::Vector3d p = t.centre(leaves.nodes[c.faces[f].upper]);
-    const bool inVoid = (q[0] > 0.5 && q[1] > 0.5) || (p[0] > 0.5 && p[1] > 0.5);
-    EXPECT_EQ(c.faceValid[f] != 0, !inVoid) << "face " << f;
+    EXPECT_FALSE(inVoid(t.centre(leaves.nodes[c.faces[f].lower])));
+    EXPECT_FALSE(inVoid(t.centre(leaves.nodes[c.faces[f].upper])));
     if (c.faceValid[f]) {
       EXPECT_LT(c.transport[f].vec().norm(), 1e-14);
       ++valid;

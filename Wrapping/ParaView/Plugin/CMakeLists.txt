@@ -15,6 +15,7 @@ set(METRICFIELDS_PARAVIEW_XML
   proxies/RotationCoefficients.xml
   proxies/FrameField.xml
   proxies/Singularities.xml
+  proxies/AdaptiveFrameField.xml
   proxies/FrameGlyphs.xml
   proxies/FrameStreamlines.xml)
 

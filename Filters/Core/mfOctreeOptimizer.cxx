@@ -1,0 +1,541 @@
+#include "mfOctreeOptimizer.h"
+
+#include "mfError.h"
+#include "mfFrameLevels.h"
+#include "mfLaplacianSpectrum.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace mf {
+namespace {
+double secondsSince(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// A neighbour of an unknown: the face's transport is R from its lower to its upper leaf.
+struct Link
+{
+  int other = -1; // the neighbour's unknown
+  int code = -1;  // 2 face + 1 when this unknown is the upper leaf (the neighbour's value then
+                  // moves by D(R), else by D(R)^T)
+  double weight = 0;
+};
+
+// The solver's view of one cut: the unknowns (the inside leaves only: half the leaves of a
+// boundary-refined tree straddle the surface outside), links (CSR), masses, degrees and boundary
+// constraints.
+struct OctreeSystem
+{
+  const OctreeLevelInput* in = nullptr;
+  long long n = 0;               // unknowns
+  std::vector<int> leaf;         // unknown -> leaf
+  std::vector<int> unknownOf;    // leaf -> unknown, -1 outside the domain
+  std::vector<long long> offset; // links of leaf v: link[offset[v] .. offset[v + 1])
+  std::vector<Link> link;
+  std::vector<double> mass, degree;
+  std::vector<VoxelKind> kind;
+  std::vector<int> cIndex;
+  std::vector<AlignedProjector> aligned;
+  std::vector<Eigen::Quaterniond> fixedRotation;
+  double identityTolerance2 = 0;
+  long long faceCount = 0, insideCount = 0, boundaryCount = 0;
+
+  template<class F>
+  void forEachTransported(const std::vector<SH9>& x, long long v, const F& f) const
+  {
+    const std::vector<Eigen::Quaterniond>& T = this->in->coefficients->transport;
+    for (long long k = this->offset[v]; k < this->offset[v + 1]; ++k) {
+      const Link& l = this->link[static_cast<std::size_t>(k)];
+      const Eigen::Quaterniond& t = T[static_cast<std::size_t>(l.code >> 1)];
+      const SH9& xq = x[static_cast<std::size_t>(l.other)];
+      if (isIdentityTransport(t, this->identityTolerance2))
+        f(l.weight, xq);
+      else
+        f(l.weight, (l.code & 1) ? applyWigner(t, xq) : applyWignerTranspose(t, xq));
+    }
+  }
+};
+
+void checkInput(const OctreeLevelInput& in)
+{
+  if (!in.tree || !in.leaves || !in.coefficients)
+    throw InputError("octree optimiser: the tree, its leaves and their coefficients are required");
+  const OctreeCoefficients& c = *in.coefficients;
+  const std::size_t n = in.leaves->nodes.size();
+  if (c.mask.size() != n || c.metricSqrt.size() != n || c.transport.size() != c.faces.size() ||
+      c.faceValid.size() != c.faces.size()) {
+    std::ostringstream msg;
+    msg << "octree optimiser: the coefficients (" << c.mask.size() << " leaves, "
+        << c.transport.size() << " transports for " << c.faces.size()
+        << " faces) do not match the cut's " << n << " leaves";
+    throw InputError(msg.str());
+  }
+  if (std::find(c.mask.begin(), c.mask.end(), 1) == c.mask.end())
+    throw InputError("octree optimiser: the domain is empty (no leaf centre inside)");
+}
+
+// Unknowns, links, masses and the boundary constraints of the inside leaves.
+void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimizerOptions& opt)
+{
+  S.in = &in;
+  const Octree& tree = *in.tree;
+  const OctreeLeaves& leaves = *in.leaves;
+  const OctreeCoefficients& c = *in.coefficients;
+  S.identityTolerance2 = opt.identityTolerance * opt.identityTolerance;
+  S.unknownOf.assign(leaves.nodes.size(), -1);
+  for (int l = 0; l < static_cast<int>(leaves.nodes.size()); ++l) {
+    if (c.mask[l]) {
+      S.unknownOf[l] = static_cast<int>(S.leaf.size());
+      S.leaf.push_back(l);
+    }
+  }
+  S.n = static_cast<long long>(S.leaf.size());
+  const double h = tree.cellSize(leaves.finestLevel).minCoeff();
+  auto leafSize = [&](long long v) {
+    return tree.cellSize(tree.node(leaves.nodes[static_cast<std::size_t>(S.leaf[v])]).level);
+  };
+  auto coupled = [&](std::size_t f) {
+    return c.faceValid[f] && c.mask[static_cast<std::size_t>(c.faces[f].lower)] &&
+           c.mask[static_cast<std::size_t>(c.faces[f].upper)];
+  };
+  // Per unknown and face direction (2 a + side): the area its coupled neighbours cover.
+  std::vector<double> covered(static_cast<std::size_t>(6 * S.n), 0.0);
+  S.offset.assign(static_cast<std::size_t>(S.n + 1), 0);
+  for (std::size_t f = 0; f < c.faces.size(); ++f) {
+    if (!coupled(f))
+      continue;
+    const OctreeFace& face = c.faces[f];
+    const int lo = S.unknownOf[face.lower], up = S.unknownOf[face.upper];
+    ++S.offset[lo + 1];
+    ++S.offset[up + 1];
+    covered[static_cast<std::size_t>(6 * lo + 2 * face.axis + 1)] += face.area;
+    covered[static_cast<std::size_t>(6 * up + 2 * face.axis)] += face.area;
+    ++S.faceCount;
+  }
+  for (long long v = 0; v < S.n; ++v)
+    S.offset[v + 1] += S.offset[v];
+  S.link.assign(static_cast<std::size_t>(S.offset[S.n]), Link());
+  std::vector<long long> fill(S.offset.begin(), S.offset.end() - 1);
+  S.degree.assign(static_cast<std::size_t>(S.n), 0.0);
+  for (std::size_t f = 0; f < c.faces.size(); ++f) {
+    if (!coupled(f))
+      continue;
+    const OctreeFace& face = c.faces[f];
+    const int lo = S.unknownOf[face.lower], up = S.unknownOf[face.upper];
+    const double w = face.area / (face.distance * h);
+    S.link[fill[lo]++] = {up, static_cast<int>(2 * f), w};
+    S.link[fill[up]++] = {lo, static_cast<int>(2 * f + 1), w};
+    S.degree[lo] += w;
+    S.degree[up] += w;
+  }
+  S.mass.assign(static_cast<std::size_t>(S.n), 0.0);
+  S.kind.assign(static_cast<std::size_t>(S.n), VoxelKind::Interior);
+  S.cIndex.assign(static_cast<std::size_t>(S.n), -1);
+  const bool useSurface = in.surface && !in.surface->empty();
+  for (long long v = 0; v < S.n; ++v) {
+    const Eigen::Vector3d hv = leafSize(v);
+    S.mass[v] = hv.prod() / (h * h * h);
+    BoundaryNormals bn;
+    bool boundary = false;
+    for (int a = 0; a < 3; ++a) {
+      const double area = hv[(a + 1) % 3] * hv[(a + 2) % 3];
+      const bool open = covered[6 * v + 2 * a] < (1 - 1e-9) * area ||
+                        covered[6 * v + 2 * a + 1] < (1 - 1e-9) * area;
+      boundary = boundary || open;
+      if (open)
+        bn.n[bn.count++] = Eigen::Vector3d::Unit(a);
+    }
+    if (!boundary)
+      continue;
+    ++S.boundaryCount;
+    const int l = S.leaf[v];
+    if (useSurface) {
+      const Eigen::Vector3d x = tree.centre(leaves.nodes[static_cast<std::size_t>(l)]);
+      bn = in.surface->nearestNormals(x, 1e-6 * h);
+      if (bn.count == 0) {
+        std::ostringstream msg;
+        msg << "boundary surface: no triangle found near boundary leaf " << l << " at ("
+            << x.transpose() << ")";
+        throw InputError(msg.str());
+      }
+    }
+    const BoundaryConstraint bc = boundaryConstraint(c.metricSqrt[l], bn);
+    S.kind[v] = bc.kind;
+    if (bc.kind == VoxelKind::Fixed) {
+      S.cIndex[v] = static_cast<int>(S.fixedRotation.size());
+      S.fixedRotation.push_back(bc.fixed);
+    } else {
+      S.cIndex[v] = static_cast<int>(S.aligned.size());
+      S.aligned.emplace_back(bc.axis);
+    }
+  }
+  S.insideCount = S.n;
+}
+
+// lambda_1 of the uniform cut's scalar Laplacian in grid units (mfLaplacianSpectrum.h).
+double uniformLambda1(const OctreeSystem& S)
+{
+  const OctreeLevelInput& in = *S.in;
+  const Octree& tree = *in.tree;
+  const OctreeLeaves& leaves = *in.leaves;
+  const int level = leaves.finestLevel;
+  const VoxelGrid g = tree.levelGrid(level);
+  std::vector<unsigned char> mask(static_cast<std::size_t>(g.voxelCount()), 0);
+  std::vector<std::uint8_t> links(mask.size(), 0);
+  std::vector<double> degree(mask.size(), 0.0);
+  std::array<double, 3> weight;
+  for (int a = 0; a < 3; ++a)
+    weight[a] = std::pow(g.spacing.minCoeff() / g.spacing[a], 2);
+  auto voxelOf = [&](long long v) {
+    const OctreeNode& d = tree.node(leaves.nodes[static_cast<std::size_t>(S.leaf[v])]);
+    if (d.level != level)
+      throw InputError("octree optimiser: Palmer's schedule needs a uniform cut");
+    return voxelIndex(g, d.ijk[0], d.ijk[1], d.ijk[2]);
+  };
+  for (long long v = 0; v < S.n; ++v) {
+    const long long gv = voxelOf(v);
+    mask[gv] = 1;
+    for (long long k = S.offset[v]; k < S.offset[v + 1]; ++k) {
+      const Link& l = S.link[static_cast<std::size_t>(k)];
+      const int a = in.coefficients->faces[static_cast<std::size_t>(l.code >> 1)].axis;
+      links[gv] |= std::uint8_t(1u << ((l.code & 1) ? 3 + a : a));
+      degree[gv] += weight[a];
+    }
+  }
+  return smallestLaplacianEigenvalue(g, mask, links, weight, degree);
+}
+
+void restrictToConstraint(const OctreeSystem& S, long long v, SH9& u)
+{
+  switch (S.kind[static_cast<std::size_t>(v)]) {
+    case VoxelKind::Interior:
+      return;
+    case VoxelKind::Aligned: {
+      const AlignedProjector& P = S.aligned[static_cast<std::size_t>(S.cIndex[v])];
+      u = P.basis(0) * P.basis(0).dot(u) + P.basis(1) * P.basis(1).dot(u);
+      return;
+    }
+    default:
+      u.setZero();
+  }
+}
+
+void applyLeafConstraint(const OctreeSystem& S, long long v, Eigen::Quaterniond& rot, SH9& x)
+{
+  const VoxelKind k = S.kind[static_cast<std::size_t>(v)];
+  if (k == VoxelKind::Aligned) {
+    const AlignedProjection p = S.aligned[static_cast<std::size_t>(S.cIndex[v])].project(x);
+    rot = p.rotation;
+    x = p.sh;
+  } else if (k == VoxelKind::Fixed) {
+    rot = S.fixedRotation[static_cast<std::size_t>(S.cIndex[v])];
+    x = frameSH(rot);
+  }
+}
+
+struct Work
+{
+  std::vector<SH9> x, r, p, q;
+  std::vector<Eigen::Quaterniond> rot;
+};
+
+// Energy of x, and the start of the heat step (M + tau L) y = M x at y = x: r = -tau P L x,
+// p = r / (m + tau deg). Returns E; *rz = r . p.
+double startStep(const OctreeSystem& S, Work& w, double tau, const BlockLoop& blocks, double* rz)
+{
+  const auto s = blocks.sum<2>([&](long long b, long long e, double* acc) {
+    for (long long v = b; v < e; ++v) {
+      SH9 lx = S.degree[v] * w.x[v];
+      double ev = 0;
+      S.forEachTransported(w.x, v, [&](double wt, const SH9& t) {
+        lx -= wt * t;
+        ev += wt * (t - w.x[v]).squaredNorm();
+      });
+      acc[0] += 0.5 * ev;
+      SH9 r = -tau * lx;
+      restrictToConstraint(S, v, r);
+      w.r[v] = r;
+      const double d = S.mass[v] + tau * S.degree[v];
+      w.p[v] = r / d;
+      acc[1] += r.squaredNorm() / d;
+    }
+  });
+  *rz = s[1];
+  return s[0];
+}
+
+// PCG on the constrained space, then the projection of every leaf. Returns CG iterations; adds
+// |x_new - x|^2, |x|^2 and the cold projections to acc.
+int finishStep(const OctreeSystem& S,
+               Work& w,
+               double tau,
+               double rz,
+               const FrameOptimizerOptions& opt,
+               const BlockLoop& blocks,
+               std::array<double, 3>& acc)
+{
+  int iterations = 0;
+  const double stop = opt.cgTolerance * opt.cgTolerance * rz;
+  for (int it = 0; it < opt.cgMaxIterations && rz > stop && rz > 0; ++it) {
+    const auto a1 = blocks.sum<1>([&](long long b, long long e, double* s) {
+      for (long long v = b; v < e; ++v) {
+        SH9 lp = S.degree[v] * w.p[v];
+        S.forEachTransported(w.p, v, [&](double wt, const SH9& t) { lp -= wt * t; });
+        SH9 q = S.mass[v] * w.p[v] + tau * lp;
+        restrictToConstraint(S, v, q);
+        w.q[v] = q;
+        s[0] += w.p[v].dot(q);
+      }
+    });
+    if (!(a1[0] > 0))
+      break;
+    const double alpha = rz / a1[0];
+    const auto a2 = blocks.sum<1>([&](long long b, long long e, double* s) {
+      for (long long v = b; v < e; ++v) {
+        w.x[v] += alpha * w.p[v];
+        w.r[v] -= alpha * w.q[v];
+        s[0] += w.r[v].squaredNorm() / (S.mass[v] + tau * S.degree[v]);
+      }
+    });
+    ++iterations;
+    const double beta = a2[0] / rz;
+    rz = a2[0];
+    if (rz <= stop)
+      break;
+    blocks.run([&](long long b, long long e) {
+      for (long long v = b; v < e; ++v)
+        w.p[v] = w.r[v] / (S.mass[v] + tau * S.degree[v]) + beta * w.p[v];
+    });
+  }
+  const auto a3 = blocks.sum<3>([&](long long b, long long e, double* s) {
+    for (long long v = b; v < e; ++v) {
+      const SH9 old = frameSH(w.rot[v]);
+      SH9 nx;
+      switch (S.kind[v]) {
+        case VoxelKind::Interior: {
+          const OctahedralProjection p = projectOctahedralWarm(w.x[v], w.rot[v], opt.projection);
+          w.rot[v] = p.rotation;
+          nx = p.sh;
+          if (!p.warmAccepted)
+            s[2] += 1;
+          break;
+        }
+        case VoxelKind::Aligned: {
+          const AlignedProjection p = S.aligned[S.cIndex[v]].project(w.x[v]);
+          w.rot[v] = p.rotation;
+          nx = p.sh;
+          break;
+        }
+        default:
+          nx = old;
+      }
+      s[0] += (nx - old).squaredNorm();
+      s[1] += old.squaredNorm();
+      w.x[v] = nx;
+    }
+  });
+  for (int k = 0; k < 3; ++k)
+    acc[k] += a3[k];
+  return iterations;
+}
+} // namespace
+
+OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& in,
+                                     const FrameOptimizerOptions& opt,
+                                     const std::vector<Eigen::Quaterniond>& start,
+                                     bool palmer,
+                                     OctreeLevelReport* report)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  checkInput(in);
+  opt.validate();
+  OctreeSystem S;
+  buildSystem(S, in, opt);
+  if (!start.empty() && start.size() != in.leaves->nodes.size()) {
+    throw InputError("octree optimiser: " + std::to_string(start.size()) + " start rotations for " +
+                     std::to_string(in.leaves->nodes.size()) + " leaves");
+  }
+  const ParallelFor pf = opt.parallelFor ? opt.parallelFor : threadParallelFor(opt.threads);
+  BlockLoop blocks(pf, S.n);
+  OctreeLevelReport rep;
+  rep.cutLevel = in.leaves->cutLevel;
+  rep.leaves = in.leaves->size();
+  rep.insideLeaves = S.insideCount;
+  rep.boundaryLeaves = S.boundaryCount;
+  rep.faces = S.faceCount;
+  if (palmer)
+    rep.lambda1 = uniformLambda1(S);
+
+  Work w;
+  w.rot.assign(static_cast<std::size_t>(S.n), Eigen::Quaterniond::Identity());
+  w.x.assign(static_cast<std::size_t>(S.n), SH9::Zero());
+  for (long long v = 0; v < S.n; ++v) {
+    if (!start.empty()) {
+      const Eigen::Quaterniond& q = start[static_cast<std::size_t>(S.leaf[v])];
+      if (!q.coeffs().allFinite() || !(q.norm() > 0))
+        throw InputError("octree optimiser: the start rotation of leaf " +
+                         std::to_string(S.leaf[v]) + " is zero or not finite");
+      w.rot[v] = canonicalQuaternion(q.normalized());
+    }
+    w.x[v] = frameSH(w.rot[v]);
+    applyLeafConstraint(S, v, w.rot[v], w.x[v]);
+  }
+  w.r.assign(w.x.size(), SH9::Zero());
+  w.p.assign(w.x.size(), SH9::Zero());
+  w.q.assign(w.x.size(), SH9::Zero());
+
+  OctreeFrameField out;
+  const double energyFloor = 1e-14 * static_cast<double>(std::max<long long>(S.faceCount, 1));
+  double prevEnergy = 0, prevChange = 0;
+  for (int it = 1;; ++it) {
+    const double tau =
+      palmer ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
+             : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
+    double rz = 0;
+    const double E = startStep(S, w, tau, blocks, &rz);
+    if (it == 1) {
+      rep.initialEnergy = E;
+    } else {
+      out.energyHistory.push_back(E);
+      rep.converged = std::abs(E - prevEnergy) <= opt.relativeTolerance * prevEnergy ||
+                      prevChange <= opt.relativeTolerance || E <= energyFloor;
+    }
+    rep.finalEnergy = E;
+    if (rep.converged || it > opt.maxIterations || out.aborted)
+      break;
+    std::array<double, 3> acc{{0, 0, 0}};
+    rep.cgIterations += finishStep(S, w, tau, rz, opt, blocks, acc);
+    ++rep.iterations;
+    rep.coldProjections += static_cast<long long>(acc[2]);
+    prevEnergy = E;
+    prevChange = acc[1] > 0 ? std::sqrt(acc[0] / acc[1]) : 0;
+    if (opt.progress && !opt.progress(std::min(1.0, static_cast<double>(it) / opt.maxIterations)))
+      out.aborted = true;
+  }
+  // The unknowns back to the leaves (identity and zero outside the domain).
+  w.r = {};
+  w.p = {};
+  w.q = {};
+  out.finalEnergy = rep.finalEnergy;
+  const std::size_t leaves = in.leaves->nodes.size();
+  out.localEnergy.assign(leaves, 0.0);
+  out.kind.assign(leaves, VoxelKind::Masked);
+  out.rotation.assign(leaves, Eigen::Quaterniond::Identity());
+  out.sh.assign(leaves, SH9::Zero());
+  for (long long v = 0; v < S.n; ++v) {
+    double ev = 0;
+    S.forEachTransported(
+      w.x, v, [&](double wt, const SH9& t) { ev += wt * (t - w.x[v]).squaredNorm(); });
+    const std::size_t l = static_cast<std::size_t>(S.leaf[v]);
+    out.localEnergy[l] = 0.5 * ev;
+    out.kind[l] = S.kind[v];
+    out.rotation[l] = w.rot[v];
+    out.sh[l] = w.x[v];
+  }
+  rep.seconds = secondsSince(t0);
+  if (report)
+    *report = rep;
+  return out;
+}
+
+double octreeFrameFieldEnergy(const OctreeLevelInput& in,
+                              const std::vector<Eigen::Quaterniond>& rotation)
+{
+  checkInput(in);
+  const OctreeCoefficients& c = *in.coefficients;
+  const double h = in.tree->cellSize(in.leaves->finestLevel).minCoeff();
+  double E = 0;
+  for (std::size_t f = 0; f < c.faces.size(); ++f) {
+    const OctreeFace& face = c.faces[f];
+    if (!c.faceValid[f] || !c.mask[face.lower] || !c.mask[face.upper])
+      continue;
+    const double w = face.area / (face.distance * h);
+    E += w * (applyWigner(c.transport[f], frameSH(rotation[face.lower])) -
+              frameSH(rotation[face.upper]))
+               .squaredNorm();
+  }
+  return E;
+}
+
+OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
+                                  const Connection& connection,
+                                  const Octree& tree,
+                                  const BoundarySurface* surface,
+                                  const RotationCoefficientOptions& coefficientOptions,
+                                  const FrameOptimizerOptions& options,
+                                  int coarsestLevel)
+{
+  options.validate();
+  int minLeafLevel = tree.maxLevel();
+  for (int n = 0; n < tree.nodeCount(); ++n)
+    if (tree.isLeaf(n))
+      minLeafLevel = std::min(minLeafLevel, tree.node(n).level);
+  const int first = std::max(0, std::min(coarsestLevel, minLeafLevel));
+  const int startCut = options.coarseToFine ? first : tree.maxLevel();
+  OctreeSolve solve;
+  std::vector<Eigen::Quaterniond> coarseRot;
+  OctreeLeaves coarseLeaves;
+  std::vector<unsigned char> coarseMask;
+  std::vector<OctreeFace> coarseFaces;
+  for (int cut = startCut; cut <= tree.maxLevel(); ++cut) {
+    const auto t0 = std::chrono::steady_clock::now();
+    OctreeLeaves leaves = octreeLeaves(tree, cut);
+    OctreeCoefficients coeffs =
+      computeOctreeCoefficients(mesh, connection, tree, leaves, coefficientOptions);
+    const double coefficientSeconds = secondsSince(t0);
+    // The start: each leaf takes the frame of the coarse leaf containing it; coarse leaves
+    // outside the domain first take one of an inside face neighbour (repeated sweeps).
+    std::vector<Eigen::Quaterniond> start;
+    if (!coarseRot.empty()) {
+      std::vector<unsigned char> known = coarseMask;
+      for (bool changed = true; changed;) {
+        changed = false;
+        for (const OctreeFace& f : coarseFaces) {
+          for (int side = 0; side < 2; ++side) {
+            const int from = side ? f.upper : f.lower, to = side ? f.lower : f.upper;
+            if (known[from] && !known[to]) {
+              coarseRot[to] = coarseRot[from];
+              known[to] = 1;
+              changed = true;
+            }
+          }
+        }
+      }
+      start.resize(leaves.nodes.size());
+      for (std::size_t l = 0; l < leaves.nodes.size(); ++l) {
+        int node = leaves.nodes[l];
+        if (tree.node(node).level == cut)
+          node = tree.node(node).parent;
+        start[l] = coarseRot[static_cast<std::size_t>(coarseLeaves.leafOfNode[node])];
+      }
+    }
+    OctreeLevelInput in;
+    in.tree = &tree;
+    in.leaves = &leaves;
+    in.coefficients = &coeffs;
+    in.surface = surface;
+    OctreeLevelReport rep;
+    OctreeFrameField field = optimizeOctreeLevel(in, options, start, cut == startCut, &rep);
+    rep.coefficientSeconds = coefficientSeconds;
+    solve.levels.push_back(rep);
+    for (double e : field.energyHistory)
+      solve.field.energyHistory.push_back(e);
+    if (field.aborted || cut == tree.maxLevel()) {
+      field.energyHistory = solve.field.energyHistory;
+      solve.field = std::move(field);
+      solve.leaves = std::move(leaves);
+      solve.coefficients = std::move(coeffs);
+      break;
+    }
+    coarseRot = std::move(field.rotation);
+    coarseMask = coeffs.mask;
+    coarseFaces = std::move(coeffs.faces);
+    coarseLeaves = std::move(leaves);
+  }
+  return solve;
+}
+} // namespace mf

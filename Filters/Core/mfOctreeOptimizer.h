@@ -1,0 +1,109 @@
+#ifndef mfOctreeOptimizer_h
+#define mfOctreeOptimizer_h
+// Frame-field optimisation on the leaves of an octree (docs/adaptive.md): the MBO of the voxel
+// grid (mfFrameOptimizer.h, MATH.md section 5, SH-FACTS section 6) with the finite-volume
+// connection Laplacian of the leaves.
+//
+//  * Energy E = sum over faces f = (q, p) of w_f ||D(R_qp) x_q - x_p||^2 with w_f = area_f /
+//    (distance_f h) (the two-point flux of the face, mfOctree.h: contact area over the normal
+//    distance of the centres), and mass m_v = volume_v / h^3, in units of h = the smallest edge of
+//    the cut's finest cubes. On a uniform tree of cubes this is the voxel optimiser's energy
+//    and system exactly (w = 1, m = 1).
+//  * One iteration: one backward-Euler heat step (M + tau L) y = M x by Jacobi-preconditioned CG
+//    warm-started at x, boundary leaves restricted to their aligned affine space, then the
+//    projection of every leaf (warm-started Newton inside, the closed form on the boundary).
+//  * Boundary leaves: those whose faces are not covered by inside neighbours (the box boundary, a
+//    masked neighbour or a pair whose segment leaves the domain); their normals come from the
+//    nearest triangles of the surface (BoundarySurface::nearestNormals, as surfaceBoundaryNormals
+//    does for voxels) or, without a surface, from the uncovered face directions; the constraint is
+//    the voxel grid's (boundaryConstraint, mfFrameLevels.h).
+//  * Coarse to fine over the cuts of the tree: the coarsest cut is uniform and runs Palmer's
+//    schedule tau_s = tauMult / (lambda_1 s^tauExp) (lambda_1 of its scalar grid Laplacian,
+//    mfLaplacianSpectrum.h); every finer cut starts from the coarser field (each leaf takes the
+//    frame of the coarse leaf that contains it, or of a coarse inside neighbour where that one is
+//    outside the domain) and runs refineTau / s^tauExp. Each cut has its own coefficients
+//    (mfOctreeCoefficients.h: the exact walk between its own centres).
+#include "mfBoundarySurface.h"
+#include "mfConnection.h"
+#include "mfFrameOptimizer.h"
+#include "mfOctree.h"
+#include "mfOctreeCoefficients.h"
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace mf {
+/// One cut to solve (all must outlive the call). surface: null or empty = normals from the
+/// uncovered faces.
+struct OctreeLevelInput
+{
+  const Octree* tree = nullptr;
+  const OctreeLeaves* leaves = nullptr;
+  const OctreeCoefficients* coefficients = nullptr;
+  const BoundarySurface* surface = nullptr;
+};
+
+struct OctreeLevelReport
+{
+  int cutLevel = 0;
+  long long leaves = 0;
+  long long insideLeaves = 0;
+  long long boundaryLeaves = 0;
+  long long faces = 0;
+  int iterations = 0;
+  int cgIterations = 0;
+  long long coldProjections = 0;
+  double initialEnergy = 0;
+  double finalEnergy = 0;
+  double lambda1 = 0; ///< coarsest cut only (Palmer's schedule)
+  bool converged = false;
+  double coefficientSeconds = 0; ///< wall time of the cut's coefficients
+  double seconds = 0;            ///< wall time of the cut's solve
+};
+
+/// A frame field on the leaves of a cut.
+struct OctreeFrameField
+{
+  std::vector<Eigen::Quaterniond> rotation; ///< per leaf, unit, w >= 0 (identity where masked)
+  std::vector<SH9> sh;                      ///< D(R) x_ref (zero where masked)
+  std::vector<VoxelKind> kind;
+  std::vector<double> localEnergy; ///< half the energy of the leaf's faces (sums to E)
+  std::vector<double> energyHistory;
+  double finalEnergy = 0;
+  bool aborted = false;
+};
+
+/// MBO on one cut from `start` (one rotation per leaf; empty: identity), Palmer's schedule when
+/// `palmer` (the cut must then be uniform), else refineTau / s^tauExp. Fills *report if given.
+/// Throws mf::InputError for inconsistent input or invalid options.
+OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& input,
+                                     const FrameOptimizerOptions& options,
+                                     const std::vector<Eigen::Quaterniond>& start,
+                                     bool palmer,
+                                     OctreeLevelReport* report = nullptr);
+
+/// E = sum_f w_f ||D(R_qp) x_q - x_p||^2 of given leaf rotations (for tests).
+double octreeFrameFieldEnergy(const OctreeLevelInput& input,
+                              const std::vector<Eigen::Quaterniond>& rotation);
+
+/// The whole adaptive solve: the cuts coarsestLevel .. tree.maxLevel(), coefficients and MBO on
+/// each, coarse to fine (coarsestLevel is lowered to the tree's coarsest leaf level, so that the
+/// first cut is uniform).
+struct OctreeSolve
+{
+  OctreeLeaves leaves;                   ///< the finest cut (the tree's leaves)
+  OctreeCoefficients coefficients;       ///< of the finest cut
+  OctreeFrameField field;                ///< on the finest cut
+  std::vector<OctreeLevelReport> levels; ///< coarse first
+};
+OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
+                                  const Connection& connection,
+                                  const Octree& tree,
+                                  const BoundarySurface* surface,
+                                  const RotationCoefficientOptions& coefficientOptions,
+                                  const FrameOptimizerOptions& options,
+                                  int coarsestLevel = 3);
+} // namespace mf
+
+#endif

@@ -1,0 +1,134 @@
+/**
+ * @class   vtkMFAdaptiveFrameField
+ * @brief   frame field on an adaptive octree: leaves, a resampled image and the singular graph
+ *
+ * Input: a vtkUnstructuredGrid of VTK_TETRA cells with the point array `MetricSqrt` (as written
+ * by vtkMFMetricField; another 9-component point array with SetInputArrayToProcess(0, ...)).
+ *
+ * The octree covers the mesh's bounding box; Depth d is its finest level (2^(d+1) cells per axis,
+ * as the uniform Depth). Leaves are refined (and 2:1 balanced) by the criteria chosen below,
+ * combined: every leaf to InteriorDepth; leaves meeting the boundary to BoundaryDepth; leaves
+ * where |grad A| h / |A| > MetricThreshold to MetricDepth; leaves near the singular curves of a
+ * first, coarser solve to SingularDepth (then the field is solved twice). A depth of -1 turns a
+ * criterion off. Coefficients and MBO run coarse to fine over the tree's levels (docs/adaptive.md).
+ *
+ * Output 0: the leaves inside the domain as a vtkUnstructuredGrid of VTK_VOXEL cells, cell arrays
+ * `Frame` (F = A^-1 R, 9, row-major), `Rotation` (R, 9), `SH` (9), `Energy`, `Constraint` (0..3 as
+ * vtkMFFrameField), `Depth` (the leaf's depth, level - 1).
+ * Output 1: the field resampled to the uniform grid of ResampleDepth (-1: min(Depth, 6)), a
+ * vtkImageData whose points are the voxel centres with the point arrays of vtkMFFrameField
+ * (`Frame`, `Rotation`, `SH`, `Energy`, `Mask`, `Constraint`) and `Depth`: each voxel takes the
+ * leaf containing its centre, so glyphs, streamlines and the .fra export work on it.
+ * Output 2: the singular graph (vtkPolyData as vtkMFSingularities) of the loops around the
+ * octree's elementary edges.
+ * Field data (all outputs): `Leaves`, `InsideLeaves`, `Iterations`, `FinalEnergy`,
+ * `LevelLeaves`, `LevelIterations`, `LevelSeconds`, `LevelCoefficientSeconds`.
+ *
+ * Bad input (non-tet cells, a missing or non-SPD metric, depths out of range) is reported with an
+ * error naming the problem and RequestData returns 0.
+ *
+ * @sa mfAdaptiveFrameField.h (mf::adaptiveFrameField, the kernel this filter wraps), mfOctree.h
+ */
+#ifndef vtkMFAdaptiveFrameField_h
+#define vtkMFAdaptiveFrameField_h
+
+#include "MetricFieldsFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class vtkImageData;
+class vtkPolyData;
+
+class METRICFIELDSFILTERS_EXPORT vtkMFAdaptiveFrameField : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkMFAdaptiveFrameField* New();
+  vtkTypeMacro(vtkMFAdaptiveFrameField, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The finest depth, in [0, 12]. Default 6.
+  vtkSetMacro(Depth, int);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// The criteria's depths (-1: off; capped at Depth). Defaults: interior 3, boundary = Depth
+  /// (-2 means Depth), metric and singular curves off.
+  vtkSetMacro(InteriorDepth, int);
+  vtkGetMacro(InteriorDepth, int);
+  vtkSetMacro(BoundaryDepth, int);
+  vtkGetMacro(BoundaryDepth, int);
+  vtkSetMacro(MetricDepth, int);
+  vtkGetMacro(MetricDepth, int);
+  vtkSetMacro(SingularDepth, int);
+  vtkGetMacro(SingularDepth, int);
+  ///@}
+
+  ///@{
+  /// Extra distance (in cube sizes) of the boundary and singular criteria; the metric threshold
+  /// on |grad A| h / |A|. Defaults 0, 1, 0.1.
+  vtkSetClampMacro(BoundaryBand, double, 0.0, 100.0);
+  vtkGetMacro(BoundaryBand, double);
+  vtkSetClampMacro(SingularBand, double, 0.0, 100.0);
+  vtkGetMacro(SingularBand, double);
+  vtkSetClampMacro(MetricThreshold, double, 0.0, 1e6);
+  vtkGetMacro(MetricThreshold, double);
+  ///@}
+
+  ///@{
+  /// The depth of output 1 (-1: min(Depth, 6)), in [0, 10].
+  vtkSetMacro(ResampleDepth, int);
+  vtkGetMacro(ResampleDepth, int);
+  ///@}
+
+  ///@{
+  /// Connection scheme (vtkMFRotationCoefficients::SchemeType), transport tolerance, MBO steps
+  /// per level. Defaults RECOVERED (mf::kDefaultConnectionScheme), 1e-6, 300.
+  vtkSetClampMacro(Scheme, int, 0, 2);
+  vtkGetMacro(Scheme, int);
+  vtkSetClampMacro(Epsilon, double, 1e-300, 1.0);
+  vtkGetMacro(Epsilon, double);
+  vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /// Threads (vtkMFThreads.h). Defaults on, 1.
+  vtkSetMacro(UseAllCores, bool);
+  vtkGetMacro(UseAllCores, bool);
+  vtkSetClampMacro(ThreadNumber, int, 1, 1024);
+  vtkGetMacro(ThreadNumber, int);
+  ///@}
+
+  vtkImageData* GetResampledOutput();
+  vtkPolyData* GetSingularGraphOutput();
+
+protected:
+  vtkMFAdaptiveFrameField();
+  ~vtkMFAdaptiveFrameField() override = default;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Depth = 6;
+  int InteriorDepth = 3;
+  int BoundaryDepth = -2;
+  int MetricDepth = -1;
+  int SingularDepth = -1;
+  double BoundaryBand = 0;
+  double SingularBand = 1;
+  double MetricThreshold = 0.1;
+  int ResampleDepth = -1;
+  int Scheme = 1; // mf::kDefaultConnectionScheme, set in the constructor
+  double Epsilon = 1e-6;
+  int MaximumIterations = 300;
+  bool UseAllCores = true;
+  int ThreadNumber = 1;
+
+private:
+  vtkMFAdaptiveFrameField(const vtkMFAdaptiveFrameField&) = delete;
+  void operator=(const vtkMFAdaptiveFrameField&) = delete;
+  int EffectiveResampleDepth() const;
+};
+
+#endif

@@ -1,0 +1,142 @@
+// Tests of mfOctreeOptimizer: on a uniform tree of cubes the octree MBO is the voxel grid's
+// (same energy, iterations and frames); on a boundary-refined ball the energy it reports is the
+// energy of its frames, boundary leaves are aligned with the surface and the coarse-to-fine solve
+// lowers the energy of every cut.
+#include "mfOctreeOptimizer.h"
+
+#include "mfMedit.h"
+#include "mfMetric.h"
+#include "mfOctreeRefinement.h"
+#include "mfTestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+std::vector<Eigen::Matrix3d> layerMetric(const mf::TetMesh& mesh)
+{
+  std::vector<Eigen::Matrix3d> A(mesh.points.size(), Eigen::Matrix3d::Identity());
+  for (std::size_t p = 0; p < A.size(); ++p) {
+    const double h = 1 + 3 * mesh.points[p][2];
+    A[p](0, 0) = A[p](2, 2) = h;
+  }
+  return A;
+}
+
+// The voxel optimiser's input from the uniform coefficients.
+mf::FrameFieldInput voxelInput(const mf::VoxelGrid& g, const mf::RotationCoefficients& c)
+{
+  mf::FrameFieldInput in;
+  in.grid = g;
+  in.mask = c.mask;
+  const std::size_t n = static_cast<std::size_t>(g.voxelCount());
+  in.metricSqrt.resize(n);
+  for (int a = 0; a < 3; ++a) {
+    in.transport[a].resize(n);
+    in.pairValid[a].resize(n);
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    in.metricSqrt[v] = mf::matrixFromRowMajor9(&c.metricSqrt[9 * v]);
+    for (int a = 0; a < 3; ++a) {
+      const double* q = &c.rotations[a][4 * v];
+      in.transport[a][v] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+      in.pairValid[a][v] = c.pairValid[3 * v + a];
+    }
+  }
+  return in;
+}
+
+TEST(OctreeOptimizer, UniformTreeIsTheVoxelOptimiser)
+{
+  const mf::TetMesh mesh = mftest::kuhnCube(4);
+  const mf::Connection conn(mesh, layerMetric(mesh), mf::ConnectionScheme::Thesis);
+  mf::Octree t(mf::meshBounds(mesh), 3);
+  t.refine([](int) { return true; });
+  const mf::OctreeLeaves leaves = mf::octreeLeaves(t, 3);
+  const mf::OctreeCoefficients oc = mf::computeOctreeCoefficients(mesh, conn, t, leaves);
+  const mf::VoxelGrid g = t.levelGrid(3);
+  const mf::FrameFieldInput vin = voxelInput(g, mf::computeRotationCoefficients(mesh, conn, g));
+
+  mf::FrameOptimizerOptions opt;
+  opt.coarseToFine = false;
+  opt.threads = 1;
+  const mf::FrameFieldResult voxel = mf::optimizeFrameField(vin, opt);
+  mf::OctreeLevelInput in;
+  in.tree = &t;
+  in.leaves = &leaves;
+  in.coefficients = &oc;
+  mf::OctreeLevelReport rep;
+  const mf::OctreeFrameField tree = mf::optimizeOctreeLevel(in, opt, {}, true, &rep);
+  EXPECT_EQ(rep.iterations, voxel.totalIterations);
+  EXPECT_NEAR(rep.lambda1, voxel.levels.back().lambda1, 1e-12);
+  EXPECT_NEAR(tree.finalEnergy, voxel.finalEnergy, 1e-9 * voxel.finalEnergy);
+  EXPECT_GT(voxel.finalEnergy, 1); // a field that is not constant
+  double worst = 0;
+  for (std::size_t l = 0; l < leaves.nodes.size(); ++l) {
+    const auto& ijk = t.node(leaves.nodes[l]).ijk;
+    const long long v = mf::voxelIndex(g, ijk[0], ijk[1], ijk[2]);
+    EXPECT_EQ(tree.kind[l], voxel.kind[v]);
+    worst = std::max(worst, (tree.sh[l] - voxel.sh[v]).norm());
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_NEAR(
+    mf::octreeFrameFieldEnergy(in, tree.rotation), tree.finalEnergy, 1e-12 * tree.finalEnergy);
+}
+
+TEST(OctreeOptimizer, BoundaryRefinedBall)
+{
+  const mf::MeditMesh medit =
+    mf::readMedit(std::string(METRICFIELDS_DATA_DIR) + "/sphere_r0.17.mesh");
+  const mf::TetMesh mesh = mf::TetMesh::create(medit.vertices, medit.tetrahedra);
+  const mf::Connection conn(
+    mesh,
+    std::vector<Eigen::Matrix3d>(mesh.points.size(), Eigen::Matrix3d::Identity()),
+    mf::ConnectionScheme::Thesis);
+  std::vector<std::array<Eigen::Vector3d, 3>> tris;
+  for (const auto& f : mesh.boundaryFaces)
+    tris.push_back(
+      {mesh.points[f.vertices[0]], mesh.points[f.vertices[1]], mesh.points[f.vertices[2]]});
+  const mf::BoundarySurface surface(tris);
+  mf::Octree t(mf::meshBounds(mesh), 5);
+  mf::OctreeRefinementOptions ro;
+  ro.minimumLevel = 3;
+  ro.boundaryLevel = 5;
+  mf::OctreeRefinementInput ri;
+  ri.surface = &surface;
+  mf::refineOctree(t, ro, ri);
+
+  mf::FrameOptimizerOptions opt;
+  const mf::OctreeSolve s =
+    mf::solveOctreeFrameField(mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt);
+  ASSERT_EQ(s.levels.size(), 3u); // cuts 3, 4, 5
+  EXPECT_LT(s.leaves.size(), 32 * 32 * 32 / 2);
+  for (const mf::OctreeLevelReport& r : s.levels) {
+    EXPECT_LT(r.finalEnergy, r.initialEnergy) << "cut " << r.cutLevel;
+    EXPECT_GT(r.boundaryLeaves, 0);
+  }
+  mf::OctreeLevelInput in;
+  in.tree = &t;
+  in.leaves = &s.leaves;
+  in.coefficients = &s.coefficients;
+  EXPECT_NEAR(mf::octreeFrameFieldEnergy(in, s.field.rotation),
+              s.field.finalEnergy,
+              1e-12 * s.field.finalEnergy);
+  double sum = 0;
+  for (double e : s.field.localEnergy)
+    sum += e;
+  EXPECT_NEAR(sum, s.field.finalEnergy, 1e-12 * s.field.finalEnergy);
+  // Aligned leaves: one frame axis along the nearest triangle's normal (A = I).
+  int aligned = 0;
+  for (std::size_t l = 0; l < s.leaves.nodes.size(); ++l) {
+    if (s.field.kind[l] != mf::VoxelKind::Aligned)
+      continue;
+    ++aligned;
+    const Eigen::Vector3d x = t.centre(s.leaves.nodes[l]);
+    const mf::BoundaryNormals bn = surface.nearestNormals(x, 1e-6 * t.cellSize(5).minCoeff());
+    const Eigen::Matrix3d R = s.field.rotation[l].toRotationMatrix();
+    EXPECT_NEAR((R.transpose() * bn.n[0]).cwiseAbs().maxCoeff(), 1, 1e-12);
+  }
+  EXPECT_GT(aligned, 1000);
+}
+} // namespace
