@@ -166,6 +166,15 @@ void addReport(vtkFieldData* fd, const mf::AdaptiveFrameField& r)
   mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "InsideLeaves", static_cast<double>(inside));
   mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Iterations", iterations);
   mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "FinalEnergy", r.solve.field.finalEnergy);
+  double refine = 0, solve = 0, singular = 0;
+  for (const mf::AdaptivePass& p : r.passes) {
+    refine += p.refineSeconds;
+    solve += p.solveSeconds;
+    singular += p.singularSeconds;
+  }
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "RefineSeconds", refine);
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "SolveSeconds", solve);
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "SingularSeconds", singular);
 }
 } // namespace
 
@@ -246,6 +255,7 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   o.refinement.singularBand = this->SingularBand;
   o.coefficients.epsilon = this->Epsilon;
   o.frames.maxIterations = this->MaximumIterations;
+  o.frames.identityTolerance = this->IdentityTransportTolerance;
   const mf::ParallelFor pf = vtkMFSMPParallelFor(this->UseAllCores, this->ThreadNumber);
   o.coefficients.parallelFor = pf;
   o.frames.parallelFor = pf;
@@ -270,7 +280,7 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
     return 0;
   }
   fillLeaves(leaves, r);
-  fillResampled(image, r, resample);
+  fillResampled(image, r, resample + 1); // a depth is the tree level minus one
   mfvtk::fillSingularGraph(graph, r.network, r.graph, false);
   mfvtk::SingularEdgeSummary summary;
   summary.loopsTested = r.counts.loopsTested;
@@ -300,6 +310,7 @@ void vtkMFAdaptiveFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Scheme: " << this->Scheme << "\n"
      << indent << "Epsilon: " << this->Epsilon << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
+     << indent << "IdentityTransportTolerance: " << this->IdentityTransportTolerance << "\n"
      << indent << "UseAllCores: " << this->UseAllCores << "\n"
      << indent << "ThreadNumber: " << this->ThreadNumber << "\n";
 }

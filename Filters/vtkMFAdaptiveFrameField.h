@@ -93,6 +93,15 @@ public:
   ///@}
 
   ///@{
+  /// Transports within this of the identity (|vec q|) are applied as the identity
+  /// (mf::FrameOptimizerOptions::identityTolerance). Default 1e-14: the segment walk leaves a
+  /// flat metric's identities at 1e-17 .. 1e-15, and skipping them about halves the MBO time
+  /// (here no rendered baseline pins the last bits, unlike vtkMFFrameField's default 0).
+  vtkSetClampMacro(IdentityTransportTolerance, double, 0.0, 1e-6);
+  vtkGetMacro(IdentityTransportTolerance, double);
+  ///@}
+
+  ///@{
   /// Threads (vtkMFThreads.h). Defaults on, 1.
   vtkSetMacro(UseAllCores, bool);
   vtkGetMacro(UseAllCores, bool);
@@ -122,6 +131,7 @@ protected:
   int Scheme = 1; // mf::kDefaultConnectionScheme, set in the constructor
   double Epsilon = 1e-6;
   int MaximumIterations = 300;
+  double IdentityTransportTolerance = 1e-14;
   bool UseAllCores = true;
   int ThreadNumber = 1;
 

@@ -238,3 +238,21 @@ mf_cli_test(metric.design-bad-size CODE 1 STDERR "BoundarySize must be finite an
   ARGS metric ${MF_DATA}/sphere_r0.17.mesh --boundary-size -1 -o x.vtu)
 mf_cli_test(metric.curvature-preset CODE 0 STDOUT "preset layers2d .*integrated curvature"
   ARGS metric ${MF_DATA}/cubeS.mesh --preset layers2d --curvature -o curvature-l2d.vtu)
+
+# run --adaptive (values are checked in Testing/Cxx/Filters/TestAdaptiveFrameField): the octree's
+# files, the .fra export of its resampled frames, bad options.
+mf_cli_test(run.adaptive CODE 0
+  STDOUT "run --adaptive: [0-9]+ leaves \\([0-9]+ inside\\), [0-9]+ iterations, final energy [-0-9.e+]+, 20 singular curves \\(20 valence 3.*8 junctions, 8 boundary ends, 0 interior ends"
+  EXISTS run-adaptive/mesh.vtu run-adaptive/leaves.vtu run-adaptive/frames.vti
+    run-adaptive/singularities.vtp
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 4
+    --interior-depth 2 -o run-adaptive)
+mf_cli_test(export.adaptive CODE 0 STDOUT "export: [0-9]+ tet frames -> run-adaptive.fra"
+  DEPENDS run.adaptive ARGS export run-adaptive/frames.vti run-adaptive/mesh.vtu
+    -o run-adaptive.fra)
+mf_cli_test(run.adaptive-bad-depth CODE 2 STDERR "--boundary-depth must be -1 \\(off\\) or between 0 and --depth 3"
+  ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --boundary-depth 5 -o x)
+mf_cli_test(run.adaptive-no-depth CODE 2 STDERR "--depth D is required with --adaptive"
+  ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive -o x)
+mf_cli_test(run.adaptive-dry-run CODE 2 STDERR "does not apply to --adaptive"
+  ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --dry-run)

@@ -325,8 +325,14 @@ std::string adaptiveSteps(const mfcli::Arguments& args,
   times.write(folder, curves, "singularities.vtp");
   folder.commit("run", args, stamp);
   times.committed();
-  if (args.has("--timings"))
-    mfcli::info(times.table());
+  if (args.has("--timings")) {
+    std::ostringstream a;
+    a << std::fixed << std::setprecision(3) << "adaptive: refine "
+      << mfcli::fieldValue(leaves, "RefineSeconds") << " s, coefficients and MBO "
+      << mfcli::fieldValue(leaves, "SolveSeconds") << " s, singular graph "
+      << mfcli::fieldValue(leaves, "SingularSeconds") << " s";
+    mfcli::info(times.table() + "\n" + a.str());
+  }
   std::ostringstream s;
   s << "run --adaptive: " << std::llround(mfcli::fieldValue(leaves, "Leaves")) << " leaves ("
     << leaves->GetNumberOfCells() << " inside), " << mfcli::fieldValue(leaves, "Iterations")

@@ -108,6 +108,15 @@
         <IntRangeDomain name="range" min="1" max="1000000" />
         <Documentation>MBO steps per tree level, at most.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="IdentityTransportTolerance"
+                            command="SetIdentityTransportTolerance" number_of_elements="1"
+                            default_values="1e-14">
+        <DoubleRangeDomain name="range" min="0" max="1e-6" />
+        <Documentation>
+          Transports within this of the identity are applied as the identity (about halves the
+          MBO time on flat metrics; 0: only exact identities).
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Metric">
         <Property name="SelectInputArray" />
       </PropertyGroup>
@@ -125,6 +134,7 @@
         <Property name="Scheme" />
         <Property name="Epsilon" />
         <Property name="MaximumIterations" />
+        <Property name="IdentityTransportTolerance" />
         <Property name="ResampleDepth" />
       </PropertyGroup>
       <Hints>

@@ -1,0 +1,109 @@
+// vtkMFAdaptiveFrameField: the leaves tile the inside of the domain with rotations and frames
+// F = A^-1 R, the resampled image carries vtkMFFrameField's arrays from the leaf at every voxel
+// centre, the singular graph of the ball is the uniform runs' one, and bad input is refused.
+#include "mfFilterTesting.h"
+
+#include "vtkMFAdaptiveFrameField.h"
+#include "vtkMFMeditReader.h"
+#include "vtkMFMetricField.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+const std::string kDataDir = METRICFIELDS_DATA_DIR;
+
+Eigen::Matrix3d matrix(vtkDataArray* a, vtkIdType i)
+{
+  double t[9];
+  a->GetTuple(i, t);
+  return Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t);
+}
+
+double field(vtkDataObject* d, const char* name)
+{
+  vtkDataArray* a = d->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : -1;
+}
+
+TEST(AdaptiveFrameField, BallLeavesImageAndGraph)
+{
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((kDataDir + "/sphere_r0.17.mesh").c_str());
+  vtkNew<vtkMFMetricField> metric;
+  metric->SetInputConnection(reader->GetOutputPort());
+  metric->SetSourceToPreset();
+  metric->SetPreset(vtkMFMetricField::PRESET_CONSTANT);
+  vtkNew<vtkMFAdaptiveFrameField> adaptive;
+  adaptive->SetInputConnection(metric->GetOutputPort());
+  adaptive->SetDepth(4);
+  adaptive->SetInteriorDepth(2);
+  adaptive->SetResampleDepth(3);
+  ASSERT_TRUE(mftest::update(adaptive).succeeded);
+
+  vtkUnstructuredGrid* leaves = adaptive->GetOutput();
+  const vtkIdType n = leaves->GetNumberOfCells();
+  EXPECT_EQ(n, static_cast<vtkIdType>(field(leaves, "InsideLeaves")));
+  EXPECT_LT(n, static_cast<vtkIdType>(field(leaves, "Leaves")));
+  vtkDataArray* rotation = leaves->GetCellData()->GetArray("Rotation");
+  vtkDataArray* frame = leaves->GetCellData()->GetArray("Frame");
+  vtkDataArray* depth = leaves->GetCellData()->GetArray("Depth");
+  ASSERT_TRUE(rotation && frame && depth && leaves->GetCellData()->GetArray("SH") &&
+              leaves->GetCellData()->GetArray("Energy"));
+  int minDepth = 99, maxDepth = -1;
+  for (vtkIdType c = 0; c < n; ++c) {
+    EXPECT_EQ(leaves->GetCellType(c), VTK_VOXEL);
+    const Eigen::Matrix3d R = matrix(rotation, c);
+    EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_LT((matrix(frame, c) - R).norm(), 1e-12); // A = I
+    // The cell's size is its depth's (the box of the ball is [-1, 1]^3 up to the mesh's bounds).
+    double b[6];
+    leaves->GetCell(c)->GetBounds(b);
+    const int d = static_cast<int>(depth->GetTuple1(c));
+    EXPECT_NEAR((b[1] - b[0]) * (1 << (d + 1)), 2.0, 0.01);
+    minDepth = std::min(minDepth, d);
+    maxDepth = std::max(maxDepth, d);
+  }
+  EXPECT_EQ(minDepth, 2);
+  EXPECT_EQ(maxDepth, 4);
+
+  vtkImageData* image = adaptive->GetResampledOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 16);
+  EXPECT_EQ(dims[2], 16);
+  for (const char* name : {"Frame", "Rotation", "SH", "Energy", "Mask", "Constraint", "Depth"})
+    EXPECT_TRUE(image->GetPointData()->GetArray(name)) << name;
+
+  vtkPolyData* graph = adaptive->GetSingularGraphOutput();
+  EXPECT_EQ(field(graph, "Junctions"), 8);
+  EXPECT_EQ(field(graph, "NumberOfCurves"), 20);
+  EXPECT_GT(field(graph, "Iterations"), 0);
+}
+
+TEST(AdaptiveFrameField, BadInputIsRefused)
+{
+  vtkNew<vtkMFAdaptiveFrameField> adaptive;
+  vtkNew<vtkUnstructuredGrid> empty;
+  adaptive->SetInputData(empty);
+  adaptive->SetDepth(13);
+  mftest::expectFailure(adaptive, "Depth must be in [0, 12]");
+  adaptive->SetDepth(3);
+  adaptive->SetResampleDepth(11);
+  mftest::expectFailure(adaptive, "ResampleDepth must be -1 or in [0, 10]");
+  adaptive->SetResampleDepth(-1);
+  mftest::expectFailure(adaptive, "empty");
+}
+} // namespace
