@@ -99,6 +99,9 @@ SingularNetwork octreeSingularNetwork(const Octree& tree,
     return leaves.leafOfNode[static_cast<std::size_t>(tree.locateCell(cell, leaves.cutLevel))];
   };
   for (int leaf = 0; leaf < static_cast<int>(n); ++leaf) {
+    // A loop through a leaf outside the domain is never tested, whichever leaf generates it.
+    if (!c.mask[static_cast<std::size_t>(leaf)])
+      continue;
     const OctreeNode& d = tree.node(leaves.nodes[static_cast<std::size_t>(leaf)]);
     const int s = 1 << (m - d.level);
     for (int a = 0; a < 3; ++a) {

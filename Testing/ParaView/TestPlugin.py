@@ -471,6 +471,31 @@ class TestPipeline(unittest.TestCase):
         for proxy in (singularities, frames, coefficients, metric, box):
             Delete(proxy)
 
+    def test_adaptive_frame_field(self):
+        # A = I on the unit cube, leaves at the boundary to depth 3 over a depth-1 interior: the
+        # three outputs (leaves as voxels, resampled image, singular graph); a constant metric
+        # on a box gives constant aligned frames and no singular curve.
+        box = TetGenBox(MaxVolume=0.01)
+        metric = MetricField(Input=box, Source="Preset", Preset="Constant (A = I)")
+        metric.UpdatePipeline()
+        adaptive = AdaptiveFrameField(Input=metric, Depth=3, InteriorDepth=1, ResampleDepth=2)
+        adaptive.UpdatePipeline()
+        leaves = sm.Fetch(adaptive, idx=0)
+        self.assertEqual(leaves.GetClassName(), "vtkUnstructuredGrid")
+        depth = vtk_to_numpy(leaves.GetCellData().GetArray("Depth"))
+        self.assertEqual((depth.min(), depth.max()), (1, 3))
+        # The leaves tile the cube.
+        sizes = 0.5 ** (depth + 1)
+        self.assertAlmostEqual(float(np.sum(sizes ** 3)), 1.0, places=12)
+        image = sm.Fetch(adaptive, idx=1)
+        self.assertEqual(image.GetDimensions(), (8, 8, 8))
+        r = vtk_to_numpy(image.GetPointData().GetArray("Rotation")).reshape(-1, 3, 3)
+        np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
+        curves = sm.Fetch(adaptive, idx=2)
+        self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
+        for proxy in (adaptive, metric, box):
+            Delete(proxy)
+
     def test_run_files_open_in_paraview(self):
         # Every file `metricfields run` writes opens with ParaView's readers; frames.vti holds
         # the frame field (Frame and Rotation in float32), coefficients.vti the transports, and

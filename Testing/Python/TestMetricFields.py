@@ -492,6 +492,31 @@ class TestFramePipeline(unittest.TestCase):
         self.assertEqual(curves.GetFieldData().GetArray("LoopsTested").GetValue(0),
                          3 * 7 * 7 * 8)  # interior edges of the 8^3 centre lattice
 
+    def test_adaptive_constant_metric_box(self):
+        # The octree pipeline on the same problem: boundary leaves at depth 3 over a depth-1
+        # interior tile the cube, every leaf's frame is axis-aligned, energy 0, no curves.
+        mesher = box_mesh(max_volume=0.005)
+        metric = metricfields.vtkMFMetricField()
+        metric.SetInputConnection(mesher.GetOutputPort())
+        metric.SetPreset(metricfields.vtkMFMetricField.PRESET_CONSTANT)
+        adaptive = metricfields.vtkMFAdaptiveFrameField()
+        adaptive.SetInputConnection(metric.GetOutputPort())
+        adaptive.SetDepth(3)
+        adaptive.SetInteriorDepth(1)
+        progress = ProgressRecorder(adaptive)
+        adaptive.Update()
+        self.assertEqual(progress.values[-1], 1.0)
+        leaves = adaptive.GetOutput()
+        depth = vtk_to_numpy(leaves.GetCellData().GetArray("Depth"))
+        self.assertAlmostEqual(float(np.sum(0.5 ** (3 * (depth + 1)))), 1.0, places=12)
+        r = vtk_to_numpy(leaves.GetCellData().GetArray("Rotation")).reshape(-1, 3, 3)
+        np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
+        self.assertLess(abs(leaves.GetFieldData().GetArray("FinalEnergy").GetValue(0)), 1e-10)
+        image = adaptive.GetResampledOutput()
+        self.assertEqual(image.GetDimensions(), (16, 16, 16))
+        curves = adaptive.GetSingularGraphOutput()
+        self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
+
     def test_per_tet_field_with_one_singular_line(self):
         # One frame per tet (the cell array Frame, as a .fra holds it) turning by azimuth / 4
         # about z around the line x = 0.53, y = 0.46: one valence-3 curve from z = 0 to z = 1.

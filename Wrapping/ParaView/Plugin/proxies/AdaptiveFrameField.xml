@@ -2,7 +2,7 @@
   <ProxyGroup name="filters">
     <SourceProxy name="AdaptiveFrameField" class="vtkMFAdaptiveFrameField"
                  label="Adaptive Frame Field"
-                 base_proxygroup="internal_filters" base_proxyname="ThreadOptions">
+                 base_proxygroup="internal_filters" base_proxyname="MetricMeshInput">
       <Documentation
         long_help="Frame field on an octree refined where resolution is needed."
         short_help="Frame field, singular graph and leaves of an adaptive octree.">
@@ -14,30 +14,6 @@
         resampled to a uniform grid (for Frame Glyphs, Frame Streamlines and the .fra export);
         output 2: the singular graph. See docs/adaptive.md.
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
-        <ProxyGroupDomain name="groups">
-          <Group name="sources" />
-          <Group name="filters" />
-        </ProxyGroupDomain>
-        <DataTypeDomain name="input_type">
-          <DataType value="vtkUnstructuredGrid" />
-        </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="9" />
-        <Documentation>
-          A tetrahedral mesh with a 9-component point array A = g^(1/2), such as the output of
-          Metric Field or Metric Design.
-        </Documentation>
-      </InputProperty>
-      <StringVectorProperty name="SelectInputArray" label="Metric Array"
-                            command="SetInputArrayToProcess" number_of_elements="5"
-                            element_types="0 0 0 0 2" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
-          <RequiredProperties>
-            <Property name="Input" function="Input" />
-          </RequiredProperties>
-        </ArrayListDomain>
-        <Documentation>The 9-component point array holding A (normally MetricSqrt).</Documentation>
-      </StringVectorProperty>
       <OutputPort name="Leaves" index="0" />
       <OutputPort name="Resampled" index="1" />
       <OutputPort name="Singular Graph" index="2" />
@@ -117,9 +93,6 @@
           MBO time on flat metrics; 0: only exact identities).
         </Documentation>
       </DoubleVectorProperty>
-      <PropertyGroup label="Metric">
-        <Property name="SelectInputArray" />
-      </PropertyGroup>
       <PropertyGroup label="Refinement">
         <Property name="Depth" />
         <Property name="InteriorDepth" />

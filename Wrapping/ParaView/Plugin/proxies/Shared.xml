@@ -114,5 +114,42 @@
         <Property name="SelectInputArray" />
       </PropertyGroup>
     </SourceProxy>
+
+    <!-- The tet-mesh input with its metric array of the threaded filters that read a metric mesh
+         (Metric Curvature, Adaptive Frame Field); inherits the thread properties. -->
+    <SourceProxy name="MetricMeshInput"
+                 base_proxygroup="internal_filters" base_proxyname="ThreadOptions">
+      <Documentation>The metric mesh input and its metric array.</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="9" />
+        <Documentation>
+          A tetrahedral mesh with a 9-component point array A = g^(1/2), such as the output of
+          Metric Field or Metric Design.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputArray"
+                            label="Metric Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The 9-component point array holding A (normally MetricSqrt).</Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Metric">
+        <Property name="SelectInputArray" />
+      </PropertyGroup>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
