@@ -154,8 +154,12 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
     ++S.boundaryCount;
     const int l = S.leaf[v];
     if (useSurface) {
+      // As for voxels: the surface inside the leaf's cube (features first), else the nearest
+      // triangles (a leaf whose uncovered face the surface crosses only outside its cube).
       const Eigen::Vector3d x = tree.centre(leaves.nodes[static_cast<std::size_t>(l)]);
-      bn = in.surface->nearestNormals(x, 1e-6 * h);
+      bn = in.surface->boxNormals(Eigen::AlignedBox3d(x - 0.5 * hv, x + 0.5 * hv));
+      if (bn.count == 0)
+        bn = in.surface->nearestNormals(x, 1e-6 * h);
       if (bn.count == 0) {
         std::ostringstream msg;
         msg << "boundary surface: no triangle found near boundary leaf " << l << " at ("

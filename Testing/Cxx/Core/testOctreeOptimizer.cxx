@@ -126,14 +126,17 @@ TEST(OctreeOptimizer, BoundaryRefinedBall)
   for (double e : s.field.localEnergy)
     sum += e;
   EXPECT_NEAR(sum, s.field.finalEnergy, 1e-12 * s.field.finalEnergy);
-  // Aligned leaves: one frame axis along the nearest triangle's normal (A = I).
+  // Aligned leaves: one frame axis along the surface's normal in the leaf (A = I).
   int aligned = 0;
   for (std::size_t l = 0; l < s.leaves.nodes.size(); ++l) {
     if (s.field.kind[l] != mf::VoxelKind::Aligned)
       continue;
     ++aligned;
     const Eigen::Vector3d x = t.centre(s.leaves.nodes[l]);
-    const mf::BoundaryNormals bn = surface.nearestNormals(x, 1e-6 * t.cellSize(5).minCoeff());
+    const Eigen::Vector3d half = 0.5 * t.cellSize(t.node(s.leaves.nodes[l]).level);
+    mf::BoundaryNormals bn = surface.boxNormals(Eigen::AlignedBox3d(x - half, x + half));
+    if (bn.count == 0)
+      bn = surface.nearestNormals(x, 1e-6 * t.cellSize(5).minCoeff());
     const Eigen::Matrix3d R = s.field.rotation[l].toRotationMatrix();
     EXPECT_NEAR((R.transpose() * bn.n[0]).cwiseAbs().maxCoeff(), 1, 1e-12);
   }
