@@ -154,8 +154,13 @@ double threadCpuSeconds()
 
 const std::vector<std::string>& RunFolder::outputNames()
 {
-  static const std::vector<std::string> names = {
-    "mesh.vtu", "coefficients.vti", "frames.vti", "features.vtp", "singularities.vtp", kManifest};
+  static const std::vector<std::string> names = {"mesh.vtu",
+                                                 "coefficients.vti",
+                                                 "frames.vti",
+                                                 "features.vtp",
+                                                 "singularities.vtp",
+                                                 "leaves.vtu", // run --adaptive
+                                                 kManifest};
   return names;
 }
 
