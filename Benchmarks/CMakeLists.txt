@@ -40,3 +40,8 @@ target_include_directories(benchIO PRIVATE "${CMAKE_SOURCE_DIR}/Wrapping/Command
 
 # benchMetricDesign: metric design (harmonic, low-curvature) and the curvature map on a tet mesh.
 mf_add_benchmark(benchMetricDesign VTK::CommonExecutionModel)
+
+# benchDiscretisation: the study of docs/discretisation.md (accuracy of the four connection
+# schemes against exact references under refinement, their effect on the frame field, their cost);
+# scripts/discretisation-study.sh runs it and plots the results.
+mf_add_benchmark(benchDiscretisation MetricFieldsTestSupport VTK::CommonExecutionModel)

@@ -33,7 +33,7 @@ int usage()
 {
   std::fprintf(stderr,
                "usage: benchCoefficients [--mesh FILE.mesh] [--depths D0 D1] "
-               "[--threads N] [--scheme thesis|recovered|constant] [--eps E] "
+               "[--threads N] [--scheme NAME] [--eps E] "
                "[--repeat R]\n");
   return 2;
 }

@@ -43,7 +43,7 @@ struct Arguments
   const char* next() { return this->i + 1 < this->argc ? this->argv[++this->i] : nullptr; }
 };
 
-/// The connection scheme by its CLI name (thesis, recovered, constant); -1 if unknown.
+/// The connection scheme by its CLI name (mf::connectionSchemeFromName); -1 if unknown.
 inline int schemeFromName(const char* name)
 {
   try {

@@ -5,7 +5,7 @@
 // 300 steps, under 10 s wall on the 2-core machine.
 //
 //   benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset NAME] [--k K]
-//                 [--scheme thesis|recovered|constant] [--threads N] [--single-level]
+//                 [--scheme NAME] [--threads N] [--single-level]
 //                 [--identity-tolerance T] [--single-precision]
 //
 // Default mesh: Testing/Data/cubeM.mesh (21,877 tets; reading it is not timed), scheme
@@ -66,7 +66,7 @@ int usage()
 {
   std::fprintf(stderr,
                "usage: benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset "
-               "constant|layers2d|layers-iso|radial] [--k K] [--scheme thesis|recovered|constant] "
+               "constant|layers2d|layers-iso|radial] [--k K] [--scheme NAME] "
                "[--threads N] [--single-level] [--identity-tolerance T] [--single-precision]\n");
   return 2;
 }

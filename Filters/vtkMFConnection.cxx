@@ -26,8 +26,9 @@ vtkStandardNewMacro(vtkMFConnection);
 
 static_assert(vtkMFConnection::THESIS == static_cast<int>(mf::ConnectionScheme::Thesis) &&
                 vtkMFConnection::RECOVERED == static_cast<int>(mf::ConnectionScheme::Recovered) &&
-                vtkMFConnection::CONSTANT_METRIC ==
-                  static_cast<int>(mf::ConnectionScheme::ConstantMetric),
+                vtkMFConnection::CENTROID == static_cast<int>(mf::ConnectionScheme::Centroid) &&
+                vtkMFConnection::PIECEWISE_CONSTANT ==
+                  static_cast<int>(mf::ConnectionScheme::PiecewiseConstant),
               "vtkMFConnection::SchemeType must follow mf::ConnectionScheme");
 
 namespace {
@@ -62,11 +63,15 @@ int vtkMFConnection::RequestData(vtkInformation*,
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
-    std::vector<Eigen::Matrix3d> a = mfvtk::metricSqrtFromArray(
-      this->GetInputArrayInformation(0), array, association, input->GetNumberOfPoints());
+    mfvtk::MeshMetric a = mfvtk::meshMetric(this->GetInputArrayInformation(0),
+                                            array,
+                                            association,
+                                            input,
+                                            mesh,
+                                            scheme == mf::ConnectionScheme::PiecewiseConstant);
     this->UpdateProgress(0.2);
     // Cell ids are preserved by the conversion, so the per-tet arrays line up with the input.
-    const mf::Connection connection(mesh, std::move(a), scheme);
+    const mf::Connection connection(mesh, std::move(a.vertexA), scheme, std::move(a.tetA));
     this->UpdateProgress(0.8);
 
     output->ShallowCopy(input);

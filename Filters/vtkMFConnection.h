@@ -4,7 +4,9 @@
  *
  * Input: a vtkUnstructuredGrid of VTK_TETRA cells (either orientation) with the point array
  * `MetricSqrt` (9 components, row-major A = g^(1/2), as written by vtkMFMetricField; another
- * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)).
+ * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)). For
+ * PIECEWISE_CONSTANT a cell array `MetricSqrt` (9 components) gives the metric of each tet; it may
+ * replace the point array (default per-tet metric: the mean of the tet's vertex values).
  *
  * Output: the input plus
  *  - cell array `CurlMetricSqrt` (9, row-major): the constant curl of the piecewise-linear A in the
@@ -15,10 +17,12 @@
  *    vertex with the volume-weighted average of the surrounding tet curls), for every scheme;
  *  - field array `ConnectionScheme` (string): the scheme's name.
  *
- * Schemes: THESIS (linear A, per-tet curl, W solved pointwise), RECOVERED (vertex W interpolated
- * linearly; the default, mf::kDefaultConnectionScheme), CONSTANT_METRIC (Fang et al.'s per-tet
- * constant metric: W = solve(A(centroid), curl_T), constant per tet). THESIS and CONSTANT_METRIC
- * agree at the centroid.
+ * Schemes (mf::ConnectionScheme; docs/discretisation.md compares them): THESIS (linear A, per-tet
+ * curl, W solved pointwise), RECOVERED (vertex W interpolated linearly; the default,
+ * mf::kDefaultConnectionScheme), CENTROID (the thesis W at the tet centroid, constant per tet; its
+ * old name CONSTANT_METRIC is kept as an alias), PIECEWISE_CONSTANT (Fang et al.'s metric constant
+ * per tet: W = 0 inside the tets, the connection is a rotation at each face, so `ConnectionW` is
+ * zero). THESIS and CENTROID agree at the centroid.
  *
  * Bad input (non-tet cells, exactly degenerate tets, NaN coordinates, empty input, a missing or
  * malformed metric array, a non-SPD metric) is reported with an error naming the first bad cell or
@@ -44,16 +48,21 @@ public:
   {
     THESIS = 0,
     RECOVERED = 1,
-    CONSTANT_METRIC = 2
+    CENTROID = 2,
+    PIECEWISE_CONSTANT = 3,
+    CONSTANT_METRIC = CENTROID ///< the old name of CENTROID
   };
 
   ///@{
   /// Discretisation of W; decides `ConnectionW`. Default RECOVERED (mf::kDefaultConnectionScheme).
-  vtkSetClampMacro(Scheme, int, THESIS, CONSTANT_METRIC);
+  vtkSetClampMacro(Scheme, int, THESIS, PIECEWISE_CONSTANT);
   vtkGetMacro(Scheme, int);
   void SetSchemeToThesis() { this->SetScheme(THESIS); }
   void SetSchemeToRecovered() { this->SetScheme(RECOVERED); }
-  void SetSchemeToConstantMetric() { this->SetScheme(CONSTANT_METRIC); }
+  void SetSchemeToCentroid() { this->SetScheme(CENTROID); }
+  void SetSchemeToPiecewiseConstant() { this->SetScheme(PIECEWISE_CONSTANT); }
+  /// The old name of SetSchemeToCentroid.
+  void SetSchemeToConstantMetric() { this->SetScheme(CENTROID); }
   ///@}
 
 protected:

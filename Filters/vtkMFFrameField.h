@@ -119,13 +119,19 @@ public:
   vtkSetClampMacro(CoefficientScheme,
                    int,
                    vtkMFConnection::THESIS,
-                   vtkMFConnection::CONSTANT_METRIC);
+                   vtkMFConnection::PIECEWISE_CONSTANT);
   vtkGetMacro(CoefficientScheme, int);
   void SetCoefficientSchemeToThesis() { this->SetCoefficientScheme(vtkMFConnection::THESIS); }
   void SetCoefficientSchemeToRecovered() { this->SetCoefficientScheme(vtkMFConnection::RECOVERED); }
+  void SetCoefficientSchemeToCentroid() { this->SetCoefficientScheme(vtkMFConnection::CENTROID); }
+  void SetCoefficientSchemeToPiecewiseConstant()
+  {
+    this->SetCoefficientScheme(vtkMFConnection::PIECEWISE_CONSTANT);
+  }
+  /// The old name of SetCoefficientSchemeToCentroid.
   void SetCoefficientSchemeToConstantMetric()
   {
-    this->SetCoefficientScheme(vtkMFConnection::CONSTANT_METRIC);
+    this->SetCoefficientScheme(vtkMFConnection::CENTROID);
   }
   ///@}
 

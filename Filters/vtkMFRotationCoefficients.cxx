@@ -46,8 +46,10 @@ const char* const kRotationNames[3] = {"RotationXPlus", "RotationYPlus", "Rotati
 static_assert(vtkMFRotationCoefficients::THESIS == static_cast<int>(mf::ConnectionScheme::Thesis) &&
                 vtkMFRotationCoefficients::RECOVERED ==
                   static_cast<int>(mf::ConnectionScheme::Recovered) &&
-                vtkMFRotationCoefficients::CONSTANT_METRIC ==
-                  static_cast<int>(mf::ConnectionScheme::ConstantMetric),
+                vtkMFRotationCoefficients::CENTROID ==
+                  static_cast<int>(mf::ConnectionScheme::Centroid) &&
+                vtkMFRotationCoefficients::PIECEWISE_CONSTANT ==
+                  static_cast<int>(mf::ConnectionScheme::PiecewiseConstant),
               "vtkMFRotationCoefficients::SchemeType follows mf::ConnectionScheme");
 
 /// Adds a point array of `components` per voxel to the image; returns its memory.
@@ -259,11 +261,14 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
     mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-    connection.reset(new mf::Connection(
-      mesh,
-      mfvtk::metricSqrtFromArray(
-        this->GetInputArrayInformation(0), array, association, input->GetNumberOfPoints()),
-      static_cast<mf::ConnectionScheme>(this->Scheme)));
+    const auto scheme = static_cast<mf::ConnectionScheme>(this->Scheme);
+    mfvtk::MeshMetric a = mfvtk::meshMetric(this->GetInputArrayInformation(0),
+                                            array,
+                                            association,
+                                            input,
+                                            mesh,
+                                            scheme == mf::ConnectionScheme::PiecewiseConstant);
+    connection.reset(new mf::Connection(mesh, std::move(a.vertexA), scheme, std::move(a.tetA)));
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;

@@ -4,7 +4,9 @@
  *
  * Input: a vtkUnstructuredGrid of VTK_TETRA cells (either orientation) with the point array
  * `MetricSqrt` (9 components, row-major A = g^(1/2), as written by vtkMFMetricField; another
- * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)).
+ * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)). For
+ * PIECEWISE_CONSTANT a cell array `MetricSqrt` (9 components) gives the metric of each tet and
+ * may replace the point array (default: the mean of the tet's vertex values).
  *
  * Output: a vtkImageData whose POINTS ARE THE VOXEL CENTRES (point data; voxel (i, j, k) is point
  * i + nx (j + ny k)). The voxel grid covers the mesh's bounding box, or Bounds when
@@ -25,7 +27,8 @@
  *    transport through the void is undefined and is not invented).
  *  - `Mask` (unsigned char): 1 where the voxel centre lies in the closed domain (exact location).
  *  - `MetricSqrt` (double, 9, row-major): A at the voxel centre as the chosen Scheme sees it (the
- *    linear interpolant, or the tet's centroid value for CONSTANT_METRIC); zero outside the domain.
+ *    linear interpolant, the tet's centroid value for CENTROID, the tet's own value for
+ *    PIECEWISE_CONSTANT: the metric each R is expressed in); zero outside the domain.
  * Field data: `VoxelBounds` (6: the box the voxels cover, VTK order; with cubic voxels it
  * includes the padding), `Depth` (-1 when Dimensions or VoxelSize were given), `Epsilon`,
  * `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the grid that are not valid),
@@ -34,9 +37,10 @@
  *
  * Each transport runs the exact segment walk through the mesh and integrates every piece with
  * the trapezoid + Rodrigues rule and recursive midpoint subdivision to tolerance Epsilon
- * (mfTransport.h; later pieces compose on the left). Multi-threaded through vtkMFThreads.h
- * (UseAllCores, ThreadNumber; the result does not depend on the thread count). Progress is
- * reported and the filter can be aborted (the output is then empty).
+ * (mfTransport.h; later pieces compose on the left); for PIECEWISE_CONSTANT it is the product of
+ * the rotations at the crossed faces (mfPiecewiseConstant.h), Epsilon is not used. Multi-threaded
+ * through vtkMFThreads.h (UseAllCores, ThreadNumber; the result does not depend on the thread
+ * count). Progress is reported and the filter can be aborted (the output is then empty).
  *
  * Bad input (non-tet cells, degenerate tets, NaN coordinates, a missing, malformed, non-finite or
  * non-SPD metric, Epsilon <= 0, an absurd Depth or voxel count) is reported with an error naming
@@ -62,7 +66,9 @@ public:
   {
     THESIS = 0,
     RECOVERED = 1,
-    CONSTANT_METRIC = 2
+    CENTROID = 2,
+    PIECEWISE_CONSTANT = 3,
+    CONSTANT_METRIC = CENTROID ///< the old name of CENTROID
   };
 
   ///@{
@@ -121,12 +127,16 @@ public:
   ///@}
 
   ///@{
-  /// Discretisation of the connection W. Default mf::kDefaultConnectionScheme (RECOVERED).
-  vtkSetClampMacro(Scheme, int, THESIS, CONSTANT_METRIC);
+  /// Discretisation of the connection (mf::ConnectionScheme, docs/discretisation.md). Default
+  /// mf::kDefaultConnectionScheme (RECOVERED).
+  vtkSetClampMacro(Scheme, int, THESIS, PIECEWISE_CONSTANT);
   vtkGetMacro(Scheme, int);
   void SetSchemeToThesis() { this->SetScheme(THESIS); }
   void SetSchemeToRecovered() { this->SetScheme(RECOVERED); }
-  void SetSchemeToConstantMetric() { this->SetScheme(CONSTANT_METRIC); }
+  void SetSchemeToCentroid() { this->SetScheme(CENTROID); }
+  void SetSchemeToPiecewiseConstant() { this->SetScheme(PIECEWISE_CONSTANT); }
+  /// The old name of SetSchemeToCentroid.
+  void SetSchemeToConstantMetric() { this->SetScheme(CENTROID); }
   ///@}
 
   ///@{

@@ -2,8 +2,10 @@
 
 #include "mfError.h"
 #include "mfMetric.h"
+#include "mfPiecewiseConstant.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
@@ -153,6 +155,27 @@ std::vector<Eigen::Matrix3d> metricSqrtFromArray(vtkInformation* arrayInfo,
     a[static_cast<std::size_t>(i)] = mf::matrixFromRowMajor9(tuple);
   }
   return a;
+}
+
+MeshMetric meshMetric(vtkInformation* arrayInfo,
+                      vtkDataArray* pointArray,
+                      int association,
+                      vtkDataSet* input,
+                      const mf::TetMesh& mesh,
+                      bool piecewiseConstant)
+{
+  MeshMetric m;
+  // Only the PiecewiseConstant scheme reads it: the others interpolate the point values.
+  vtkDataArray* cells = piecewiseConstant ? input->GetCellData()->GetArray("MetricSqrt") : nullptr;
+  if (cells) {
+    m.tetA = toMatrices(cells, input->GetNumberOfCells(), "the cell metric square root");
+  }
+  if (!pointArray && cells) {
+    m.vertexA = mf::vertexMeanMetricSqrt(mesh, m.tetA);
+  } else {
+    m.vertexA = metricSqrtFromArray(arrayInfo, pointArray, association, input->GetNumberOfPoints());
+  }
+  return m;
 }
 
 void fromTetMesh(const mf::TetMesh& mesh, vtkUnstructuredGrid* output)

@@ -39,6 +39,23 @@ METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
   int association,
   vtkIdType numberOfPoints);
 
+/// The metric of a mesh for mf::Connection: per point (as metricSqrtFromArray) and, when the input
+/// has a cell array `MetricSqrt` (9 components, one tuple per cell) and `piecewiseConstant` is set,
+/// per tet (the metric of the PiecewiseConstant scheme; empty otherwise). A cell array alone
+/// suffices for that scheme: the point values are then the volume-weighted means of the tets
+/// around each point.
+struct MeshMetric
+{
+  std::vector<Eigen::Matrix3d> vertexA;
+  std::vector<Eigen::Matrix3d> tetA;
+};
+METRICFIELDSFILTERS_EXPORT MeshMetric meshMetric(vtkInformation* arrayInfo,
+                                                 vtkDataArray* pointArray,
+                                                 int association,
+                                                 vtkDataSet* input,
+                                                 const mf::TetMesh& mesh,
+                                                 bool piecewiseConstant);
+
 /// Builds a vtkUnstructuredGrid of VTK_TETRA cells (double points) from a kernel mesh; the tets
 /// are written with their normalised (positive) orientation.
 METRICFIELDSFILTERS_EXPORT void fromTetMesh(const mf::TetMesh& mesh, vtkUnstructuredGrid* output);

@@ -22,7 +22,8 @@ their defaults; set METRICFIELDS_PLUGIN if the plugin is not in build/). Options
   --depth D            voxel grid depth, 2^(D+1) voxels per axis (default 4)
   --steps N            maximum diffusion steps per grid level (default 300)
   --experiments LIST   comma-separated subset of layers2d-k10,layers2d-k4,layers-iso,radial
-  --scheme S           recovered (default), thesis or constant: the connection's
+  --scheme S           recovered (default), thesis, centroid (old name: constant) or
+                       piecewise-constant: the connection's
                        discretisation (Rotation Coefficients' Scheme)
   --plugin FILE        the plugin (default $METRICFIELDS_PLUGIN, else
                        build/lib/paraview-5.11/plugins/MetricFields/MetricFields.so)
@@ -52,7 +53,8 @@ EXPERIMENTS = {
 }
 
 # --scheme -> the Rotation Coefficients' Scheme entry
-SCHEMES = {"thesis": "Thesis", "recovered": "Recovered", "constant": "Constant Metric"}
+SCHEMES = {"thesis": "Thesis", "recovered": "Recovered", "centroid": "Centroid",
+           "piecewise-constant": "Piecewise Constant", "constant": "Centroid"}
 
 RESOLUTION = [800, 640]
 

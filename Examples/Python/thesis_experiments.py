@@ -46,7 +46,10 @@ except ImportError as error:
 SCHEMES = {
     "thesis": metricfields.vtkMFRotationCoefficients.THESIS,
     "recovered": metricfields.vtkMFRotationCoefficients.RECOVERED,
-    "constant": metricfields.vtkMFRotationCoefficients.CONSTANT_METRIC,
+    "centroid": metricfields.vtkMFRotationCoefficients.CENTROID,
+    "piecewise-constant": metricfields.vtkMFRotationCoefficients.PIECEWISE_CONSTANT,
+    "constant": metricfields.vtkMFRotationCoefficients.CENTROID,  # the old name of centroid
+    "regge": metricfields.vtkMFRotationCoefficients.PIECEWISE_CONSTANT,
 }
 
 DEFAULT_SCHEME = "recovered"  # what mfExampleThesis uses
@@ -499,15 +502,15 @@ def transport_checks(args, mesh, frames):
       - only flat tets: W = 0 along the segment and the transport is the identity;
       - (Layers 2D) only about_y tets: every step is a rotation about y, so is the transport.
     The other pairs cross the kinks, where the piecewise-linear A mixes the pieces and neither
-    holds (by up to 0.4 in a quaternion component at depth 2): they are not tested. The Constant
-    Metric scheme (per-tet centroid metrics) is only tested on flat tets.
+    holds (by up to 0.4 in a quaternion component at depth 2): they are not tested. The centroid
+    and piecewise-constant schemes (per-tet metrics) are only tested on flat tets.
     Returns (worst deviation from the identity, worst off-y component, (pairs, about-y pairs)).
     """
     tets, points, flat, about_y = tet_classes(args, mesh)
     corners = points[tets]
     boxes = np.stack([corners.min(axis=1), corners.max(axis=1)], axis=2).reshape(-1, 6)
     valid = points_of(frames, "PairValid", (3,)).astype(bool)
-    check_y = args.experiment == "layers2d" and args.scheme != "constant"
+    check_y = args.experiment == "layers2d" and args.scheme in ("thesis", "recovered")
     worst_constant = worst_axis = 0.0
     tested = [0, 0]
     for axis, name in enumerate(("RotationXPlus", "RotationYPlus", "RotationZPlus")):

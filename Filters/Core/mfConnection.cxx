@@ -2,10 +2,12 @@
 
 #include "mfError.h"
 #include "mfMetric.h"
+#include "mfPiecewiseConstant.h"
 
 #include <Eigen/LU>
 
 #include <sstream>
+#include <string>
 
 namespace mf {
 Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& v)
@@ -100,11 +102,15 @@ ConnectionScheme connectionSchemeFromName(const std::string& name)
   if (name == "recovered") {
     return ConnectionScheme::Recovered;
   }
-  if (name == "constant") {
-    return ConnectionScheme::ConstantMetric;
+  if (name == "centroid" || name == "constant") {
+    return ConnectionScheme::Centroid;
+  }
+  if (name == "piecewise-constant" || name == "regge") {
+    return ConnectionScheme::PiecewiseConstant;
   }
   throw InputError("unknown connection scheme '" + name +
-                   "' (expected thesis, recovered or constant)");
+                   "' (expected thesis, recovered, centroid or piecewise-constant; constant is "
+                   "an alias of centroid, regge of piecewise-constant)");
 }
 
 const char* connectionSchemeName(ConnectionScheme scheme)
@@ -114,15 +120,18 @@ const char* connectionSchemeName(ConnectionScheme scheme)
       return "thesis";
     case ConnectionScheme::Recovered:
       return "recovered";
-    case ConnectionScheme::ConstantMetric:
-      return "constant";
+    case ConnectionScheme::Centroid:
+      return "centroid";
+    case ConnectionScheme::PiecewiseConstant:
+      return "piecewise-constant";
   }
   return "unknown";
 }
 
 Connection::Connection(const TetMesh& mesh,
                        std::vector<Eigen::Matrix3d> vertexA,
-                       ConnectionScheme scheme)
+                       ConnectionScheme scheme,
+                       std::vector<Eigen::Matrix3d> tetA)
   : Scheme(scheme), VertexA(std::move(vertexA))
 {
   const int np = mesh.numberOfPoints();
@@ -135,6 +144,24 @@ Connection::Connection(const TetMesh& mesh,
   }
   for (int v = 0; v < np; ++v) {
     this->VertexA[v] = checkSymmetricPositiveDefinite(this->VertexA[v], v, "MetricSqrt");
+  }
+  if (scheme == ConnectionScheme::PiecewiseConstant) {
+    if (tetA.empty()) {
+      this->TetA = tetMeanMetricSqrt(mesh, this->VertexA);
+    } else if (static_cast<int>(tetA.size()) != nt) {
+      std::ostringstream msg;
+      msg << "connection: " << tetA.size() << " cell metric values for a mesh of " << nt << " tets";
+      throw InputError(msg.str());
+    } else {
+      this->TetA = std::move(tetA);
+      for (int t = 0; t < nt; ++t) {
+        try {
+          this->TetA[t] = checkSymmetricPositiveDefinite(this->TetA[t], -1, "MetricSqrt");
+        } catch (const InputError& e) {
+          throw InputError("cell " + std::to_string(t) + ": " + e.what());
+        }
+      }
+    }
   }
 
   this->Tets.resize(nt);
@@ -167,7 +194,9 @@ Connection::Connection(const TetMesh& mesh,
 
   for (int t = 0; t < nt; ++t) {
     const std::array<int, 4>& v = this->Tets[t].v;
-    if (scheme == ConnectionScheme::Recovered) {
+    if (scheme == ConnectionScheme::PiecewiseConstant) {
+      this->CentroidW[t].setZero();
+    } else if (scheme == ConnectionScheme::Recovered) {
       this->CentroidW[t] = 0.25 * (this->VertexW[v[0]] + this->VertexW[v[1]] + this->VertexW[v[2]] +
                                    this->VertexW[v[3]]);
     } else {
@@ -197,7 +226,8 @@ Eigen::Matrix3d Connection::WBarycentric(int tet, const Eigen::Vector4d& lambda)
     case ConnectionScheme::Recovered:
       return lambda[0] * this->VertexW[v[0]] + lambda[1] * this->VertexW[v[1]] +
              lambda[2] * this->VertexW[v[2]] + lambda[3] * this->VertexW[v[3]];
-    case ConnectionScheme::ConstantMetric:
+    case ConnectionScheme::Centroid:
+    case ConnectionScheme::PiecewiseConstant:
       return this->CentroidW[tet];
   }
   return Eigen::Matrix3d::Zero();
@@ -206,7 +236,10 @@ Eigen::Matrix3d Connection::WBarycentric(int tet, const Eigen::Vector4d& lambda)
 Eigen::Matrix3d Connection::metricSqrt(int tet, const Eigen::Vector3d& x) const
 {
   const std::array<int, 4>& v = this->Tets[tet].v;
-  if (this->Scheme == ConnectionScheme::ConstantMetric) {
+  if (this->Scheme == ConnectionScheme::PiecewiseConstant) {
+    return this->TetA[tet];
+  }
+  if (this->Scheme == ConnectionScheme::Centroid) {
     return 0.25 *
            (this->VertexA[v[0]] + this->VertexA[v[1]] + this->VertexA[v[2]] + this->VertexA[v[3]]);
   }

@@ -4,7 +4,7 @@
 // frames R satisfy dR R^T = [W^T dx]_x (row k of W is the coefficient of dx_k). W solves the
 // 9x9 linear system A_x vec(W) = vec(curl A), where vec stacks columns and column i of curl A is
 // the curl of column i of A. This file holds the system, the per-tet curl of the piecewise-linear
-// metric, and the three discretisations of W on a tet mesh (mf::Connection).
+// metric, and the discretisations of the connection on a tet mesh (mf::Connection).
 #include "mfTetMesh.h"
 
 #include <Eigen/Core>
@@ -52,25 +52,34 @@ Eigen::Matrix3d curlFromDerivatives(const std::array<Eigen::Matrix3d, 3>& dA);
 Eigen::Matrix3d tetCurl(const Eigen::Matrix<double, 3, 4>& gradLambda,
                         const std::array<Eigen::Matrix3d, 4>& vertexA);
 
-/// The three discretisations of W on a tet mesh with a piecewise-linear metric (MATH.md 2, 3).
-///   Thesis:         W(x) = solve(A(x), curl_T), A(x) the linear interpolant, curl_T its constant
-///                   curl in the tet. W varies inside the tet; first order pointwise.
-///   Recovered:      curl_v = volume-weighted mean of curl_T over the tets around vertex v,
-///                   W_v = solve(A_v, curl_v), W(x) = linear interpolant of the W_v. Second order
-///                   at interior vertices (the curl average is a symmetric gradient recovery);
-///                   first order next to the boundary, where a vertex's star is one-sided.
-///   ConstantMetric: Fang et al. 2023 treat the metric as constant per tet. We freeze A at its
-///                   centroid value (the mean of the vertex values, exactly A(centroid) of the
-///                   linear interpolant) and keep curl_T, so W_T = solve(A(centroid), curl_T) is
-///                   one constant per tet: the thesis scheme evaluated at the centroid. A literally
-///                   constant metric would have zero curl inside every tet and put the whole
-///                   connection on the faces as jumps, which the transport (integrating W along
-///                   segments) could not use; curl_T is the jump's distributed equivalent.
+/// The four discretisations of the connection on a tet mesh (MATH.md 2, 3; the comparison is
+/// docs/discretisation.md).
+///   Thesis:            W(x) = solve(A(x), curl_T), A(x) the linear interpolant, curl_T its
+///   constant
+///                      curl in the tet. W varies inside the tet; first order pointwise.
+///   Recovered:         curl_v = volume-weighted mean of curl_T over the tets around vertex v,
+///                      W_v = solve(A_v, curl_v), W(x) = linear interpolant of the W_v. Second
+///                      order at interior vertices (the curl average is a symmetric gradient
+///                      recovery); first order next to the boundary, where a vertex's star is
+///                      one-sided.
+///   Centroid:          the thesis scheme evaluated at the tet centroid: A frozen at its centroid
+///                      value (the mean of the vertex values) and curl_T kept, so
+///                      W_T = solve(A(centroid), curl_T) is one constant per tet. Its CLI name was
+///                      "constant" (still accepted): it is not a constant metric, its W is the
+///                      distributed curl of the linear one.
+///   PiecewiseConstant: the metric really is constant per tet (Fang et al. 2023; Regge-like):
+///                      A_T from a cell array MetricSqrt, else the mean of the vertex values. W = 0
+///                      inside every tet and the connection is the rotation at each crossed face
+///                      (mfPiecewiseConstant.h); MeshTransporter composes those instead of
+///                      integrating W.
 enum class ConnectionScheme
 {
   Thesis,
   Recovered,
-  ConstantMetric
+  Centroid,
+  PiecewiseConstant,
+  /// The old name of Centroid, kept for source compatibility.
+  ConstantMetric = Centroid
 };
 
 /// The scheme of every entry point (CLI, filters, ParaView, Python) unless told otherwise: the
@@ -78,9 +87,11 @@ enum class ConnectionScheme
 /// scatters (docs/frames-layers2d.md).
 constexpr ConnectionScheme kDefaultConnectionScheme = ConnectionScheme::Recovered;
 
-/// Parses "thesis", "recovered", "constant" (the CLI spelling); throws InputError.
+/// Parses the CLI spelling: "thesis", "recovered", "centroid", "piecewise-constant", and the
+/// aliases "constant" (= centroid, its old name, so that scripts and stored results keep working)
+/// and "regge" (= piecewise-constant); throws InputError.
 ConnectionScheme connectionSchemeFromName(const std::string& name);
-/// The CLI spelling of a scheme.
+/// The CLI spelling of a scheme (never an alias).
 const char* connectionSchemeName(ConnectionScheme scheme);
 
 /// W on a tet mesh, built once from the mesh and the vertex metric square roots, then queried
@@ -92,14 +103,21 @@ class Connection
 public:
   /// vertexA[v] is A = g^(1/2) at mesh point v (one per mesh point). Each is checked to be finite,
   /// symmetric and positive definite (InputError naming the point otherwise) and symmetrised.
-  Connection(const TetMesh& mesh, std::vector<Eigen::Matrix3d> vertexA, ConnectionScheme scheme);
+  /// tetA (optional, one per tet, checked the same way) is the per-tet metric of the
+  /// PiecewiseConstant scheme; without it that scheme uses the mean of the tet's vertex values.
+  /// The other schemes ignore it.
+  Connection(const TetMesh& mesh,
+             std::vector<Eigen::Matrix3d> vertexA,
+             ConnectionScheme scheme,
+             std::vector<Eigen::Matrix3d> tetA = {});
 
   ConnectionScheme scheme() const { return this->Scheme; }
   int numberOfTets() const { return static_cast<int>(this->Tets.size()); }
   int numberOfPoints() const { return static_cast<int>(this->VertexA.size()); }
 
   /// W at x, a point in the closure of `tet` (not checked: points outside are extrapolated
-  /// linearly, which the callers' exact walk never asks for).
+  /// linearly, which the callers' exact walk never asks for). Zero for PiecewiseConstant, whose
+  /// connection lives on the faces (tetMetricSqrt()).
   Eigen::Matrix3d W(int tet, const Eigen::Vector3d& x) const
   {
     return this->WBarycentric(tet, this->barycentric(tet, x));
@@ -110,17 +128,20 @@ public:
   /// Barycentric coordinates of x in `tet` (vertex order of the normalised mesh).
   Eigen::Vector4d barycentric(int tet, const Eigen::Vector3d& x) const;
 
-  /// The metric the scheme uses at x: the linear interpolant (Thesis, Recovered) or the tet's
-  /// centroid value (ConstantMetric).
+  /// The metric the scheme uses at x: the linear interpolant (Thesis, Recovered), the tet's
+  /// centroid value (Centroid) or the tet's value (PiecewiseConstant).
   Eigen::Matrix3d metricSqrt(int tet, const Eigen::Vector3d& x) const;
 
   /// Per tet: the constant curl of the piecewise-linear A.
   const std::vector<Eigen::Matrix3d>& tetCurls() const { return this->TetCurl; }
-  /// Per tet: W at the centroid under this object's scheme (for Thesis and ConstantMetric both
-  /// solve(A(centroid), curl_T); for Recovered the mean of the four vertex W).
+  /// Per tet: W at the centroid under this object's scheme (for Thesis and Centroid both
+  /// solve(A(centroid), curl_T); for Recovered the mean of the four vertex W; zero for
+  /// PiecewiseConstant).
   const std::vector<Eigen::Matrix3d>& centroidW() const { return this->CentroidW; }
   /// Per point: the vertex-recovered W (computed for every scheme; zero at points no tet uses).
   const std::vector<Eigen::Matrix3d>& recoveredVertexW() const { return this->VertexW; }
+  /// Per tet: the constant metric square root of the PiecewiseConstant scheme (empty otherwise).
+  const std::vector<Eigen::Matrix3d>& tetMetricSqrt() const { return this->TetA; }
 
 private:
   struct TetData
@@ -136,6 +157,7 @@ private:
   std::vector<Eigen::Matrix3d> TetCurl;
   std::vector<Eigen::Matrix3d> CentroidW;
   std::vector<Eigen::Matrix3d> VertexW;
+  std::vector<Eigen::Matrix3d> TetA;
 };
 } // namespace mf
 

@@ -28,7 +28,7 @@ namespace mf {
 /// Per tet: column k = holonomy rotation vector per unit area of a small loop in the plane normal
 /// to e_k. The connection must be built on the same mesh. Use the Recovered scheme: its W is
 /// continuous, so all of its curvature is inside the tets (the Gauss-Bonnet test holds to 5 %);
-/// the per-tet schemes (Thesis, ConstantMetric) put part of it in the jumps of W across faces,
+/// the per-tet schemes (Thesis, Centroid) put part of it in the jumps of W across faces,
 /// which loops inside one tet cannot see.
 std::vector<Eigen::Matrix3d> tetCurvature(const TetMesh& mesh,
                                           const Connection& connection,

@@ -48,6 +48,9 @@ MeshTransporter::MeshTransporter(const TetMesh& mesh,
     msg << "transport: the subdivision depth cap must be in [1, 40], got " << settings.maxDepth;
     throw InputError(msg.str());
   }
+  if (connection.scheme() == ConnectionScheme::PiecewiseConstant) {
+    this->Transitions.reset(new PiecewiseConstantTransitions(mesh, connection.tetMetricSqrt()));
+  }
 }
 
 void MeshTransporter::collectPieceTets(const WalkPiece& piece)
@@ -84,6 +87,12 @@ SegmentTransport MeshTransporter::transport(const Eigen::Vector3d& q,
     return result;
   }
   result.endTet = this->Walker.walk(q, p, this->Pieces, startHint);
+  if (this->Transitions) {
+    const SegmentTransport t = this->transportPiecewiseConstant(q, p);
+    result.rotation = t.rotation;
+    result.valid = t.valid;
+    return result;
+  }
 
   const std::vector<int>& tets = this->PieceTets;
   const Connection& conn = *this->Conn;
@@ -102,6 +111,45 @@ SegmentTransport MeshTransporter::transport(const Eigen::Vector3d& q,
   }
   if (!R.allFinite()) {
     return result; // counted in Stats.nonFinite by the subdivision
+  }
+  result.rotation = R;
+  result.valid = true;
+  return result;
+}
+
+SegmentTransport MeshTransporter::transportPiecewiseConstant(const Eigen::Vector3d& q,
+                                                             const Eigen::Vector3d& p)
+{
+  SegmentTransport result;
+  int current = this->Mesh->findTet(q);
+  const int last = this->Mesh->findTet(p);
+  if (current < 0 || last < 0) {
+    return result;
+  }
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity(), step;
+  for (const WalkPiece& piece : this->Pieces) {
+    if (!piece.inside) {
+      return result; // undefined through the void
+    }
+    if (piece.tet != current) {
+      if (!this->Transitions->transition(current, piece.tet, step)) {
+        return result;
+      }
+      R = step * R;
+      ++this->Stats.steps;
+      current = piece.tet;
+    }
+  }
+  if (last != current) {
+    if (!this->Transitions->transition(current, last, step)) {
+      return result;
+    }
+    R = step * R;
+    ++this->Stats.steps;
+  }
+  if (!R.allFinite()) {
+    ++this->Stats.nonFinite;
+    return result;
   }
   result.rotation = R;
   result.valid = true;

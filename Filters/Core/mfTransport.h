@@ -21,6 +21,7 @@
 // Eigen::Matrix3d(const Eigen::Vector3d&)), so that it can be tested with analytic connections;
 // MeshTransporter applies it piecewise along the exact walk through a tet mesh.
 #include "mfConnection.h"
+#include "mfPiecewiseConstant.h"
 #include "mfRotation.h"
 #include "mfSegmentWalk.h"
 #include "mfTetMesh.h"
@@ -29,6 +30,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace mf {
@@ -207,6 +209,15 @@ struct SegmentTransport
 /// cell ids, bit for bit. For the recovered scheme W is continuous and the mean changes nothing;
 /// for the others it is the symmetric choice between the one-sided limits.
 ///
+/// The PiecewiseConstant scheme has no W to integrate: R is constant inside each tet, so the
+/// transport is the ordered product of the rotations between consecutive tets of the walk
+/// (mfPiecewiseConstant.h: across a face, or the path mean through an edge or vertex). The
+/// sequence starts at findTet(q) and ends at findTet(p), the preferred tets of the end points,
+/// because R(q) and R(p) are expressed in the metric of those tets (Connection::metricSqrt at the
+/// voxel centre); a piece on a face or edge is in its walk tet (the preferred one, again by the
+/// symbolic translation of mfTetMesh.h), which makes the result independent of cell ids and
+/// R_pq = R_qp^T.
+///
 /// Holds a SegmentWalker and scratch buffers: use one object per thread. The mesh and the
 /// connection must outlive it.
 class MeshTransporter
@@ -243,8 +254,10 @@ private:
   std::vector<WalkPiece> Pieces;
   std::vector<int> PieceTets;
   TransportStats Stats;
+  std::unique_ptr<PiecewiseConstantTransitions> Transitions; // PiecewiseConstant only
 
   void collectPieceTets(const WalkPiece& piece);
+  SegmentTransport transportPiecewiseConstant(const Eigen::Vector3d& q, const Eigen::Vector3d& p);
 };
 
 /// Convenience for one segment (builds a transporter).

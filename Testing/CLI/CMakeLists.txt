@@ -169,7 +169,7 @@ mf_cli_test(coefficients.default-scheme CODE 0 STDOUT "scheme recovered, eps 1e-
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 1 -o coeff-default.vti)
 mf_cli_test(connection.default-scheme CODE 0 STDOUT "connection: scheme recovered"
   DEPENDS coefficients.metric ARGS connection coeff-cube-l2d.vtu -o conn-default.vtu)
-mf_cli_test(help.default-scheme CODE 0 STDOUT "--scheme NAME +connection thesis, recovered or constant \\(default recovered\\)"
+mf_cli_test(help.default-scheme CODE 0 STDOUT "--scheme NAME +connection thesis, recovered, centroid or piecewise-constant \\(default recovered"
   ARGS transport --help)
 mf_cli_test(export.run-scheme CODE 0 STDOUT "face matchings \\(connection recovered\\)"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --perm -o run-l2d-scheme.fra)

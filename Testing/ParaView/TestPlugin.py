@@ -370,10 +370,10 @@ class TestPipeline(unittest.TestCase):
         self.assertEqual(connection.PointData["ConnectionWRecovered"].GetNumberOfComponents(), 9)
 
         # Changing an enumeration by its text re-executes with the other scheme.
-        connection.Scheme = "Constant Metric"
+        connection.Scheme = "Centroid"
         grid, _ = self.fetch_tets(connection)
         self.assertEqual(grid.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0),
-                         "constant")
+                         "centroid")
         w_constant = vtk_to_numpy(grid.GetCellData().GetArray("ConnectionW")).reshape(-1, 3, 3)
         np.testing.assert_allclose(w_constant, w, rtol=0, atol=1e-12)
         for proxy in (connection, metric, box):

@@ -355,7 +355,7 @@ class TestConnection(unittest.TestCase):
                                "ConnectionW")
         constant = self.layered_connection(metricfields.vtkMFConnection.CONSTANT_METRIC)
         self.assertEqual(
-            constant.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0), "constant")
+            constant.GetFieldData().GetAbstractArray("ConnectionScheme").GetValue(0), "centroid")
         np.testing.assert_allclose(cell_matrices(constant, "ConnectionW"), thesis,
                                    rtol=0, atol=1e-12)
 

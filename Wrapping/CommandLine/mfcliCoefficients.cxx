@@ -111,7 +111,7 @@ mfcli::Registrar registrar(
    "  metricfields coefficients MESH.vtu [--depth D [--stretched] | --voxel-size H |\n"
    "                            --dimensions NX NY NZ]\n"
    "                            [--bounds X0 Y0 Z0 X1 Y1 Z1] [--eps E]\n"
-   "                            [--scheme thesis|recovered|constant] -o COEFFS.vti",
+   "                            [--scheme NAME] -o COEFFS.vti",
    options(),
    runCoefficients});
 } // namespace

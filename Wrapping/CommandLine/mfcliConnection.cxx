@@ -53,7 +53,7 @@ mfcli::Registrar registrar(
   {"connection",
    "connection W of the metric: cell arrays CurlMetricSqrt, ConnectionW; point array "
    "ConnectionWRecovered",
-   "  metricfields connection IN.vtu [--scheme thesis|recovered|constant] -o OUT.vtu",
+   "  metricfields connection IN.vtu [--scheme NAME] -o OUT.vtu",
    {
      mfcli::schemeOption(),
      {"-o", 1, "OUT", "output mesh (.vtu or .vtk)"},

@@ -35,9 +35,9 @@ std::vector<Option> join(std::initializer_list<std::vector<Option>> blocks)
 Option schemeOption(const std::string& scope)
 {
   std::string help = scope.empty() ? "" : scope + ": ";
-  help += "connection thesis, recovered or constant (default ";
+  help += "connection thesis, recovered, centroid or piecewise-constant (default ";
   help += mf::connectionSchemeName(mf::kDefaultConnectionScheme);
-  help += ")";
+  help += "; constant = centroid, regge = piecewise-constant; docs/discretisation.md)";
   return {"--scheme", 1, "NAME", help};
 }
 

@@ -10,7 +10,9 @@
 #include "mfTetMesh.h"
 #include "mfTransport.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -38,13 +40,15 @@ std::string runTransport(const mfcli::Arguments& args)
   results.reserve(input.segments.size());
   try {
     vtkDataArray* metric = grid->GetPointData()->GetArray("MetricSqrt");
-    if (!metric) {
+    const bool piecewise = scheme == mf::ConnectionScheme::PiecewiseConstant;
+    if (!metric && !(piecewise && grid->GetCellData()->GetArray("MetricSqrt"))) {
       throw mf::InputError("'" + args.positional[0] +
                            "' has no point array 'MetricSqrt' (run `metricfields metric` first)");
     }
     const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
-    const mf::Connection connection(
-      mesh, mfvtk::toMatrices(metric, grid->GetNumberOfPoints(), "MetricSqrt"), scheme);
+    mfvtk::MeshMetric a = mfvtk::meshMetric(
+      nullptr, metric, vtkDataObject::FIELD_ASSOCIATION_POINTS, grid, mesh, piecewise);
+    const mf::Connection connection(mesh, std::move(a.vertexA), scheme, std::move(a.tetA));
     mf::MeshTransporter transporter(mesh, connection, settings);
     int hint = -1;
     for (const mfcli::Segment& s : input.segments) {
@@ -88,7 +92,7 @@ mfcli::Registrar registrar(
   {"transport",
    "parallel-transport rotations R_qp along segments (R(p) = R_qp R(q))",
    "  metricfields transport MESH.vtu --segments SEGS.txt [--eps E]\n"
-   "                         [--scheme thesis|recovered|constant] -o ROTS.txt\n"
+   "                         [--scheme NAME] -o ROTS.txt\n"
    "  SEGS.txt: one segment per line, \"x0 y0 z0 x1 y1 z1\" ('#' starts a comment line).\n"
    "  ROTS.txt: one line per segment, the 9 entries of R_qp row-major (%.17g); 9 times nan\n"
    "  where the segment is not entirely inside the domain (the transport is undefined there).",

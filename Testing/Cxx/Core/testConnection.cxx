@@ -432,7 +432,7 @@ std::vector<Matrix3d> sampleMetric(const mf::TetMesh& mesh,
 
 const mf::ConnectionScheme allSchemes[3] = {mf::ConnectionScheme::Thesis,
                                             mf::ConnectionScheme::Recovered,
-                                            mf::ConnectionScheme::ConstantMetric};
+                                            mf::ConnectionScheme::Centroid};
 
 TEST(ConnectionMesh, ConstantMetricHasZeroConnection)
 {
@@ -465,8 +465,7 @@ TEST(ConnectionMesh, LinearMetricIsReproducedExactlyByTheThesisScheme)
   const Matrix3d curl = mf::curlFromDerivatives(b);
   const mf::TetMesh mesh = kuhnCube(2, true);
   const mf::Connection thesis(mesh, sampleMetric(mesh, metric), mf::ConnectionScheme::Thesis);
-  const mf::Connection constant(
-    mesh, sampleMetric(mesh, metric), mf::ConnectionScheme::ConstantMetric);
+  const mf::Connection constant(mesh, sampleMetric(mesh, metric), mf::ConnectionScheme::Centroid);
   const mf::Connection recovered(mesh, sampleMetric(mesh, metric), mf::ConnectionScheme::Recovered);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -480,7 +479,7 @@ TEST(ConnectionMesh, LinearMetricIsReproducedExactlyByTheThesisScheme)
     }
     EXPECT_LT(maxAbs(thesis.W(t, x) - mf::solveConnection(metric(x), curl)), 1e-13);
     EXPECT_LT(maxAbs(thesis.metricSqrt(t, x) - metric(x)), 1e-14);
-    // ConstantMetric: one value per tet, the thesis W at the centroid.
+    // Centroid: one value per tet, the thesis W at the centroid.
     const Vector3d centroid =
       0.25 * (mesh.vertex(t, 0) + mesh.vertex(t, 1) + mesh.vertex(t, 2) + mesh.vertex(t, 3));
     EXPECT_LT(maxAbs(constant.W(t, x) - thesis.W(t, centroid)), 1e-13);
@@ -552,8 +551,9 @@ TEST(ConnectionMesh, SchemeNames)
   for (auto s : allSchemes) {
     EXPECT_EQ(mf::connectionSchemeFromName(mf::connectionSchemeName(s)), s);
   }
-  EXPECT_EQ(std::string(mf::connectionSchemeName(mf::ConnectionScheme::ConstantMetric)),
-            "constant");
+  // the old name of the centroid scheme stays accepted (scripts, stored ConnectionScheme arrays)
+  EXPECT_EQ(std::string(mf::connectionSchemeName(mf::ConnectionScheme::Centroid)), "centroid");
+  EXPECT_EQ(mf::connectionSchemeFromName("constant"), mf::ConnectionScheme::Centroid);
   EXPECT_THROW(mf::connectionSchemeFromName("fang"), mf::InputError);
 }
 

@@ -78,7 +78,8 @@ TEST(RotationCoefficients, ConstantMetricGivesIdentityTransports)
   A << 2.0, 0.3, 0.0, 0.3, 1.0, 0.1, 0.0, 0.1, 1.5;
   for (mf::ConnectionScheme scheme : {mf::ConnectionScheme::Thesis,
                                       mf::ConnectionScheme::Recovered,
-                                      mf::ConnectionScheme::ConstantMetric}) {
+                                      mf::ConnectionScheme::Centroid,
+                                      mf::ConnectionScheme::PiecewiseConstant}) {
     const mf::Connection connection(
       mesh, metricAt(mesh, [&](const Vector3d&) { return A; }), scheme);
     const mf::VoxelGrid grid = mf::voxelGridOverBox({{0.5, 2.5, 0.5, 2.5, 0.5, 2.5}}, {{4, 3, 5}});

@@ -448,7 +448,7 @@ std::vector<Matrix3d> sampleMetric(const mf::TetMesh& mesh, const AFunction& A)
 
 const mf::ConnectionScheme kSchemes[] = {mf::ConnectionScheme::Thesis,
                                          mf::ConnectionScheme::Recovered,
-                                         mf::ConnectionScheme::ConstantMetric};
+                                         mf::ConnectionScheme::Centroid};
 
 /// Generic segments well inside the unit cube (random directions and lengths).
 std::vector<std::pair<Vector3d, Vector3d>> genericSegments(int count, unsigned seed)

@@ -3,12 +3,14 @@
 // of the cell order, threads, abort, and bad input.
 #include "mfFilterTesting.h"
 #include "mfLatticeGrid.h"
+#include "mfTestMeshes.h"
 
 #include "vtkMFMetricField.h"
 #include "vtkMFRotationCoefficients.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -235,7 +237,7 @@ TEST(RotationCoefficients, EverySchemeRotatesAboutYOnlyForLayers2D)
   // only approximately y: a few per cent off, falling with the tet size.
   for (int scheme : {vtkMFRotationCoefficients::THESIS,
                      vtkMFRotationCoefficients::RECOVERED,
-                     vtkMFRotationCoefficients::CONSTANT_METRIC}) {
+                     vtkMFRotationCoefficients::CENTROID}) {
     vtkNew<vtkMFRotationCoefficients> filter;
     filter->SetInputData(withLayers2D(mftest::latticeGrid(6)));
     filter->SetDepth(1);
@@ -576,6 +578,84 @@ TEST(RotationCoefficients, UsesThreadsAndCanBeAborted)
 }
 
 // ---- bad input ----------------------------------------------------------------------------------
+
+TEST(RotationCoefficients, PiecewiseConstantTakesACellMetricAndIsExactWhenItIsFlat)
+{
+  // A cell array MetricSqrt alone (no point array): the metric of a piecewise-affine map phi,
+  // flat, so every transport is Q(p)^T Q(q) with the polar rotations of the tets that hold the
+  // voxel centres (the kernel's findTet), and the output MetricSqrt is those tets' metric.
+  const int n = 3;
+  auto mesh = mftest::latticeGrid(n);
+  const mf::TetMesh kernelMesh = mftest::kuhnCube(n); // the same points and cells
+  auto phi = [](const Vector3d& p) {
+    return Vector3d(p.x() + 0.3 * std::sin(2 * p.y()),
+                    p.y() + 0.2 * p.z() * p.z() + 0.1 * p.x(),
+                    p.z() + 0.25 * p.x() * p.y());
+  };
+  vtkNew<vtkDoubleArray> cells;
+  cells->SetName("MetricSqrt");
+  cells->SetNumberOfComponents(9);
+  std::vector<Matrix3d> S, Q;
+  for (int t = 0; t < kernelMesh.numberOfTets(); ++t) {
+    Matrix3d E, F;
+    for (int k = 0; k < 3; ++k) {
+      E.col(k) = kernelMesh.vertex(t, k + 1) - kernelMesh.vertex(t, 0);
+      F.col(k) = phi(kernelMesh.vertex(t, k + 1)) - phi(kernelMesh.vertex(t, 0));
+    }
+    const Matrix3d J = F * E.inverse();
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> es(J.transpose() * J);
+    S.push_back(es.eigenvectors() * es.eigenvalues().cwiseSqrt().asDiagonal() *
+                es.eigenvectors().transpose());
+    Q.push_back(J * S.back().inverse());
+    double row[9];
+    for (int k = 0; k < 9; ++k)
+      row[k] = S.back()(k / 3, k % 3);
+    cells->InsertNextTypedTuple(row);
+  }
+  mesh->GetCellData()->AddArray(cells);
+  vtkNew<vtkMFRotationCoefficients> filter;
+  filter->SetInputData(mesh);
+  filter->SetDepth(1);
+  filter->SetSchemeToPiecewiseConstant();
+  ASSERT_TRUE(mftest::update(filter).succeeded);
+  vtkImageData* image = filter->GetOutput();
+  EXPECT_EQ(std::string(vtkStringArray::SafeDownCast(
+                          image->GetFieldData()->GetAbstractArray("ConnectionScheme"))
+                          ->GetValue(0)),
+            "piecewise-constant");
+  double worst = 0.0, worstA = 0.0, largest = 0.0;
+  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v) {
+    Vector3d q;
+    image->GetPoint(v, q.data());
+    const int tq = kernelMesh.findTet(q);
+    double a[9];
+    image->GetPointData()->GetArray("MetricSqrt")->GetTuple(v, a);
+    for (int k = 0; k < 9; ++k)
+      worstA = std::max(worstA, std::abs(a[k] - S[tq](k / 3, k % 3)));
+    const int* dims = image->GetDimensions();
+    int ijk[3] = {static_cast<int>(v % dims[0]),
+                  static_cast<int>((v / dims[0]) % dims[1]),
+                  static_cast<int>(v / (dims[0] * dims[1]))};
+    for (int axis = 0; axis < 3; ++axis) {
+      int next[3] = {ijk[0], ijk[1], ijk[2]};
+      if (++next[axis] == dims[axis])
+        continue;
+      Vector3d p;
+      image->GetPoint(image->ComputePointId(next), p.data());
+      const Matrix3d exact = Q[kernelMesh.findTet(p)].transpose() * Q[tq];
+      worst = std::max(worst, (rotationAt(image, kNames[axis], v) - exact).norm());
+      largest = std::max(largest, (exact - Matrix3d::Identity()).norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worstA, 1e-14);
+  EXPECT_GT(largest, 0.05); // not trivially the identity
+  // The other schemes interpolate point values: a cell array alone is not enough.
+  filter->SetSchemeToRecovered();
+  const auto r = mftest::update(filter);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("missing point array 'MetricSqrt'")) << r.all();
+}
 
 TEST(RotationCoefficients, BadInputIsRefusedWithAClearMessage)
 {

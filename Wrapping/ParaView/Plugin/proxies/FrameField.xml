@@ -110,13 +110,16 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Thesis" />
           <Entry value="1" text="Recovered" />
-          <Entry value="2" text="Constant Metric" />
+          <Entry value="2" text="Centroid" />
+          <Entry value="3" text="Piecewise Constant" />
         </EnumerationDomain>
         <Documentation>
           Connection scheme of the rotation coefficients computed here when Input is a mesh
           (ignored for a coefficients image). Recovered (the default) interpolates a
           vertex-recovered W and gives smooth transports; the thesis scheme's per-tet constant
-          curl makes the transports jump between tets.
+          curl makes the transports jump between tets. Centroid: the thesis W at the tet centroid
+          (formerly "Constant Metric"); Piecewise Constant: a metric constant per tet, rotations
+          at the faces (docs/discretisation.md).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations"

@@ -49,13 +49,16 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Thesis" />
           <Entry value="1" text="Recovered" />
-          <Entry value="2" text="Constant Metric" />
+          <Entry value="2" text="Centroid" />
+          <Entry value="3" text="Piecewise Constant" />
         </EnumerationDomain>
         <Documentation>
           Discretisation of W written to ConnectionW. Thesis: linear A, per-tet curl, W solved
           pointwise. Recovered (the default): the vertex-recovered W interpolated linearly
-          (O(h^2) in every direction). Constant Metric: Fang et al.'s per-tet constant metric.
-          Thesis and Constant Metric agree at the centroid.
+          (O(h^2) in every direction). Centroid (formerly "Constant Metric"): the thesis W at the
+          tet centroid, constant per tet. Piecewise Constant: Fang et al.'s metric constant per
+          tet (a cell array MetricSqrt, else the mean of the vertex values); W is zero inside
+          the tets, the connection is a rotation at each face. See docs/discretisation.md.
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Connection">

@@ -136,12 +136,16 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Thesis" />
           <Entry value="1" text="Recovered" />
-          <Entry value="2" text="Constant Metric" />
+          <Entry value="2" text="Centroid" />
+          <Entry value="3" text="Piecewise Constant" />
         </EnumerationDomain>
         <Documentation>
           Discretisation of the connection W along the segments. Thesis: linear A, per-tet
           curl. Recovered: vertex-recovered W interpolated linearly (O(h^2) in every
-          direction). Constant Metric: Fang et al.'s per-tet constant metric.
+          direction). Centroid (formerly "Constant Metric"): the thesis W at the tet centroid.
+          Piecewise Constant: Fang et al.'s metric constant per tet (a cell array MetricSqrt,
+          else the mean of the vertex values), a rotation at each crossed face. See
+          docs/discretisation.md.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumNumberOfVoxels"
