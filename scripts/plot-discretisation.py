@@ -114,7 +114,7 @@ def effect(data, figures, out):
 
 
 def cost(data, out):
-    out.append("### Cost of the rotation coefficients\n")
+    out.append("### CPU time of the rotation coefficients (all threads)\n")
     groups = defaultdict(dict)
     for r in data:
         groups[(r["experiment"], r["mesh"], r["tets"], r["depth"])][r["scheme"]] = float(

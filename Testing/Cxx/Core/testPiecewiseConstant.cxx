@@ -366,6 +366,52 @@ TEST(PiecewiseConstantConnection, CellMetricIsCheckedAndDefaultsToTheVertexMean)
   EXPECT_NO_THROW(mf::Connection(mesh, a, mf::ConnectionScheme::Recovered, cells));
 }
 
+TEST(PiecewiseConstantConnection, EdgeLengthMetricAgreesOnSharedFaces)
+{
+  // The vertex mean gives neighbouring tets different face metrics; the edge-length metric gives
+  // both the same (their common edges have the same lengths), and reproduces a constant metric.
+  std::vector<Vector3d> points = mftest::latticePoints(3);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  mftest::moveInteriorPoints(
+    points, 3, [&] { return Vector3d(0.05 * Vector3d(u(rng), u(rng), u(rng))); });
+  const mf::TetMesh mesh = mf::TetMesh::create(points, mftest::kuhnTets(3));
+  std::vector<Matrix3d> a;
+  for (const Vector3d& x : mesh.points) {
+    Matrix3d m;
+    m << 1 + x.z(), 0.3 * x.x(), 0, 0.3 * x.x(), 2 - x.y(), 0.2 * x.z(), 0, 0.2 * x.z(), 1.5;
+    a.push_back(m);
+  }
+  int fallbacks = -1;
+  const std::vector<Matrix3d> edge = mf::tetEdgeLengthMetricSqrt(mesh, a, &fallbacks);
+  const std::vector<Matrix3d> mean = mf::tetMeanMetricSqrt(mesh, a);
+  EXPECT_EQ(fallbacks, 0);
+  double worstEdge = 0.0, worstMean = 0.0;
+  for (int t = 0; t < mesh.numberOfTets(); ++t) {
+    for (int k = 0; k < 4; ++k) {
+      const int n = mesh.neighbors[t][k];
+      if (n < 0)
+        continue;
+      Eigen::Matrix<double, 3, 2> T;
+      const Vector3d& x0 = mesh.vertex(t, (k + 1) % 4);
+      T.col(0) = mesh.vertex(t, (k + 2) % 4) - x0;
+      T.col(1) = mesh.vertex(t, (k + 3) % 4) - x0;
+      auto gram = [&](const Matrix3d& A) { return Eigen::Matrix2d((A * T).transpose() * (A * T)); };
+      worstEdge =
+        std::max(worstEdge, (gram(edge[t]) - gram(edge[n])).norm() / gram(edge[t]).norm());
+      worstMean =
+        std::max(worstMean, (gram(mean[t]) - gram(mean[n])).norm() / gram(mean[t]).norm());
+    }
+  }
+  EXPECT_LT(worstEdge, 1e-13);
+  EXPECT_GT(worstMean, 1e-3);
+  Matrix3d c;
+  c << 2.0, 0.3, 0.0, 0.3, 1.0, 0.1, 0.0, 0.1, 1.5;
+  for (const Matrix3d& e :
+       mf::tetEdgeLengthMetricSqrt(mesh, std::vector<Matrix3d>(mesh.numberOfPoints(), c)))
+    EXPECT_LT((e - c).norm(), 1e-13);
+}
+
 TEST(PiecewiseConstantConnection, NamesAndAliases)
 {
   EXPECT_EQ(mf::connectionSchemeFromName("piecewise-constant"),
