@@ -63,6 +63,15 @@ const mf::ConnectionScheme kSchemes[4] = {mf::ConnectionScheme::Thesis,
                                           mf::ConnectionScheme::Centroid,
                                           mf::ConnectionScheme::PiecewiseConstant};
 
+/// Writes a CSV row to the file and, prefixed with the part's name, to stdout.
+void emit(FILE* csv, const char* part, const char* row)
+{
+  std::fputs(row, csv);
+  std::fflush(csv);
+  std::printf("%s,%s", part, row);
+  std::fflush(stdout);
+}
+
 // ---- exact references -----------------------------------------------------------------------
 
 /// J = Q S (polar): S = sqrt(J^T J), Q = J S^-1.
@@ -254,34 +263,23 @@ void accuracy(const std::string& out, int levels)
             ++count[k];
           }
           const double seconds = bench::seconds(t0);
-          std::fprintf(csv,
-                       "%s,%s,%d,%d,%.6g,%s,%zu,%.6e,%.6e,%.6e,%.6e,%.4f\n",
-                       refs[r].name.c_str(),
-                       kind.c_str(),
-                       level,
-                       m.mesh.numberOfTets(),
-                       h,
-                       name.c_str(),
-                       pairs.size(),
-                       sum[0] / count[0],
-                       worst[0],
-                       sum[1] / count[1],
-                       worst[1],
-                       seconds);
-          std::printf("accuracy %-9s %-12s level %d (%7d tets) %-18s axis %.3e / %.3e  diagonal "
-                      "%.3e / %.3e (mean / max), %.2f s\n",
-                      refs[r].name.c_str(),
-                      kind.c_str(),
-                      level,
-                      m.mesh.numberOfTets(),
-                      name.c_str(),
-                      sum[0] / count[0],
-                      worst[0],
-                      sum[1] / count[1],
-                      worst[1],
-                      seconds);
-          std::fflush(stdout);
-          std::fflush(csv);
+          char row[512];
+          std::snprintf(row,
+                        sizeof row,
+                        "%s,%s,%d,%d,%.6g,%s,%zu,%.6e,%.6e,%.6e,%.6e,%.4f\n",
+                        refs[r].name.c_str(),
+                        kind.c_str(),
+                        level,
+                        m.mesh.numberOfTets(),
+                        h,
+                        name.c_str(),
+                        pairs.size(),
+                        sum[0] / count[0],
+                        worst[0],
+                        sum[1] / count[1],
+                        worst[1],
+                        seconds);
+          emit(csv, "accuracy", row);
         }
       }
     }
@@ -484,41 +482,25 @@ void effect(const std::string& out,
           double mean = 0, worst = 0;
           frameAngles(run.frames, reference.frames, mean, worst);
           const long long tets = m.second->GetNumberOfCells();
-          std::fprintf(csv,
-                       "%s,%s,%s,%lld,%s,%.6g,%d,%d,%d,%.6g,%.4f,%.4f,%.4f,%.4f\n",
-                       d.name.c_str(),
-                       e.name,
-                       m.first.c_str(),
-                       tets,
-                       name.c_str(),
-                       run.energy,
-                       run.curves,
-                       run.valence3,
-                       run.valence5,
-                       run.length,
-                       mean,
-                       worst,
-                       run.coefficientSeconds,
-                       run.frameSeconds);
-          std::printf("effect %-5s %-14s %-12s (%6lld tets) %-18s E %9.2f, %3d curves (%d v3, %d "
-                      "v5), length %7.3f, angle to reference %.2f / %.2f deg, coefficients %.2f "
-                      "s, frames %.2f s\n",
-                      d.name.c_str(),
-                      e.name,
-                      m.first.c_str(),
-                      tets,
-                      name.c_str(),
-                      run.energy,
-                      run.curves,
-                      run.valence3,
-                      run.valence5,
-                      run.length,
-                      mean,
-                      worst,
-                      run.coefficientSeconds,
-                      run.frameSeconds);
-          std::fflush(stdout);
-          std::fflush(csv);
+          char row[512];
+          std::snprintf(row,
+                        sizeof row,
+                        "%s,%s,%s,%lld,%s,%.6g,%d,%d,%d,%.6g,%.4f,%.4f,%.4f,%.4f\n",
+                        d.name.c_str(),
+                        e.name,
+                        m.first.c_str(),
+                        tets,
+                        name.c_str(),
+                        run.energy,
+                        run.curves,
+                        run.valence3,
+                        run.valence5,
+                        run.length,
+                        mean,
+                        worst,
+                        run.coefficientSeconds,
+                        run.frameSeconds);
+          emit(csv, "effect", row);
           if (cost)
             std::fprintf(cost,
                          "%s,%s,%lld,%d,%s,%.4f\n",

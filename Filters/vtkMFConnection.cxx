@@ -63,15 +63,11 @@ int vtkMFConnection::RequestData(vtkInformation*,
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
-    mfvtk::MeshMetric a = mfvtk::meshMetric(this->GetInputArrayInformation(0),
-                                            array,
-                                            association,
-                                            input,
-                                            mesh,
-                                            scheme == mf::ConnectionScheme::PiecewiseConstant);
     this->UpdateProgress(0.2);
     // Cell ids are preserved by the conversion, so the per-tet arrays line up with the input.
-    const mf::Connection connection(mesh, std::move(a.vertexA), scheme, std::move(a.tetA));
+    const std::unique_ptr<mf::Connection> c = mfvtk::meshConnection(
+      this->GetInputArrayInformation(0), array, association, input, mesh, scheme);
+    const mf::Connection& connection = *c;
     this->UpdateProgress(0.8);
 
     output->ShallowCopy(input);

@@ -261,14 +261,12 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
     mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-    const auto scheme = static_cast<mf::ConnectionScheme>(this->Scheme);
-    mfvtk::MeshMetric a = mfvtk::meshMetric(this->GetInputArrayInformation(0),
-                                            array,
-                                            association,
-                                            input,
-                                            mesh,
-                                            scheme == mf::ConnectionScheme::PiecewiseConstant);
-    connection.reset(new mf::Connection(mesh, std::move(a.vertexA), scheme, std::move(a.tetA)));
+    connection = mfvtk::meshConnection(this->GetInputArrayInformation(0),
+                                       array,
+                                       association,
+                                       input,
+                                       mesh,
+                                       static_cast<mf::ConnectionScheme>(this->Scheme));
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;

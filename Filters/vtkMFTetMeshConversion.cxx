@@ -157,25 +157,29 @@ std::vector<Eigen::Matrix3d> metricSqrtFromArray(vtkInformation* arrayInfo,
   return a;
 }
 
-MeshMetric meshMetric(vtkInformation* arrayInfo,
-                      vtkDataArray* pointArray,
-                      int association,
-                      vtkDataSet* input,
-                      const mf::TetMesh& mesh,
-                      bool piecewiseConstant)
+std::unique_ptr<mf::Connection> meshConnection(vtkInformation* arrayInfo,
+                                               vtkDataArray* pointArray,
+                                               int association,
+                                               vtkDataSet* input,
+                                               const mf::TetMesh& mesh,
+                                               mf::ConnectionScheme scheme)
 {
-  MeshMetric m;
   // Only the PiecewiseConstant scheme reads it: the others interpolate the point values.
-  vtkDataArray* cells = piecewiseConstant ? input->GetCellData()->GetArray("MetricSqrt") : nullptr;
+  vtkDataArray* cells = scheme == mf::ConnectionScheme::PiecewiseConstant
+                          ? input->GetCellData()->GetArray("MetricSqrt")
+                          : nullptr;
+  std::vector<Eigen::Matrix3d> tetA, vertexA;
   if (cells) {
-    m.tetA = toMatrices(cells, input->GetNumberOfCells(), "the cell metric square root");
+    tetA = toMatrices(cells, input->GetNumberOfCells(), "the cell metric square root");
   }
   if (!pointArray && cells) {
-    m.vertexA = mf::vertexMeanMetricSqrt(mesh, m.tetA);
+    vertexA = mf::vertexMeanMetricSqrt(mesh, tetA);
   } else {
-    m.vertexA = metricSqrtFromArray(arrayInfo, pointArray, association, input->GetNumberOfPoints());
+    vertexA = metricSqrtFromArray(arrayInfo, pointArray, association, input->GetNumberOfPoints());
   }
-  return m;
+  // Cell ids are preserved by toTetMesh, so the per-tet values line up with the input's cells.
+  return std::unique_ptr<mf::Connection>(
+    new mf::Connection(mesh, std::move(vertexA), scheme, std::move(tetA)));
 }
 
 void fromTetMesh(const mf::TetMesh& mesh, vtkUnstructuredGrid* output)

@@ -4,11 +4,13 @@
 // by the filters, the CLI and the tests. Every function validates its input and throws
 // mf::InputError with a message naming the first bad cell, point or array.
 #include "MetricFieldsFiltersModule.h"
+#include "mfConnection.h"
 #include "mfTetMesh.h"
 #include "vtkType.h"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 class vtkDataArray;
@@ -39,22 +41,17 @@ METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
   int association,
   vtkIdType numberOfPoints);
 
-/// The metric of a mesh for mf::Connection: per point (as metricSqrtFromArray) and, when the input
-/// has a cell array `MetricSqrt` (9 components, one tuple per cell) and `piecewiseConstant` is set,
-/// per tet (the metric of the PiecewiseConstant scheme; empty otherwise). A cell array alone
-/// suffices for that scheme: the point values are then the volume-weighted means of the tets
-/// around each point.
-struct MeshMetric
-{
-  std::vector<Eigen::Matrix3d> vertexA;
-  std::vector<Eigen::Matrix3d> tetA;
-};
-METRICFIELDSFILTERS_EXPORT MeshMetric meshMetric(vtkInformation* arrayInfo,
-                                                 vtkDataArray* pointArray,
-                                                 int association,
-                                                 vtkDataSet* input,
-                                                 const mf::TetMesh& mesh,
-                                                 bool piecewiseConstant);
+/// The connection of a filter's input under `scheme`: the point metric as metricSqrtFromArray
+/// reads it and, for PiecewiseConstant, the per-tet metric of a cell array `MetricSqrt` (9
+/// components, one tuple per cell) when the input has one. A cell array alone suffices for that
+/// scheme: the point values are then the volume-weighted means of the tets around each point.
+METRICFIELDSFILTERS_EXPORT std::unique_ptr<mf::Connection> meshConnection(
+  vtkInformation* arrayInfo,
+  vtkDataArray* pointArray,
+  int association,
+  vtkDataSet* input,
+  const mf::TetMesh& mesh,
+  mf::ConnectionScheme scheme);
 
 /// Builds a vtkUnstructuredGrid of VTK_TETRA cells (double points) from a kernel mesh; the tets
 /// are written with their normalised (positive) orientation.

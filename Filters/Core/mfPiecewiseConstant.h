@@ -36,6 +36,30 @@
 #include <vector>
 
 namespace mf {
+/// The rotations between tets of a piecewise-constant metric. Holds scratch buffers: one object
+/// per thread. The mesh and the per-tet metric must outlive it.
+class PiecewiseConstantTransitions
+{
+public:
+  PiecewiseConstantTransitions(const TetMesh& mesh, const std::vector<Eigen::Matrix3d>& tetA);
+
+  /// R from tet a to its neighbour across face k (opposite local vertex k); k must be interior.
+  Eigen::Matrix3d acrossFace(int a, int k) const;
+
+  /// R from tet a to tet c, which share at least a vertex: identity for a == c, acrossFace for a
+  /// shared face, the path mean above through an edge or a vertex. Returns false (R untouched)
+  /// when c cannot be reached from a through the star of their shared simplex (a pinched vertex)
+  /// or when they share nothing.
+  bool transition(int a, int c, Eigen::Matrix3d& R);
+
+private:
+  const TetMesh* Mesh;
+  const std::vector<Eigen::Matrix3d>* TetA;
+  std::vector<int> Star, Distance, Order;
+  std::vector<Eigen::Matrix3d> PathSum;
+  std::vector<double> PathCount;
+};
+
 /// R_ab for the face (x0, x1, x2) shared by tets with metric square roots Aa and Ab; `intoB` is a
 /// vector transverse to the face pointing from a to b. A rotation (up to round-off).
 Eigen::Matrix3d faceRotation(const Eigen::Matrix3d& Aa,
@@ -62,30 +86,6 @@ std::vector<Eigen::Matrix3d> tetEdgeLengthMetricSqrt(const TetMesh& mesh,
 /// metric given per tet only; zero at unused points).
 std::vector<Eigen::Matrix3d> vertexMeanMetricSqrt(const TetMesh& mesh,
                                                   const std::vector<Eigen::Matrix3d>& tetA);
-
-/// The rotations between tets of a piecewise-constant metric. Holds scratch buffers: one object
-/// per thread. The mesh and the per-tet metric must outlive it.
-class PiecewiseConstantTransitions
-{
-public:
-  PiecewiseConstantTransitions(const TetMesh& mesh, const std::vector<Eigen::Matrix3d>& tetA);
-
-  /// R from tet a to its neighbour across face k (opposite local vertex k); k must be interior.
-  Eigen::Matrix3d acrossFace(int a, int k) const;
-
-  /// R from tet a to tet c, which share at least a vertex: identity for a == c, acrossFace for a
-  /// shared face, the path mean above through an edge or a vertex. Returns false (R untouched)
-  /// when c cannot be reached from a through the star of their shared simplex (a pinched vertex)
-  /// or when they share nothing.
-  bool transition(int a, int c, Eigen::Matrix3d& R);
-
-private:
-  const TetMesh* Mesh;
-  const std::vector<Eigen::Matrix3d>* TetA;
-  std::vector<int> Star, Distance, Order;
-  std::vector<Eigen::Matrix3d> PathSum;
-  std::vector<double> PathCount;
-};
 } // namespace mf
 
 #endif

@@ -1,5 +1,7 @@
 #include "mfTestMeshes.h"
 
+#include <Eigen/LU>
+
 #include <utility>
 
 namespace mftest {
@@ -63,5 +65,20 @@ std::vector<std::array<int, 4>> kuhnTets(int n, bool flipHalf)
 mf::TetMesh kuhnCube(int n, bool flipHalf)
 {
   return mf::TetMesh::create(latticePoints(n), kuhnTets(n, flipHalf));
+}
+std::vector<Eigen::Matrix3d> piecewiseAffineJacobians(
+  const mf::TetMesh& mesh,
+  const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& phi)
+{
+  std::vector<Eigen::Matrix3d> jacobians;
+  for (int t = 0; t < mesh.numberOfTets(); ++t) {
+    Eigen::Matrix3d E, F;
+    for (int k = 0; k < 3; ++k) {
+      E.col(k) = mesh.vertex(t, k + 1) - mesh.vertex(t, 0);
+      F.col(k) = phi(mesh.vertex(t, k + 1)) - phi(mesh.vertex(t, 0));
+    }
+    jacobians.push_back(F * E.inverse());
+  }
+  return jacobians;
 }
 } // namespace mftest

@@ -34,6 +34,12 @@ void moveInteriorPoints(std::vector<Eigen::Vector3d>& points,
 /// every other tet are swapped (negatively oriented, as Medit files often are).
 std::vector<std::array<int, 4>> kuhnTets(int n, bool flipHalf = false);
 
+/// Per tet, the Jacobian of the map that sends the tet's vertices x_i to phi(x_i) (the
+/// piecewise-affine interpolant of phi): the exact test case of the piecewise-constant metric.
+std::vector<Eigen::Matrix3d> piecewiseAffineJacobians(
+  const mf::TetMesh& mesh,
+  const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& phi);
+
 /// The unit cube [0, 1]^3 cut into kuhnTets(n, flipHalf).
 mf::TetMesh kuhnCube(int n, bool flipHalf = false);
 } // namespace mftest

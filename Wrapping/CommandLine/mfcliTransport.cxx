@@ -40,16 +40,15 @@ std::string runTransport(const mfcli::Arguments& args)
   results.reserve(input.segments.size());
   try {
     vtkDataArray* metric = grid->GetPointData()->GetArray("MetricSqrt");
-    const bool piecewise = scheme == mf::ConnectionScheme::PiecewiseConstant;
-    if (!metric && !(piecewise && grid->GetCellData()->GetArray("MetricSqrt"))) {
+    if (!metric && !(scheme == mf::ConnectionScheme::PiecewiseConstant &&
+                     grid->GetCellData()->GetArray("MetricSqrt"))) {
       throw mf::InputError("'" + args.positional[0] +
                            "' has no point array 'MetricSqrt' (run `metricfields metric` first)");
     }
     const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
-    mfvtk::MeshMetric a = mfvtk::meshMetric(
-      nullptr, metric, vtkDataObject::FIELD_ASSOCIATION_POINTS, grid, mesh, piecewise);
-    const mf::Connection connection(mesh, std::move(a.vertexA), scheme, std::move(a.tetA));
-    mf::MeshTransporter transporter(mesh, connection, settings);
+    const std::unique_ptr<mf::Connection> connection = mfvtk::meshConnection(
+      nullptr, metric, vtkDataObject::FIELD_ASSOCIATION_POINTS, grid, mesh, scheme);
+    mf::MeshTransporter transporter(mesh, *connection, settings);
     int hint = -1;
     for (const mfcli::Segment& s : input.segments) {
       results.push_back(transporter.transport(s.q, s.p, hint));

@@ -95,13 +95,7 @@ struct PiecewiseAffine
       return Vector3d(
         x + 0.3 * std::sin(2 * y), y + 0.2 * z * z + 0.1 * x, z + 0.25 * x * y + 0.2 * std::sin(x));
     };
-    for (int t = 0; t < mesh.numberOfTets(); ++t) {
-      Matrix3d E, F;
-      for (int k = 0; k < 3; ++k) {
-        E.col(k) = mesh.vertex(t, k + 1) - mesh.vertex(t, 0);
-        F.col(k) = phi(mesh.vertex(t, k + 1)) - phi(mesh.vertex(t, 0));
-      }
-      const Matrix3d J = F * E.inverse();
+    for (const Matrix3d& J : mftest::piecewiseAffineJacobians(mesh, phi)) {
       EXPECT_GT(J.determinant(), 0.0);
       const Matrix3d S = mf::metricSqrt(J.transpose() * J);
       tetA.push_back(S);

@@ -596,13 +596,7 @@ TEST(RotationCoefficients, PiecewiseConstantTakesACellMetricAndIsExactWhenItIsFl
   cells->SetName("MetricSqrt");
   cells->SetNumberOfComponents(9);
   std::vector<Matrix3d> S, Q;
-  for (int t = 0; t < kernelMesh.numberOfTets(); ++t) {
-    Matrix3d E, F;
-    for (int k = 0; k < 3; ++k) {
-      E.col(k) = kernelMesh.vertex(t, k + 1) - kernelMesh.vertex(t, 0);
-      F.col(k) = phi(kernelMesh.vertex(t, k + 1)) - phi(kernelMesh.vertex(t, 0));
-    }
-    const Matrix3d J = F * E.inverse();
+  for (const Matrix3d& J : mftest::piecewiseAffineJacobians(kernelMesh, phi)) {
     const Eigen::SelfAdjointEigenSolver<Matrix3d> es(J.transpose() * J);
     S.push_back(es.eigenvectors() * es.eigenvalues().cwiseSqrt().asDiagonal() *
                 es.eigenvectors().transpose());
