@@ -268,13 +268,15 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-    const mf::Connection connection(
-      mesh,
-      mfvtk::metricSqrtFromArray(
-        this->GetInputArrayInformation(0), array, association, input->GetNumberOfPoints()),
-      static_cast<mf::ConnectionScheme>(this->Scheme));
+    const std::unique_ptr<mf::Connection> connection =
+      mfvtk::meshConnection(this->GetInputArrayInformation(0),
+                            array,
+                            association,
+                            input,
+                            mesh,
+                            static_cast<mf::ConnectionScheme>(this->Scheme));
     this->UpdateProgress(0.05);
-    r = mf::adaptiveFrameField(mesh, connection, mf::meshBoundarySurface(mesh), o);
+    r = mf::adaptiveFrameField(mesh, *connection, mf::meshBoundarySurface(mesh), o);
   } catch (const std::exception& e) {
     vtkErrorMacro(<< e.what());
     return 0;

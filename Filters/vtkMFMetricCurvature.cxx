@@ -19,6 +19,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <memory>
+
 vtkStandardNewMacro(vtkMFMetricCurvature);
 
 vtkMFMetricCurvature::vtkMFMetricCurvature()
@@ -36,14 +38,16 @@ int vtkMFMetricCurvature::RequestData(vtkInformation*,
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-    const mf::Connection connection(
-      mesh,
-      mfvtk::metricSqrtFromArray(
-        this->GetInputArrayInformation(0), array, association, input->GetNumberOfPoints()),
-      mf::ConnectionScheme::Recovered);
+    const std::unique_ptr<mf::Connection> connection =
+      mfvtk::meshConnection(this->GetInputArrayInformation(0),
+                            array,
+                            association,
+                            input,
+                            mesh,
+                            mf::ConnectionScheme::Recovered);
     this->UpdateProgress(0.1);
     const std::vector<Eigen::Matrix3d> curvature = mf::tetCurvature(
-      mesh, connection, vtkMFSMPParallelFor(this->UseAllCores, this->ThreadNumber));
+      mesh, *connection, vtkMFSMPParallelFor(this->UseAllCores, this->ThreadNumber));
     this->UpdateProgress(0.9);
 
     const vtkIdType n = input->GetNumberOfCells();
