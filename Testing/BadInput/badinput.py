@@ -260,6 +260,11 @@ CASES = [
      2, "--max-memory must be in [0, 1e12] (MiB; 0 = 3/4 of the physical memory), got nan"),
     ("max-memory-1e300", RUN_BOX + ["--depth", "2", "--max-memory", "1e300", "--dry-run"],
      2, "--max-memory must be in [0, 1e12]"),
+    *[("feature-angle-" + value, RUN_BOX + ["--depth", "1", "--feature-angle", value, "--dry-run"],
+       2, "--feature-angle must be in [1, 89] degrees, got " + value)
+      for value in ("nan", "0.5", "90", "inf")],
+    ("frames-feature-angle-nan", ["frames", "@one-tet-metric.vtu", "--feature-angle", "nan", "-o",
+                                  "o.vti"], 2, "--feature-angle must be in [1, 89] degrees"),
     ("coefficients-voxel-size-1e300", ["coefficients", "@one-tet-metric.vtu", "--voxel-size",
                                        "1e300", "-o", "o.vti"],
      1, "is larger than half the longest side of the box, 0.5"),
