@@ -14,6 +14,7 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -120,11 +121,17 @@ std::vector<Eigen::Matrix3d> toMatrices(vtkDataArray* array,
 std::vector<Eigen::Matrix3d> metricSqrtFromArray(vtkInformation* arrayInfo,
                                                  vtkDataArray* array,
                                                  int association,
-                                                 vtkIdType numberOfPoints)
+                                                 vtkDataSet* input)
 {
-  const std::string name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
-                             ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
-                             : "MetricSqrt";
+  std::string name = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+                       ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+                       : "MetricSqrt";
+  if (!array && name.empty()) {
+    name = "MetricSqrt";
+    array = input->GetPointData()->GetArray(name.c_str());
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   if (!array) {
     throw mf::InputError(
       "missing point array '" + name +
@@ -175,7 +182,7 @@ std::unique_ptr<mf::Connection> meshConnection(vtkInformation* arrayInfo,
   if (!pointArray && cells) {
     vertexA = mf::vertexMeanMetricSqrt(mesh, tetA);
   } else {
-    vertexA = metricSqrtFromArray(arrayInfo, pointArray, association, input->GetNumberOfPoints());
+    vertexA = metricSqrtFromArray(arrayInfo, pointArray, association, input);
   }
   // Cell ids are preserved by toTetMesh, so the per-tet values line up with the input's cells.
   return std::unique_ptr<mf::Connection>(

@@ -32,14 +32,16 @@ METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> toMatrices(vtkDataArray*
 
 /// The metric square root A chosen by a filter: `array` and `association` are what
 /// GetInputArrayToProcess(0, ...) returned, `arrayInfo` is GetInputArrayInformation(0) (for the
-/// name in messages; default name `MetricSqrt`). Throws unless the array is present, a point array,
-/// has 9 components (row-major) and one tuple per point. Finiteness, symmetry and definiteness are
+/// name in messages; default name `MetricSqrt`). An empty name means the point array `MetricSqrt`
+/// of `input` (ParaView's array list leaves the name empty when the input has not run yet).
+/// Throws unless the array is present, a point array, has 9 components (row-major) and one tuple
+/// per point of `input`. Finiteness, symmetry and definiteness are
 /// left to mf::Connection, whose messages name the point and show the matrix.
 METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
   vtkInformation* arrayInfo,
   vtkDataArray* array,
   int association,
-  vtkIdType numberOfPoints);
+  vtkDataSet* input);
 
 /// The connection of a filter's input under `scheme`: the point metric as metricSqrtFromArray
 /// reads it and, for PiecewiseConstant, the per-tet metric of a cell array `MetricSqrt` (9

@@ -577,6 +577,23 @@ TEST(RotationCoefficients, UsesThreadsAndCanBeAborted)
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
 
+TEST(RotationCoefficients, EmptyArraySelectionMeansMetricSqrt)
+{
+  // ParaView's array list leaves the name empty when the input has not run yet (pvpython
+  // `RotationCoefficients(Input=metric)` before metric.UpdatePipeline()): it failed with "missing
+  // point array ''".
+  vtkNew<vtkMFRotationCoefficients> filter;
+  filter->SetInputData(withLayers2D(mftest::latticeGrid(2)));
+  filter->SetDepth(1);
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "");
+  const auto r = mftest::update(filter);
+  EXPECT_TRUE(r.succeeded) << r.all();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 64);
+  // A name that is given but absent is still refused with that name.
+  filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Nope");
+  EXPECT_TRUE(mftest::update(filter).mentions("missing point array 'Nope'"));
+}
+
 // ---- bad input ----------------------------------------------------------------------------------
 
 TEST(RotationCoefficients, PiecewiseConstantTakesACellMetricAndIsExactWhenItIsFlat)
