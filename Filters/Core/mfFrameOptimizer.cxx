@@ -4,6 +4,7 @@
 #include "mfFrameLevels.h"
 #include "mfLaplacianSpectrum.h"
 #include "mfMetric.h"
+#include "mfTransportedNeighbours.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -61,48 +62,17 @@ inline void constrain(const FrameLevel& L, long long v, SH9& u)
   }
 }
 
-// Calls f(weight, transported neighbour value) for every link of v: the neighbour's vector moved to
-// v by D(R_qp) (q the neighbour, p = v), built on the fly from the input's quaternion (SH-FACTS
-// s3: the Euler phases cost about as much as one application, and reading 32 bytes per pair
-// instead of 192 cached ones is what the loop is bound by; benchPipeline measures both).
-template<class V, class F>
-inline void forEachTransported(const FrameLevel& L,
-                               const std::vector<V>& x,
-                               long long v,
-                               const F& f)
-{
-  const std::uint8_t l = L.links[static_cast<std::size_t>(v)];
-  const VoxelGrid& g = L.grid();
-  const FrameFieldInput& in = *L.in;
-  for (int a = 0; a < 3; ++a) {
-    const long long s = voxelStride(g, a);
-    if (plusLink(l, a)) {
-      // q = v + e_a, R_qp = T_a[v]^T.
-      const Eigen::Quaterniond t = in.transportAt(a, v);
-      const auto& xq = load(x[static_cast<std::size_t>(v + s)]);
-      if (isIdentityTransport(t, L.identityTolerance2))
-        f(L.weight[a], xq);
-      else
-        f(L.weight[a], WignerD(t).applyTranspose(xq));
-    }
-    if (minusLink(l, a)) {
-      // q = v - e_a, R_qp = T_a[q].
-      const Eigen::Quaterniond t = in.transportAt(a, v - s);
-      const auto& xq = load(x[static_cast<std::size_t>(v - s)]);
-      if (isIdentityTransport(t, L.identityTolerance2))
-        f(L.weight[a], xq);
-      else
-        f(L.weight[a], WignerD(t).apply(xq));
-    }
-  }
-}
-
-// (L x)_v = degree_v x_v - sum_links w D(R_qp) x_q.
+// (L x)_v = degree_v x_v - sum_links w D(R_qp) x_q, the transported neighbours of
+// mfTransportedNeighbours.h: D(R) is rebuilt on the fly from the input's quaternions (32 bytes per
+// pair instead of 192 bytes of cached Euler phases), four transports at a time.
 template<class V>
-inline SH9 laplacian(const FrameLevel& L, const std::vector<V>& x, long long v)
+inline SH9 laplacian(const FrameLevel& L,
+                     const TransportedNeighbours<V>& n,
+                     const SH9& xv,
+                     long long v)
 {
-  SH9 out = L.degree(v) * load(x[static_cast<std::size_t>(v)]);
-  forEachTransported(L, x, v, [&](double w, const SH9& t) { out -= w * t; });
+  SH9 out = L.degree(v) * xv;
+  n.forEach(L, v, [&](double w, const SH9& t) { out -= w * t; });
   return out;
 }
 
@@ -126,20 +96,19 @@ double levelEnergy(const FrameLevel& L,
                    std::vector<double>* local)
 {
   const auto s = blocks.sum<1>([&](long long b, long long e, double* acc) {
-    for (long long v = b; v < e; ++v) {
+    forEachWithNeighbours(L, x, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
       if (!L.inside(v)) {
         if (local)
           (*local)[v] = 0;
-        continue;
+        return;
       }
       double ev = 0;
       const auto& xv = load(x[v]);
-      forEachTransported(
-        L, x, v, [&](double w, const SH9& t) { ev += w * (t - xv).squaredNorm(); });
+      n.forEach(L, v, [&](double w, const SH9& t) { ev += w * (t - xv).squaredNorm(); });
       if (local)
         (*local)[v] = 0.5 * ev;
       acc[0] += 0.5 * ev;
-    }
+    });
   });
   return s[0];
 }
@@ -163,16 +132,16 @@ double startStep(const FrameLevel& L,
                  double* rz)
 {
   const auto a0 = blocks.sum<2>([&](long long b, long long e, double* acc) {
-    for (long long v = b; v < e; ++v) {
+    forEachWithNeighbours(L, w.x, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
       if (!L.inside(v)) {
         w.r[v].setZero();
         w.p[v].setZero();
-        continue;
+        return;
       }
       const auto& xv = load(w.x[v]);
       SH9 lx = L.degree(v) * xv;
       double ev = 0;
-      forEachTransported(L, w.x, v, [&](double wt, const SH9& t) {
+      n.forEach(L, v, [&](double wt, const SH9& t) {
         lx -= wt * t;
         ev += wt * (t - xv).squaredNorm();
       });
@@ -183,7 +152,7 @@ double startStep(const FrameLevel& L,
       const double d = 1 + tau * L.degree(v);
       store(w.p[v], r / d);
       acc[1] += r.squaredNorm() / d;
-    }
+    });
   });
   *rz = a0[1];
   return a0[0];
@@ -202,17 +171,17 @@ StepStats finishStep(const FrameLevel& L,
   const double stop = opt.cgTolerance * opt.cgTolerance * rz;
   for (int it = 0; it < opt.cgMaxIterations && rz > stop && rz > 0; ++it) {
     const auto a1 = blocks.sum<1>([&](long long b, long long e, double* acc) {
-      for (long long v = b; v < e; ++v) {
+      forEachWithNeighbours(L, w.p, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
         if (!L.inside(v)) {
           w.q[v].setZero();
-          continue;
+          return;
         }
         const auto& pv = load(w.p[v]);
-        SH9 q = pv + tau * laplacian(L, w.p, v);
+        SH9 q = pv + tau * laplacian(L, n, pv, v);
         constrain(L, v, q);
         store(w.q[v], q);
         acc[0] += pv.dot(q);
-      }
+      });
     });
     if (!(a1[0] > 0))
       break; // p = 0 up to round-off

@@ -1,6 +1,7 @@
 #include "mfSphericalHarmonics.h"
 
 #include "mfError.h"
+#include "mfWignerFactors.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -25,17 +26,32 @@ void requireFinite(const SH9& q, const char* what)
 }
 
 // ---- Euler phases ----------------------------------------------------------------------------
-// cos/sin(m a) for m = 1..4 from e^{ia} = (c, s) by complex multiplication (no trigonometry).
+// The factors and phases of mfWignerFactors.h in double (the batched D(R) v of mfWignerBatch.cxx
+// runs the same code in SIMD lanes).
+using wigner::S14_4;
+using wigner::S2_4;
+using wigner::S35_8;
+using wigner::S5_4;
+using wigner::S7_4;
 inline void powers(double c, double s, double* C, double* S)
 {
-  C[0] = c;
-  S[0] = s;
-  C[1] = c * c - s * s;
-  S[1] = 2 * c * s;
-  C[2] = C[1] * c - S[1] * s;
-  S[2] = C[1] * s + S[1] * c;
-  C[3] = C[1] * C[1] - S[1] * S[1];
-  S[3] = 2 * C[1] * S[1];
+  wigner::powers<double>(c, s, C, S);
+}
+inline void dz(const double* C, const double* S, const double* in, double* out)
+{
+  wigner::dz<double>(C, S, in, out);
+}
+inline void dzT(const double* C, const double* S, const double* in, double* out)
+{
+  wigner::dzT<double>(C, S, in, out);
+}
+inline void xMul(const double* v, double* o)
+{
+  wigner::xMul<double>(v, o);
+}
+inline void xTMul(const double* v, double* o)
+{
+  wigner::xTMul<double>(v, o);
 }
 
 // ZYZ angles of R(q) = R_z(alpha) R_y(beta) R_z(gamma) as unit complex numbers, trig-free
@@ -58,13 +74,8 @@ inline void eulerPhases(const Eigen::Quaterniond& q, double C[3][4], double S[3]
   const double inv = 1 / nsq;
   const double pp = r1sq * r2sq;
   if (pp > 1e-200) {
-    // Generic case, one sqrt: p = rho1 rho2, e^{i alpha} = a b / p, e^{i gamma} = a conj(b) / p
-    // with a = w + iz, b = y - ix, and e^{i beta} = (rho1^2 - rho2^2 + 2i p) / |q|^2.
-    const double p = std::sqrt(pp);
-    const double ip = 1 / p;
-    powers((w * y + z * x) * ip, (z * y - w * x) * ip, C[0], S[0]);
-    powers((r1sq - r2sq) * inv, 2 * p * inv, C[1], S[1]);
-    powers((w * y - z * x) * ip, (w * x + z * y) * ip, C[2], S[2]);
+    // Generic case, one sqrt (mfWignerFactors.h).
+    wigner::genericPhases<double>(w, x, y, z, r1sq, r2sq, inv, std::sqrt(pp), C, S);
     return;
   }
   // beta within ~1e-100 of 0 or pi (the product above would lose precision in the subnormal
@@ -84,66 +95,6 @@ inline void eulerPhases(const Eigen::Quaterniond& q, double C[3][4], double S[3]
   powers(ur * vr - ui * vi, ur * vi + ui * vr, C[0], S[0]);
   powers((r1sq - r2sq) * inv, 2 * r1 * r2 * inv, C[1], S[1]);
   powers(ur * vr + ui * vi, ui * vr - ur * vi, C[2], S[2]);
-}
-
-// ---- the sparse factors ------------------------------------------------------------------------
-// Dz(a): e_0 fixed, (Dz v)_{+m} = cos(ma) v_{+m} - sin(ma) v_{-m}, (Dz v)_{-m} = sin(ma) v_{+m} +
-// cos(ma) v_{-m} (= expm(a L_z) with (L_z)_{-m,+m} = m).
-inline void dz(const double* C, const double* S, const double* in, double* out)
-{
-  out[4] = in[4];
-  for (int m = 1; m <= 4; ++m) {
-    const double p = in[4 + m], n = in[4 - m];
-    out[4 + m] = C[m - 1] * p - S[m - 1] * n;
-    out[4 - m] = S[m - 1] * p + C[m - 1] * n;
-  }
-}
-
-// Dz(-a) = Dz(a)^T.
-inline void dzT(const double* C, const double* S, const double* in, double* out)
-{
-  out[4] = in[4];
-  for (int m = 1; m <= 4; ++m) {
-    const double p = in[4 + m], n = in[4 - m];
-    out[4 + m] = C[m - 1] * p + S[m - 1] * n;
-    out[4 - m] = -S[m - 1] * p + C[m - 1] * n;
-  }
-}
-
-// X = D(R_x(+pi/2)), the 21 entries of SH-FACTS s3 (row m, col m') at [m + 4][m' + 4]. It
-// decouples into blocks {0,2}<-{5,7}, {5,7}<-{0,2}, {1,3}<-{1,3}, {4,6,8}<-{4,6,8}. Literal
-// constants (not std::sqrt) so that they are constant-initialised before any static table.
-constexpr double S2_4 = 0.353553390593273762200422181052;  // sqrt(2)/4
-constexpr double S14_4 = 0.93541434669348534639593718308;  // sqrt(14)/4
-constexpr double S7_4 = 0.66143782776614764762540393841;   // sqrt(7)/4
-constexpr double S5_4 = 0.559016994374947424102293417182;  // sqrt(5)/4
-constexpr double S35_8 = 0.739509972887452005320916036445; // sqrt(35)/8
-
-inline void xMul(const double* v, double* o)
-{
-  o[0] = S14_4 * v[5] - S2_4 * v[7];
-  o[2] = S2_4 * v[5] + S14_4 * v[7];
-  o[5] = -S14_4 * v[0] - S2_4 * v[2];
-  o[7] = S2_4 * v[0] - S14_4 * v[2];
-  o[1] = -0.75 * v[1] + S7_4 * v[3];
-  o[3] = S7_4 * v[1] + 0.75 * v[3];
-  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
-  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
-  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
-}
-
-inline void xTMul(const double* v, double* o)
-{
-  o[5] = S14_4 * v[0] + S2_4 * v[2];
-  o[7] = -S2_4 * v[0] + S14_4 * v[2];
-  o[0] = -S14_4 * v[5] + S2_4 * v[7];
-  o[2] = -S2_4 * v[5] - S14_4 * v[7];
-  // The {1,3} and {4,6,8} blocks are symmetric.
-  o[1] = -0.75 * v[1] + S7_4 * v[3];
-  o[3] = S7_4 * v[1] + 0.75 * v[3];
-  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
-  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
-  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
 }
 
 constexpr double XrefA = 0.763762615825973334431341198954; // sqrt(7/12), coefficient of e_0
@@ -550,26 +501,15 @@ Eigen::Vector3d WignerD::eulerAngles() const
 
 SH9 WignerD::apply(const SH9& v) const
 {
-  double a[9], b[9];
   SH9 out;
-  dz(this->C[2], this->S[2], v.data(), a);
-  xMul(a, b);
-  dz(this->C[1], this->S[1], b, a);
-  xTMul(a, b);
-  dz(this->C[0], this->S[0], b, out.data());
+  wigner::apply<double>(this->C, this->S, v.data(), out.data());
   return out;
 }
 
 SH9 WignerD::applyTranspose(const SH9& v) const
 {
-  // D^T = Dz(-gamma) X^T Dz(-beta) X Dz(-alpha).
-  double a[9], b[9];
   SH9 out;
-  dzT(this->C[0], this->S[0], v.data(), a);
-  xMul(a, b);
-  dzT(this->C[1], this->S[1], b, a);
-  xTMul(a, b);
-  dzT(this->C[2], this->S[2], b, out.data());
+  wigner::applyTranspose<double>(this->C, this->S, v.data(), out.data());
   return out;
 }
 

@@ -1,0 +1,111 @@
+#ifndef mfTransportedNeighbours_h
+#define mfTransportedNeighbours_h
+// The frame optimiser's neighbour values moved to each voxel, D(R_qp) x_q for every link (q the
+// neighbour, p the voxel), for a run of consecutive voxels at a time: the transports of the run
+// go through applyWignerBatch (mfWignerBatch.h) four at a time instead of one WignerD each,
+// which is what the Laplacian, the heat step's start and the energy spend their time on. The
+// values are those of WignerD(T).apply / applyTranspose bit for bit, so the loops that consume
+// them add them up exactly as before.
+#include "mfFrameLevels.h"
+#include "mfWignerBatch.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+namespace mf {
+/// Runs of up to kRun voxels: 6 x kRun transported values (and as many staged float inputs)
+/// stay in the first-level cache.
+template<class V>
+class TransportedNeighbours
+{
+public:
+  static constexpr int kRun = 32;
+
+  /// Computes the values of voxels [b, e), e - b <= kRun, from the field x.
+  void fill(const FrameLevel& L, const std::vector<V>& x, long long b, long long e)
+  {
+    this->Begin = b;
+    const VoxelGrid& g = L.grid();
+    const FrameFieldInput& in = *L.in;
+    for (int a = 0; a < 3; ++a) {
+      const long long s = voxelStride(g, a);
+      for (int minus = 0; minus < 2; ++minus) {
+        const int slot = 2 * a + minus;
+        int count = 0;
+        for (long long v = b; v < e; ++v) {
+          const std::uint8_t l = L.links[static_cast<std::size_t>(v)];
+          if (!(minus ? minusLink(l, a) : plusLink(l, a)))
+            continue;
+          // +a: q = v + e_a, R_qp = T_a[v]^T; -a: q = v - e_a, R_qp = T_a[q].
+          const long long q = minus ? v - s : v + s;
+          const Eigen::Quaterniond t = in.transportAt(a, minus ? q : v);
+          const int i = static_cast<int>(v - b);
+          SH9& out = this->Value[slot][i];
+          const double* xq = this->input(x, q, slot, i);
+          if (isIdentityTransport(t, L.identityTolerance2)) {
+            out = Eigen::Map<const SH9>(xq);
+            continue;
+          }
+          this->Items[count++] = WignerBatchItem{t.w(), t.x(), t.y(), t.z(), xq, out.data()};
+        }
+        applyWignerBatch(this->Items, count, !minus);
+      }
+    }
+  }
+
+  /// f(weight, D(R_qp) x_q) for every link of v (in [b, e) of the last fill), in the order of
+  /// the link bits: +x, -x, +y, -y, +z, -z.
+  template<class F>
+  void forEach(const FrameLevel& L, long long v, const F& f) const
+  {
+    const std::uint8_t l = L.links[static_cast<std::size_t>(v)];
+    const int i = static_cast<int>(v - this->Begin);
+    for (int a = 0; a < 3; ++a) {
+      if (plusLink(l, a))
+        f(L.weight[a], this->Value[2 * a][i]);
+      if (minusLink(l, a))
+        f(L.weight[a], this->Value[2 * a + 1][i]);
+    }
+  }
+
+private:
+  // x_q as doubles: in place for double work vectors, else rounded up into Stage.
+  const double* input(const std::vector<V>& x, long long q, int slot, int i)
+  {
+    if constexpr (std::is_same_v<V, SH9>) {
+      (void)slot;
+      (void)i;
+      return x[static_cast<std::size_t>(q)].data();
+    } else {
+      this->Stage[slot][i] = x[static_cast<std::size_t>(q)].template cast<double>();
+      return this->Stage[slot][i].data();
+    }
+  }
+
+  long long Begin = 0;
+  SH9 Value[6][kRun];
+  std::conditional_t<std::is_same_v<V, SH9>, char, SH9> Stage[6][kRun];
+  WignerBatchItem Items[kRun];
+};
+
+/// body(v, neighbours) for v = b..e-1 in order, the neighbours filled run by run.
+template<class V, class Body>
+void forEachWithNeighbours(const FrameLevel& L,
+                           const std::vector<V>& x,
+                           long long b,
+                           long long e,
+                           const Body& body)
+{
+  TransportedNeighbours<V> n;
+  for (long long r = b; r < e; r += TransportedNeighbours<V>::kRun) {
+    const long long re = std::min<long long>(e, r + TransportedNeighbours<V>::kRun);
+    n.fill(L, x, r, re);
+    for (long long v = r; v < re; ++v)
+      body(v, static_cast<const TransportedNeighbours<V>&>(n));
+  }
+}
+} // namespace mf
+
+#endif

@@ -1,0 +1,31 @@
+#ifndef mfWignerBatch_h
+#define mfWignerBatch_h
+// D(R) v for many (quaternion, vector) pairs at once: the frame optimiser's hot loop (every
+// Laplacian applies about six transports per voxel, rebuilt from the quaternion each time).
+// Four pairs go through the factored form of WignerD (mfSphericalHarmonics.h, SH-FACTS s3) side
+// by side in SIMD lanes: AVX2 where the CPU has it (chosen at run time, so the build stays
+// portable), SSE2 otherwise. Every lane performs the very IEEE operations of WignerD(q).apply(v)
+// (or applyTranspose) in the same order, without fused multiply-adds, so the results are the
+// same bit for bit as the one-at-a-time code on the portable build (a build with FMA contraction,
+// e.g. -march=native, may round both differently; the tests compare to 1e-13).
+#include "mfSphericalHarmonics.h"
+
+namespace mf {
+/// One pair: the quaternion (w, x, y, z; any norm > 0, as WignerD) and the vector to move.
+struct WignerBatchItem
+{
+  double w, x, y, z;
+  const double* in; ///< 9 doubles
+  double* out;      ///< 9 doubles, may not alias in
+};
+
+/// out_i = D(R(q_i)) in_i, or D(R(q_i))^T in_i with transpose, for items[0..n): the values of
+/// WignerD(q_i).apply(in_i) / applyTranspose(in_i). Throws mf::InputError like WignerD for a zero
+/// or non-finite quaternion. portable: the SSE2 code even where AVX2 is available (for tests).
+void applyWignerBatch(const WignerBatchItem* items, int n, bool transpose, bool portable = false);
+
+/// Whether applyWignerBatch runs on AVX2 on this machine (else SSE2).
+bool wignerBatchUsesAvx2();
+} // namespace mf
+
+#endif

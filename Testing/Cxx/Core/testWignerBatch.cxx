@@ -1,0 +1,122 @@
+// Tests of mfWignerBatch: the batched D(R) v against the one-at-a-time WignerD (bit for bit on
+// the portable build, where neither rounds through fused multiply-adds) and against the matrix
+// exponential of the generators (an independent reference), on both instruction sets.
+#include "mfError.h"
+#include "mfRandom.h"
+#include "mfRotation.h"
+#include "mfSphericalHarmonics.h"
+#include "mfWignerBatch.h"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+using mf::Matrix9d;
+using mf::SH9;
+
+Matrix9d expmOfGenerators(const Eigen::Quaterniond& q)
+{
+  const Eigen::AngleAxisd aa(q.normalized());
+  const Eigen::Vector3d w = aa.angle() * aa.axis();
+  const Matrix9d A =
+    w.x() * mf::shGenerator(0) + w.y() * mf::shGenerator(1) + w.z() * mf::shGenerator(2);
+  return A.exp();
+}
+
+// Random rotations (some scaled, some negated: only the direction of q matters), the identity,
+// half turns and rotations within 1e-120 of beta = 0 or pi (the lanes hand those to WignerD).
+std::vector<Eigen::Quaterniond> testQuaternions(int n)
+{
+  mf::SplitMix rng(11);
+  std::vector<Eigen::Quaterniond> q;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Quaterniond r = mf::randomRotation(rng);
+    if (i % 5 == 1)
+      r.coeffs() *= 1.7;
+    if (i % 7 == 2)
+      r.coeffs() = -r.coeffs();
+    q.push_back(r);
+  }
+  q.insert(q.begin() + 3, Eigen::Quaterniond(1, 0, 0, 0));
+  q.insert(q.begin() + 6, Eigen::Quaterniond(0, 1, 0, 0));
+  q.insert(q.begin() + 9, Eigen::Quaterniond(0, 0.6, 0.8, 0));
+  q.insert(q.begin() + 10, Eigen::Quaterniond(0.8, 1e-130, 0, 0.6));
+  q.insert(q.begin() + 17, Eigen::Quaterniond(1e-125, 0.6, 0.8, 1e-130));
+  q.insert(q.begin() + 18, Eigen::Quaterniond(std::cos(0.3), 0, 0, std::sin(0.3)));
+  return q;
+}
+
+void checkBatch(bool transpose, bool portable)
+{
+  // 203 items: groups of four and a tail of three.
+  const std::vector<Eigen::Quaterniond> q = testQuaternions(197);
+  const int n = static_cast<int>(q.size());
+  mf::SplitMix rng(5);
+  std::vector<SH9> in(n), out(n, SH9::Constant(NAN));
+  std::vector<mf::WignerBatchItem> items(n);
+  for (int i = 0; i < n; ++i) {
+    in[i] = i % 2 ? mf::frameSH(mf::randomRotation(rng)) : SH9::Random();
+    items[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), in[i].data(), out[i].data()};
+  }
+  mf::applyWignerBatch(items.data(), n, transpose, portable);
+  double err = 0;
+  int differ = 0;
+  for (int i = 0; i < n; ++i) {
+    const mf::WignerD d(q[i]);
+    const SH9 one = transpose ? d.applyTranspose(in[i]) : d.apply(in[i]);
+    const Matrix9d E = expmOfGenerators(q[i]);
+    const SH9 ref = transpose ? SH9(E.transpose() * in[i]) : SH9(E * in[i]);
+    err = std::max(err, (out[i] - ref).cwiseAbs().maxCoeff() / std::max(1.0, in[i].norm()));
+    EXPECT_LT((out[i] - one).cwiseAbs().maxCoeff(), 1e-15) << "item " << i;
+    for (int k = 0; k < 9; ++k)
+      differ += out[i][k] != one[k];
+  }
+  EXPECT_LT(err, 1e-13);
+#if !defined(__FMA__)
+  // The same IEEE operations in the same order: identical bits.
+  EXPECT_EQ(differ, 0);
+#endif
+}
+} // namespace
+
+TEST(WignerBatch, EqualsWignerDAndTheMatrixExponential)
+{
+  checkBatch(false, false);
+  checkBatch(true, false);
+}
+
+TEST(WignerBatch, PortableCodeEqualsWignerD)
+{
+  checkBatch(false, true);
+  checkBatch(true, true);
+}
+
+TEST(WignerBatch, EmptyAndSingleBatches)
+{
+  mf::applyWignerBatch(nullptr, 0, false);
+  const Eigen::Quaterniond q = Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized();
+  const SH9 in = SH9::LinSpaced(-1, 1);
+  SH9 out;
+  const mf::WignerBatchItem item{q.w(), q.x(), q.y(), q.z(), in.data(), out.data()};
+  mf::applyWignerBatch(&item, 1, false);
+  EXPECT_LT((out - mf::applyWigner(q, in)).cwiseAbs().maxCoeff(), 1e-15);
+  mf::applyWignerBatch(&item, 1, true);
+  EXPECT_LT((out - mf::applyWignerTranspose(q, in)).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(WignerBatch, BadQuaternionThrowsLikeWignerD)
+{
+  const SH9 in = SH9::Ones();
+  std::vector<SH9> out(5);
+  std::vector<mf::WignerBatchItem> items;
+  for (int i = 0; i < 5; ++i)
+    items.push_back({1, 0.5, 0.5, 0.5, in.data(), out[i].data()});
+  items[3].w = items[3].x = items[3].y = items[3].z = 0;
+  EXPECT_THROW(mf::applyWignerBatch(items.data(), 5, false), mf::InputError);
+  items[3].w = NAN;
+  EXPECT_THROW(mf::applyWignerBatch(items.data(), 5, true, true), mf::InputError);
+}
