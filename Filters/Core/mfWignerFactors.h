@@ -85,6 +85,17 @@ MF_WIGNER_INLINE void dzT(const T* C, const T* S, const T* in, T* out)
   }
 }
 
+// The {1,3} and {4,6,8} blocks of X, which are symmetric (the same in X and X^T).
+template<class T>
+MF_WIGNER_INLINE void xSymmetricBlocks(const T* v, T* o)
+{
+  o[1] = -0.75 * v[1] + S7_4 * v[3];
+  o[3] = S7_4 * v[1] + 0.75 * v[3];
+  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
+  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
+  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
+}
+
 template<class T>
 MF_WIGNER_INLINE void xMul(const T* v, T* o)
 {
@@ -92,11 +103,7 @@ MF_WIGNER_INLINE void xMul(const T* v, T* o)
   o[2] = S2_4 * v[5] + S14_4 * v[7];
   o[5] = -S14_4 * v[0] - S2_4 * v[2];
   o[7] = S2_4 * v[0] - S14_4 * v[2];
-  o[1] = -0.75 * v[1] + S7_4 * v[3];
-  o[3] = S7_4 * v[1] + 0.75 * v[3];
-  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
-  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
-  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
+  xSymmetricBlocks<T>(v, o);
 }
 
 template<class T>
@@ -106,12 +113,7 @@ MF_WIGNER_INLINE void xTMul(const T* v, T* o)
   o[7] = -S2_4 * v[0] + S14_4 * v[2];
   o[0] = -S14_4 * v[5] + S2_4 * v[7];
   o[2] = -S2_4 * v[5] - S14_4 * v[7];
-  // The {1,3} and {4,6,8} blocks are symmetric.
-  o[1] = -0.75 * v[1] + S7_4 * v[3];
-  o[3] = S7_4 * v[1] + 0.75 * v[3];
-  o[4] = 0.375 * v[4] + S5_4 * v[6] + S35_8 * v[8];
-  o[6] = S5_4 * v[4] + 0.5 * v[6] - S7_4 * v[8];
-  o[8] = S35_8 * v[4] - S7_4 * v[6] + 0.125 * v[8];
+  xSymmetricBlocks<T>(v, o);
 }
 
 // D(R) v from the phases (v and out may not alias).
