@@ -195,6 +195,10 @@ int vtkMFMetricDesign::RequestData(vtkInformation*,
     }
     output->ShallowCopy(input);
     output->GetPointData()->AddArray(metric);
+    // The active tensors, so that ParaView's metric-array lists default to it downstream (where
+    // Metric Connection adds the alphabetically earlier ConnectionWRecovered). Not SetTensors: it
+    // would drop an active tensor array the input already had.
+    output->GetPointData()->SetActiveTensors("MetricSqrt");
     output->GetPointData()->AddArray(constrained);
     const auto addValue = [output](const char* name, double value) {
       vtkNew<vtkDoubleArray> a;

@@ -242,6 +242,10 @@ int vtkMFMetricField::RequestData(vtkInformation*,
     }
     output->ShallowCopy(input);
     output->GetPointData()->AddArray(result);
+    // The active tensors, so that ParaView's metric-array lists default to it downstream (where
+    // Metric Connection adds the alphabetically earlier ConnectionWRecovered). Not SetTensors: it
+    // would drop an active tensor array the input already had.
+    output->GetPointData()->SetActiveTensors("MetricSqrt");
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< "Metric (" << sourceName(this->Source) << "): " << e.what());
     return 0;

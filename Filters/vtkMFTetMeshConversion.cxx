@@ -155,11 +155,17 @@ std::vector<Eigen::Matrix3d> metricSqrtFromArray(vtkInformation* arrayInfo,
         << numberOfPoints << " points";
     throw mf::InputError(msg.str());
   }
+  // mf::Connection checks every value again but calls it MetricSqrt; another selected array (a
+  // wrong pick in ParaView's array list, say) is checked here so that the message names it.
+  const std::string label = "array '" + name + "' (read as the metric square root A)";
   std::vector<Eigen::Matrix3d> a(static_cast<std::size_t>(numberOfPoints));
   double tuple[9];
   for (vtkIdType i = 0; i < numberOfPoints; ++i) {
     array->GetTuple(i, tuple);
     a[static_cast<std::size_t>(i)] = mf::matrixFromRowMajor9(tuple);
+    if (name != "MetricSqrt") {
+      mf::checkSymmetricPositiveDefinite(a[static_cast<std::size_t>(i)], i, label);
+    }
   }
   return a;
 }

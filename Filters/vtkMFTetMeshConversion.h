@@ -35,8 +35,9 @@ METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> toMatrices(vtkDataArray*
 /// name in messages; default name `MetricSqrt`). An empty name means the point array `MetricSqrt`
 /// of `input` (ParaView's array list leaves the name empty when the input has not run yet).
 /// Throws unless the array is present, a point array, has 9 components (row-major) and one tuple
-/// per point of `input`. Finiteness, symmetry and definiteness are
-/// left to mf::Connection, whose messages name the point and show the matrix.
+/// per point of `input`. Finiteness, symmetry and definiteness are left to mf::Connection, whose
+/// messages name the point and show the matrix, except for an array not named MetricSqrt: its
+/// values are checked here, so that the messages name the array.
 METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
   vtkInformation* arrayInfo,
   vtkDataArray* array,

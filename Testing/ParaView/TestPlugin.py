@@ -368,6 +368,17 @@ class TestPipeline(unittest.TestCase):
         np.testing.assert_allclose(w[middle], expected_w, rtol=0, atol=1e-10)
         np.testing.assert_allclose(w[outer], 0, rtol=0, atol=1e-10)
         self.assertEqual(connection.PointData["ConnectionWRecovered"].GetNumberOfComponents(), 9)
+        # Downstream of Metric Connection two 9-component point arrays are on offer; the metric
+        # selections default to MetricSqrt, not the alphabetically first ConnectionWRecovered.
+        downstream = [RotationCoefficients(Input=connection, Depth=1),
+                      MetricConnection(Input=connection), MetricCurvature(Input=connection),
+                      AdaptiveFrameField(Input=connection, Depth=1)]
+        for proxy in downstream:
+            self.assertEqual(list(proxy.MetricArray)[1], "MetricSqrt", proxy.GetXMLName())
+        downstream[0].UpdatePipeline()
+        self.assertEqual(downstream[0].GetDataInformation().GetNumberOfPoints(), 4 ** 3)
+        for proxy in reversed(downstream):
+            Delete(proxy)
 
         # Changing an enumeration by its text re-executes with the other scheme.
         connection.Scheme = "Centroid"

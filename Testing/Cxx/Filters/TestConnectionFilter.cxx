@@ -302,6 +302,31 @@ TEST(ConnectionFilterBadInput, NonSpdMetricNamesThePoint)
   EXPECT_TRUE(r2.mentions("point 2: MetricSqrt has a non-finite entry")) << r2.all();
 }
 
+TEST(ConnectionFilterBadInput, NonSpdSelectedArrayIsNamed)
+{
+  // A 9-component array other than MetricSqrt selected as the metric (ParaView's array list picks
+  // the alphabetically first, e.g. ConnectionWRecovered on Metric Connection's output): the message
+  // names the array actually read, not MetricSqrt.
+  auto grid = mftest::latticeGrid(1);
+  setMetric(grid, 9, -1, nullptr);
+  vtkNew<vtkDoubleArray> w;
+  w->SetName("ConnectionWRecovered");
+  w->SetNumberOfComponents(9);
+  w->SetNumberOfTuples(grid->GetNumberOfPoints());
+  w->Fill(0.0);
+  grid->GetPointData()->AddArray(w);
+  vtkNew<vtkMFConnection> connection;
+  connection->SetInputData(grid);
+  connection->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ConnectionWRecovered");
+  const auto r = mftest::update(connection);
+  EXPECT_FALSE(r.succeeded);
+  EXPECT_TRUE(r.mentions("point 0: array 'ConnectionWRecovered' (read as the metric square root "
+                         "A) is not positive definite"))
+    << r.all();
+  EXPECT_FALSE(r.mentions("MetricSqrt is not")) << r.all();
+}
+
 TEST(ConnectionFilterBadInput, BadMeshes)
 {
   {

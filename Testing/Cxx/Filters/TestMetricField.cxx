@@ -104,6 +104,24 @@ TEST(MetricField, Layers2DPresetOnTheUnitCube)
   }
 }
 
+TEST(MetricField, MetricSqrtIsTheActiveTensorsAndInputArraysStay)
+{
+  // ParaView's metric-array lists default to the active tensors (downstream of Metric Connection
+  // the alphabetically first 9-component array is ConnectionWRecovered); the input's own active
+  // tensor array stays in the output.
+  auto grid = mftest::latticeGrid(2);
+  addPointArray(grid, "T", 9, [](vtkIdType, double* t) { std::fill(t, t + 9, 2.0); });
+  grid->GetPointData()->SetActiveTensors("T");
+  vtkNew<vtkMFMetricField> filter;
+  auto out = runFilter(filter, grid);
+  ASSERT_NE(out->GetPointData()->GetTensors(), nullptr);
+  EXPECT_STREQ(out->GetPointData()->GetTensors()->GetName(), "MetricSqrt");
+  EXPECT_EQ(out->GetPointData()->GetTensors(), out->GetPointData()->GetArray("MetricSqrt"));
+  ASSERT_NE(out->GetPointData()->GetArray("T"), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetArray("T")->GetComponent(3, 4), 2.0);
+  EXPECT_STREQ(grid->GetPointData()->GetTensors()->GetName(), "T"); // the input is untouched
+}
+
 TEST(MetricField, PresetsUseTheBoundingBox)
 {
   const double lo[3] = {-1.0, 0.0, 10.0}, hi[3] = {3.0, 2.0, 16.0};

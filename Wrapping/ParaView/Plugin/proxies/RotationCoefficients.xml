@@ -36,7 +36,10 @@
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
                             animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+        <!-- attribute_type: the default is the active tensors (MetricSqrt, as Metric Field and
+             Metric Design set it), not the alphabetically first 9-component array. -->
+        <ArrayListDomain name="array_list" input_domain_name="input_array"
+                         attribute_type="Tensors">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
