@@ -84,7 +84,7 @@ public:
   ///@{
   /// Connection scheme (vtkMFRotationCoefficients::SchemeType), transport tolerance, MBO steps
   /// per level. Defaults RECOVERED (mf::kDefaultConnectionScheme), 1e-6, 300.
-  vtkSetClampMacro(Scheme, int, 0, 2);
+  vtkSetClampMacro(Scheme, int, 0, 3); // THESIS .. PIECEWISE_CONSTANT
   vtkGetMacro(Scheme, int);
   vtkSetClampMacro(Epsilon, double, 1e-300, 1.0);
   vtkGetMacro(Epsilon, double);

@@ -20,7 +20,9 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace {
 const std::string kDataDir = METRICFIELDS_DATA_DIR;
@@ -91,6 +93,43 @@ TEST(AdaptiveFrameField, BallLeavesImageAndGraph)
   EXPECT_EQ(field(graph, "Junctions"), 8);
   EXPECT_EQ(field(graph, "NumberOfCurves"), 20);
   EXPECT_GT(field(graph, "Iterations"), 0);
+}
+
+TEST(AdaptiveFrameField, EverySchemeIsTaken)
+{
+  // The four connection schemes of vtkMFRotationCoefficients, piecewise-constant (3) included: it
+  // used to be clamped to centroid (2), so `run --adaptive --scheme piecewise-constant` silently
+  // gave the centroid field.
+  vtkNew<vtkMFMeditReader> reader;
+  reader->SetFileName((kDataDir + "/sphere_r0.17.mesh").c_str());
+  vtkNew<vtkMFMetricField> metric;
+  metric->SetInputConnection(reader->GetOutputPort());
+  metric->SetSourceToPreset();
+  metric->SetPreset(vtkMFMetricField::PRESET_RADIAL);
+  std::vector<Eigen::Matrix3d> first;
+  for (int scheme : {2, 3}) {
+    vtkNew<vtkMFAdaptiveFrameField> adaptive;
+    adaptive->SetInputConnection(metric->GetOutputPort());
+    adaptive->SetDepth(3);
+    adaptive->SetScheme(scheme);
+    EXPECT_EQ(adaptive->GetScheme(), scheme);
+    ASSERT_TRUE(mftest::update(adaptive).succeeded);
+    vtkDataArray* frame = adaptive->GetOutput()->GetCellData()->GetArray("Frame");
+    ASSERT_NE(frame, nullptr);
+    if (first.empty()) {
+      for (vtkIdType c = 0; c < frame->GetNumberOfTuples(); ++c)
+        first.push_back(matrix(frame, c));
+      continue;
+    }
+    ASSERT_EQ(static_cast<std::size_t>(frame->GetNumberOfTuples()), first.size());
+    double largest = 0;
+    for (vtkIdType c = 0; c < frame->GetNumberOfTuples(); ++c)
+      largest = std::max(largest, (matrix(frame, c) - first[static_cast<std::size_t>(c)]).norm());
+    EXPECT_GT(largest, 1e-3) << "piecewise-constant gave the centroid scheme's frames";
+  }
+  vtkNew<vtkMFAdaptiveFrameField> adaptive;
+  adaptive->SetScheme(4);
+  EXPECT_EQ(adaptive->GetScheme(), 3);
 }
 
 TEST(AdaptiveFrameField, BadInputIsRefused)

@@ -70,7 +70,8 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Thesis" />
           <Entry value="1" text="Recovered" />
-          <Entry value="2" text="Constant Metric" />
+          <Entry value="2" text="Centroid" />
+          <Entry value="3" text="Piecewise Constant" />
         </EnumerationDomain>
         <Documentation>How W is evaluated inside the tets (as Rotation Coefficients).</Documentation>
       </IntVectorProperty>
