@@ -256,3 +256,15 @@ mf_cli_test(run.adaptive-no-depth CODE 2 STDERR "--depth D is required with --ad
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive -o x)
 mf_cli_test(run.adaptive-dry-run CODE 2 STDERR "does not apply to --adaptive"
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --dry-run)
+# An option of the other pipeline is refused, not ignored (the run would silently differ from
+# its command line).
+mf_cli_test(run.adaptive-uniform-option CODE 2
+  STDERR "--feature-angle applies to the uniform grid only. --adaptive does not use it"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --feature-angle 30
+    -o x)
+mf_cli_test(run.adaptive-single-precision CODE 2 STDERR "--single-precision applies to the uniform"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --single-precision
+    -o x)
+mf_cli_test(run.octree-option-without-adaptive CODE 2
+  STDERR "--boundary-depth applies to the octree only: add --adaptive"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --boundary-depth 2 -o x)

@@ -57,8 +57,45 @@ bool isMeshFile(const std::string& path)
   return ext == ".vtu" || ext == ".vtk" || ext == ".mesh";
 }
 
+// The octree pipeline takes only --depth, --scheme, --eps and --steps of the uniform one's solve
+// options, and the uniform one none of the octree's: a given option that would be ignored is
+// refused, so that no run silently differs from what its command line asks for.
+void refuseInapplicable(const mfcli::Arguments& args)
+{
+  const bool adaptive = args.has("--adaptive");
+  static const char* const uniformOnly[] = {"--voxel-size",
+                                            "--stretched",
+                                            "--tau-mult",
+                                            "--tau-exp",
+                                            "--refine-tau",
+                                            "--tolerance",
+                                            "--feature-angle",
+                                            "--single-level",
+                                            "--single-precision",
+                                            "--random-start",
+                                            "--max-memory",
+                                            "--all-arrays",
+                                            "--alignment",
+                                            "--smoothing",
+                                            "--junction-core",
+                                            "--raw-edges",
+                                            "--no-intermediates"};
+  for (const mfcli::Option& o : mfcli::adaptiveOptions()) {
+    if (!adaptive && o.name != "--adaptive" && args.has(o.name))
+      throw mfcli::UsageError(o.name + " applies to the octree only: add --adaptive");
+  }
+  if (adaptive) {
+    for (const char* name : uniformOnly) {
+      if (args.has(name))
+        throw mfcli::UsageError(std::string(name) +
+                                " applies to the uniform grid only; --adaptive does not use it");
+    }
+  }
+}
+
 void configure(const mfcli::Arguments& args, Pipeline& p)
 {
+  refuseInapplicable(args);
   if (args.has("--box") == !args.positional.empty()) {
     throw mfcli::UsageError("give either --box X0 Y0 Z0 X1 Y1 Z1 or one mesh / surface file");
   }
