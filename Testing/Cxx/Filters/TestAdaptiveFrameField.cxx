@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <Eigen/Dense>
@@ -40,14 +41,21 @@ double field(vtkDataObject* d, const char* name)
   return a ? a->GetTuple1(0) : -1;
 }
 
-TEST(AdaptiveFrameField, BallLeavesImageAndGraph)
+// The unit ball (sphere_r0.17.mesh) with a preset metric; the filter keeps its reader alive.
+vtkSmartPointer<vtkMFMetricField> ballMetric(int preset)
 {
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName((kDataDir + "/sphere_r0.17.mesh").c_str());
-  vtkNew<vtkMFMetricField> metric;
+  auto metric = vtkSmartPointer<vtkMFMetricField>::New();
   metric->SetInputConnection(reader->GetOutputPort());
   metric->SetSourceToPreset();
-  metric->SetPreset(vtkMFMetricField::PRESET_CONSTANT);
+  metric->SetPreset(preset);
+  return metric;
+}
+
+TEST(AdaptiveFrameField, BallLeavesImageAndGraph)
+{
+  auto metric = ballMetric(vtkMFMetricField::PRESET_CONSTANT);
   vtkNew<vtkMFAdaptiveFrameField> adaptive;
   adaptive->SetInputConnection(metric->GetOutputPort());
   adaptive->SetDepth(4);
@@ -100,12 +108,7 @@ TEST(AdaptiveFrameField, EverySchemeIsTaken)
   // The four connection schemes of vtkMFRotationCoefficients, piecewise-constant (3) included: it
   // used to be clamped to centroid (2), so `run --adaptive --scheme piecewise-constant` silently
   // gave the centroid field.
-  vtkNew<vtkMFMeditReader> reader;
-  reader->SetFileName((kDataDir + "/sphere_r0.17.mesh").c_str());
-  vtkNew<vtkMFMetricField> metric;
-  metric->SetInputConnection(reader->GetOutputPort());
-  metric->SetSourceToPreset();
-  metric->SetPreset(vtkMFMetricField::PRESET_RADIAL);
+  auto metric = ballMetric(vtkMFMetricField::PRESET_RADIAL);
   std::vector<Eigen::Matrix3d> first;
   for (int scheme : {2, 3}) {
     vtkNew<vtkMFAdaptiveFrameField> adaptive;
