@@ -56,16 +56,15 @@ void expectHeader(std::istream& in, const std::string& path, const char* keyword
 }
 } // namespace
 
-void writeFra(const std::string& path, const std::vector<Eigen::Matrix3d>& frames)
+void writeFra(AtomicFile& file, const std::vector<Eigen::Matrix3d>& frames)
 {
   // readFra rejects non-finite values; refuse to write a file that could not be read back.
   for (std::size_t t = 0; t < frames.size(); ++t) {
     if (!frames[t].allFinite()) {
-      throw InputError("'" + path + "': the frame of tet " + std::to_string(t) +
+      throw InputError("'" + file.path() + "': the frame of tet " + std::to_string(t) +
                        " has a non-finite value");
     }
   }
-  AtomicFile file(path);
   std::FILE* out = file.file();
   std::fprintf(out, "FRA 1\n%zu 3 1\n", frames.size());
   for (const Eigen::Matrix3d& F : frames) {
@@ -73,6 +72,12 @@ void writeFra(const std::string& path, const std::vector<Eigen::Matrix3d>& frame
       std::fprintf(out, "%.17g %.17g %.17g\n", F(0, i), F(1, i), F(2, i));
     }
   }
+}
+
+void writeFra(const std::string& path, const std::vector<Eigen::Matrix3d>& frames)
+{
+  AtomicFile file(path);
+  writeFra(file, frames);
   file.commit();
 }
 
@@ -122,9 +127,12 @@ std::array<int, 3> signedAxes(const Eigen::Matrix3d& G)
   return axes;
 }
 
-void writePerm(const std::string& path, int numberOfTets, const std::vector<FaceMatching>& faces)
+namespace {
+// Before the file is created, so that a bad matching leaves no half-written file.
+void checkMatchings(const std::string& path,
+                    int numberOfTets,
+                    const std::vector<FaceMatching>& faces)
 {
-  // Checked before the file is created, so that a bad matching leaves no half-written file.
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (!isSignedPermutation(faces[f].targetAxis)) {
       throw InputError("'" + path + "': face " + std::to_string(f) + " has axes " +
@@ -136,13 +144,25 @@ void writePerm(const std::string& path, int numberOfTets, const std::vector<Face
                        std::to_string(numberOfTets) + ")");
     }
   }
-  AtomicFile file(path);
+}
+} // namespace
+
+void writePerm(AtomicFile& file, int numberOfTets, const std::vector<FaceMatching>& faces)
+{
+  checkMatchings(file.path(), numberOfTets, faces);
   std::FILE* out = file.file();
   std::fprintf(out, "PERM 1\n%d %zu 3\n", numberOfTets, faces.size());
   for (const FaceMatching& f : faces) {
     std::fprintf(
       out, "%d %d %d %d %d\n", f.tetA, f.tetB, f.targetAxis[0], f.targetAxis[1], f.targetAxis[2]);
   }
+}
+
+void writePerm(const std::string& path, int numberOfTets, const std::vector<FaceMatching>& faces)
+{
+  checkMatchings(path, numberOfTets, faces);
+  AtomicFile file(path);
+  writePerm(file, numberOfTets, faces);
   file.commit();
 }
 

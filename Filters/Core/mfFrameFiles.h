@@ -16,6 +16,8 @@
 #include <vector>
 
 namespace mf {
+class AtomicFile;
+
 struct FaceMatching
 {
   int tetA = -1;
@@ -27,12 +29,17 @@ struct FaceMatching
 /// frames[t].col(i) is frame vector i of tet t. Throws mf::InputError on I/O errors and on a
 /// non-finite frame (which readFra would reject).
 void writeFra(const std::string& path, const std::vector<Eigen::Matrix3d>& frames);
+/// The same into `file`, uncommitted: a caller writing several files that belong together
+/// (`export`: .fra, .mesh, .perm) commits them only when all are written.
+void writeFra(AtomicFile& file, const std::vector<Eigen::Matrix3d>& frames);
 /// Throws mf::InputError on a missing file, a bad header, or a truncated or non-finite value.
 std::vector<Eigen::Matrix3d> readFra(const std::string& path);
 
 /// Throws mf::InputError on I/O errors, and, before creating the file, on a face whose axes are
 /// not a signed permutation of 1 2 3 or whose tets are outside [0, numberOfTets).
 void writePerm(const std::string& path, int numberOfTets, const std::vector<FaceMatching>& faces);
+/// The same into `file`, uncommitted (see writeFra).
+void writePerm(AtomicFile& file, int numberOfTets, const std::vector<FaceMatching>& faces);
 /// Returns the listed faces; numberOfTets receives the count from the header. Throws
 /// mf::InputError on a bad header, truncation, tets out of range or axes that are not a signed
 /// permutation.

@@ -237,6 +237,12 @@ MeditMesh readMedit(const std::string& path)
 void writeMedit(const std::string& path, const MeditMesh& mesh)
 {
   AtomicFile file(path);
+  writeMedit(file, mesh);
+  file.commit();
+}
+
+void writeMedit(AtomicFile& file, const MeditMesh& mesh)
+{
   std::FILE* out = file.file();
   std::fprintf(out, "MeshVersionFormatted 2\nDimension 3\nVertices\n%zu\n", mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
@@ -263,6 +269,5 @@ void writeMedit(const std::string& path, const MeditMesh& mesh)
     std::fprintf(out, "%d %d %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1, t[3] + 1, ref);
   }
   std::fprintf(out, "End\n");
-  file.commit();
 }
 } // namespace mf

@@ -11,6 +11,8 @@
 #include <vector>
 
 namespace mf {
+class AtomicFile;
+
 struct MeditMesh
 {
   std::vector<Eigen::Vector3d> vertices;
@@ -27,6 +29,8 @@ MeditMesh readMedit(const std::string& path);
 /// Writes Vertices, Triangles (if any) and Tetrahedra with full double precision.
 /// Throws mf::InputError if the file cannot be written.
 void writeMedit(const std::string& path, const MeditMesh& mesh);
+/// The same into `file`, uncommitted: for a caller that commits several files together.
+void writeMedit(AtomicFile& file, const MeditMesh& mesh);
 } // namespace mf
 
 #endif

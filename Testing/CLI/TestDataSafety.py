@@ -225,6 +225,56 @@ class DataSafety(unittest.TestCase):
         finally:
             subprocess.run(["umount", mount])
 
+    def test_full_disk_export_keeps_the_whole_previous_export(self):
+        # export writes X.fra, X.mesh and X.perm, which a hex mesher pairs by name. The disk fills
+        # up while X.mesh is written: X.fra must not be the new one beside the old X.mesh and
+        # X.perm (it was, when each file was renamed into place as soon as it was written).
+        if os.geteuid() != 0:
+            self.skipTest("mounting a small tmpfs needs root")
+        for name, volume, depth in (("tiny", "0.1", "1"), ("fine", "0.001", "2")):
+            r = run("run", "--box", "0", "0", "0", "1", "1", "1", "--max-volume", volume,
+                    "--preset", "layers2d", "--depth", depth, "-o", name)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = run("export", name + "/frames.vti", name + "/mesh.vtu", "--perm", "-o",
+                    name + ".fra")
+            self.assertEqual(r.returncode, 0, r.stderr)
+        pages = lambda name: (os.path.getsize(os.path.join(WORK, name)) + 4095) // 4096 * 4096
+        old = [pages("tiny." + e) for e in ("fra", "mesh", "perm")]
+        new = [pages("fine." + e) for e in ("fra", "mesh", "perm")]
+        # Room for the old export and the new X.fra, not for the new X.mesh on top; it would fit
+        # once the old X.fra is replaced, which is the case that mixed the files.
+        size = sum(old) + new[0] + new[1] // 2
+        self.assertLess(size, old[1] + old[2] + new[0] + new[1])
+        mount = os.path.join(WORK, "tmpfs-export")
+        os.makedirs(mount, exist_ok=True)
+        if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=%d" % size, "tmpfs", mount],
+                          capture_output=True).returncode != 0:
+            self.skipTest("cannot mount a tmpfs here")
+        try:
+            target = os.path.join(mount, "x.fra")
+            r = run("export", "tiny/frames.vti", "tiny/mesh.vtu", "--perm", "-o", target)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            before = snapshot(mount)
+            r = run("export", "fine/frames.vti", "fine/mesh.vtu", "--perm", "-o", target)
+            self.assertNoCrash(r)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("No space left on device", r.stderr)
+            self.assertEqual(snapshot(mount), before)
+        finally:
+            subprocess.run(["umount", mount])
+
+    def test_export_without_perm_removes_an_earlier_perm(self):
+        # An earlier export's X.perm would pair with the new X.fra without matching it.
+        r = run("export", "base/frames.vti", "base/mesh.vtu", "--perm", "-o", "again.fra")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.exists(os.path.join(WORK, "again.perm")))
+        r = subprocess.run([PROGRAM, "export", "base/frames.vti", "base/mesh.vtu", "-o",
+                            "again.fra"], cwd=WORK, capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("removed the earlier export's again.perm, which would not match", r.stdout)
+        self.assertFalse(os.path.exists(os.path.join(WORK, "again.perm")))
+        self.assertEqual(temporaries(WORK), [])
+
     def test_export_never_overwrites_its_mesh(self):
         # export -o X.fra writes X.mesh beside it: here X.mesh is the input mesh.
         before = snapshot(WORK)

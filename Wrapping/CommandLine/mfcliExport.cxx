@@ -21,9 +21,11 @@
 #include "vtkVariant.h"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <system_error>
 
 namespace {
 mf::SHGrid shGridFromImage(vtkImageData* image)
@@ -122,22 +124,46 @@ std::string runExport(const mfcli::Arguments& args)
     }
     const mf::TetFrameField field =
       mf::resampleOntoTets(mesh, vertexA, shGridFromImage(image), connection.get());
-    mf::writeFra(output, field.frames);
+    // The files belong together (a hex mesher pairs them by name): all are written and synced
+    // before the first is renamed into place, so that a failure or a signal while writing leaves
+    // the previous export whole, never a new .fra beside an old .mesh or .perm.
+    mf::AtomicFile fraFile(outputs[0]), meshFile(outputs[1]);
+    std::unique_ptr<mf::AtomicFile> permFile;
+    mf::writeFra(fraFile, field.frames);
     mf::MeditMesh medit;
     medit.vertices = mesh.points;
     medit.tetrahedra = mesh.tets;
-    mf::writeMedit(stem(output) + ".mesh", medit);
+    mf::writeMedit(meshFile, medit);
+    if (perm) {
+      permFile = std::make_unique<mf::AtomicFile>(outputs[2]);
+      mf::writePerm(*permFile, mesh.numberOfTets(), field.matchings);
+    }
+    fraFile.sync();
+    meshFile.sync();
+    if (permFile)
+      permFile->sync();
+    fraFile.commit(false);
+    meshFile.commit(false);
+    if (permFile)
+      permFile->commit(false);
+    // An earlier export's .perm would pair with the new frames without matching them.
+    const std::string stalePerm = stem(output) + ".perm";
+    std::error_code error;
+    const bool removedPerm = !perm && std::filesystem::remove(stalePerm, error);
+    const std::string folder = std::filesystem::path(output).parent_path().string();
+    mf::syncFolder(folder.empty() ? "." : folder);
     std::ostringstream summary;
     summary << "export: " << mesh.numberOfTets() << " tet frames -> " << output << " (+ "
             << stem(output) << ".mesh";
     if (perm) {
-      mf::writePerm(stem(output) + ".perm", mesh.numberOfTets(), field.matchings);
       summary << ", " << stem(output) << ".perm with " << field.matchings.size()
               << " non-identity face matchings (connection "
               << mf::connectionSchemeName(connection->scheme()) << ")";
       if (field.invalidTransports > 0)
         summary << "; " << field.invalidTransports << " faces left unmatched";
     }
+    if (removedPerm)
+      summary << "; removed the earlier export's " << stalePerm << ", which would not match";
     summary << ")";
     return summary.str();
   } catch (const mf::InputError& e) {
