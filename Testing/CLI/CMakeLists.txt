@@ -256,6 +256,9 @@ mf_cli_test(run.adaptive-no-depth CODE 2 STDERR "--depth D is required with --ad
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive -o x)
 mf_cli_test(run.adaptive-dry-run CODE 2 STDERR "does not apply to --adaptive"
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --dry-run)
+mf_cli_test(frames.wrong-input-type CODE 1
+  STDERR "'x.vtp' is neither a coefficients image \\(.vti\\) nor a tet mesh \\(.vtu, .vtk or .mesh\\)"
+  ARGS frames x.vtp -o x.vti)
 # An option of the other pipeline is refused, not ignored (the run would silently differ from
 # its command line).
 mf_cli_test(run.adaptive-uniform-option CODE 2

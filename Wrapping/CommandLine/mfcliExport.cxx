@@ -176,7 +176,11 @@ mfcli::Registrar registrar(
    "frame field on the tets of a mesh: .fra (+ .mesh, optional .perm) for CubeCover-style tools",
    "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] -o OUT.fra",
    {
-     {"--perm", 0, "", "also write OUT.perm: face matchings that are not the identity"},
+     {"--perm",
+      0,
+      "",
+      "also write OUT.perm: face matchings that are not the identity (without it, an earlier "
+      "OUT.perm is removed)"},
      {"-o", 1, "OUT.fra", "output frame file; OUT.mesh (the tets, positively oriented) beside it"},
    },
    runExport});

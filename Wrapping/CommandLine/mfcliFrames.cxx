@@ -125,6 +125,13 @@ std::string runFrames(const mfcli::Arguments& args)
       filter->SetBoundaryMeshData(mesh);
     }
   } else {
+    const std::string ext = mfcli::extension(input);
+    if (ext != ".vtu" && ext != ".vtk" && ext != ".mesh") {
+      // The mesh reader would list only the mesh formats, as if a .vti were not an input.
+      throw mfcli::Failure("'" + input +
+                           "' is neither a coefficients image (.vti) nor a tet mesh (.vtu, .vtk "
+                           "or .mesh)");
+    }
     if (args.has("--mesh")) {
       throw mfcli::UsageError("--mesh applies to a .vti input (a mesh input is its own boundary)");
     }
