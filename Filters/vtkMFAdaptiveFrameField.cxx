@@ -291,8 +291,10 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   mfvtk::fillSingularGraphFieldData(graph->GetFieldData(), summary, r.graph);
   for (vtkDataObject* o : {static_cast<vtkDataObject*>(leaves),
                            static_cast<vtkDataObject*>(image),
-                           static_cast<vtkDataObject*>(graph)})
+                           static_cast<vtkDataObject*>(graph)}) {
     addReport(o->GetFieldData(), r);
+    mfvtk::addConnectionScheme(o->GetFieldData(), this->Scheme);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -1,12 +1,15 @@
 #include "vtkMFArrays.h"
 
+#include "mfConnection.h"
 #include "mfError.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkStringArray.h"
 
 #include <sstream>
 #include <string>
@@ -76,5 +79,13 @@ void addFieldValue(vtkFieldData* fieldData, vtkDataArray* array, const char* nam
   array->SetNumberOfTuples(1);
   array->SetTuple1(0, value);
   fieldData->AddArray(array);
+}
+
+void addConnectionScheme(vtkFieldData* fieldData, int scheme)
+{
+  vtkNew<vtkStringArray> name;
+  name->SetName("ConnectionScheme");
+  name->InsertNextValue(mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(scheme)));
+  fieldData->AddArray(name);
 }
 } // namespace mfvtk

@@ -32,6 +32,10 @@ const double* doubleValues(vtkDataArray* array, std::vector<double>& copy);
 
 /// Adds the one-tuple field array `name` = value (`array`: an empty array of the wanted type).
 void addFieldValue(vtkFieldData* fieldData, vtkDataArray* array, const char* name, double value);
+
+/// Adds the field string array ConnectionScheme = mf::connectionSchemeName(scheme): the scheme the
+/// transports were computed with, which `export --perm` uses again for the face matchings.
+void addConnectionScheme(vtkFieldData* fieldData, int scheme);
 } // namespace mfvtk
 
 #endif

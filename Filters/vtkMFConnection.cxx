@@ -1,5 +1,6 @@
 #include "vtkMFConnection.h"
 
+#include "vtkMFArrays.h"
 #include "vtkMFTetMeshConversion.h"
 
 #include "mfConnection.h"
@@ -17,7 +18,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <vector>
@@ -75,10 +75,7 @@ int vtkMFConnection::RequestData(vtkInformation*,
     output->GetCellData()->AddArray(matrixArray("ConnectionW", connection.centroidW()));
     output->GetPointData()->AddArray(
       matrixArray("ConnectionWRecovered", connection.recoveredVertexW()));
-    vtkNew<vtkStringArray> schemeName;
-    schemeName->SetName("ConnectionScheme");
-    schemeName->InsertNextValue(mf::connectionSchemeName(scheme));
-    output->GetFieldData()->AddArray(schemeName);
+    mfvtk::addConnectionScheme(output->GetFieldData(), this->Scheme);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< "Connection: " << e.what());
     return 0;

@@ -24,7 +24,6 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVersionMacros.h"
@@ -145,11 +144,7 @@ void addFieldData(vtkMFRotationCoefficients* self,
   const bool fromDepth = layout.dimensions[0] == 0 && layout.voxelSize == 0;
   mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Depth", fromDepth ? self->GetDepth() : -1);
   mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "Epsilon", self->GetEpsilon());
-  vtkNew<vtkStringArray> scheme;
-  scheme->SetName("ConnectionScheme");
-  scheme->InsertNextValue(
-    mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(self->GetScheme())));
-  fd->AddArray(scheme);
+  mfvtk::addConnectionScheme(fd, self->GetScheme());
   const std::pair<const char*, long long> counts[] = {
     {"InvalidPairs", result.invalidPairs},
     {"SubdivisionCapHits", result.statistics.depthCapHits},

@@ -250,6 +250,13 @@ mf_cli_test(run.adaptive CODE 0
 mf_cli_test(export.adaptive CODE 0 STDOUT "export: [0-9]+ tet frames -> run-adaptive.fra"
   DEPENDS run.adaptive ARGS export run-adaptive/frames.vti run-adaptive/mesh.vtu
     -o run-adaptive.fra)
+# The resampled frames name their connection, so that export matches the faces with it.
+mf_cli_test(run.adaptive-thesis CODE 0 STDOUT "run --adaptive: "
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset radial --adaptive --depth 3 --scheme thesis
+    -o run-adaptive-thesis)
+mf_cli_test(export.adaptive-thesis CODE 0 STDOUT "perm with [0-9]+ non-identity face matchings \\(connection thesis\\)"
+  DEPENDS run.adaptive-thesis ARGS export run-adaptive-thesis/frames.vti
+    run-adaptive-thesis/mesh.vtu --perm -o run-adaptive-thesis.fra)
 mf_cli_test(run.adaptive-bad-depth CODE 2 STDERR "--boundary-depth must be -1 \\(off\\) or between 0 and --depth 3"
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --boundary-depth 5 -o x)
 mf_cli_test(run.adaptive-no-depth CODE 2 STDERR "--depth D is required with --adaptive"

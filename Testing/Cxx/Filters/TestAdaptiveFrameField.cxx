@@ -7,6 +7,7 @@
 #include "vtkMFMeditReader.h"
 #include "vtkMFMetricField.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -17,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVariant.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -119,6 +121,12 @@ TEST(AdaptiveFrameField, EverySchemeIsTaken)
     ASSERT_TRUE(mftest::update(adaptive).succeeded);
     vtkDataArray* frame = adaptive->GetOutput()->GetCellData()->GetArray("Frame");
     ASSERT_NE(frame, nullptr);
+    // The resampled image names its scheme, as the coefficients do: `export --perm` matches the
+    // faces with the same connection.
+    vtkAbstractArray* name =
+      adaptive->GetResampledOutput()->GetFieldData()->GetAbstractArray("ConnectionScheme");
+    ASSERT_NE(name, nullptr);
+    EXPECT_EQ(name->GetVariantValue(0).ToString(), scheme == 2 ? "centroid" : "piecewise-constant");
     if (first.empty()) {
       for (vtkIdType c = 0; c < frame->GetNumberOfTuples(); ++c)
         first.push_back(matrix(frame, c));
