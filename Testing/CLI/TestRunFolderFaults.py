@@ -97,6 +97,32 @@ class RunFolderFaults(unittest.TestCase):
         # The delays cover the whole run: some runs must have been cut and some finished.
         self.assertGreater(outcomes["killed"], 0)
 
+    def test_killed_run_into_a_new_folder_leaves_no_folder(self):
+        # As a failed run does: a run stopped before its commit removes the folder it created
+        # (it used to leave the folder with only its .metricfields.lock in it).
+        work = os.path.join(WORK, "new-folders")
+        shutil.rmtree(work, ignore_errors=True)
+        os.makedirs(work)
+        killed = 0
+        for k, sig in enumerate((signal.SIGINT, signal.SIGTERM) * 2):
+            folder = os.path.join(work, "new%d" % k)
+            process = subprocess.Popen([PROGRAM, *CONFIGS[0], "-o", folder],
+                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            deadline = time.monotonic() + 60
+            while not os.path.exists(folder) and process.poll() is None:
+                self.assertLess(time.monotonic(), deadline, "the run never created its folder")
+                time.sleep(0.01)
+            process.send_signal(sig)
+            _, err = process.communicate(timeout=120)
+            if process.returncode == 0:
+                state(folder)  # it finished first: a complete run
+                continue
+            self.assertEqual(process.returncode, -sig, err)
+            if os.path.exists(folder):
+                self.fail("%s left %s" % (sig.name, os.listdir(folder)))
+            killed += 1
+        self.assertGreater(killed, 0)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -2,6 +2,7 @@
 // tools that read a Medit .mesh plus a .fra frame file (and optionally a .perm matching file).
 #include "mfcli.h"
 #include "mfcliProvenance.h"
+#include "mfcliSignals.h"
 
 #include "vtkMFTetMeshConversion.h"
 
@@ -142,14 +143,18 @@ std::string runExport(const mfcli::Arguments& args)
     meshFile.sync();
     if (permFile)
       permFile->sync();
-    fraFile.commit(false);
-    meshFile.commit(false);
-    if (permFile)
-      permFile->commit(false);
-    // An earlier export's .perm would pair with the new frames without matching them.
     const std::string stalePerm = stem(output) + ".perm";
-    std::error_code error;
-    const bool removedPerm = !perm && std::filesystem::remove(stalePerm, error);
+    bool removedPerm = false;
+    {
+      mfcli::CommitSection section; // a signal waits: the renames are never cut in half
+      fraFile.commit(false);
+      meshFile.commit(false);
+      if (permFile)
+        permFile->commit(false);
+      // An earlier export's .perm would pair with the new frames without matching them.
+      std::error_code error;
+      removedPerm = !perm && std::filesystem::remove(stalePerm, error);
+    }
     const std::string folder = std::filesystem::path(output).parent_path().string();
     mf::syncFolder(folder.empty() ? "." : folder);
     std::ostringstream summary;

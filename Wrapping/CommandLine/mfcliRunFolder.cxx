@@ -237,6 +237,9 @@ RunFolder::RunFolder(const std::string& folder) : Folder(folder)
     throw Failure("cannot create the output folder '" + folder + "': " + ec.message());
   }
   this->Lock = std::make_unique<FolderLock>(folder);
+  if (this->Created) {
+    setNewFolder(folder, folder + "/" + kLock);
+  }
   mf::removeStaleTemporaries(folder);
 }
 
@@ -248,6 +251,7 @@ RunFolder::~RunFolder()
     }
   }
   this->Files.clear(); // removes the temporaries of an uncommitted run
+  clearNewFolder();
   if (this->Created && !this->Committed) {
     ::unlink((this->Folder + "/" + kLock).c_str());
     ::rmdir(this->Folder.c_str()); // only if empty: nothing else of value is removed
@@ -413,6 +417,7 @@ void RunFolder::commit(const std::string& command, const Arguments& args, const 
     }
     manifestFile.commit(); // and fsyncs the folder: every rename above is durable now
     this->Committed = true;
+    clearNewFolder(); // inside the section: no signal between the commit and this
   } catch (const mf::InputError& e) {
     throw Failure(std::string(e.what()) + " (the folder '" + this->Folder +
                   "' has no valid manifest.json now)");

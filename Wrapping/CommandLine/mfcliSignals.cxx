@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstring>
 
 #include <pthread.h>
 #include <signal.h>
@@ -17,11 +18,20 @@ namespace {
 std::atomic<int> gState{0};
 std::atomic<int> gPending{0};
 
+// The new folder for the handler: fixed buffers, as it may not allocate.
+char gNewFolder[4096];
+char gNewFolderLock[4096];
+std::atomic<bool> gHasNewFolder{false};
+
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 [[noreturn]] void endBySignal(int sig)
 {
   mf::removeTemporaries();
+  if (gHasNewFolder.load()) {
+    ::unlink(gNewFolderLock);
+    ::rmdir(gNewFolder); // only if empty
+  }
   std::signal(sig, SIG_DFL);
   // Inside its handler the signal is blocked: unblock it so that raise() ends the process now.
   sigset_t set;
@@ -48,6 +58,22 @@ extern "C" void onSignal(int sig)
   }
 }
 } // namespace
+
+void setNewFolder(const std::string& folder, const std::string& lockFile)
+{
+  if (folder.size() >= sizeof(gNewFolder) || lockFile.size() >= sizeof(gNewFolderLock)) {
+    return; // a path that long keeps the folder after a signal, as before
+  }
+  gHasNewFolder.store(false);
+  std::memcpy(gNewFolder, folder.c_str(), folder.size() + 1);
+  std::memcpy(gNewFolderLock, lockFile.c_str(), lockFile.size() + 1);
+  gHasNewFolder.store(true);
+}
+
+void clearNewFolder()
+{
+  gHasNewFolder.store(false);
+}
 
 void installSignalCleanup()
 {
