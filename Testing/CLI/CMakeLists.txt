@@ -257,6 +257,9 @@ mf_cli_test(run.adaptive-thesis CODE 0 STDOUT "run --adaptive: "
 mf_cli_test(export.adaptive-thesis CODE 0 STDOUT "perm with [0-9]+ non-identity face matchings \\(connection thesis\\)"
   DEPENDS run.adaptive-thesis ARGS export run-adaptive-thesis/frames.vti
     run-adaptive-thesis/mesh.vtu --perm -o run-adaptive-thesis.fra)
+mf_cli_test(singularities.adaptive-frames CODE 1
+  STDERR "is the frames of run --adaptive resampled to a uniform grid"
+  DEPENDS run.adaptive ARGS singularities run-adaptive/frames.vti -o run-adaptive-curves.vtp)
 mf_cli_test(run.adaptive-bad-depth CODE 2 STDERR "--boundary-depth must be -1 \\(off\\) or between 0 and --depth 3"
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --boundary-depth 5 -o x)
 mf_cli_test(run.adaptive-no-depth CODE 2 STDERR "--depth D is required with --adaptive"

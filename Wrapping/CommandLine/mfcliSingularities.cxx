@@ -179,6 +179,13 @@ std::string runSingularities(const mfcli::Arguments& args)
       !hasTransports(image)) {
     // Every frame field was optimised with transports: without them the curves would be those
     // of a flat grid, silently wrong in a curved metric.
+    if (image->GetFieldData()->GetArray("Leaves")) {
+      // The resampled frames of the octree: no coefficients image exists to point to.
+      throw mfcli::Failure("'" + input +
+                           "' is the frames of run --adaptive resampled to a uniform grid: it "
+                           "has no transports, and no coefficients image was computed for it; "
+                           "the run's singular graph is singularities.vtp beside it");
+    }
     throw mfcli::Failure("'" + input +
                          "' has no transports (RotationXPlus/YPlus/ZPlus): give the "
                          "coefficients image it was computed from with --coefficients "
