@@ -23,8 +23,9 @@
 // Before the depths it measures the machine: a STREAM-like triad a = b + s c over 3 x 128 MiB on
 // the same threads (24 bytes per element counted, as STREAM does), and one D(R) v applied from
 // cached Euler phases (192 bytes per transport, the old optimiser's table) against one applied
-// from the quaternion (32 bytes, what the optimiser reads now) and from ZYZ Euler angles (24
-// bytes, 3 cos/sin pairs per application), streaming over 2^20 transports.
+// from the quaternion (32 bytes, what the optimiser reads), from ZYZ Euler angles (24 bytes, 3
+// cos/sin pairs per application) and from the quaternion four at a time in SIMD lanes
+// (mf::applyWignerBatch, what the optimiser runs), streaming over 2^20 transports.
 // Per depth, the finest level's heat steps and projections are converted to bytes moved (the
 // model in kHeatBytes...) and GB/s, to compare with the triad.
 #include "benchCommon.h"
@@ -39,6 +40,7 @@
 #include "mfRandom.h"
 #include "mfRotation.h"
 #include "mfSphericalHarmonics.h"
+#include "mfWignerBatch.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -76,10 +78,10 @@ int usage()
 // allocation not counted, as in the triad), for the optimiser's layout (mfFrameOptimizer.cxx).
 // Heat step start: reads x (72), the 3 own transports (96), link/mask/kind bytes (3); writes
 // r, p (144). One CG iteration: Laplacian pass reads p (72), transports (96), 3 bytes, writes q
-// (72); update pass reads x, p, r, q (288), writes x, r (144); direction pass reads r, p (144),
-// writes p (72), 2 bytes. Projection: reads x (72), the rotation (32), 2 bytes; writes both (104).
+// (72); residual pass reads r, q (144), writes r (72); update pass reads x, p, r (216), writes
+// x, p (144), 2 bytes. Projection: reads x (72), the rotation (32), 2 bytes; writes both (104).
 constexpr double kHeatStartBytes = 72 + 96 + 3 + 144;
-constexpr double kCGIterationBytes = (72 + 96 + 3 + 72) + (288 + 144 + 1) + (144 + 72 + 2);
+constexpr double kCGIterationBytes = (72 + 96 + 3 + 72) + (144 + 72 + 1) + (216 + 144 + 2);
 constexpr double kProjectionBytes = 72 + 32 + 2 + 104;
 
 // Best of 5 STREAM-like triads over 3 arrays of 2^24 doubles on the given threads, in GB/s.
@@ -139,8 +141,9 @@ void countTransports(vtkImageData* image, double tolerance, long long* links, lo
 }
 
 // CPU ns per D(R) v over 2^20 random transports (one thread): from cached phases, from
-// quaternions, from ZYZ angles.
-void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs)
+// quaternions, from ZYZ angles, and from quaternions four at a time (mf::applyWignerBatch, in runs
+// of 32 as the optimiser calls it).
+void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs, double* batchNs)
 {
   const int n = 1 << 20;
   mf::SplitMix rng(7);
@@ -154,7 +157,10 @@ void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs)
     angles[i] = d[i].eulerAngles();
     x[i] = mf::frameSH(mf::randomRotation(rng));
   }
-  double best[3] = {1e30, 1e30, 1e30};
+  std::vector<mf::WignerBatchItem> items(n);
+  for (int i = 0; i < n; ++i)
+    items[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), x[i].data(), y[i].data()};
+  double best[4] = {1e30, 1e30, 1e30, 1e30};
   for (int rep = 0; rep < 3; ++rep) {
     double t = threadSeconds();
     for (int i = 0; i < n; ++i)
@@ -168,10 +174,15 @@ void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs)
     for (int i = 0; i < n; ++i)
       y[i] = mf::WignerD::fromEulerAngles(angles[i]).apply(x[i]);
     best[2] = std::min(best[2], (threadSeconds() - t) / n * 1e9);
+    t = threadSeconds();
+    for (int i = 0; i < n; i += 32)
+      mf::applyWignerBatch(items.data() + i, 32, false);
+    best[3] = std::min(best[3], (threadSeconds() - t) / n * 1e9);
   }
   *cachedNs = best[0] + 0 * y[n / 2][0];
   *onTheFlyNs = best[1];
   *anglesNs = best[2];
+  *batchNs = best[3];
 }
 
 // Resident memory around one stage: before, the stage's own peak, after (MiB).
@@ -248,16 +259,19 @@ int main(int argc, char** argv)
               singlePrecision ? ", single precision" : "");
 
   const double triad = triadGBs(common.threads);
-  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0;
-  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs);
+  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0, batchNs = 0;
+  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs, &batchNs);
   std::printf("machine: STREAM-like triad %.2f GB/s on %d threads; D(R) v (1 thread, 2^20 "
               "transports streamed, CPU time): %.1f ns from cached phases (192 B each), %.1f ns "
-              "from the quaternion (32 B), %.1f ns from ZYZ angles (24 B)\n",
+              "from the quaternion (32 B), %.1f ns from ZYZ angles (24 B), %.1f ns from the "
+              "quaternion four at a time (%s, what the optimiser runs)\n",
               triad,
               threadCount,
               cachedNs,
               onTheFlyNs,
-              anglesNs);
+              anglesNs,
+              batchNs,
+              mf::wignerBatchUsesAvx2() ? "AVX2" : "SSE2");
 
   for (int depth = common.firstDepth; depth <= common.lastDepth; ++depth) {
     StageMemory mMetric, mCoefficients, mFrames, mSingular;
@@ -384,6 +398,7 @@ int main(int argc, char** argv)
     vtkDataArray* lh = ff->GetArray("LevelHeatSeconds");
     vtkDataArray* lp = ff->GetArray("LevelProjectionSeconds");
     vtkDataArray* lsp = ff->GetArray("LevelSettledProjections");
+    vtkDataArray* lcp = ff->GetArray("LevelColdProjections");
     long long links = 0, rotated = 0;
     countTransports(coefficients->GetOutput(), identityTolerance, &links, &rotated);
     std::printf("  transports: %lld coupled pairs, %lld (%.0f %%) not the identity: %.2f D(R) v "
@@ -397,21 +412,22 @@ int main(int argc, char** argv)
       const double heatBytes =
         static_cast<double>(n) * ((its + 1) * kHeatStartBytes + cg * kCGIterationBytes);
       const double projectionBytes = static_cast<double>(n) * its * kProjectionBytes;
-      std::printf("  finest level: %d iterations, %d CG iterations; heat steps %.2f s wall, %.0f "
-                  "B per voxel per CG iteration, %.2f GB/s (%.0f %% of the triad); projections "
-                  "%.2f s wall, %.3f us per voxel per iteration, %.2f GB/s; %.1f %% of voxels x "
-                  "iterations started at an accepted point\n",
-                  static_cast<int>(its),
-                  static_cast<int>(cg),
-                  lh->GetTuple1(f),
-                  kCGIterationBytes,
-                  heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9,
-                  100.0 * heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9 / triad,
-                  lp->GetTuple1(f),
-                  lp->GetTuple1(f) / std::max(its, 1.0) / static_cast<double>(n) * 1e6,
-                  projectionBytes / std::max(lp->GetTuple1(f), 1e-9) / 1e9,
-                  lsp ? 100.0 * lsp->GetTuple1(f) / std::max(its * static_cast<double>(n), 1.0)
-                      : 0.0);
+      std::printf(
+        "  finest level: %d iterations, %d CG iterations; heat steps %.2f s wall, %.0f "
+        "B per voxel per CG iteration, %.2f GB/s (%.0f %% of the triad); projections "
+        "%.2f s wall, %.3f us per voxel per iteration, %.2f GB/s; %.1f %% of voxels x "
+        "iterations started at an accepted point, %.1f %% fell back to the seeds\n",
+        static_cast<int>(its),
+        static_cast<int>(cg),
+        lh->GetTuple1(f),
+        kCGIterationBytes,
+        heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9,
+        100.0 * heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9 / triad,
+        lp->GetTuple1(f),
+        lp->GetTuple1(f) / std::max(its, 1.0) / static_cast<double>(n) * 1e6,
+        projectionBytes / std::max(lp->GetTuple1(f), 1e-9) / 1e9,
+        lsp ? 100.0 * lsp->GetTuple1(f) / std::max(its * static_cast<double>(n), 1.0) : 0.0,
+        lcp ? 100.0 * lcp->GetTuple1(f) / std::max(its * static_cast<double>(n), 1.0) : 0.0);
     }
     std::fflush(stdout);
   }

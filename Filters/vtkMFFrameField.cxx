@@ -476,7 +476,7 @@ void fillFieldData(vtkFieldData* fd,
     history->SetValue(static_cast<vtkIdType>(k), result.energyHistory[k]);
   fd->AddArray(history);
   vtkNew<vtkIntArray> levelDims, levelIts, levelCG;
-  vtkNew<vtkDoubleArray> levelSettled; // a count, summed over iterations (may exceed 2^31)
+  vtkNew<vtkDoubleArray> levelSettled, levelCold; // counts summed over iterations (> 2^31 possible)
   vtkNew<vtkDoubleArray> levelSeconds, levelHeat, levelProjection;
   levelDims->SetName("LevelDimensions");
   levelDims->SetNumberOfComponents(3);
@@ -486,6 +486,7 @@ void fillFieldData(vtkFieldData* fd,
   levelHeat->SetName("LevelHeatSeconds");
   levelProjection->SetName("LevelProjectionSeconds");
   levelSettled->SetName("LevelSettledProjections");
+  levelCold->SetName("LevelColdProjections");
   for (const auto& l : result.levels) {
     levelDims->InsertNextTypedTuple(l.dims.data());
     levelIts->InsertNextValue(l.iterations);
@@ -494,6 +495,7 @@ void fillFieldData(vtkFieldData* fd,
     levelHeat->InsertNextValue(l.heatSeconds);
     levelProjection->InsertNextValue(l.projectionSeconds);
     levelSettled->InsertNextValue(static_cast<double>(l.settledProjections));
+    levelCold->InsertNextValue(static_cast<double>(l.coldProjections));
   }
   for (vtkDataArray* a : {static_cast<vtkDataArray*>(levelDims),
                           static_cast<vtkDataArray*>(levelIts),
@@ -501,7 +503,8 @@ void fillFieldData(vtkFieldData* fd,
                           static_cast<vtkDataArray*>(levelSeconds),
                           static_cast<vtkDataArray*>(levelHeat),
                           static_cast<vtkDataArray*>(levelProjection),
-                          static_cast<vtkDataArray*>(levelSettled)})
+                          static_cast<vtkDataArray*>(levelSettled),
+                          static_cast<vtkDataArray*>(levelCold)})
     fd->AddArray(a);
 }
 } // namespace

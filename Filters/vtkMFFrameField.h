@@ -42,8 +42,9 @@
  * `LevelCGIterations`, `LevelSeconds` (wall time per level), `LevelHeatSeconds` and
  * `LevelProjectionSeconds` (of which in the heat steps and in the projections),
  * `LevelSettledProjections` (interior voxel projections whose start already met the warm
- * projection's acceptance test, mf::FrameOptimizerOptions::projectionSkip), `Aborted`, plus the
- * input image's field data.
+ * projection's acceptance test, mf::FrameOptimizerOptions::projectionSkip),
+ * `LevelColdProjections` (warm starts that fell back to the seeded projection), `Aborted`, plus
+ * the input image's field data.
  *
  * Multi-threaded through vtkMFThreads.h (UseAllCores, ThreadNumber), reports
  * progress, abortable (the output is then the field reached so far, `Aborted` = 1).

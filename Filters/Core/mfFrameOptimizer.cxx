@@ -186,11 +186,12 @@ StepStats finishStep(const FrameLevel& L,
     if (!(a1[0] > 0))
       break; // p = 0 up to round-off
     const double alpha = rz / a1[0];
+    // r -= alpha q and its new preconditioned norm; x += alpha p waits for the direction pass,
+    // which reads p anyway (two passes over r, q and x, p, r instead of x, p, r, q and r, p).
     const auto a2 = blocks.sum<1>([&](long long b, long long e, double* acc) {
       for (long long v = b; v < e; ++v) {
         if (!L.inside(v))
           continue;
-        store(w.x[v], load(w.x[v]) + alpha * load(w.p[v])); // the iterate y (see Workspace)
         store(w.r[v], load(w.r[v]) - alpha * load(w.q[v]));
         acc[0] += load(w.r[v]).squaredNorm() / (1 + tau * L.degree(v));
       }
@@ -198,14 +199,18 @@ StepStats finishStep(const FrameLevel& L,
     ++st.cgIterations;
     const double beta = a2[0] / rz;
     rz = a2[0];
-    if (rz <= stop)
-      break;
+    const bool last = rz <= stop;
     blocks.run([&](long long b, long long e) {
       for (long long v = b; v < e; ++v) {
-        if (L.inside(v))
+        if (!L.inside(v))
+          continue;
+        store(w.x[v], load(w.x[v]) + alpha * load(w.p[v])); // the iterate y (see Workspace)
+        if (!last)
           store(w.p[v], load(w.r[v]) / (1 + tau * L.degree(v)) + beta * load(w.p[v]));
       }
     });
+    if (last)
+      break;
   }
   // Projection onto the octahedral variety (warm-started) or onto the boundary constraint.
   const auto projectionStart = std::chrono::steady_clock::now();

@@ -670,11 +670,16 @@ OctahedralProjection projectOctahedralWarm(const SH9& q,
   const NewtonResult warm =
     newton(P, previous, options.maxSteps, options.fallbackNewton.gradientTolerance);
   // Rotation angle between start and result <= maxRotation iff |<q_start, q_result>| >=
-  // cos(maxRotation / 2) (both unit): no trigonometry per call beyond one cos.
+  // cos(maxRotation / 2) (both unit); the cos is kept per thread, as MBO projects every voxel
+  // with the same options.
+  thread_local double lastMaxRotation = 0, lastCos = 1;
+  if (options.maxRotation != lastMaxRotation) {
+    lastCos = std::cos(0.5 * std::min(options.maxRotation, Pi));
+    lastMaxRotation = options.maxRotation;
+  }
   const double overlap =
     std::abs(warm.rotation.coeffs().dot(previous.coeffs())) / previous.coeffs().norm();
-  if (warm.startConcave && warm.gnorm <= options.acceptGradient * P.qnorm &&
-      overlap >= std::cos(0.5 * std::min(options.maxRotation, Pi))) {
+  if (warm.startConcave && warm.gnorm <= options.acceptGradient * P.qnorm && overlap >= lastCos) {
     OctahedralProjection p = toProjection(warm, warm.iterations);
     p.warmAccepted = true;
     return p;

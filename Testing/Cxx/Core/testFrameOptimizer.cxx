@@ -13,6 +13,8 @@
 #include "mfSphericalHarmonics.h"
 #include "mfTransport.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -729,5 +731,68 @@ TEST(FrameOptimizer, SinglePrecisionKeepsTheGraphAndTheEnergy)
   for (std::size_t c = 0; c < gd.curves.size(); ++c) {
     EXPECT_EQ(gf.curves[c].type, gd.curves[c].type) << "curve " << c;
     EXPECT_NEAR(gf.curves[c].length, gd.curves[c].length, 1e-3 * gd.curves[c].length);
+  }
+}
+
+TEST(FrameOptimizer, ProjectionSkipBound)
+{
+  // FrameOptimizerOptions::projectionSkip keeps R when |y - x| <= t |y| / sqrt(20), x = D(R) x_ref:
+  // |L_k x|^2 = 20/3 on every frame and x . L_k x = 0, so the gradient g_k = y . L_k x of
+  // <y, D(R) x_ref> is (y - x) . L_k x and |g| <= sqrt(20) |y - x| <= t |y|, the warm projection's
+  // acceptance test; the Hessian stays within 4 sqrt(20/3) |y - x| of -(20/3) I (|L_k| = 4).
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  for (int i = 0; i < 200; ++i) {
+    const Quaterniond R =
+      Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+    const mf::SH9 x = mf::frameSH(R);
+    mf::SH9 d;
+    for (int k = 0; k < 9; ++k)
+      d[k] = normal(rng);
+    d *= std::pow(10.0, -1 - 6 * std::uniform_real_distribution<double>()(rng)) / d.norm();
+    const mf::SH9 y = x + d;
+    Eigen::Matrix<double, 9, 3> Lx, Ly;
+    for (int k = 0; k < 3; ++k) {
+      Lx.col(k) = mf::shGenerator(k) * x;
+      Ly.col(k) = mf::shGenerator(k) * y;
+      EXPECT_NEAR(Lx.col(k).squaredNorm(), 20.0 / 3, 1e-12);
+      EXPECT_NEAR(x.dot(Lx.col(k)), 0, 1e-15);
+    }
+    const Vector3d g = Lx.transpose() * y;
+    EXPECT_LE(g.norm(), std::sqrt(20.0) * d.norm() * (1 + 1e-12) + 1e-16);
+    const Matrix3d M = Ly.transpose() * Lx;
+    const Matrix3d H = -0.5 * (M + M.transpose());
+    const Vector3d lambda = Eigen::SelfAdjointEigenSolver<Matrix3d>(H).eigenvalues();
+    EXPECT_LE((lambda + Vector3d::Constant(20.0 / 3)).cwiseAbs().maxCoeff(),
+              4 * std::sqrt(20.0 / 3) * d.norm() + 1e-12);
+    // With t = sqrt(20) |d| / |y| (the smallest projectionSkip that skips this voxel) the warm
+    // projection accepts R's neighbourhood: it converges from R to a frame within t / 6 of R (the
+    // rotation error of an accepted result, SH-FACTS s4), up to its own tolerance.
+    const double t = std::sqrt(20.0) * d.norm() / y.norm();
+    const mf::OctahedralProjection p = mf::projectOctahedralWarm(y, R);
+    EXPECT_TRUE(p.warmAccepted);
+    EXPECT_LT(frameDistance(rot(p.rotation), rot(R)), t / 6 * 1.5 + 2e-7) << "|d| " << d.norm();
+  }
+}
+
+TEST(FrameOptimizer, ProjectionSkipKeepsTheGraphAndTheEnergy)
+{
+  // Skipping the settled voxels at the acceptance tolerance itself (1e-6): some projections are
+  // skipped, the singular curves are the same and the energy moves by far less than the 0.1 %
+  // the precision tests allow.
+  const mf::FrameFieldInput in = layers2D(32, 10);
+  mf::FrameOptimizerOptions skip;
+  skip.projectionSkip = skip.projection.acceptGradient;
+  const mf::FrameFieldResult d = mf::optimizeFrameField(in), s = mf::optimizeFrameField(in, skip);
+  long long settled = 0;
+  for (const auto& l : s.levels)
+    settled += l.settledProjections;
+  EXPECT_GT(settled, 0);
+  EXPECT_NEAR(s.finalEnergy, d.finalEnergy, 1e-9 * d.finalEnergy); // measured: 2.6e-11
+  const mf::SingularGraph gd = graphOf(in, d), gs = graphOf(in, s);
+  ASSERT_EQ(gs.curves.size(), gd.curves.size());
+  for (std::size_t c = 0; c < gd.curves.size(); ++c) {
+    EXPECT_EQ(gs.curves[c].type, gd.curves[c].type) << "curve " << c;
+    EXPECT_NEAR(gs.curves[c].length, gd.curves[c].length, 1e-6 * gd.curves[c].length);
   }
 }
