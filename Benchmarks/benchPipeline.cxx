@@ -428,6 +428,28 @@ int main(int argc, char** argv)
         projectionBytes / std::max(lp->GetTuple1(f), 1e-9) / 1e9,
         lsp ? 100.0 * lsp->GetTuple1(f) / std::max(its * static_cast<double>(n), 1.0) : 0.0,
         lcp ? 100.0 * lcp->GetTuple1(f) / std::max(its * static_cast<double>(n), 1.0) : 0.0);
+      // The same from the CPU seconds (all threads), which a loaded machine does not inflate:
+      // GB/s as if the threads had run without pause (bytes / (CPU s / threads)).
+      vtkDataArray* lhc = ff->GetArray("LevelHeatCPUSeconds");
+      vtkDataArray* lpc = ff->GetArray("LevelProjectionCPUSeconds");
+      if (lhc && lpc) {
+        const double hc = std::max(lhc->GetTuple1(f), 1e-9), pc = std::max(lpc->GetTuple1(f), 1e-9);
+        const double perVoxelIteration = static_cast<double>(n) * std::max(its, 1.0);
+        std::printf("  finest level, CPU (all threads): heat steps %.2f s, %.0f ns per voxel per "
+                    "iteration for %.0f B moved, %.2f GB/s on %d threads' CPU time (%.0f %% of "
+                    "the triad); projections %.2f s, %.0f ns per voxel per iteration for %.0f B, "
+                    "%.2f GB/s\n",
+                    hc,
+                    hc / perVoxelIteration * 1e9,
+                    heatBytes / perVoxelIteration,
+                    heatBytes / (hc / threadCount) / 1e9,
+                    threadCount,
+                    100.0 * heatBytes / (hc / threadCount) / 1e9 / triad,
+                    pc,
+                    pc / perVoxelIteration * 1e9,
+                    kProjectionBytes,
+                    projectionBytes / (pc / threadCount) / 1e9);
+      }
     }
     std::fflush(stdout);
   }

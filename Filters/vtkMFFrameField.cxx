@@ -477,7 +477,7 @@ void fillFieldData(vtkFieldData* fd,
   fd->AddArray(history);
   vtkNew<vtkIntArray> levelDims, levelIts, levelCG;
   vtkNew<vtkDoubleArray> levelSettled, levelCold; // counts summed over iterations (> 2^31 possible)
-  vtkNew<vtkDoubleArray> levelSeconds, levelHeat, levelProjection;
+  vtkNew<vtkDoubleArray> levelSeconds, levelHeat, levelProjection, levelHeatCpu, levelProjectionCpu;
   levelDims->SetName("LevelDimensions");
   levelDims->SetNumberOfComponents(3);
   levelIts->SetName("LevelIterations");
@@ -485,6 +485,8 @@ void fillFieldData(vtkFieldData* fd,
   levelSeconds->SetName("LevelSeconds");
   levelHeat->SetName("LevelHeatSeconds");
   levelProjection->SetName("LevelProjectionSeconds");
+  levelHeatCpu->SetName("LevelHeatCPUSeconds");
+  levelProjectionCpu->SetName("LevelProjectionCPUSeconds");
   levelSettled->SetName("LevelSettledProjections");
   levelCold->SetName("LevelColdProjections");
   for (const auto& l : result.levels) {
@@ -494,6 +496,8 @@ void fillFieldData(vtkFieldData* fd,
     levelSeconds->InsertNextValue(l.seconds);
     levelHeat->InsertNextValue(l.heatSeconds);
     levelProjection->InsertNextValue(l.projectionSeconds);
+    levelHeatCpu->InsertNextValue(l.heatCpuSeconds);
+    levelProjectionCpu->InsertNextValue(l.projectionCpuSeconds);
     levelSettled->InsertNextValue(static_cast<double>(l.settledProjections));
     levelCold->InsertNextValue(static_cast<double>(l.coldProjections));
   }
@@ -503,6 +507,8 @@ void fillFieldData(vtkFieldData* fd,
                           static_cast<vtkDataArray*>(levelSeconds),
                           static_cast<vtkDataArray*>(levelHeat),
                           static_cast<vtkDataArray*>(levelProjection),
+                          static_cast<vtkDataArray*>(levelHeatCpu),
+                          static_cast<vtkDataArray*>(levelProjectionCpu),
                           static_cast<vtkDataArray*>(levelSettled),
                           static_cast<vtkDataArray*>(levelCold)})
     fd->AddArray(a);

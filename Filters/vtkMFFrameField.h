@@ -41,7 +41,8 @@
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
  * `LevelCGIterations`, `LevelSeconds` (wall time per level), `LevelHeatSeconds` and
  * `LevelProjectionSeconds` (of which in the heat steps and in the projections),
- * `LevelSettledProjections` (interior voxel projections whose start already met the warm
+ * `LevelHeatCPUSeconds`, `LevelProjectionCPUSeconds` (the process's CPU seconds there, all
+ * threads), `LevelSettledProjections` (interior voxel projections whose start already met the warm
  * projection's acceptance test, mf::FrameOptimizerOptions::projectionSkip),
  * `LevelColdProjections` (warm starts that fell back to the seeded projection), `Aborted`, plus
  * the input image's field data.

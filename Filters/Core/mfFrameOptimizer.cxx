@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <ctime>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -118,8 +119,13 @@ struct StepStats
   int cgIterations = 0;
   long long cold = 0, settled = 0;
   double change2 = 0, norm2 = 0; // ||x_new - x||^2, ||x||^2
-  double projectionSeconds = 0;
+  double projectionSeconds = 0, projectionCpuSeconds = 0;
 };
+
+double cpuSince(std::clock_t start)
+{
+  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+}
 
 // Start of an MBO iteration: warm start y = x of the heat step (I + tau L) y = x, residual
 // r = -tau P L x, p = z = r / (1 + tau deg) (Jacobi). The same pass gives the energy of x (direct
@@ -214,6 +220,7 @@ StepStats finishStep(const FrameLevel& L,
   }
   // Projection onto the octahedral variety (warm-started) or onto the boundary constraint.
   const auto projectionStart = std::chrono::steady_clock::now();
+  const std::clock_t projectionCpu = std::clock();
   // |y - x|^2 <= (t |y|)^2 / 20: the start R already meets the acceptance test |g| <= t |y|.
   const double settled2 = opt.projection.acceptGradient * opt.projection.acceptGradient / 20;
   const double skip2 = opt.projectionSkip * opt.projectionSkip / 20;
@@ -262,6 +269,7 @@ StepStats finishStep(const FrameLevel& L,
   st.settled = static_cast<long long>(a3[3]);
   st.projectionSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - projectionStart).count();
+  st.projectionCpuSeconds = cpuSince(projectionCpu);
   return st;
 }
 
@@ -355,9 +363,11 @@ FrameFieldLevelReport iterateLevel(const FrameLevel& L,
     // E of the field after iteration it - 1 (the same pass starts the heat step's CG).
     double rz = 0;
     const auto heatStart = std::chrono::steady_clock::now();
+    const std::clock_t heatCpu = std::clock();
     const double E = startStep(L, w, tau, blocks, &rz);
     rep.heatSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - heatStart).count();
+    rep.heatCpuSeconds += cpuSince(heatCpu);
     if (it == 1) {
       rep.initialEnergy = E;
     } else {
@@ -369,15 +379,18 @@ FrameFieldLevelReport iterateLevel(const FrameLevel& L,
     if (rep.converged || it > opt.maxIterations || result.aborted)
       break;
     const auto stepStart = std::chrono::steady_clock::now();
+    const std::clock_t stepCpu = std::clock();
     const StepStats st = finishStep(L, w, tau, rz, opt, blocks);
     rep.heatSeconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count() -
       st.projectionSeconds;
+    rep.heatCpuSeconds += cpuSince(stepCpu) - st.projectionCpuSeconds;
     ++rep.iterations;
     rep.cgIterations += st.cgIterations;
     rep.coldProjections += st.cold;
     rep.settledProjections += st.settled;
     rep.projectionSeconds += st.projectionSeconds;
+    rep.projectionCpuSeconds += st.projectionCpuSeconds;
     prevEnergy = E;
     prevChange = st.norm2 > 0 ? std::sqrt(st.change2 / st.norm2) : 0;
     const double progress =

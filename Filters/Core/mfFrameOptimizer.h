@@ -214,6 +214,11 @@ struct FrameFieldLevelReport
   double seconds = 0;           ///< wall time of the level (setup and iterations)
   double projectionSeconds = 0; ///< of which in the projections
   double heatSeconds = 0;       ///< of which in the heat steps (energy pass and CG)
+  /// CPU seconds of the process (std::clock: all its threads) in the projections and in the heat
+  /// steps: what the work costs when the machine is shared, where the wall times also count the
+  /// other jobs.
+  double projectionCpuSeconds = 0;
+  double heatCpuSeconds = 0;
 };
 
 struct FrameFieldResult
