@@ -278,6 +278,10 @@ mf_cli_test(run.adaptive-uniform-option CODE 2
 mf_cli_test(run.adaptive-single-precision CODE 2 STDERR "--single-precision applies to the uniform"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --single-precision
     -o x)
+mf_cli_test(run.mesh-with-tetgen-option CODE 2
+  STDERR "--max-volume applies to --box or a surface \\(TetGen\\). the tet mesh '.*sphere_r0.17.mesh' is used as it is"
+  ABSENT x ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --depth 2 --max-volume 0.01
+    -o x)
 mf_cli_test(run.octree-option-without-adaptive CODE 2
   STDERR "--boundary-depth applies to the octree only: add --adaptive"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --boundary-depth 2 -o x)

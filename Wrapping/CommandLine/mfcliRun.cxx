@@ -101,6 +101,13 @@ void configure(const mfcli::Arguments& args, Pipeline& p)
   }
   if (!args.has("--box")) {
     args.expectPositional(1, "a mesh (.vtu, .vtk, .mesh) or a closed surface");
+    // A tet mesh is used as it is: TetGen's options would be ignored.
+    for (const char* name : {"--max-volume", "--quality"}) {
+      if (isMeshFile(args.positional[0]) && args.has(name))
+        throw mfcli::UsageError(std::string(name) +
+                                " applies to --box or a surface (TetGen); the tet mesh '" +
+                                args.positional[0] + "' is used as it is");
+    }
   }
   args.required("--preset"); // the one metric source of `run`
   mfcli::configureMetric(args, p.metric);
