@@ -535,6 +535,7 @@ vtkMFFrameField::vtkMFFrameField()
   this->InitialField = static_cast<int>(defaults.initialField);
   this->Seed = static_cast<int>(defaults.seed);
   this->FeatureAngle = mf::FeatureEdgeOptions().featureAngle;
+  this->MaximumNormalBlend = mf::BoundaryVoxelOptions().maxBlend;
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
 }
@@ -660,6 +661,9 @@ int vtkMFFrameField::RequestData(vtkInformation*,
   const double progressCoefficients = mesh ? 0.4 : 0.0;
   try {
     mf::FeatureEdgeOptions{this->FeatureAngle}.validate();
+    mf::BoundaryVoxelOptions blend;
+    blend.maxBlend = this->MaximumNormalBlend;
+    blend.validate();
     if (mesh) {
       boundaryMesh = mesh;
       coefficients = computeCoefficients(this, mesh, limit, progressCoefficients);
@@ -672,6 +676,10 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
       in.surface = boundarySurface(boundaryMesh, this->FeatureAngle);
       fillFeatureEdges(features, in.surface.features(), this->FeatureAngle);
+      in.boundary.layer = this->BoundaryVoxels == BOUNDARY_NEIGHBOUR
+                            ? mf::BoundaryVoxelOptions::Layer::MaskedNeighbour
+                            : mf::BoundaryVoxelOptions::Layer::SurfaceCrossing;
+      in.boundary.maxBlend = this->MaximumNormalBlend;
     }
     mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
     fillPointData(
@@ -692,6 +700,8 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "VoxelSize: " << this->VoxelSize << "\n"
      << indent << "StretchedVoxels: " << this->StretchedVoxels << "\n"
      << indent << "FeatureAngle: " << this->FeatureAngle << "\n"
+     << indent << "BoundaryVoxels: " << this->BoundaryVoxels << "\n"
+     << indent << "MaximumNormalBlend: " << this->MaximumNormalBlend << "\n"
      << indent << "CoefficientScheme: " << this->CoefficientScheme << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "TauMultiplier: " << this->TauMultiplier << "\n"

@@ -146,6 +146,25 @@ public:
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
+  ///@{
+  /// With a boundary mesh (mf::BoundaryVoxelOptions): which voxels are boundary voxels
+  /// (BOUNDARY_CROSSING, the default: those the surface crosses; BOUNDARY_NEIGHBOUR: those with a
+  /// masked neighbour, for comparison), and MaximumNormalBlend: off the sharp features a boundary
+  /// voxel takes the area-weighted mean normal of the surface inside it where that is at most this
+  /// many degrees from the normal of the triangle nearest to its centre, else that triangle's
+  /// normal (default 10; 0: always the nearest triangle's, 90: always the mean; values outside
+  /// [0, 90] are refused). docs/sharp-features.md measures both.
+  enum BoundaryVoxelsValues
+  {
+    BOUNDARY_CROSSING = 0,
+    BOUNDARY_NEIGHBOUR = 1
+  };
+  vtkSetClampMacro(BoundaryVoxels, int, BOUNDARY_CROSSING, BOUNDARY_NEIGHBOUR);
+  vtkGetMacro(BoundaryVoxels, int);
+  vtkSetMacro(MaximumNormalBlend, double);
+  vtkGetMacro(MaximumNormalBlend, double);
+  ///@}
+
   /// The feature edges and corners (output port 1).
   vtkPolyData* GetFeatureEdges();
 
@@ -264,6 +283,8 @@ protected:
   double VoxelSize = 0.0;
   bool StretchedVoxels = false;
   double FeatureAngle;
+  int BoundaryVoxels = BOUNDARY_CROSSING;
+  double MaximumNormalBlend;
   // The constructor sets these from the kernel's defaults.
   int CoefficientScheme;
   int MaximumIterations;

@@ -2,11 +2,15 @@
 
     /usr/bin/python3 scripts/make-test-parts.py gear OUT.off [teeth] [root_radius] [tip_radius] [height]
     /usr/bin/python3 scripts/make-test-parts.py rotated-box OUT.off
+    /usr/bin/python3 scripts/make-test-parts.py bracket OUT.off
 
 gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
 a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
 from 90 and 180. Caps are fanned from their centre point.
 rotated-box: the box [0,1] x [0,0.5] x [0,0.25] turned by 0.7 rad about (1, 2, 3).
+bracket: an L-shaped angle bracket (arms 2 long, 0.6 thick, extruded 0.8) whose outer corner
+is chamfered at 45 degrees (two convex edges of dihedral 135, the in-between case) and whose inner
+corner is a concave edge of 270; the other edges are convex at 90.
 Then: metricfields mesh OUT.off [--max-volume V] -o OUT.mesh
 """
 import math
@@ -38,6 +42,29 @@ if kind == "rotated-box":
     write(verts, [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))])
     sys.exit(0)
 
+
+
+def extrude(profile, height, centre=(0.0, 0.0)):
+    """The prism over a counter-clockwise profile star-shaped about centre (caps fanned from it)."""
+    n = len(profile)
+    verts = [(x, y, 0.0) for x, y in profile] + [(x, y, height) for x, y in profile]
+    verts += [(centre[0], centre[1], 0.0), (centre[0], centre[1], height)]
+    cb, ct = 2 * n, 2 * n + 1
+    faces = []
+    for i in range(n):
+        j = (i + 1) % n
+        faces.append((i, j, n + j))
+        faces.append((i, n + j, n + i))
+        faces.append((cb, j, i))
+        faces.append((ct, n + i, n + j))
+    write(verts, faces)
+
+
+if kind == "bracket":
+    extrude([(0.3, 0.0), (2.0, 0.0), (2.0, 0.6), (0.6, 0.6), (0.6, 2.0), (0.0, 2.0), (0.0, 0.3)],
+            0.8, centre=(0.3, 0.3))
+    sys.exit(0)
+
 teeth = int(sys.argv[3]) if len(sys.argv) > 3 else 12
 r_root = float(sys.argv[4]) if len(sys.argv) > 4 else 0.8
 r_tip = float(sys.argv[5]) if len(sys.argv) > 5 else 1.0
@@ -51,15 +78,4 @@ for k in range(teeth):
     for f, r in ((0.0, r_root), (0.2, r_root), (0.4, r_root), (0.55, r_tip), (0.85, r_tip)):
         a = a0 + f * period
         profile.append((r * math.cos(a), r * math.sin(a)))
-n = len(profile)
-verts = [(x, y, 0.0) for x, y in profile] + [(x, y, height) for x, y in profile]
-verts += [(0.0, 0.0, 0.0), (0.0, 0.0, height)]
-cb, ct = 2 * n, 2 * n + 1
-faces = []
-for i in range(n):
-    j = (i + 1) % n
-    faces.append((i, j, n + j))
-    faces.append((i, n + j, n + i))
-    faces.append((cb, j, i))
-    faces.append((ct, n + i, n + j))
-write(verts, faces)
+extrude(profile, height)

@@ -8,7 +8,8 @@
 #
 #   scripts/tet-field-table.sh [--build DIR] [--depths "4 5"] [--peer DIR] [--out DIR]
 #                              [--run-args "ARGS"] MESH...
-# (--run-args: more options for `run`, e.g. "--stretched" for the grids before cubic voxels.)
+# (--run-args: more options for `run`, e.g. "--stretched" for the grids before cubic voxels;
+# with "--voxel-size H" there, --depth is not passed and one row per mesh is written.)
 #
 # Columns: singular edges; curves; summed length of the singular edges; share of the singular
 # edges that hug the boundary (touch it, or their midpoint is closer to it than their length);
@@ -57,16 +58,20 @@ echo "| mesh | field | singular edges | curves | length | hugging | boundary end
 echo "|---|---|---|---|---|---|---|---|---|"
 for mesh in "$@"; do
   name=$(basename "$mesh"); name=${name%.*}
-  for d in $DEPTHS; do
+  depths=$DEPTHS
+  [[ $RUNARGS == *--voxel-size* ]] && depths=h
+  for d in $depths; do
     base="$OUT/$name-d$d"
+    depth=(--depth "$d")
+    [ "$d" = h ] && depth=()
     t0=$(now)
     # shellcheck disable=SC2086 # RUNARGS is a list of options
-    "$M" run "$mesh" --preset constant --depth "$d" $RUNARGS --no-intermediates -o "$base" --quiet
+    "$M" run "$mesh" --preset constant "${depth[@]}" $RUNARGS --no-intermediates -o "$base" --quiet
     t1=$(now)
     "$M" export "$base/frames.vti" "$base/mesh.vtu" --perm -o "$base.fra" --quiet
     line=$("$M" singularities "$base.mesh" --fra "$base.fra" --perm "$base.perm" \
       -o "$base-tets.vtp")
-    row "$name" "MetricFields d$d${RUNARGS:+ $RUNARGS}" "$line" "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")"
+    row "$name" "MetricFields${depth:+ d$d}${RUNARGS:+ $RUNARGS}" "$line" "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")"
   done
   if [ -n "$PEER" ] && [ -f "$PEER/$name.fra" ]; then
     line=$("$M" singularities "$mesh" --fra "$PEER/$name.fra" -o "$OUT/$name-peer-tets.vtp")

@@ -397,20 +397,67 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
   return out;
 }
 
+const char* layerName(BoundaryVoxelOptions::Layer layer)
+{
+  return layer == BoundaryVoxelOptions::Layer::SurfaceCrossing ? "crossing" : "neighbour";
+}
+
+BoundaryVoxelOptions::Layer layerFromName(const std::string& name)
+{
+  if (name == "crossing")
+    return BoundaryVoxelOptions::Layer::SurfaceCrossing;
+  if (name == "neighbour")
+    return BoundaryVoxelOptions::Layer::MaskedNeighbour;
+  throw InputError("boundary voxels: '" + name + "' is neither 'crossing' nor 'neighbour'");
+}
+
+void BoundaryVoxelOptions::validate() const
+{
+  if (!(this->maxBlend >= 0 && this->maxBlend <= 90)) {
+    std::ostringstream msg;
+    msg << "boundary normals: the largest blend angle must be in [0, 90] degrees, got "
+        << this->maxBlend;
+    throw InputError(msg.str());
+  }
+}
+
 std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
                                                     const std::vector<unsigned char>& mask,
                                                     const BoundarySurface& surface,
+                                                    const BoundaryVoxelOptions& options,
                                                     const ParallelFor& parallelFor)
 {
   std::vector<BoundaryNormals> out(static_cast<std::size_t>(g.voxelCount()));
+  options.validate();
+  const bool neighbour = options.layer == BoundaryVoxelOptions::Layer::MaskedNeighbour;
+  // |cos| of the largest blend angle: below it the mean is too far from the nearest face.
+  const double minCos = std::cos(options.maxBlend * 3.14159265358979323846 / 180);
+  const double tie = 1e-6 * g.spacing.minCoeff();
   const ParallelFor pf = parallelFor ? parallelFor : threadParallelFor();
   BlockLoop blocks(pf, g.voxelCount());
   blocks.run([&](long long b, long long e) {
     for (long long v = b; v < e; ++v) {
-      if (mask[static_cast<std::size_t>(v)])
-        out[static_cast<std::size_t>(v)] = surface.boxNormals(voxelBox(g, v));
+      if (!mask[static_cast<std::size_t>(v)] || (neighbour && !isBoundaryVoxel(g, mask, v)))
+        continue;
+      BoundaryNormals bn = surface.boxNormals(voxelBox(g, v));
+      const bool crossed = bn.count > 0;
+      if (!crossed && !neighbour)
+        continue;                                                // not a boundary voxel
+      if (bn.count < 2 && (!crossed || options.maxBlend < 90)) { // not on a feature
+        const BoundaryNormals near = surface.nearestNormals(voxelCentre(g, v), tie);
+        if (!crossed || std::abs(bn.n[0].dot(near.n[0])) < minCos) {
+          bn.count = std::min(near.count, 1);
+          bn.n[0] = near.n[0];
+        }
+      }
+      out[static_cast<std::size_t>(v)] = bn;
     }
   });
+  // A MaskedNeighbour voxel must get a normal even if the surface is degenerate around it.
+  for (long long v = 0; neighbour && v < g.voxelCount(); ++v) {
+    if (isBoundaryVoxel(g, mask, v) && out[static_cast<std::size_t>(v)].count == 0)
+      throw InputError("boundary surface: no triangle found near boundary " + voxelName(g, v));
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace mf {
@@ -87,13 +88,45 @@ private:
 /// on both sides despite the round-off of the grid coordinates.
 Eigen::AlignedBox3d voxelBox(const VoxelGrid& grid, long long v);
 
-/// Normals of the voxels inside the domain whose box (voxelBox()) the surface crosses
-/// (BoundarySurface::boxNormals()), empty normals elsewhere: these are the boundary voxels, not
-/// those with a masked neighbour.
-std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& grid,
-                                                    const std::vector<unsigned char>& mask,
-                                                    const BoundarySurface& surface,
-                                                    const ParallelFor& parallelFor = ParallelFor());
+/// Which voxels are boundary voxels and which normal a voxel off the sharp features gets
+/// (docs/sharp-features.md, where each choice is measured; the alternatives stay so that each
+/// factor can be measured on its own).
+struct BoundaryVoxelOptions
+{
+  enum class Layer : unsigned char
+  {
+    SurfaceCrossing, ///< the inside voxels whose box (voxelBox()) the surface crosses
+    MaskedNeighbour  ///< the inside voxels with a masked (or missing) face neighbour
+  };
+  Layer layer = Layer::SurfaceCrossing;
+  /// Off the features a boundary voxel takes the area-weighted mean line of the surface inside
+  /// its box (boxNormals()) where it is at most maxBlend degrees from the normal of the triangle
+  /// nearest to the voxel centre, else that triangle's normal: the mean smooths the faces of a
+  /// coarse surface, but where it blends faces farther apart (a crease or vertex of the surface in
+  /// the voxel, a piece in a corner of its box) it is normal to none of them and costs singular
+  /// curves (docs/sharp-features.md). 0: always the nearest triangle's; 90: always the mean.
+  double maxBlend = 10;
+
+  /// Throws mf::InputError unless maxBlend is in [0, 90].
+  void validate() const;
+};
+
+/// Names for the command line ("crossing", "neighbour"); the parser throws mf::InputError naming
+/// the accepted values.
+const char* layerName(BoundaryVoxelOptions::Layer layer);
+BoundaryVoxelOptions::Layer layerFromName(const std::string& name);
+
+/// Normals of the boundary voxels (options.layer), empty normals elsewhere. A feature edge or
+/// corner inside the voxel's box fixes its frame in every mode (boxNormals()); otherwise the one
+/// normal is the mean or the nearest triangle's (options.maxBlend; the nearest triangle's where
+/// the surface misses the box of a MaskedNeighbour voxel). Throws mf::InputError for invalid
+/// options or when a MaskedNeighbour voxel finds no triangle.
+std::vector<BoundaryNormals> surfaceBoundaryNormals(
+  const VoxelGrid& grid,
+  const std::vector<unsigned char>& mask,
+  const BoundarySurface& surface,
+  const BoundaryVoxelOptions& options = BoundaryVoxelOptions(),
+  const ParallelFor& parallelFor = ParallelFor());
 } // namespace mf
 
 #endif

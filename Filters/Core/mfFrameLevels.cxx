@@ -190,6 +190,7 @@ FrameFieldInput restrictFrameFieldInput(const FrameFieldInput& f)
   c.grid.spacing = 2 * fg.spacing;
   c.grid.origin = fg.origin + 0.5 * fg.spacing;
   c.surface = f.surface;
+  c.boundary = f.boundary;
   const long long n = c.grid.voxelCount();
   c.mask.assign(static_cast<std::size_t>(n), 0);
   c.metricSqrt.assign(static_cast<std::size_t>(n), Eigen::Matrix3d::Identity());

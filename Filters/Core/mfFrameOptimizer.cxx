@@ -324,10 +324,11 @@ void initialField(const FrameLevel& L,
 void setupLevel(FrameLevel& L, const ParallelFor& pf)
 {
   setupLinks(L);
-  setupConstraints(L,
-                   L.in->surface.empty()
-                     ? maskBoundaryNormals(L.grid(), L.in->mask)
-                     : surfaceBoundaryNormals(L.grid(), L.in->mask, L.in->surface, pf));
+  setupConstraints(
+    L,
+    L.in->surface.empty()
+      ? maskBoundaryNormals(L.grid(), L.in->mask)
+      : surfaceBoundaryNormals(L.grid(), L.in->mask, L.in->surface, L.in->boundary, pf));
 }
 
 // How one level's iterations are scheduled and counted in the overall progress.

@@ -34,10 +34,11 @@
 //    field).
 //  * Boundary alignment in the metric (MATH.md section 5): on a boundary voxel one frame axis is
 //    parallel to m = A^(-1) n (so that g F_i is parallel to the normal n). The boundary voxels
-//    are those whose box the surface crosses, n the area-weighted mean line of the surface inside
-//    (mfBoundarySurface.h). Only a voxel on a classified sharp feature (mfFeatureEdges.h: convex
-//    or concave edge, corner) gets a fully fixed frame [e1, e2, e1 x e2], (e1, e2) the two faces'
-//    m orthonormalised symmetrically; without a surface, the mask's edges and corners do.
+//    are those whose box the surface crosses, n the normal of the triangle nearest to the voxel
+//    centre (mfBoundarySurface.h, BoundaryVoxelOptions for the alternatives). Only a voxel on a
+//    classified sharp feature (mfFeatureEdges.h: convex or concave edge, corner) gets a fully fixed
+//    frame [e1, e2, e1 x e2], (e1, e2) the two faces' m orthonormalised symmetrically; without a
+//    surface, the mask's edges and corners do.
 //
 // VTK-free; threads through the ParallelFor hook (std::thread by default). Deterministic: every
 // reduction sums fixed blocks in a fixed order, so results do not depend on the thread count.
@@ -89,6 +90,8 @@ struct FrameFieldInput
   /// voxel, fixed frames on its sharp features), or,
   /// when it is empty, maskBoundaryNormals() at every level.
   BoundarySurface surface;
+  /// With a surface: which voxels are boundary voxels, and their normal off the features.
+  BoundaryVoxelOptions boundary;
 
   /// The transports and A may be read in place from the caller's arrays instead (the VTK filter
   /// views the coefficients image it holds anyway, which saves a second copy of 168 bytes per

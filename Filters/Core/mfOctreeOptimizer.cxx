@@ -154,8 +154,9 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
     ++S.boundaryCount;
     const int l = S.leaf[v];
     if (useSurface) {
-      // As for voxels: the surface inside the leaf's cube (features first), else the nearest
-      // triangles (a leaf whose uncovered face the surface crosses only outside its cube).
+      // As for voxels with the AreaWeighted option: the surface inside the leaf's cube (features
+      // first), else the nearest triangles (a leaf whose uncovered face the surface crosses only
+      // outside its cube).
       const Eigen::Vector3d x = tree.centre(leaves.nodes[static_cast<std::size_t>(l)]);
       bn = in.surface->boxNormals(Eigen::AlignedBox3d(x - 0.5 * hv, x + 0.5 * hv));
       if (bn.count == 0)

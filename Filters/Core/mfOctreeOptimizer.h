@@ -14,9 +14,10 @@
 //    projection of every leaf (warm-started Newton inside, the closed form on the boundary).
 //  * Boundary leaves: those whose faces are not covered by inside neighbours (the box boundary, a
 //    masked neighbour or a pair whose segment leaves the domain); their normals come from the
-//    surface inside the leaf's cube (BoundarySurface::boxNormals, the voxels' source; the nearest
-//    triangles where it misses the cube) or, without a surface, from the uncovered face
-//    directions; the constraint is the voxel grid's (boundaryConstraint, mfFrameLevels.h).
+//    surface inside the leaf's cube (BoundarySurface::boxNormals, the voxels' AreaWeighted
+//    option; the nearest triangles where it misses the cube) or, without a surface, from the
+//    uncovered face directions; the constraint is the voxel grid's (boundaryConstraint,
+//    mfFrameLevels.h).
 //  * Coarse to fine over the cuts of the tree: the coarsest cut is uniform and runs Palmer's
 //    schedule tau_s = tauMult / (lambda_1 s^tauExp) (lambda_1 of its scalar grid Laplacian,
 //    mfLaplacianSpectrum.h); every finer cut starts from the coarser field (each leaf takes the

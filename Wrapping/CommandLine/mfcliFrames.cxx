@@ -9,6 +9,9 @@
 
 #include "vtkMFFrameField.h"
 
+#include "mfBoundarySurface.h"
+#include "mfError.h"
+
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
@@ -32,6 +35,15 @@ std::vector<Option> frameOptions()
                 "DEG",
                 "sharp feature edges (fully fixed frames): faces' normals at least DEG apart",
                 d->GetFeatureAngle()),
+    {"--boundary-voxels",
+     1,
+     "crossing|neighbour",
+     "boundary voxels: those the surface crosses (default) or with a masked neighbour"},
+    withDefault("--max-normal-blend",
+                "DEG",
+                "off the features: the mean normal in the voxel if within DEG of the nearest "
+                "triangle's, else that one (0: nearest, 90: mean)",
+                d->GetMaximumNormalBlend()),
     {"--single-level", 0, "", "no coarse-to-fine (slower)"},
     {"--single-precision",
      0,
@@ -77,6 +89,24 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
     throw UsageError("--feature-angle must be in [1, 89] degrees, got " + number(feature));
   }
   filter->SetFeatureAngle(feature);
+  // A misspelt choice is a usage error that names the option and the accepted values.
+  auto choice = [&](const char* name, auto parse) {
+    try {
+      return parse(args.string(name));
+    } catch (const mf::InputError& e) {
+      throw UsageError(std::string(name) + ": " + e.what());
+    }
+  };
+  if (args.has("--boundary-voxels"))
+    filter->SetBoundaryVoxels(choice("--boundary-voxels", mf::layerFromName) ==
+                                  mf::BoundaryVoxelOptions::Layer::MaskedNeighbour
+                                ? vtkMFFrameField::BOUNDARY_NEIGHBOUR
+                                : vtkMFFrameField::BOUNDARY_CROSSING);
+  const double blend = args.real("--max-normal-blend", filter->GetMaximumNormalBlend());
+  if (!(blend >= 0 && blend <= 90)) {
+    throw UsageError("--max-normal-blend must be in [0, 90] degrees, got " + number(blend));
+  }
+  filter->SetMaximumNormalBlend(blend);
   filter->SetCoarseToFine(!args.has("--single-level"));
   filter->SetSinglePrecision(args.has("--single-precision"));
   if (args.has("--random-start")) {

@@ -2,7 +2,9 @@
 // far outside), independent of the triangle order, and the rejection of degenerate triangles;
 // box normals (feature corners and edges fix frames, faces give one area-weighted normal, boxes
 // the surface misses none) on a cube, a rotated cube and a coarse cylinder; the boundary voxels
-// of a grid are those the surface crosses.
+// of a grid are those the surface crosses (or, as an option, those with a masked neighbour: both
+// counted independently on an octahedron), and their normal off the features is the area-weighted
+// mean unless it is more than maxBlend from the nearest face's (closed forms at a smooth crease).
 #include "mfBoundarySurface.h"
 #include "mfError.h"
 
@@ -186,5 +188,141 @@ TEST(BoundarySurface, BoundaryVoxelsAreThoseTheSurfaceCrosses)
   EXPECT_EQ(counts[0], 8);
   EXPECT_EQ(counts[1], 24);
   EXPECT_EQ(counts[2], 32);
+}
+
+// The closed octahedron |x| + |y| + |z| <= r.
+std::vector<std::array<Vector3d, 3>> octahedron(double r)
+{
+  std::vector<std::array<Vector3d, 3>> tris;
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+      for (int sz = -1; sz <= 1; sz += 2)
+        tris.push_back({{Vector3d(sx * r, 0, 0), Vector3d(0, sy * r, 0), Vector3d(0, 0, sz * r)}});
+  return tris;
+}
+
+TEST(BoundarySurface, BoundaryLayersOfAnOctahedron)
+{
+  // 8^3 voxels of 0.3 centred at odd multiples of 0.15 over |x|+|y|+|z| <= 1.1 (no voxel corner or
+  // centre within 1e-6 of the surface: their sums are multiples of 0.15). Counted independently:
+  // the surface crosses a voxel with its centre inside iff a corner of its box is outside (the
+  // solid is convex); a MaskedNeighbour voxel has a face neighbour outside.
+  const double r = 1.1, h = 0.3;
+  mf::VoxelGrid g;
+  g.dims = {{8, 8, 8}};
+  g.spacing = Vector3d::Constant(h);
+  g.origin = Vector3d::Constant(-1.05);
+  auto inside = [&](const Vector3d& x) { return x.cwiseAbs().sum() < r; };
+  std::vector<unsigned char> mask(512);
+  for (long long v = 0; v < 512; ++v)
+    mask[v] = inside(mf::voxelCentre(g, v));
+  int crossing = 0, neighbour = 0;
+  for (long long v = 0; v < 512; ++v) {
+    if (!mask[v])
+      continue;
+    const Vector3d c = mf::voxelCentre(g, v);
+    bool corner = false, face = false;
+    for (int k = 0; k < 8; ++k)
+      corner =
+        corner || !inside(c + 0.5 * h * Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+    for (int a = 0; a < 3; ++a)
+      for (int side = -1; side <= 1; side += 2)
+        face = face || !inside(c + side * h * Vector3d::Unit(a));
+    crossing += corner;
+    neighbour += face;
+  }
+  ASSERT_GT(crossing, neighbour); // the voxels the slanted faces cross diagonally
+  const mf::BoundarySurface s(octahedron(r));
+  mf::BoundaryVoxelOptions options;
+  for (auto layer : {mf::BoundaryVoxelOptions::Layer::SurfaceCrossing,
+                     mf::BoundaryVoxelOptions::Layer::MaskedNeighbour}) {
+    for (double blend : {0.0, 90.0}) {
+      options.layer = layer;
+      options.maxBlend = blend;
+      int boundary = 0;
+      for (const mf::BoundaryNormals& bn : mf::surfaceBoundaryNormals(g, mask, s, options)) {
+        boundary += bn.count > 0;
+        // A face normal (1, 1, 1) / sqrt(3) up to signs; the mean also sees the slivers of the
+        // neighbouring faces in the box grown by 1e-6 (voxelBox()).
+        if (bn.count == 1) {
+          EXPECT_NEAR(bn.n[0].cwiseAbs().maxCoeff(), 1 / std::sqrt(3.0), blend == 0 ? 1e-12 : 1e-5);
+        }
+      }
+      EXPECT_EQ(boundary,
+                layer == mf::BoundaryVoxelOptions::Layer::SurfaceCrossing ? crossing : neighbour)
+        << mf::layerName(layer) << ", largest blend " << blend;
+    }
+  }
+}
+
+TEST(BoundarySurface, TheMeanNormalUnlessItBlendsACreaseTooFar)
+{
+  // A prism under a roof whose faces meet at a ridge along y of dihedral 150 degrees (smooth at
+  // feature angle 45): normals (+-sin 15, 0, cos 15). One voxel of side 1 centred at (0.1, 0, -0.2)
+  // holds 0.6 of the ridge's x-extent on the +x face, whose plane is also nearest to the centre.
+  // The mean line of the two faces' areas, x-extents 0.6 : 0.4 (+ 1e-6 each, voxelBox()), is at
+  // phi from z, tan 2 phi = (aA - aB) / (aA + aB) tan 30: 3.29 degrees, 11.7 from the nearest face.
+  const double pi = 3.14159265358979323846, t = std::tan(pi / 12);
+  const Vector3d section[5] = {Vector3d(-2, 0, -2 * t),
+                               Vector3d(0, 0, 0),
+                               Vector3d(2, 0, -2 * t),
+                               Vector3d(2, 0, -3),
+                               Vector3d(-2, 0, -3)};
+  std::vector<std::array<Vector3d, 3>> tris;
+  const Vector3d front(0, -2, 0), back(0, 2, 0);
+  for (int i = 1; i + 1 < 5; ++i) {
+    tris.push_back({{section[0] + front, section[i] + front, section[i + 1] + front}});
+    tris.push_back({{section[0] + back, section[i + 1] + back, section[i] + back}});
+  }
+  for (int i = 0; i < 5; ++i) {
+    const Vector3d& a = section[i];
+    const Vector3d& b = section[(i + 1) % 5];
+    tris.push_back({{a + front, b + front, b + back}});
+    tris.push_back({{a + front, b + back, a + back}});
+  }
+  const mf::BoundarySurface s(tris);
+  mf::VoxelGrid g;
+  g.dims = {{1, 1, 1}};
+  g.spacing = Vector3d::Ones();
+  g.origin = Vector3d(0.1, 0, -0.2);
+  const std::vector<unsigned char> mask(1, 1);
+  const double phi = 0.5 * std::atan(0.2 / (1 + 2e-6) * std::tan(pi / 6));
+  mf::BoundaryVoxelOptions options;
+  ASSERT_EQ(options.maxBlend, 10);
+  for (double blend : {10.0, 0.0, 11.0, 12.0, 90.0}) {
+    options.maxBlend = blend;
+    const mf::BoundaryNormals bn = mf::surfaceBoundaryNormals(g, mask, s, options)[0];
+    ASSERT_EQ(bn.count, 1);
+    const double expected = blend < 15 - phi * 180 / pi ? pi / 12 : phi;
+    EXPECT_NEAR(bn.n[0].x(), std::sin(expected), 1e-12) << "largest blend " << blend;
+    EXPECT_NEAR(bn.n[0].z(), std::cos(expected), 1e-12) << "largest blend " << blend;
+  }
+  // A voxel the surface misses: not a boundary voxel by crossing; by its masked (missing)
+  // neighbours it is one, with the nearest face's normal whatever the largest blend.
+  g.origin = Vector3d(0.1, 0, -1.0);
+  for (double blend : {0.0, 90.0}) {
+    options.maxBlend = blend;
+    options.layer = mf::BoundaryVoxelOptions::Layer::SurfaceCrossing;
+    EXPECT_EQ(mf::surfaceBoundaryNormals(g, mask, s, options)[0].count, 0);
+    options.layer = mf::BoundaryVoxelOptions::Layer::MaskedNeighbour;
+    const mf::BoundaryNormals bn = mf::surfaceBoundaryNormals(g, mask, s, options)[0];
+    ASSERT_EQ(bn.count, 1);
+    EXPECT_NEAR(bn.n[0].x(), std::sin(pi / 12), 1e-12);
+    EXPECT_NEAR(bn.n[0].z(), std::cos(pi / 12), 1e-12);
+  }
+}
+
+TEST(BoundarySurface, BoundaryOptionNamesAndLimits)
+{
+  using O = mf::BoundaryVoxelOptions;
+  for (auto layer : {O::Layer::SurfaceCrossing, O::Layer::MaskedNeighbour}) {
+    EXPECT_EQ(mf::layerFromName(mf::layerName(layer)), layer);
+  }
+  EXPECT_THROW(mf::layerFromName("diagonal"), mf::InputError);
+  for (double bad : {-1.0, 90.5, std::nan("")}) {
+    O o;
+    o.maxBlend = bad;
+    EXPECT_THROW(o.validate(), mf::InputError) << bad;
+  }
 }
 } // namespace

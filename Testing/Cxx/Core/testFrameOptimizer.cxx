@@ -513,7 +513,7 @@ struct BallRun
   long long inside = 0;
 };
 
-BallRun runBall(int n)
+BallRun runBall(int n, double maxBlend = mf::BoundaryVoxelOptions().maxBlend)
 {
   const mf::MeditMesh mesh =
     mf::readMedit(std::string(METRICFIELDS_DATA_DIR) + "/sphere_r0.17.mesh");
@@ -522,6 +522,7 @@ BallRun runBall(int n)
     tris.push_back({{mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]}});
   mf::FrameFieldInput in = cubeInput(n, -1.0, 1.0);
   in.surface = mf::BoundarySurface(tris);
+  in.boundary.maxBlend = maxBlend;
   BallRun run;
   for (long long v = 0; v < in.grid.voxelCount(); ++v) {
     // Inside the inscribed polyhedron: closer to the centre than the nearest facet plane bound.
@@ -530,11 +531,17 @@ BallRun runBall(int n)
   }
   run.result = mf::optimizeFrameField(in);
   run.graph = singularities(in, run.result);
-  // Boundary voxels have one frame axis along the mean normal of the surface inside them.
+  // Boundary voxels have one frame axis along the mean normal of the surface inside them, or
+  // along that of the triangle nearest to their centre where the mean is more than maxBlend
+  // degrees from it.
   for (long long v = 0; v < in.grid.voxelCount(); ++v) {
     if (run.result.kind[v] != mf::VoxelKind::Aligned)
       continue;
-    const mf::BoundaryNormals bn = in.surface.boxNormals(mf::voxelBox(in.grid, v));
+    mf::BoundaryNormals bn = in.surface.boxNormals(mf::voxelBox(in.grid, v));
+    const mf::BoundaryNormals near =
+      in.surface.nearestNormals(mf::voxelCentre(in.grid, v), 1e-6 * in.grid.spacing.minCoeff());
+    if (std::abs(bn.n[0].dot(near.n[0])) < std::cos(maxBlend * kPi / 180))
+      bn = near;
     const Matrix3d R = rot(run.result.rotation[v]);
     EXPECT_NEAR((R.transpose() * bn.n[0]).cwiseAbs().maxCoeff(), 1.0, 1e-9);
   }
@@ -555,6 +562,8 @@ TEST(FrameOptimizer, UnitBallHasSingularCurvesOfStableLength)
   EXPECT_GT(L1, 4.0);
   EXPECT_LT(std::abs(L2 - L1), 0.3 * L2)
     << "total length " << L1 << " at 16^3, " << L2 << " at 32^3";
+  // Always the nearest triangle's normal (checked inside runBall).
+  EXPECT_GT(runBall(16, 0).graph.edges.size(), 0u);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -103,6 +103,33 @@
           output shows the classified edges (FeatureKind 1 convex, 2 concave, 5 corner).
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryVoxels"
+                         command="SetBoundaryVoxels"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Surface Crossing" />
+          <Entry value="1" text="Masked Neighbour" />
+        </EnumerationDomain>
+        <Documentation>
+          Mesh input: which voxels are boundary voxels (their frames are aligned with the
+          surface): those the boundary surface crosses (the default), or those with a voxel
+          outside the domain next to them (the rule before sharp features; for comparison).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumNormalBlend"
+                            command="SetMaximumNormalBlend"
+                            number_of_elements="1"
+                            default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="90" />
+        <Documentation>
+          Mesh input: off the sharp features a boundary voxel is aligned with the area-weighted
+          mean normal of the surface inside it where that is at most this many degrees from the
+          normal of the triangle nearest to its centre, else with that triangle's normal (the mean
+          of faces farther apart, a crease or vertex of a coarse surface, is normal to none of
+          them). 0: always the nearest triangle's; 90: always the mean.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="CoefficientScheme"
                          command="SetCoefficientScheme"
                          number_of_elements="1"
@@ -312,6 +339,8 @@
       </PropertyGroup>
       <PropertyGroup label="Boundary">
         <Property name="FeatureAngle" />
+        <Property name="BoundaryVoxels" />
+        <Property name="MaximumNormalBlend" />
       </PropertyGroup>
       <PropertyGroup label="Coarse to Fine">
         <Property name="CoarseToFine" />
