@@ -51,7 +51,8 @@ void runPass(const TetMesh& mesh,
                                       out.solve.coefficients,
                                       out.solve.field.rotation,
                                       options.alignmentThreshold,
-                                      &out.counts);
+                                      &out.counts,
+                                      pf);
   out.graph = buildSingularGraph(out.network, options.graph);
   pass.singularSeconds = secondsSince(t0);
   pass.curves = static_cast<int>(out.graph.curves.size());

@@ -99,13 +99,30 @@ void Octree::refine(const std::function<bool(int)>& wants, const ParallelFor& pa
 
 int Octree::find(int level, const std::array<int, 3>& ijk, int cutLevel) const
 {
+  return this->findFrom(0, level, ijk, cutLevel);
+}
+
+int Octree::findFrom(int start, int level, const std::array<int, 3>& ijk, int cutLevel) const
+{
   const int n = 1 << level;
   for (int a = 0; a < 3; ++a) {
     if (ijk[a] < 0 || ijk[a] >= n)
       return -1;
   }
-  const int stop = std::min(level, cutLevel);
-  int node = 0;
+  // Up to an ancestor no deeper than the cut that contains the target (the root contains every
+  // valid one); below it the path is the one from the root.
+  const int stop = std::max(0, std::min(level, cutLevel));
+  int node = start;
+  for (;;) {
+    const OctreeNode& d = this->Nodes[static_cast<std::size_t>(node)];
+    if (d.level <= stop) {
+      const int shift = level - d.level;
+      if ((ijk[0] >> shift) == d.ijk[0] && (ijk[1] >> shift) == d.ijk[1] &&
+          (ijk[2] >> shift) == d.ijk[2])
+        break;
+    }
+    node = d.parent;
+  }
   while (true) {
     const OctreeNode& d = this->Nodes[static_cast<std::size_t>(node)];
     if (d.child < 0 || d.level >= stop)

@@ -67,6 +67,10 @@ public:
   /// The node (l, ijk) if the tree has it, else the leaf that contains it; descends no deeper than
   /// cutLevel. -1 when ijk is outside [0, 2^l).
   int find(int level, const std::array<int, 3>& ijk, int cutLevel) const;
+  /// find() by a walk from node `start`: up to the first ancestor that contains (level, ijk), then
+  /// down. The same result; for a target near `start` (a neighbour's cell) it visits a few nodes
+  /// close in memory instead of a path from the root.
+  int findFrom(int start, int level, const std::array<int, 3>& ijk, int cutLevel) const;
 
 private:
   std::array<double, 6> Box;

@@ -421,10 +421,11 @@ OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& in,
     if (opt.progress && !opt.progress(std::min(1.0, static_cast<double>(it) / opt.maxIterations)))
       out.aborted = true;
   }
-  // The unknowns back to the leaves (identity and zero outside the domain).
-  w.r = {};
-  w.p = {};
-  w.q = {};
+  // The unknowns back to the leaves (identity and zero outside the domain). The CG vectors are
+  // freed first (swap: `= {}` would keep their capacity) for the output arrays.
+  std::vector<SH9>().swap(w.r);
+  std::vector<SH9>().swap(w.p);
+  std::vector<SH9>().swap(w.q);
   out.finalEnergy = rep.finalEnergy;
   const std::size_t leaves = in.leaves->nodes.size();
   out.localEnergy.assign(leaves, 0.0);

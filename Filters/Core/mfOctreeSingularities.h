@@ -19,6 +19,7 @@
 // are exactly those of extractSingularities on the uniform grid.
 #include "mfOctree.h"
 #include "mfOctreeCoefficients.h"
+#include "mfParallel.h"
 #include "mfSingularGraph.h"
 #include "mfSingularities.h"
 
@@ -40,13 +41,15 @@ struct OctreeSingularityCounts
 /// buildSingularGraph: points at the tree's corners, one edge per elementary edge whose loop is
 /// not the identity. Boundary points: corners touching a leaf outside the domain or the box;
 /// smoothing box: the smallest cube size of the edges at the point; length unit: the largest.
-/// Throws mf::InputError on inconsistent sizes or an unusable rotation.
+/// Throws mf::InputError on inconsistent sizes or an unusable rotation. The leaves are scanned
+/// in blocks through parallelFor (empty: in this thread); the result does not depend on it.
 SingularNetwork octreeSingularNetwork(const Octree& tree,
                                       const OctreeLeaves& leaves,
                                       const OctreeCoefficients& coefficients,
                                       const std::vector<Eigen::Quaterniond>& rotation,
                                       double alignmentThreshold = 0.5,
-                                      OctreeSingularityCounts* counts = nullptr);
+                                      OctreeSingularityCounts* counts = nullptr,
+                                      const ParallelFor& parallelFor = {});
 } // namespace mf
 
 #endif

@@ -1,6 +1,6 @@
 // Tests of mfOctree and mfOctreeRefinement: a uniform tree is the uniform grid; the balance
 // invariant; leaf volumes and face areas add up to the box; every finest cell is located in the
-// leaf that contains it; the refinement criteria.
+// leaf that contains it, and findFrom finds what find does; the refinement criteria.
 #include "mfOctree.h"
 #include "mfOctreeRefinement.h"
 
@@ -113,6 +113,20 @@ TEST(Octree, BalanceLeavesAtMostOneLevelBetweenFaceNeighbours)
         EXPECT_EQ(d.ijk[0], i >> s);
         EXPECT_EQ(d.ijk[1], j >> s);
         EXPECT_EQ(d.ijk[2], k >> s);
+      }
+  // findFrom gives find's answer from any start node (a walk up, then down), at every cut and
+  // target level; -1 outside the grid.
+  for (int start = 0; start < t.nodeCount(); start += 7)
+    for (int level = 0; level <= 7; level += 3)
+      for (int cut = 0; cut <= 7; cut += 2) {
+        const int m = 1 << level;
+        for (int c = 0; c < m; c += std::max(1, m / 5)) {
+          const std::array<int, 3> ijk{{c, (c * 5 + 1) % m, (c * 3 + 2) % m}};
+          ASSERT_EQ(t.findFrom(start, level, ijk, cut), t.find(level, ijk, cut))
+            << "start " << start << " level " << level << " cut " << cut << " c " << c;
+        }
+        EXPECT_EQ(t.findFrom(start, level, {{m, 0, 0}}, cut), -1);
+        EXPECT_EQ(t.findFrom(start, level, {{0, -1, 0}}, cut), -1);
       }
   // A coarse-fine face has the fine face's area.
   for (const mf::OctreeFace& f : mf::octreeFaces(t, after)) {

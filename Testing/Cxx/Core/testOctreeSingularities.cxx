@@ -99,6 +99,19 @@ TEST(OctreeSingularities, NonConformingLoopsFindTheLine)
     EXPECT_EQ(e.direction, Eigen::Vector3d::UnitZ());
   }
   EXPECT_NEAR(length, 1, 1e-14);
+  // Scanned in blocks by two threads: the same network, edge for edge.
+  ASSERT_GT(leaves.size(), 4 * mf::kBlockSize);
+  mf::OctreeSingularityCounts threaded;
+  const mf::SingularNetwork net2 = mf::octreeSingularNetwork(
+    t, leaves, flat(t, leaves), rot, 0.5, &threaded, mf::threadParallelFor(2));
+  EXPECT_EQ(threaded.loopsTested, counts.loopsTested);
+  EXPECT_EQ(threaded.threeLeafLoops, counts.threeLeafLoops);
+  EXPECT_EQ(net2.points, net.points);
+  ASSERT_EQ(net2.edges.size(), net.edges.size());
+  for (std::size_t e = 0; e < net.edges.size(); ++e) {
+    EXPECT_EQ(net2.edges[e].points, net.edges[e].points);
+    EXPECT_EQ(net2.edges[e].element, net.edges[e].element);
+  }
   const mf::SingularGraph graph = mf::buildSingularGraph(net);
   ASSERT_EQ(graph.curves.size(), 1u);
   EXPECT_EQ(graph.curves[0].type, mf::SingularityType::Valence3);
