@@ -132,6 +132,16 @@ void applyConstraint(const FrameLevel& L, long long v, Eigen::Quaterniond& rot, 
   }
 }
 
+Eigen::Quaterniond halfStepMove(const Eigen::Quaterniond (&H)[3])
+{
+  static const int orders[6][3] = {
+    {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  Eigen::Quaterniond products[6];
+  for (int o = 0; o < 6; ++o)
+    products[o] = H[orders[o][2]] * H[orders[o][1]] * H[orders[o][0]];
+  return quaternionMean(products, 6);
+}
+
 void prolongate(const FrameLevel& coarse,
                 const std::vector<Eigen::Quaterniond>& coarseRot,
                 const FrameLevel& fine,
@@ -151,8 +161,7 @@ void prolongate(const FrameLevel& coarse,
       }
       const auto c = voxelIjk(fg, f);
       const long long P = voxelIndex(cg, c[0] / 2, c[1] / 2, c[2] / 2);
-      // Half-steps along the three axes; they do not commute, so the product is averaged over
-      // the 6 axis orders (any fixed order breaks the symmetries of the input between axes).
+      // Half-steps along the three axes.
       Eigen::Quaterniond H[3];
       for (int a = 0; a < 3; ++a) {
         // The fine link between the two children along a in f's row.
@@ -163,12 +172,7 @@ void prolongate(const FrameLevel& coarse,
           H[a] = c[a] % 2 == 1 ? h : h.conjugate();
         }
       }
-      static const int orders[6][3] = {
-        {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-      Eigen::Quaterniond products[6];
-      for (int o = 0; o < 6; ++o)
-        products[o] = H[orders[o][2]] * H[orders[o][1]] * H[orders[o][0]];
-      const Eigen::Quaterniond R = quaternionMean(products, 6) * coarseRot[P];
+      const Eigen::Quaterniond R = halfStepMove(H) * coarseRot[P];
       rot[f] = canonicalQuaternion(R.normalized());
       x[f] = frameSH(rot[f]);
       applyConstraint(fine, f, rot[f], x[f]);

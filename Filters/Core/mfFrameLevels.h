@@ -113,6 +113,11 @@ void setupConstraints(FrameLevel& level, const std::vector<BoundaryNormals>& nor
 /// voxels unchanged).
 void applyConstraint(const FrameLevel& level, long long v, Eigen::Quaterniond& rot, SH9& x);
 
+/// The move from a parent cell's centre to a child's by the half-steps H[a] along the three axes:
+/// they do not commute, so their product is averaged over the 6 axis orders (any fixed order
+/// breaks the symmetries of the input between axes).
+Eigen::Quaterniond halfStepMove(const Eigen::Quaterniond (&H)[3]);
+
 /// The starting field of `fine` from the solved field of the next coarser level: each fine voxel
 /// takes its parent's frame, moved by the half-steps of the fine transports from the parent
 /// centre to its own, then the constraints.

@@ -3,8 +3,10 @@
 #include "mfError.h"
 #include "mfFrameLevels.h"
 #include "mfLaplacianSpectrum.h"
+#include "mfRotation.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -347,6 +349,7 @@ int finishStep(const OctreeSystem& S,
     acc[k] += a3[k];
   return iterations;
 }
+
 } // namespace
 
 OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& in,
@@ -467,6 +470,49 @@ double octreeFrameFieldEnergy(const OctreeLevelInput& in,
   return E;
 }
 
+std::vector<Eigen::Quaterniond> prolongateOctreeCut(
+  const Octree& tree,
+  const OctreeLeaves& leaves,
+  const OctreeCoefficients& coeffs,
+  const OctreeLeaves& coarseLeaves,
+  const std::vector<Eigen::Quaterniond>& coarseRot)
+{
+  const int cut = leaves.cutLevel;
+  const std::size_t n = leaves.nodes.size();
+  std::vector<std::array<int, 3>> sibling(n, {{-1, -1, -1}});
+  for (std::size_t f = 0; f < coeffs.faces.size(); ++f) {
+    const OctreeFace& face = coeffs.faces[f];
+    const OctreeNode& a = tree.node(leaves.nodes[static_cast<std::size_t>(face.lower)]);
+    const OctreeNode& b = tree.node(leaves.nodes[static_cast<std::size_t>(face.upper)]);
+    if (a.level == cut && b.level == cut && a.parent == b.parent && coeffs.faceValid[f]) {
+      sibling[static_cast<std::size_t>(face.lower)][face.axis] = static_cast<int>(f);
+      sibling[static_cast<std::size_t>(face.upper)][face.axis] = static_cast<int>(f);
+    }
+  }
+  std::vector<Eigen::Quaterniond> start(n);
+  for (std::size_t l = 0; l < n; ++l) {
+    const int node = leaves.nodes[l];
+    const OctreeNode& d = tree.node(node);
+    if (d.level != cut) {
+      start[l] = coarseRot[static_cast<std::size_t>(coarseLeaves.leafOfNode[node])];
+      continue;
+    }
+    Eigen::Quaterniond H[3];
+    for (int a = 0; a < 3; ++a) {
+      H[a] = Eigen::Quaterniond::Identity();
+      if (sibling[l][a] >= 0) {
+        const Eigen::Quaterniond h =
+          quaternionSqrt(coeffs.transport[static_cast<std::size_t>(sibling[l][a])]);
+        H[a] = (d.ijk[a] & 1) ? h : h.conjugate();
+      }
+    }
+    const Eigen::Quaterniond R =
+      halfStepMove(H) * coarseRot[static_cast<std::size_t>(coarseLeaves.leafOfNode[d.parent])];
+    start[l] = canonicalQuaternion(R.normalized());
+  }
+  return start;
+}
+
 OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
                                   const Connection& connection,
                                   const Octree& tree,
@@ -493,8 +539,9 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
     OctreeCoefficients coeffs =
       computeOctreeCoefficients(mesh, connection, tree, leaves, coefficientOptions);
     const double coefficientSeconds = secondsSince(t0);
-    // The start: each leaf takes the frame of the coarse leaf containing it; coarse leaves
-    // outside the domain first take one of an inside face neighbour (repeated sweeps).
+    // The start: each leaf from the frame of the coarse leaf containing it (prolongateOctreeCut);
+    // coarse leaves outside the domain first take one of an inside face neighbour (repeated
+    // sweeps).
     std::vector<Eigen::Quaterniond> start;
     if (!coarseRot.empty()) {
       std::vector<unsigned char> known = coarseMask;
@@ -511,13 +558,7 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
           }
         }
       }
-      start.resize(leaves.nodes.size());
-      for (std::size_t l = 0; l < leaves.nodes.size(); ++l) {
-        int node = leaves.nodes[l];
-        if (tree.node(node).level == cut)
-          node = tree.node(node).parent;
-        start[l] = coarseRot[static_cast<std::size_t>(coarseLeaves.leafOfNode[node])];
-      }
+      start = prolongateOctreeCut(tree, leaves, coeffs, coarseLeaves, coarseRot);
     }
     OctreeLevelInput in;
     in.tree = &tree;

@@ -88,6 +88,19 @@ OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& input,
 double octreeFrameFieldEnergy(const OctreeLevelInput& input,
                               const std::vector<Eigen::Quaterniond>& rotation);
 
+/// The start of the cut `leaves` from the solved field of the next coarser cut (coarseRot, one per
+/// leaf of coarseLeaves): a leaf kept from it keeps its frame; a child of a coarse leaf takes its
+/// parent's frame moved by the half-steps of the transports to its siblings (`coefficients` of
+/// this cut; the parent's centre lies midway between two siblings), averaged over the axis orders
+/// as the voxel prolongation does (mfFrameLevels.h). A sibling pair without a valid transport
+/// contributes no step.
+std::vector<Eigen::Quaterniond> prolongateOctreeCut(
+  const Octree& tree,
+  const OctreeLeaves& leaves,
+  const OctreeCoefficients& coefficients,
+  const OctreeLeaves& coarseLeaves,
+  const std::vector<Eigen::Quaterniond>& coarseRot);
+
 /// The whole adaptive solve: the cuts coarsestLevel .. tree.maxLevel(), coefficients and MBO on
 /// each, coarse to fine (coarsestLevel is lowered to the tree's coarsest leaf level, so that the
 /// first cut is uniform).

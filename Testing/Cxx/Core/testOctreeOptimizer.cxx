@@ -84,6 +84,48 @@ TEST(OctreeOptimizer, UniformTreeIsTheVoxelOptimiser)
     mf::octreeFrameFieldEnergy(in, tree.rotation), tree.finalEnergy, 1e-12 * tree.finalEnergy);
 }
 
+TEST(OctreeOptimizer, FinerCutsStartFromTheTransportedCoarseField)
+{
+  // Layer metric h = 1 + 3z: transports along x turn about +y by -3 dx / h(z), along y and z they
+  // are the identity. A child of the next cut starts at its parent's frame moved half-way along
+  // its sibling link in x, R_y(-+ 1.5 s / h(z)) (s the child's size, -: the upper child); leaves
+  // kept from the coarser cut keep their frame.
+  const mf::TetMesh mesh = mftest::kuhnCube(4);
+  const mf::Connection conn(mesh, layerMetric(mesh), mf::ConnectionScheme::Thesis);
+  mf::Octree t(mf::meshBounds(mesh), 3);
+  t.refine([&](int n) { return t.node(n).level < 2 || t.centre(n)[0] < 0.5; });
+  const mf::OctreeLeaves coarse = mf::octreeLeaves(t, 2), fine = mf::octreeLeaves(t, 3);
+  mf::RotationCoefficientOptions o;
+  o.epsilon = 1e-12;
+  const mf::OctreeCoefficients c = mf::computeOctreeCoefficients(mesh, conn, t, fine, o);
+  std::vector<Eigen::Quaterniond> coarseRot;
+  for (std::size_t l = 0; l < coarse.nodes.size(); ++l)
+    coarseRot.emplace_back(Eigen::AngleAxisd(0.1 * l, Eigen::Vector3d(1, 2, 3).normalized()));
+  const std::vector<Eigen::Quaterniond> start =
+    mf::prolongateOctreeCut(t, fine, c, coarse, coarseRot);
+  ASSERT_EQ(start.size(), fine.nodes.size());
+  int children = 0, kept = 0;
+  double worst = 0;
+  for (std::size_t l = 0; l < fine.nodes.size(); ++l) {
+    const mf::OctreeNode& d = t.node(fine.nodes[l]);
+    if (d.level == 2) {
+      ++kept;
+      EXPECT_EQ(start[l].coeffs(), coarseRot[coarse.leafOfNode[fine.nodes[l]]].coeffs());
+      continue;
+    }
+    ++children;
+    const double s = t.cellSize(3)[0], z = t.centre(fine.nodes[l])[2];
+    const double angle = (d.ijk[0] & 1 ? -1 : 1) * 1.5 * s / (1 + 3 * z);
+    const Eigen::Quaterniond expected =
+      Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())) *
+      coarseRot[coarse.leafOfNode[d.parent]];
+    worst = std::max(worst, start[l].angularDistance(expected));
+  }
+  EXPECT_EQ(children, 4 * 8 * 8);
+  EXPECT_EQ(kept, 2 * 4 * 4);
+  EXPECT_LT(worst, 1e-6);
+}
+
 TEST(OctreeOptimizer, BoundaryRefinedBall)
 {
   const mf::MeditMesh medit =
