@@ -238,7 +238,11 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
     vtkErrorMacro("ResampleDepth must be -1 or in [0, 10]; got " << this->ResampleDepth << ".");
     return 0;
   }
-  for (int d : {this->InteriorDepth, this->BoundaryDepth, this->MetricDepth, this->SingularDepth})
+  for (int d : {this->InteriorDepth,
+                this->BoundaryDepth,
+                this->MetricDepth,
+                this->HolonomyDepth,
+                this->SingularDepth})
     if (d < -2 || d > 12) {
       vtkErrorMacro("the criteria's depths must be -1 (off) or in [0, 12]; got " << d << ".");
       return 0;
@@ -251,6 +255,8 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   o.refinement.boundaryBand = this->BoundaryBand;
   o.refinement.metricLevel = level(this->MetricDepth);
   o.refinement.metricThreshold = this->MetricThreshold;
+  o.refinement.holonomyLevel = level(this->HolonomyDepth);
+  o.refinement.holonomyThreshold = this->HolonomyThreshold;
   o.refinement.singularLevel = level(this->SingularDepth);
   o.refinement.singularBand = this->SingularBand;
   o.coefficients.epsilon = this->Epsilon;
@@ -306,6 +312,8 @@ void vtkMFAdaptiveFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "InteriorDepth: " << this->InteriorDepth << "\n"
      << indent << "BoundaryDepth: " << this->BoundaryDepth << "\n"
      << indent << "MetricDepth: " << this->MetricDepth << "\n"
+     << indent << "HolonomyDepth: " << this->HolonomyDepth << "\n"
+     << indent << "HolonomyThreshold: " << this->HolonomyThreshold << "\n"
      << indent << "SingularDepth: " << this->SingularDepth << "\n"
      << indent << "BoundaryBand: " << this->BoundaryBand << "\n"
      << indent << "SingularBand: " << this->SingularBand << "\n"

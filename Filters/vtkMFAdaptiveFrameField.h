@@ -8,9 +8,11 @@
  * The octree covers the mesh's bounding box; Depth d is its finest level (2^(d+1) cells per axis,
  * as the uniform Depth). Leaves are refined (and 2:1 balanced) by the criteria chosen below,
  * combined: every leaf to InteriorDepth; leaves meeting the boundary to BoundaryDepth; leaves
- * where |grad A| h / |A| > MetricThreshold to MetricDepth; leaves near the singular curves of a
- * first, coarser solve to SingularDepth (then the field is solved twice). A depth of -1 turns a
- * criterion off. Coefficients and MBO run coarse to fine over the tree's levels (docs/adaptive.md).
+ * where |grad A| h / |A| > MetricThreshold to MetricDepth; leaves where the loop holonomy around
+ * a face turns by more than HolonomyThreshold radians to HolonomyDepth; leaves near the singular
+ * curves of a first, coarser solve to SingularDepth (then the field is solved twice). A depth of -1
+ * turns a criterion off. Coefficients and MBO run coarse to fine over the tree's levels
+ * (docs/adaptive.md).
  *
  * Output 0: the leaves inside the domain as a vtkUnstructuredGrid of VTK_VOXEL cells, cell arrays
  * `Frame` (F = A^-1 R, 9, row-major), `Rotation` (R, 9), `SH` (9), `Energy`, `Constraint` (0..3 as
@@ -60,6 +62,8 @@ public:
   vtkGetMacro(BoundaryDepth, int);
   vtkSetMacro(MetricDepth, int);
   vtkGetMacro(MetricDepth, int);
+  vtkSetMacro(HolonomyDepth, int);
+  vtkGetMacro(HolonomyDepth, int);
   vtkSetMacro(SingularDepth, int);
   vtkGetMacro(SingularDepth, int);
   ///@}
@@ -73,6 +77,9 @@ public:
   vtkGetMacro(SingularBand, double);
   vtkSetClampMacro(MetricThreshold, double, 0.0, 1e6);
   vtkGetMacro(MetricThreshold, double);
+  /// Radians: leaves where a face's loop holonomy turns by more than this, to HolonomyDepth.
+  vtkSetClampMacro(HolonomyThreshold, double, 0.0, 3.2);
+  vtkGetMacro(HolonomyThreshold, double);
   ///@}
 
   ///@{
@@ -123,10 +130,12 @@ protected:
   int InteriorDepth = 3;
   int BoundaryDepth = -2;
   int MetricDepth = -1;
+  int HolonomyDepth = -1;
   int SingularDepth = -1;
   double BoundaryBand = 0;
   double SingularBand = 1;
   double MetricThreshold = 0.1;
+  double HolonomyThreshold = 0.1;
   int ResampleDepth = -1;
   int Scheme = 1; // mf::kDefaultConnectionScheme, set in the constructor
   double Epsilon = 1e-6;

@@ -31,6 +31,8 @@ void runPass(const TetMesh& mesh,
   in.surface = &surface;
   in.mesh = &mesh;
   in.connection = &connection;
+  in.transport.epsilon = options.coefficients.epsilon;
+  in.transport.maxDepth = options.coefficients.maximumSubdivisionDepth;
   const ParallelFor pf = options.frames.parallelFor ? options.frames.parallelFor
                                                     : threadParallelFor(options.frames.threads);
   refineOctree(*out.tree, refinement, in, pf);
@@ -108,6 +110,7 @@ AdaptiveFrameField adaptiveFrameField(const TetMesh& mesh,
   r.minimumLevel = std::min(r.minimumLevel, finest);
   r.boundaryLevel = capped(r.boundaryLevel, finest);
   r.metricLevel = capped(r.metricLevel, finest);
+  r.holonomyLevel = capped(r.holonomyLevel, finest);
   r.singularLevel = capped(r.singularLevel, finest);
   r.singularPoints.clear();
   AdaptiveFrameField out;
@@ -123,6 +126,7 @@ AdaptiveFrameField adaptiveFrameField(const TetMesh& mesh,
   r1.singularLevel = -1;
   r1.boundaryLevel = capped(r1.boundaryLevel, first);
   r1.metricLevel = capped(r1.metricLevel, first);
+  r1.holonomyLevel = capped(r1.holonomyLevel, first);
   runPass(mesh, connection, surface, options, first, r1, out);
   r.singularPoints =
     singularCurvePoints(out.graph, Octree(meshBounds(mesh), finest).cellSize(finest).minCoeff());

@@ -1,6 +1,7 @@
 #include "mfOctreeRefinement.h"
 
 #include "mfError.h"
+#include "mfTransporterPool.h"
 
 #include <algorithm>
 #include <cmath>
@@ -80,6 +81,7 @@ void OctreeRefinementOptions::validate() const
   level(this->minimumLevel, "minimumLevel");
   level(this->boundaryLevel, "boundaryLevel");
   level(this->metricLevel, "metricLevel");
+  level(this->holonomyLevel, "holonomyLevel");
   level(this->singularLevel, "singularLevel");
   auto nonNegative = [](double v, const char* name) {
     if (!std::isfinite(v) || !(v >= 0)) {
@@ -90,6 +92,7 @@ void OctreeRefinementOptions::validate() const
   };
   nonNegative(this->boundaryBand, "boundaryBand");
   nonNegative(this->metricThreshold, "metricThreshold");
+  nonNegative(this->holonomyThreshold, "holonomyThreshold");
   nonNegative(this->singularBand, "singularBand");
   for (const Eigen::Vector3d& p : this->singularPoints)
     if (!p.allFinite())
@@ -128,6 +131,40 @@ double metricVariation(const Octree& tree,
   return std::sqrt(sum2) / A.norm();
 }
 
+double cubeFaceHolonomy(const Octree& tree, int node, MeshTransporter& transporter)
+{
+  const Eigen::Vector3d lo = tree.centre(node) - 0.5 * tree.cellSize(tree.node(node).level);
+  const Eigen::Vector3d h = tree.cellSize(tree.node(node).level);
+  auto corner = [&](int o) {
+    return Eigen::Vector3d(
+      lo[0] + ((o & 1) ? h[0] : 0), lo[1] + ((o & 2) ? h[1] : 0), lo[2] + ((o & 4) ? h[2] : 0));
+  };
+  // The 12 edges once: edge (o, a) from corner o (bit a clear) to o + 2^a.
+  Eigen::Matrix3d edge[8][3];
+  bool valid[8][3] = {};
+  for (int o = 0; o < 8; ++o)
+    for (int a = 0; a < 3; ++a)
+      if (!(o & (1 << a))) {
+        const SegmentTransport t = transporter.transport(corner(o), corner(o | (1 << a)));
+        valid[o][a] = t.valid;
+        edge[o][a] = t.rotation;
+      }
+  double worst = 0;
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3, B = 1 << b, C = 1 << c;
+    for (int side = 0; side < 2; ++side) {
+      // c00 -> c10 -> c11 -> c01 -> c00 (right-handed about +a).
+      const int c00 = side << a;
+      if (!valid[c00][b] || !valid[c00 | B][c] || !valid[c00 | C][b] || !valid[c00][c])
+        continue;
+      const Eigen::Matrix3d H =
+        edge[c00][c].transpose() * edge[c00 | C][b].transpose() * edge[c00 | B][c] * edge[c00][b];
+      worst = std::max(worst, std::acos(std::clamp(0.5 * (H.trace() - 1), -1.0, 1.0)));
+    }
+  }
+  return worst;
+}
+
 void refineOctree(Octree& tree,
                   const OctreeRefinementOptions& options,
                   const OctreeRefinementInput& input,
@@ -136,8 +173,13 @@ void refineOctree(Octree& tree,
   options.validate();
   if (options.boundaryLevel >= 0 && (!input.surface || input.surface->empty()))
     throw InputError("octree refinement: the boundary criterion needs the boundary surface");
-  if (options.metricLevel >= 0 && (!input.mesh || !input.connection))
-    throw InputError("octree refinement: the metric criterion needs the mesh and its connection");
+  if ((options.metricLevel >= 0 || options.holonomyLevel >= 0) &&
+      (!input.mesh || !input.connection))
+    throw InputError(
+      "octree refinement: the metric and holonomy criteria need the mesh and its connection");
+  std::unique_ptr<MeshTransporterPool> transporters;
+  if (options.holonomyLevel >= 0)
+    transporters.reset(new MeshTransporterPool(*input.mesh, *input.connection, input.transport));
   std::unique_ptr<PointBuckets> singular;
   if (options.singularLevel >= 0 && !options.singularPoints.empty())
     singular.reset(new PointBuckets(options.singularPoints, tree, options.singularLevel));
@@ -158,6 +200,13 @@ void refineOctree(Octree& tree,
       if (l < options.metricLevel &&
           metricVariation(tree, n, *input.mesh, *input.connection) > options.metricThreshold)
         return true;
+      if (transporters && l < options.holonomyLevel) {
+        std::unique_ptr<MeshTransporter> t = transporters->take();
+        const double angle = cubeFaceHolonomy(tree, n, *t);
+        transporters->give(std::move(t));
+        if (angle > options.holonomyThreshold)
+          return true;
+      }
       if (singular && l < options.singularLevel &&
           singular->within(tree.centre(n), halfDiagonal + options.singularBand * h.maxCoeff()))
         return true;

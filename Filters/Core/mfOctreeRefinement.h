@@ -8,6 +8,10 @@
 //    nearest triangle at most the half diagonal plus boundaryBand cube sizes), to boundaryLevel;
 //  * metric: nodes where |grad A| h / |A| (central differences of A over the cube, Frobenius
 //    norms, A at the centre) exceeds metricThreshold, to metricLevel;
+//  * holonomy: nodes where the loop holonomy around one of the cube's faces (the transports along
+//    its four edges, the same exact walk as the coefficients) turns by more than
+//    holonomyThreshold radians, to holonomyLevel: the curvature the octahedral matching of a loop
+//    of that size has to absorb (it resolves less than 45 degrees);
 //  * singular curves: nodes within singularBand cube sizes (plus the half diagonal) of a point of
 //    the singular curves of a coarser solve, to singularLevel (coarse solve, refine, solve again).
 #include "mfBoundarySurface.h"
@@ -15,6 +19,7 @@
 #include "mfOctree.h"
 #include "mfParallel.h"
 #include "mfTetMesh.h"
+#include "mfTransport.h"
 
 #include <Eigen/Core>
 
@@ -29,6 +34,8 @@ struct OctreeRefinementOptions
   double boundaryBand = 0;
   int metricLevel = -1;
   double metricThreshold = 0.1;
+  int holonomyLevel = -1;
+  double holonomyThreshold = 0.1; ///< radians
   int singularLevel = -1;
   double singularBand = 1;
   /// Points on the singular curves (world coordinates), e.g. the smoothed polylines resampled at
@@ -40,12 +47,14 @@ struct OctreeRefinementOptions
 };
 
 /// What refineOctree needs: the boundary surface for the boundary criterion, the mesh and its
-/// connection for the metric criterion (either may be null when its criterion is off).
+/// connection for the metric and holonomy criteria (either may be null when its criterion is
+/// off), the transport settings of the holonomy criterion.
 struct OctreeRefinementInput
 {
   const BoundarySurface* surface = nullptr;
   const TetMesh* mesh = nullptr;
   const Connection* connection = nullptr;
+  TransportSettings transport;
 };
 
 /// |grad A| h / |A| over the cube of node n (0 where A cannot be evaluated: centre outside).
@@ -53,6 +62,11 @@ double metricVariation(const Octree& tree,
                        int node,
                        const TetMesh& mesh,
                        const Connection& connection);
+
+/// The largest rotation angle (radians) of the loop holonomy around the six faces of node n's
+/// cube: for each face the transports along its four edges in turn (R(p) = R_qp R(q)), composed.
+/// A face with an edge that leaves the domain is skipped; 0 when none is usable.
+double cubeFaceHolonomy(const Octree& tree, int node, MeshTransporter& transporter);
 
 /// Refines `tree` by the chosen criteria, then balances it. Throws mf::InputError when a chosen
 /// criterion lacks its input.

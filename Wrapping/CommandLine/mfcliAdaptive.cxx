@@ -19,6 +19,11 @@ std::vector<Option> adaptiveOptions()
       "--boundary-band", "B", "the boundary criterion's extra distance, in leaf sizes", 0),
     {"--metric-depth", 1, "D", "leaves where |grad A| h / |A| > T to depth D (default off)"},
     withDefault("--metric-threshold", "T", "the metric criterion's threshold", 0.1),
+    {"--holonomy-depth",
+     1,
+     "D",
+     "leaves where a face's loop holonomy turns by more than T to depth D (default off)"},
+    withDefault("--holonomy-threshold", "T", "the holonomy criterion's threshold, radians", 0.1),
     {"--singular-depth",
      1,
      "D",
@@ -50,10 +55,15 @@ void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter)
   filter->SetInteriorDepth(level("--interior-depth", 3 < depth ? 3 : depth));
   filter->SetBoundaryDepth(level("--boundary-depth", depth));
   filter->SetMetricDepth(level("--metric-depth", -1));
+  filter->SetHolonomyDepth(level("--holonomy-depth", -1));
   filter->SetSingularDepth(level("--singular-depth", -1));
   filter->SetBoundaryBand(band("--boundary-band", 0));
   filter->SetSingularBand(band("--singular-band", 1));
   filter->SetMetricThreshold(band("--metric-threshold", 0.1));
+  const double holonomy = args.real("--holonomy-threshold", 0.1);
+  if (!(holonomy >= 0) || holonomy > 3.2)
+    throw UsageError("--holonomy-threshold must be in [0, 3.2] radians, got " + number(holonomy));
+  filter->SetHolonomyThreshold(holonomy);
   const long long resample = args.integer("--resample-depth", depth < 6 ? depth : 6);
   if (resample < 0 || resample > 10)
     throw UsageError("--resample-depth must be between 0 and 10, got " + std::to_string(resample));

@@ -501,7 +501,8 @@ mfcli::Registrar registrar(
    "  (--voxel-size H instead of --depth D: cubic voxels of edge H; --stretched: 2^(D+1) voxels\n"
    "  along every axis, the grids before cubic voxels)\n"
    "  metricfields run MESH|SURFACE --preset P --adaptive --depth D [--boundary-depth D]\n"
-   "      [--interior-depth D] [--metric-depth D] [--singular-depth D] -o OUTDIR\n"
+   "      [--interior-depth D] [--metric-depth D] [--holonomy-depth D] [--singular-depth D]\n"
+   "      -o OUTDIR\n"
    "  (add --no-intermediates to skip coefficients.vti, --timings for the stage times)",
    options(),
    runPipeline});

@@ -1,8 +1,10 @@
 // Tests of mfOctree and mfOctreeRefinement: a uniform tree is the uniform grid; the balance
 // invariant; leaf volumes and face areas add up to the box; every finest cell is located in the
-// leaf that contains it, and findFrom finds what find does; the refinement criteria.
+// leaf that contains it, and findFrom finds what find does; the refinement criteria (the
+// holonomy one against its closed form).
 #include "mfOctree.h"
 #include "mfOctreeRefinement.h"
+#include "mfTransport.h"
 
 #include "mfExpectInputError.h"
 #include "mfTestMeshes.h"
@@ -10,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 namespace {
 const std::array<double, 6> kBox{{-1, 1, 0, 2, 0.5, 1.5}};
@@ -223,5 +226,70 @@ TEST(Octree, BoundaryAndMetricCriteria)
     const double expected = 0.125 / std::sqrt(std::pow(1 + c[0], 2) + 2);
     EXPECT_NEAR(mf::metricVariation(u, n, mesh, ramp), expected, 1e-12);
   }
+}
+
+TEST(Octree, HolonomyCriterion)
+{
+  // A = diag(h(z), 1, h(z)), h = 1 + 2z (thesis scheme on a Kuhn cube: exact for it). Transports
+  // along x turn about y by -dx h'/h(z); along y and z they are the identity. So only the faces
+  // normal to y have holonomy: around a cube of size s at z0, 2 s (1/h(z0) - 1/h(z0 + s)) =
+  // 4 s^2 / (h(z0) h(z0 + s)).
+  const mf::TetMesh mesh = mftest::kuhnCube(4);
+  std::vector<Eigen::Matrix3d> A(mesh.points.size(), Eigen::Matrix3d::Identity());
+  const mf::Connection flat(mesh, A, mf::ConnectionScheme::Thesis);
+  for (std::size_t p = 0; p < A.size(); ++p)
+    A[p](0, 0) = A[p](2, 2) = 1 + 2 * mesh.points[p][2];
+  const mf::Connection layers(mesh, A, mf::ConnectionScheme::Thesis);
+  auto closedForm = [](const mf::Octree& t, int n) {
+    const double s = t.cellSize(t.node(n).level)[2];
+    const double z0 = t.centre(n)[2] - 0.5 * s;
+    return 4 * s * s / ((1 + 2 * z0) * (1 + 2 * (z0 + s)));
+  };
+  mf::TransportSettings settings;
+  settings.epsilon = 1e-12;
+  mf::MeshTransporter transporter(mesh, layers, settings);
+  mf::MeshTransporter flatTransporter(mesh, flat, settings);
+  mf::Octree u({{0, 1, 0, 1, 0, 1}}, 3);
+  u.refine([](int) { return true; });
+  for (int n = 0; n < u.nodeCount(); ++n) {
+    EXPECT_NEAR(mf::cubeFaceHolonomy(u, n, transporter), closedForm(u, n), 1e-5) << "node " << n;
+    EXPECT_LT(mf::cubeFaceHolonomy(u, n, flatTransporter), 1e-12);
+  }
+  // Refinement by it: every leaf coarser than the criterion's level is below the threshold; the
+  // criterion refines where h is small (low z) and not where it is large.
+  mf::Octree t({{0, 1, 0, 1, 0, 1}}, 6);
+  mf::OctreeRefinementOptions o;
+  o.minimumLevel = 2;
+  o.holonomyLevel = 6;
+  o.holonomyThreshold = 0.01;
+  mf::OctreeRefinementInput in;
+  in.mesh = &mesh;
+  in.connection = &layers;
+  in.transport = settings;
+  mf::refineOctree(t, o, in);
+  const mf::OctreeLeaves leaves = mf::octreeLeaves(t, 6);
+  EXPECT_EQ(mf::maxFaceLevelJump(t, leaves, mf::octreeFaces(t, leaves)), 1);
+  // Level 2 splits everywhere (>= 0.033); level 3 (s = 1/8) where h(z0) h(z0 + s) < 6.25, z0 <=
+  // 5/8; level 4 (s = 1/16) where it is < 1.5625, z0 <= 1/16; level 5 nowhere (<= 0.0039). The
+  // balance adds nothing: level 5 below z = 1/8, level 4 up to 3/4, level 3 above.
+  std::map<int, int> perLevel;
+  for (const int n : leaves.nodes) {
+    const auto& d = t.node(n);
+    EXPECT_LE(closedForm(t, n), o.holonomyThreshold + 1e-6) << "level " << d.level;
+    const double z = t.centre(n)[2];
+    const int expected = z < 0.125 ? 5 : z < 0.75 ? 4 : 3;
+    EXPECT_EQ(d.level, expected) << "z " << z;
+    ++perLevel[d.level];
+  }
+  EXPECT_EQ(perLevel[5], 32 * 32 * 4);
+  EXPECT_EQ(perLevel[4], 16 * 16 * 10);
+  EXPECT_EQ(perLevel[3], 8 * 8 * 2);
+  mftest::expectInputError(
+    [&] {
+      mf::OctreeRefinementOptions bad;
+      bad.holonomyLevel = 3;
+      mf::refineOctree(t, bad, {});
+    },
+    {"holonomy", "connection"});
 }
 } // namespace

@@ -47,6 +47,19 @@
         <DoubleRangeDomain name="range" min="0" max="1e6" />
         <Documentation>The metric criterion's threshold on |grad A| h / |A|.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="HolonomyDepth" command="SetHolonomyDepth" number_of_elements="1"
+                         default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="12" />
+        <Documentation>
+          Leaves where the loop holonomy around one of the cube's faces turns by more than
+          Holonomy Threshold to this depth.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="HolonomyThreshold" command="SetHolonomyThreshold"
+                            number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="3.2" />
+        <Documentation>The holonomy criterion's threshold, in radians.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SingularDepth" command="SetSingularDepth" number_of_elements="1"
                          default_values="-1">
         <IntRangeDomain name="range" min="-1" max="12" />
@@ -101,6 +114,8 @@
         <Property name="BoundaryBand" />
         <Property name="MetricDepth" />
         <Property name="MetricThreshold" />
+        <Property name="HolonomyDepth" />
+        <Property name="HolonomyThreshold" />
         <Property name="SingularDepth" />
         <Property name="SingularBand" />
       </PropertyGroup>
