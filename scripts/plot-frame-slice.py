@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Picture of a frame field slice for the notes (no rendering stack needed: numpy + zlib PNG).
 
-    /usr/bin/python3 scripts/plot-frame-slice.py FRAMES.vti SING.vtp OUT.png [--axis y] [--scale 8]
+    /usr/bin/python3 scripts/plot-frame-slice.py FRAMES.vti SING.vtp OUT.png [--axis y] [--scale 8] [--depth]
 
 Colour: the frames' turn about the slice normal, 4*theta as hue (the octahedral symmetry makes
 theta and theta + 90 degrees the same frame, so one hue cycle is a quarter turn). Dots: the
 singular curves crossing the slice's middle plane, white = valence 3, black = valence 5,
 grey = other types. Made for the thesis's layered metrics, whose frames keep one axis along y.
+With --depth (the frames.vti of `run --adaptive`): colour by the octree leaf depth of the Depth
+array instead, light (coarse) to dark blue (fine).
 """
 import struct
 import sys
@@ -55,6 +57,9 @@ def main():
         i = args.index("--scale")
         scale = int(args[i + 1])
         del args[i:i + 2]
+    by_depth = "--depth" in args
+    if by_depth:
+        args.remove("--depth")
     frames_path, sing_path, out_path = args[:3]
     img = read(vtkXMLImageDataReader(), frames_path)
     nx, ny, nz = img.GetDimensions()
@@ -69,6 +74,11 @@ def main():
     az = np.take_along_axis(Rs[..., 2, :], other[..., None], -1)[..., 0]
     theta = np.arctan2(az, ax)
     rgb = hsv(4 * theta / (2 * np.pi))[::-1]  # z up
+    if by_depth:
+        depth = vtk_to_numpy(img.GetPointData().GetArray("Depth")).reshape(nz, ny, nx)[:, j].astype(float)
+        t = (depth - depth.min()) / max(1.0, depth.max() - depth.min())
+        light, dark = np.array([235.0, 240, 250]), np.array([40.0, 70, 160])
+        rgb = (light + t[..., None] * (dark - light))[::-1]
     rgb = np.kron(rgb, np.ones((scale, scale, 1)))
     # Singular curves: their points on the middle corner plane y ~ 0.5.
     sing = read(vtkXMLPolyDataReader(), sing_path)

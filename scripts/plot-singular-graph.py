@@ -2,7 +2,9 @@
 coloured by valence (3 red, 5 blue, half turn green, other yellow), junctions as black spheres,
 boundary ends white, interior ends (defects) magenta, and the domain's boundary translucent.
 
-    pvbatch scripts/plot-singular-graph.py SING.vtp OUT.png [--mesh MESH.vtu] [--title TEXT]
+    pvbatch scripts/plot-singular-graph.py SING.vtp OUT.png [--mesh MESH.vtu] [--title TEXT] [--top]
+
+--top looks down the z axis (parallel projection), for graphs that should be symmetric about it.
 """
 import argparse
 
@@ -14,6 +16,7 @@ parser.add_argument("curves")
 parser.add_argument("png")
 parser.add_argument("--mesh", help="the tet mesh (mesh.vtu of a run) to draw translucent")
 parser.add_argument("--title", default="")
+parser.add_argument("--top", action="store_true", help="view down the z axis, parallel projection")
 args = parser.parse_args()
 
 view = CreateView("RenderView")
@@ -55,7 +58,15 @@ if args.title:
     title.Color = [0, 0, 0]
 view.ResetCamera()
 camera = view.GetActiveCamera()
-camera.Azimuth(30)
-camera.Elevation(20)
+if args.top:
+    view.CameraParallelProjection = 1
+    bounds = graph.GetDataInformation().GetBounds()
+    centre = [(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2]
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[0], centre[1], centre[2] + 10]
+    view.CameraViewUp = [0, 1, 0]
+else:
+    camera.Azimuth(30)
+    camera.Elevation(20)
 view.ResetCamera()
 SaveScreenshot(args.png, view, ImageResolution=[900, 800])
