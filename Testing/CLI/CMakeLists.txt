@@ -247,6 +247,10 @@ mf_cli_test(run.adaptive CODE 0
     run-adaptive/singularities.vtp
   ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 4
     --interior-depth 2 -o run-adaptive)
+mf_cli_test(run.adaptive-holonomy-threshold CODE 2
+  STDERR "--holonomy-threshold must be in \\[0, 3.2\\] radians, got -1"
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 3
+    --holonomy-depth 3 --holonomy-threshold -1 -o run-adaptive-bad)
 mf_cli_test(export.adaptive CODE 0 STDOUT "export: [0-9]+ tet frames -> run-adaptive.fra"
   DEPENDS run.adaptive ARGS export run-adaptive/frames.vti run-adaptive/mesh.vtu
     -o run-adaptive.fra)

@@ -154,6 +154,9 @@ TEST(AdaptiveFrameField, BadInputIsRefused)
   adaptive->SetResampleDepth(11);
   mftest::expectFailure(adaptive, "ResampleDepth must be -1 or in [0, 10]");
   adaptive->SetResampleDepth(-1);
+  adaptive->SetHolonomyDepth(13);
+  mftest::expectFailure(adaptive, "the criteria's depths must be -1 (off) or in [0, 12]; got 13");
+  adaptive->SetHolonomyDepth(-1);
   mftest::expectFailure(adaptive, "empty");
 }
 } // namespace
