@@ -6,11 +6,12 @@
 //
 //   benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset NAME] [--k K]
 //                 [--scheme NAME] [--threads N] [--single-level]
-//                 [--identity-tolerance T] [--single-precision]
+//                 [--identity-tolerance T] [--double-precision]
 //
 // Default mesh: Testing/Data/cubeM.mesh (21,877 tets; reading it is not timed), scheme
 // mf::kDefaultConnectionScheme (recovered); --threads 0: all cores; --identity-tolerance: the
-// frame field's IdentityTransportTolerance (default 0); --single-precision: its SinglePrecision.
+// frame field's IdentityTransportTolerance (default 0); --double-precision: SinglePrecision off
+// (on by default, as in the filter).
 // Per depth it prints the wall
 // time of every stage and of the four together, the optimiser's iterations per level, the final
 // energy, the singular curves, and the peak resident memory of that depth: the high-water mark is
@@ -69,7 +70,7 @@ int usage()
   std::fprintf(stderr,
                "usage: benchPipeline [--mesh FILE.mesh] [--depths D0 D1] [--steps N] [--preset "
                "constant|layers2d|layers-iso|radial] [--k K] [--scheme NAME] "
-               "[--threads N] [--single-level] [--identity-tolerance T] [--single-precision]\n");
+               "[--threads N] [--single-level] [--identity-tolerance T] [--double-precision]\n");
   return 2;
 }
 
@@ -207,7 +208,7 @@ int main(int argc, char** argv)
   bench::CommonOptions common(5, 6);
   int steps = 300, preset = vtkMFMetricField::PRESET_LAYERS_2D;
   double k = 10;
-  bool singleLevel = false, singlePrecision = false;
+  bool singleLevel = false, singlePrecision = true;
   double identityTolerance = 0;
   const bool parsed = common.parse(argc, argv, [&](const std::string& a, bench::Arguments& args) {
     const char* v = nullptr;
@@ -219,7 +220,9 @@ int main(int argc, char** argv)
       identityTolerance = std::atof(v);
     } else if (a == "--single-level") {
       singleLevel = true;
-    } else if (a == "--single-precision") {
+    } else if (a == "--double-precision") {
+      singlePrecision = false;
+    } else if (a == "--single-precision") { // the default; kept for older command lines
       singlePrecision = true;
     } else if (a == "--preset" && (v = args.next())) {
       const std::string p = v;
@@ -256,7 +259,7 @@ int main(int argc, char** argv)
               threadCount,
               steps,
               singleLevel ? ", single level" : ", coarse to fine",
-              singlePrecision ? ", single precision" : "");
+              singlePrecision ? "" : ", double precision");
 
   const double triad = triadGBs(common.threads);
   double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0, batchNs = 0;

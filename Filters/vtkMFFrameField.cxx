@@ -191,9 +191,9 @@ const double* doubleView(vtkDataArray* a)
   return d ? d->GetPointer(0) : nullptr;
 }
 
-// The kernel's input. The transports and A stay in the image's double arrays (viewed, not copied:
-// the image outlives the optimisation); only other array types are decoded into the kernel's
-// vectors.
+// The kernel's input. The transports and A stay in the image's double arrays, PairValid in its
+// unsigned char array (viewed, not copied: the image outlives the optimisation); only other array
+// types are decoded into the kernel's vectors.
 mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
 {
   const char* const kind = "coefficients";
@@ -211,6 +211,10 @@ mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
   in.metricView = doubleView(metric);
   if (!in.metricView)
     in.metricSqrt.resize(static_cast<std::size_t>(n));
+  if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(valid)) {
+    in.pairValidView = bytes->GetPointer(0);
+    valid = nullptr; // nothing to decode
+  }
   for (int a = 0; a < 3; ++a) {
     in.transportView[a] = doubleView(rotation[a]);
     if (!in.transportView[a])
@@ -341,7 +345,8 @@ void release(std::vector<T>& v)
   std::vector<T>().swap(v);
 }
 
-// Frame, Rotation (float arrays with singlePrecision), SH, Energy, Mask, Constraint, and
+// Frame, Rotation, SH (float arrays with singlePrecision: SH is then the optimiser's float work
+// vector, exactly), Energy, Mask, Constraint, and
 // (passCoefficients) the coefficients. Each result vector is freed as soon as its array is filled,
 // so that the result and the output are not held twice (the output arrays are the largest part of
 // the run's memory).
@@ -359,19 +364,18 @@ void fillPointData(vtkImageData* output,
     a->SetNumberOfComponents(comps);
     a->SetNumberOfTuples(n);
   };
-  vtkNew<vtkDoubleArray> sh, energy;
+  vtkNew<vtkDoubleArray> energy;
   vtkNew<vtkUnsignedCharArray> mask, constraint;
-  vtkSmartPointer<vtkDataArray> frame, rotation;
-  if (singlePrecision) {
-    frame = vtkSmartPointer<vtkFloatArray>::New();
-    rotation = vtkSmartPointer<vtkFloatArray>::New();
-  } else {
-    frame = vtkSmartPointer<vtkDoubleArray>::New();
-    rotation = vtkSmartPointer<vtkDoubleArray>::New();
+  vtkSmartPointer<vtkDataArray> frame, rotation, sh;
+  for (vtkSmartPointer<vtkDataArray>* a : {&frame, &rotation, &sh}) {
+    if (singlePrecision)
+      *a = vtkSmartPointer<vtkFloatArray>::New();
+    else
+      *a = vtkSmartPointer<vtkDoubleArray>::New();
   }
   make(sh, "SH", 9);
   for (vtkIdType v = 0; v < n; ++v)
-    sh->SetTypedTuple(v, result.sh[v].data());
+    sh->SetTuple(v, result.sh[v].data());
   release(result.sh);
   make(energy, "Energy", 1);
   for (vtkIdType v = 0; v < n; ++v)
@@ -563,17 +567,17 @@ void vtkMFFrameField::SetBoundaryMeshConnection(vtkAlgorithmOutput* output)
 
 double vtkMFFrameField::EstimateMemory(double voxels, bool withCoefficients, bool singlePrecision)
 {
-  // The larger of the optimiser's peak (mf::frameOptimizerBytes, plus the decoded mask and
-  // PairValid: 4 B per voxel; the transports and A are read in place) and the output's (226 B per
-  // voxel, 154 B with float Frame and Rotation, filled after the optimiser's work vectors are
+  // The larger of the optimiser's peak (mf::frameOptimizerBytes, plus the decoded mask: 1 B per
+  // voxel; the transports, A and PairValid are read in place) and the output's (226 B per
+  // voxel, 118 B with float Frame, Rotation and SH, filled after the optimiser's work vectors are
   // freed), plus what vtkMFSingularities adds to the output (40 B). The coefficients image (172 B:
   // 3 quaternions, A, Mask, PairValid) counts when it is computed here, and 40 MiB for the process
   // itself (libraries, the mesh), so that the estimate is of the resident peak (benchPipeline
   // prints both).
   const double n = std::min(voxels, 9e18);
   const double optimizer =
-    4.0 * n + mf::frameOptimizerBytes(static_cast<long long>(n), singlePrecision);
-  const double output = (singlePrecision ? 154.0 + 40.0 : 226.0 + 40.0) * n;
+    1.0 * n + mf::frameOptimizerBytes(static_cast<long long>(n), singlePrecision);
+  const double output = (singlePrecision ? 118.0 + 40.0 : 226.0 + 40.0) * n;
   const double bytes =
     n * (withCoefficients ? 172.0 : 0.0) + std::max(optimizer, output) + 40.0 * 1024 * 1024;
   return bytes / (1024.0 * 1024.0);

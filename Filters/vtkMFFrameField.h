@@ -22,7 +22,8 @@
  *
  * Output: vtkImageData on the same voxel grid, point data
  *  - `Frame` (9, row-major F = A^-1 R: its columns are the g-orthonormal frame vectors; zero where
- *    masked), `Rotation` (9, row-major R; identity where masked), `SH` (9, D(R) x_ref),
+ *    masked), `Rotation` (9, row-major R; identity where masked), `SH` (9, D(R) x_ref; the
+ *    three are float arrays with SinglePrecision, the default),
  *    `Energy` (local energy: half the energy of the voxel's edges, so that it sums to the total),
  *    `Mask`, `Constraint` (unsigned char: 0 masked, 1 interior, 2 aligned with one boundary
  *    normal, 3 fixed by two boundary normals at edges and corners),
@@ -55,7 +56,8 @@
  * reported with an error naming the problem before anything large is allocated, and RequestData
  * returns 0.
  *
- * The defaults are the kernel's (mf::FrameOptimizerOptions, mf::kDefaultConnectionScheme).
+ * The defaults are the kernel's (mf::FrameOptimizerOptions, mf::kDefaultConnectionScheme),
+ * except SinglePrecision (on here, off in the kernel).
  *
  * @sa mf::optimizeFrameField (mfFrameOptimizer.h), the kernel this filter wraps;
  *     vtkMFRotationCoefficients, run internally for a mesh input
@@ -210,11 +212,14 @@ public:
   ///@}
 
   ///@{
-  /// Single precision (default off; mf::FrameOptimizerOptions::singlePrecision): the optimiser
-  /// stores its work vectors as floats (computing in double) and the output's `Frame` and
-  /// `Rotation` are float arrays (as metricfields writes them anyway), which lowers the peak
-  /// memory by about a third (docs/memory.md). The field then differs beyond its last bits from
-  /// the double one: the same singular graph and energy within 0.1 % on the thesis experiments.
+  /// Compact storage (default on; off = the kernel's double arithmetic throughout,
+  /// mf::FrameOptimizerOptions::singlePrecision): the optimiser stores its work vectors and
+  /// rotations as floats (computing in double), and the output's `Frame`, `Rotation` and `SH`
+  /// are float arrays (SH is then the float work vector itself; Frame and Rotation are written
+  /// as float by metricfields anyway), which takes the peak memory of a depth-6 run from about
+  /// 540 to under 400 bytes per voxel (docs/memory.md). The field differs beyond its last bits
+  /// from the double one: the same singular graph and energy within 0.1 % on the thesis
+  /// experiments at depths 4-6.
   vtkSetMacro(SinglePrecision, bool);
   vtkGetMacro(SinglePrecision, bool);
   vtkBooleanMacro(SinglePrecision, bool);
@@ -267,8 +272,9 @@ public:
   ///@}
 
   /// Estimated peak memory in MiB for a grid of `voxels` voxels, with (`withCoefficients`) or
-  /// without computing the coefficients here, in double or single precision.
-  static double EstimateMemory(double voxels, bool withCoefficients, bool singlePrecision = false);
+  /// without computing the coefficients here, with compact (single-precision) storage or in
+  /// double.
+  static double EstimateMemory(double voxels, bool withCoefficients, bool singlePrecision);
 
 protected:
   vtkMFFrameField();
@@ -295,7 +301,7 @@ protected:
   int CGMaximumIterations;
   double CGTolerance;
   double IdentityTransportTolerance;
-  bool SinglePrecision = false;
+  bool SinglePrecision = true;
   bool CoarseToFine;
   int CoarsestSize;
   double MaximumCoarseHolonomy;

@@ -354,20 +354,23 @@ def check_outputs(args, mesh, frames, curves, glyphs, picture):
         check("every voxel centre of the cube is inside", mask.all())
 
     # F = A^-1 R with R a rotation: A F is orthonormal with determinant 1, i.e. the frame
-    # vectors are g-orthonormal (F^T g F = I).
+    # vectors are g-orthonormal (F^T g F = I). To round-off: 1e-9 for double arrays, 1e-6 for the
+    # float32 ones of the default compact storage (float's epsilon is 1.2e-7; docs/memory.md).
     f = points_of(frames, "Frame", (3, 3))[mask]
     r = points_of(frames, "Rotation", (3, 3))[mask]
     a = points_of(frames, "MetricSqrt", (3, 3))[mask]
+    tol = 1e-9 if r.dtype == np.float64 and f.dtype == np.float64 else 1e-6
+    f, r = f.astype(np.float64), r.astype(np.float64)
     eye = np.eye(3)
     err = np.abs(np.transpose(r, (0, 2, 1)) @ r - eye).max()
-    check("Rotation is orthogonal", err < 1e-9, "max |R^T R - I| %g" % err)
+    check("Rotation is orthogonal", err < tol, "max |R^T R - I| %g" % err)
     err = np.abs(np.linalg.det(r) - 1).max()
-    check("Rotation has determinant 1", err < 1e-9, "max |det R - 1| %g" % err)
+    check("Rotation has determinant 1", err < tol, "max |det R - 1| %g" % err)
     err = np.abs(a @ f - r).max() / max(1.0, np.abs(r).max())
-    check("Frame = A^-1 Rotation", err < 1e-9, "max |A F - R| %g" % err)
+    check("Frame = A^-1 Rotation", err < tol, "max |A F - R| %g" % err)
     g = a @ a  # A is symmetric, g = A^2
     err = np.abs(np.transpose(f, (0, 2, 1)) @ g @ f - eye).max()
-    check("frame vectors are g-orthonormal", err < 1e-8, "max |F^T g F - I| %g" % err)
+    check("frame vectors are g-orthonormal", err < 10 * tol, "max |F^T g F - I| %g" % err)
     check("masked voxels have zero frames", not points_of(frames, "Frame")[~mask].any())
 
     # Energy bookkeeping: the per-voxel energies sum to the total, the history ends there.

@@ -65,12 +65,32 @@ void setupLinks(FrameLevel& L)
   }
 }
 
+void ConstraintIndex::reset(long long n)
+{
+  const std::size_t words = static_cast<std::size_t>((n + 63) / 64);
+  this->Bits.assign(words, 0);
+  this->Before.assign(words, 0);
+  this->Record.clear();
+  this->Filled = 0;
+}
+
+void ConstraintIndex::add(long long v, int record)
+{
+  // The calls ascend: the words up to v's start after every voxel added so far (the words after
+  // the last constrained voxel are never read).
+  const std::size_t w = static_cast<std::size_t>(v >> 6);
+  for (; this->Filled <= w; ++this->Filled)
+    this->Before[this->Filled] = static_cast<std::uint32_t>(this->Record.size());
+  this->Bits[w] |= std::uint64_t(1) << (v & 63);
+  this->Record.push_back(record);
+}
+
 void setupConstraints(FrameLevel& L, const std::vector<BoundaryNormals>& normals)
 {
   const FrameFieldInput& in = *L.in;
   const long long n = in.grid.voxelCount();
   L.kind.assign(static_cast<std::size_t>(n), VoxelKind::Masked);
-  L.cIndex.assign(static_cast<std::size_t>(n), -1);
+  L.cIndex.reset(n);
   L.aligned.clear();
   L.fixedRotation.clear();
   L.fixedSH.clear();
@@ -87,11 +107,11 @@ void setupConstraints(FrameLevel& L, const std::vector<BoundaryNormals>& normals
     const BoundaryConstraint c = boundaryConstraint(in.metricAt(v), bn);
     L.kind[static_cast<std::size_t>(v)] = c.kind;
     if (c.kind == VoxelKind::Fixed) {
-      L.cIndex[static_cast<std::size_t>(v)] = static_cast<int>(L.fixedRotation.size());
+      L.cIndex.add(v, static_cast<int>(L.fixedRotation.size()));
       L.fixedRotation.push_back(c.fixed);
       L.fixedSH.push_back(frameSH(c.fixed));
     } else {
-      L.cIndex[static_cast<std::size_t>(v)] = static_cast<int>(L.aligned.size());
+      L.cIndex.add(v, static_cast<int>(L.aligned.size()));
       L.aligned.emplace_back(c.axis);
     }
   }

@@ -39,6 +39,31 @@ inline bool isIdentityTransport(const Eigen::Quaterniond& q, double tolerance2)
   return q.x() == 0 && q.y() == 0 && q.z() == 0;
 }
 
+/// The index of each constrained voxel's record (its aligned projector or fixed frame) without
+/// an int per voxel: a bit per voxel and a count per 64 voxels (0.19 bytes per voxel instead of
+/// 4), plus the record index of each constrained voxel (about 5 % of a depth-6 cube).
+class ConstraintIndex
+{
+public:
+  /// n voxels, none constrained.
+  void reset(long long n);
+  /// Marks voxel v (ascending over the calls) as constrained with record `record`.
+  void add(long long v, int record);
+  /// The record of constrained voxel v.
+  int operator[](long long v) const
+  {
+    const std::size_t w = static_cast<std::size_t>(v >> 6);
+    const std::uint64_t below = this->Bits[w] & ((std::uint64_t(1) << (v & 63)) - 1);
+    return this->Record[this->Before[w] + static_cast<std::size_t>(__builtin_popcountll(below))];
+  }
+
+private:
+  std::vector<std::uint64_t> Bits;
+  std::vector<std::uint32_t> Before; // constrained voxels in the words before
+  std::vector<int> Record;
+  std::size_t Filled = 0; // words whose Before is set
+};
+
 /// One level of the solver.
 struct FrameLevel
 {
@@ -49,7 +74,7 @@ struct FrameLevel
   std::array<double, 3> weight{{1, 1, 1}};
   double identityTolerance2 = 0; // isIdentityTransport()
   // Constraints: cIndex[v] indexes aligned (Aligned) or fixed (Fixed).
-  std::vector<int> cIndex;
+  ConstraintIndex cIndex;
   std::vector<AlignedProjector> aligned;
   std::vector<Eigen::Quaterniond> fixedRotation;
   std::vector<SH9> fixedSH;

@@ -45,6 +45,27 @@ inline void store(SH9f& to, const SH9& v)
 {
   to = v.cast<float>();
 }
+// The rotations likewise: double with SH9 work vectors, float with SH9f (renormalised on load, so
+// that every rotation the optimiser computes with is unit to double precision).
+template<class V>
+using StoredRotation =
+  std::conditional_t<std::is_same_v<V, SH9>, Eigen::Quaterniond, Eigen::Quaternionf>;
+inline const Eigen::Quaterniond& load(const Eigen::Quaterniond& q)
+{
+  return q;
+}
+inline Eigen::Quaterniond load(const Eigen::Quaternionf& q)
+{
+  return q.cast<double>().normalized();
+}
+inline void store(Eigen::Quaterniond& to, const Eigen::Quaterniond& q)
+{
+  to = q;
+}
+inline void store(Eigen::Quaternionf& to, const Eigen::Quaterniond& q)
+{
+  to = q.cast<float>();
+}
 
 // Restricts the tangent space of a constrained voxel: aligned frames move in span(b0, b1), fixed
 // ones not at all.
@@ -80,13 +101,13 @@ inline SH9 laplacian(const FrameLevel& L,
 // The level's field x (projected; during the heat step's CG the iterate y, which starts at x and
 // is projected back into x, so that one vector holds both: the projection recomputes the old
 // x = D(R) x_ref from the voxel's rotation for the change it reports), CG's residual r, direction
-// p and q = (I + tau L) p, and the rotations: 4 x 72 (single precision: 4 x 36) + 32 bytes per
-// voxel. The rotations stay double: they are the result.
+// p and q = (I + tau L) p, and the rotations (the projections' warm starts and the result):
+// 4 x 72 + 32 bytes per voxel, single precision 4 x 36 + 16.
 template<class V>
 struct Workspace
 {
   std::vector<V> x, r, p, q;
-  std::vector<Eigen::Quaterniond> rot;
+  std::vector<StoredRotation<V>> rot;
 };
 
 // Energy of x (direct sum of squared differences) and optionally the local energies.
@@ -233,7 +254,8 @@ StepStats finishStep(const FrameLevel& L,
       SH9 nx, old;
       switch (L.kind[v]) {
         case VoxelKind::Interior: {
-          old = frameSH(w.rot[v]);
+          const auto& r0 = load(w.rot[v]);
+          old = frameSH(r0);
           const double d2 = (y - old).squaredNorm(), y2 = y.squaredNorm();
           if (d2 <= settled2 * y2)
             acc[3] += 1;
@@ -241,17 +263,17 @@ StepStats finishStep(const FrameLevel& L,
             nx = old;
             break;
           }
-          const OctahedralProjection p = projectOctahedralWarm(y, w.rot[v], opt.projection);
-          w.rot[v] = p.rotation;
+          const OctahedralProjection p = projectOctahedralWarm(y, r0, opt.projection);
+          store(w.rot[v], p.rotation);
           nx = p.sh;
           if (!p.warmAccepted)
             acc[2] += 1;
           break;
         }
         case VoxelKind::Aligned: {
-          old = frameSH(w.rot[v]);
+          old = frameSH(load(w.rot[v]));
           const AlignedProjection p = L.aligned[L.cIndex[v]].project(y);
-          w.rot[v] = p.rotation;
+          store(w.rot[v], p.rotation);
           nx = p.sh;
           break;
         }
@@ -410,17 +432,32 @@ void release(std::vector<T>& v)
   std::vector<T>().swap(v);
 }
 
-// The starting field of a level (double) as the work vector x.
-void takeField(std::vector<SH9>& x, std::vector<SH9>&& from)
+// A level's starting field or rotations (double) into the workspace's precision.
+template<class T>
+void takeField(std::vector<T>& to, std::vector<T>&& from)
 {
-  x = std::move(from);
+  to = std::move(from);
 }
-void takeField(std::vector<SH9f>& x, std::vector<SH9>&& from)
+template<class T, class D>
+void takeField(std::vector<T>& to, std::vector<D>&& from)
 {
-  x.resize(from.size());
+  to.resize(from.size());
   for (std::size_t v = 0; v < from.size(); ++v)
-    x[v] = from[v].cast<float>();
+    store(to[v], from[v]);
   release(from);
+}
+// The workspace's rotations in double (for the prolongation and the result).
+std::vector<Eigen::Quaterniond> doubleRotations(std::vector<Eigen::Quaterniond>&& rot)
+{
+  return std::move(rot);
+}
+std::vector<Eigen::Quaterniond> doubleRotations(std::vector<Eigen::Quaternionf>&& rot)
+{
+  std::vector<Eigen::Quaterniond> out(rot.size());
+  for (std::size_t v = 0; v < rot.size(); ++v)
+    out[v] = load(rot[v]);
+  release(rot);
+  return out;
 }
 
 // The finest level's field, kinds and energies into the result (identity / zero where masked).
@@ -438,7 +475,7 @@ void finishResult(const FrameLevel& F,
   result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
   result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
   result.kind = F.kind;
-  result.rotation = std::move(w.rot);
+  result.rotation = doubleRotations(std::move(w.rot));
   if constexpr (std::is_same_v<V, SH9>) {
     result.sh = std::move(w.x);
   } else {
@@ -495,11 +532,10 @@ void solveLevels(FrameHierarchy& hierarchy,
     if (l == first) {
       initialField(L, opt, rot, x);
     } else {
-      prolongate(*levels[l - 1], w.rot, L, rot, x, blocks);
+      prolongate(*levels[l - 1], doubleRotations(std::move(w.rot)), L, rot, x, blocks);
       levels[l - 1].reset(); // a solved level is not read again
     }
-    w.rot.swap(rot);
-    release(rot);
+    takeField(w.rot, std::move(rot));
     takeField(w.x, std::move(x));
     returnFreedMemory();
     w.r.assign(w.x.size(), V::Zero());
@@ -559,7 +595,7 @@ void FrameFieldInput::validate() const
   for (int a = 0; a < 3; ++a) {
     if (this->transportView[a] ? !this->transport[a].empty() : this->transport[a].size() != n)
       sizeError(names[a], this->transport[a].size());
-    if (!this->pairValid[a].empty() && this->pairValid[a].size() != n)
+    if (!this->pairValid[a].empty() && (this->pairValidView || this->pairValid[a].size() != n))
       sizeError(valid[a], this->pairValid[a].size());
   }
   long long inside = 0;
@@ -626,11 +662,12 @@ void FrameOptimizerOptions::validate() const
 double frameOptimizerBytes(long long voxels, bool singlePrecision)
 {
   // Per voxel of the finest level (coarser levels are freed before it allocates, so they do not
-  // add to the peak): the work vectors x, r, p, q (4 x 72, or 4 x 36) and the rotations (32), the
-  // link, kind and constraint-index bytes (6), an aligned projector (464 bytes) for the boundary
-  // voxels (at most ~10 % of a depth >= 4 grid: 46). The result (rotations and x moved, 9 bytes
-  // more) follows after r, p, q are freed. Transports and A are read from the input in place.
-  const double perVoxel = 4 * (singlePrecision ? 36 : 72) + 32 + 6 + 46;
+  // add to the peak): the work vectors x, r, p, q (4 x 72, or 4 x 36) and the rotations (32, or
+  // 16), the link and kind bytes and the constraint index (ConstraintIndex: 0.2 bytes, and 4 per
+  // boundary voxel): 3, an aligned projector (272 bytes) for the boundary voxels (at most ~10 %
+  // of a depth >= 4 grid: 27). The result (rotations, x, the local energies) follows after r, p, q
+  // are freed. Transports, A and PairValid are read from the input in place.
+  const double perVoxel = singlePrecision ? 4 * 36 + 16 + 3 + 27 : 4 * 72 + 32 + 3 + 27;
   return static_cast<double>(voxels) * perVoxel + (1 << 20);
 }
 

@@ -100,6 +100,9 @@ struct FrameFieldInput
   /// at metricView + 9 v. The arrays must outlive the optimisation.
   std::array<const double*, 3> transportView{{nullptr, nullptr, nullptr}};
   const double* metricView = nullptr;
+  /// Likewise PairValid as the image holds it (3 bytes per voxel, axis a of voxel v at
+  /// pairValidView[3 v + a]); pairValid is then empty.
+  const unsigned char* pairValidView = nullptr;
 
   /// T_a[v], from transport or transportView.
   Eigen::Quaterniond transportAt(int a, long long v) const
@@ -115,6 +118,8 @@ struct FrameFieldInput
   /// Whether voxels v and v + e_a (both inside, v not on the last layer) are coupled.
   bool coupled(int a, long long v) const
   {
+    if (this->pairValidView)
+      return this->pairValidView[3 * v + a] != 0;
     return this->pairValid[a].empty() || this->pairValid[a][static_cast<std::size_t>(v)] != 0;
   }
   /// Throws mf::InputError naming the first inconsistent size, non-finite or non-unit quaternion
@@ -184,11 +189,13 @@ struct FrameOptimizerOptions
   /// bits, which MBO carries into visibly different streamlines on the tiny grids (depths 2, 3)
   /// of the rendered baselines.
   double identityTolerance = 0;
-  /// Store the work vectors x, r, p, q in single precision (36 instead of 72 bytes each per voxel;
-  /// every operation still computes in double and rounds once when it stores). The rotations and
-  /// the result stay double. Off by default: it changes the field beyond its last bits (the
-  /// rendered baselines of the depth-2/3 grids differ); measured on the thesis experiments at
-  /// depths 4-6 in benchPipeline --single-precision (docs/memory.md).
+  /// Store the work vectors x, r, p, q (36 instead of 72 bytes each per voxel) and the rotations
+  /// (16 instead of 32) in single precision; every operation still computes in double (a stored
+  /// rotation is renormalised when read) and rounds once when it stores; the result is double.
+  /// Off here, so that the kernel's default is its exact double arithmetic (the kernel tests pin
+  /// it to 1e-12); vtkMFFrameField and metricfields turn it on by default: the field differs
+  /// beyond its last bits, with the same singular graph and the energy within 0.1 % on the
+  /// thesis experiments at depths 4-6 (docs/memory.md).
   bool singlePrecision = false;
   /// Threads: the hook if set, else threadParallelFor(threads).
   ParallelFor parallelFor;
@@ -249,7 +256,8 @@ double frameFieldEnergy(const FrameFieldInput& input,
                         const std::vector<Eigen::Quaterniond>& rotation);
 
 /// Bytes the optimiser allocates at its peak for a grid of `voxels` voxels (the finest level's
-/// work vectors, in single precision with `singlePrecision`; measured in benchPipeline), so that
+/// work vectors and rotations, in single precision with `singlePrecision`; measured in
+/// benchPipeline), so that
 /// callers can refuse too large grids before allocating anything.
 double frameOptimizerBytes(long long voxels, bool singlePrecision = false);
 } // namespace mf

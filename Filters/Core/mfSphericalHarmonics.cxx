@@ -718,16 +718,16 @@ AlignedProjector::AlignedProjector(const Eigen::Vector3d& n)
   R << cp * ct, -sp, cp * st, sp * ct, cp, sp * st, -st, 0, ct;
   R.col(2) = this->N; // exactly n (the product above equals it up to round-off)
   this->Qn = quaternionFromMatrix(R);
-  this->DRn = WignerD(this->Qn);
+  const WignerD DRn(this->Qn);
   SH9 e = SH9::Zero();
   e[4] = XrefA;
-  this->Offset = this->DRn.apply(e);
+  this->Offset = DRn.apply(e);
   e.setZero();
   e[8] = 1;
-  this->Basis[0] = this->DRn.apply(e);
+  this->Basis[0] = DRn.apply(e);
   e.setZero();
   e[0] = 1;
-  this->Basis[1] = this->DRn.apply(e);
+  this->Basis[1] = DRn.apply(e);
 }
 
 AlignedProjection AlignedProjector::project(const SH9& q) const
@@ -735,7 +735,7 @@ AlignedProjection AlignedProjector::project(const SH9& q) const
   requireFinite(q, "aligned projection");
   // q' = D(R_n)^T q; the aligned family is offset + sqrt(5/12)(c+ b0 + c- b1) on the unit circle
   // |c| = 1, whose nearest point to (q'_+4, q'_-4) is the normalised pair.
-  const SH9 qp = this->DRn.applyTranspose(q);
+  const SH9 qp = WignerD(this->Qn).applyTranspose(q);
   const double cp = qp[8], cm = qp[0];
   const double cn = std::sqrt(cp * cp + cm * cm);
   AlignedProjection p;

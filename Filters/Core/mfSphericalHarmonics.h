@@ -166,8 +166,9 @@ struct AlignedProjection
   double value = 0;                        ///< <q, sh>
 };
 
-/// Closed-form projection onto the frames aligned with a boundary normal, precomputing D(R_n)
-/// once per boundary voxel (apply: 2 x ~140 flops + 1 sqrt). Also exposes the affine form
+/// Closed-form projection onto the frames aligned with a boundary normal (D(R_n)^T q from R_n's
+/// quaternion: not cached, 192 bytes less per boundary voxel of the optimiser, for one phase
+/// computation per projection). Also exposes the affine form
 /// x = offset() + [basis(0), basis(1)] c used by Palmer et al.'s constrained diffusion.
 class AlignedProjector
 {
@@ -184,12 +185,11 @@ public:
   /// b1)).
   const SH9& basis(int i) const { return this->Basis[i]; }
   const Eigen::Vector3d& normal() const { return this->N; }
-  const WignerD& wigner() const { return this->DRn; }
+  WignerD wigner() const { return WignerD(this->Qn); }
 
 private:
   Eigen::Vector3d N;
   Eigen::Quaterniond Qn; // R_n
-  WignerD DRn;
   SH9 Offset;
   SH9 Basis[2];
 };

@@ -286,6 +286,13 @@ mf_cli_test(run.mesh-with-tetgen-option CODE 2
   STDERR "--max-volume applies to --box or a surface \\(TetGen\\). the tet mesh '.*sphere_r0.17.mesh' is used as it is"
   ABSENT x ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --depth 2 --max-volume 0.01
     -o x)
+mf_cli_test(run.adaptive-double-precision CODE 2 STDERR "--double-precision applies to the uniform"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --double-precision
+    -o x)
+# Both precisions at once: refused (exit 2), nothing written.
+mf_cli_test(run.both-precisions CODE 2 STDERR "give --double-precision or --single-precision, not both"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --double-precision
+    --single-precision -o x)
 mf_cli_test(run.octree-option-without-adaptive CODE 2
   STDERR "--boundary-depth applies to the octree only: add --adaptive"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --boundary-depth 2 -o x)

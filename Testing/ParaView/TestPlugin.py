@@ -509,7 +509,7 @@ class TestPipeline(unittest.TestCase):
 
     def test_run_files_open_in_paraview(self):
         # Every file `metricfields run` writes opens with ParaView's readers; frames.vti holds
-        # the frame field (Frame and Rotation in float32), coefficients.vti the transports, and
+        # the frame field (Frame, Rotation and SH in float32), coefficients.vti the transports, and
         # Singularities on the two (Coefficients input) gives the run's curves.
         out = tempfile.mkdtemp(prefix="mf-pv-run-")
         try:
@@ -531,7 +531,8 @@ class TestPipeline(unittest.TestCase):
                 self.assertIsNone(frames.GetArray(name), name)
             for name in ("Frame", "Rotation"):
                 self.assertEqual(frames.GetArray(name).GetDataTypeAsString(), "float", name)
-            self.assertEqual(frames.GetArray("SH").GetDataTypeAsString(), "double")
+            # SH too: the optimiser's float work vector (compact storage, the default).
+            self.assertEqual(frames.GetArray("SH").GetDataTypeAsString(), "float")
             written = sm.Fetch(readers["singularities.vtp"]).GetFieldData()
             self.assertGreater(written.GetArray("NumberOfCurves").GetValue(0), 0)
 

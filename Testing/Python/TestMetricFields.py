@@ -470,21 +470,28 @@ class TestFramePipeline(unittest.TestCase):
         singularities = metricfields.vtkMFSingularities()
         singularities.SetInputConnection(frames.GetOutputPort())
         progress = ProgressRecorder(frames)
-        singularities.Update()
-        self.assertEqual(progress.values[-1], 1.0)
+        # Double precision to round-off; the default (compact storage: float arrays) to float's.
+        self.assertTrue(frames.GetSinglePrecision())
+        for single, tol in ((False, 1e-12), (True, 1e-6)):
+            frames.SetSinglePrecision(single)
+            singularities.Update()
+            self.assertEqual(progress.values[-1], 1.0)
 
-        image = frames.GetOutput()
-        f = vtk_to_numpy(image.GetPointData().GetArray("Frame")).reshape(-1, 3, 3)
-        r = vtk_to_numpy(image.GetPointData().GetArray("Rotation")).reshape(-1, 3, 3)
-        self.assertEqual(len(f), 512)
-        np.testing.assert_allclose(f, r, rtol=0, atol=1e-12)
-        np.testing.assert_allclose(r @ np.transpose(r, (0, 2, 1)),
-                                   np.broadcast_to(np.eye(3), r.shape), rtol=0, atol=1e-12)
-        np.testing.assert_allclose(np.linalg.det(r), 1, rtol=0, atol=1e-12)
-        # Axis-aligned: every column is +-e_i, i.e. |R| is a permutation matrix.
-        np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
-        final = image.GetFieldData().GetArray("FinalEnergy").GetValue(0)
-        self.assertLess(abs(final), 1e-10)
+            image = frames.GetOutput()
+            self.assertEqual(image.GetPointData().GetArray("Rotation").GetDataTypeAsString(),
+                             "float" if single else "double")
+            f = vtk_to_numpy(image.GetPointData().GetArray("Frame")).reshape(-1, 3, 3)
+            r = vtk_to_numpy(image.GetPointData().GetArray("Rotation")).reshape(-1, 3, 3)
+            r = r.astype(np.float64)
+            self.assertEqual(len(f), 512)
+            np.testing.assert_allclose(f, r, rtol=0, atol=tol)
+            np.testing.assert_allclose(r @ np.transpose(r, (0, 2, 1)),
+                                       np.broadcast_to(np.eye(3), r.shape), rtol=0, atol=tol)
+            np.testing.assert_allclose(np.linalg.det(r), 1, rtol=0, atol=tol)
+            # Axis-aligned: every column is +-e_i, i.e. |R| is a permutation matrix.
+            np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
+            final = image.GetFieldData().GetArray("FinalEnergy").GetValue(0)
+            self.assertLess(abs(final), 1e-10)
 
         curves = singularities.GetOutput()
         self.assertEqual(curves.GetNumberOfCells(), 0)

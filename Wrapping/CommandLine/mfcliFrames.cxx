@@ -45,10 +45,12 @@ std::vector<Option> frameOptions()
                 "triangle's, else that one (0: nearest, 90: mean)",
                 d->GetMaximumNormalBlend()),
     {"--single-level", 0, "", "no coarse-to-fine (slower)"},
-    {"--single-precision",
+    {"--double-precision",
      0,
      "",
-     "float work vectors and Frame/Rotation arrays: about a third less memory (docs/memory.md)"},
+     "double work vectors and Frame/Rotation/SH arrays: about 40 % more memory, the field to its "
+     "last bits (default: float storage, computing in double; docs/memory.md)"},
+    {"--single-precision", 0, "", "float storage (the default; kept for older command lines)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
     {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},
     {"--all-arrays",
@@ -108,7 +110,9 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
   }
   filter->SetMaximumNormalBlend(blend);
   filter->SetCoarseToFine(!args.has("--single-level"));
-  filter->SetSinglePrecision(args.has("--single-precision"));
+  if (args.has("--double-precision") && args.has("--single-precision"))
+    throw UsageError("give --double-precision or --single-precision, not both");
+  filter->SetSinglePrecision(!args.has("--double-precision"));
   if (args.has("--random-start")) {
     filter->SetInitialField(vtkMFFrameField::INITIAL_RANDOM);
     filter->SetSeed(static_cast<int>(args.integer("--random-start", 1)));

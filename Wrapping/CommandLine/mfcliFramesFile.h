@@ -14,10 +14,12 @@
 
 namespace mfcli {
 /// `frames` (a vtkMFFrameField output) with Frame and Rotation in single precision; every other
-/// array is shared. Both are functions of the optimised field (SH, which `export` resamples,
-/// stays double, like everything the optimiser reads back); as float32 they take a third less
-/// file, and every consumer stays within its tolerances: the singular graph read back is the
-/// same graph, glyph and streamline points move by < 1e-7 (docs/outputs.md).
+/// array is shared. With the filter's default compact storage they are float arrays already (and
+/// SH too) and nothing is copied; `--double-precision` makes them double, and only the file gets
+/// float32 Frame and Rotation (SH, which `export` resamples, stays double then). Both are
+/// functions of the optimised field; as float32 they take a third less file, and every consumer
+/// stays within its tolerances: the singular graph read back is the same graph, glyph and
+/// streamline points move by < 1e-7 (docs/outputs.md).
 inline vtkSmartPointer<vtkImageData> framesForFile(vtkImageData* frames)
 {
   vtkNew<vtkImageData> copy;

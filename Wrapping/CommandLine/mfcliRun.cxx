@@ -72,6 +72,7 @@ void refuseInapplicable(const mfcli::Arguments& args)
                                             "--feature-angle",
                                             "--single-level",
                                             "--single-precision",
+                                            "--double-precision",
                                             "--random-start",
                                             "--max-memory",
                                             "--all-arrays",

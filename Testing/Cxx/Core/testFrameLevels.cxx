@@ -92,3 +92,21 @@ TEST(FrameLevels, RestrictionMasksAndMissingRows)
   EXPECT_THROW(mf::restrictFrameFieldInput(cubeInput(5)), mf::InputError);
 }
 } // namespace
+
+TEST(FrameLevels, ConstraintIndexFindsEveryRecord)
+{
+  // Constrained voxels across word boundaries (63/64, 127/128), empty words between, the last
+  // voxel; records in any order (aligned and fixed voxels number their records separately).
+  const long long n = 1000;
+  const std::vector<long long> voxels = {0, 1, 63, 64, 127, 128, 129, 500, 998, 999};
+  mf::ConstraintIndex index;
+  index.reset(n);
+  for (std::size_t k = 0; k < voxels.size(); ++k)
+    index.add(voxels[k], static_cast<int>(voxels.size() - k) * 7);
+  for (std::size_t k = 0; k < voxels.size(); ++k)
+    EXPECT_EQ(index[voxels[k]], static_cast<int>(voxels.size() - k) * 7) << voxels[k];
+  // Reset forgets them: a new set is numbered afresh.
+  index.reset(n);
+  index.add(700, 3);
+  EXPECT_EQ(index[700], 3);
+}

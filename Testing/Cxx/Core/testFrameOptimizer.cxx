@@ -720,8 +720,9 @@ TEST(FrameOptimizer, MemoryEstimateGrowsLinearly)
   const double a = mf::frameOptimizerBytes(1 << 15), b = mf::frameOptimizerBytes(1 << 18);
   EXPECT_GT(a, 320.0 * (1 << 15)); // at least the four work vectors and the rotations
   EXPECT_NEAR((b - (1 << 20)) / (a - (1 << 20)), 8.0, 1e-9);
-  // Single precision: the four work vectors take 36 instead of 72 bytes.
-  EXPECT_EQ(a - mf::frameOptimizerBytes(1 << 15, true), 4 * 36.0 * (1 << 15));
+  // Single precision: the four work vectors take 36 instead of 72 bytes, the rotations 16
+  // instead of 32.
+  EXPECT_EQ(a - mf::frameOptimizerBytes(1 << 15, true), (4 * 36.0 + 16) * (1 << 15));
 }
 
 TEST(FrameOptimizer, SinglePrecisionKeepsTheGraphAndTheEnergy)

@@ -9,6 +9,8 @@
 #include "vtkMFSingularities.h"
 
 #include "mfFilterTesting.h"
+#include "mfRotation.h"
+#include "mfSphericalHarmonics.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
@@ -152,11 +154,12 @@ TEST(FrameField, MeshInputRunsTheCoefficientsInternally)
 {
   auto mesh = meshWithMetric("cubeS.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
   auto coef = coefficients(mesh, 2, vtkMFRotationCoefficients::RECOVERED);
-  const Pipeline a = run(coef, mesh);
+  const Pipeline a = run(coef, mesh, /*singlePrecision, the default*/ true);
   vtkNew<vtkMFFrameField> direct;
   direct->SetInputData(mesh);
   direct->SetDepth(2);
   EXPECT_EQ(direct->GetCoefficientScheme(), vtkMFRotationCoefficients::RECOVERED); // the default
+  EXPECT_TRUE(direct->GetSinglePrecision());                                       // the default
   const mftest::UpdateResult r = mftest::update(direct);
   ASSERT_TRUE(r.succeeded) << r.all();
   vtkImageData* b = direct->GetOutput();
@@ -221,15 +224,26 @@ TEST(FrameField, SinglePrecisionGivesFloatFramesAndTheSameCurves)
   vtkPointData* pd = f.frames->GetPointData();
   EXPECT_EQ(pd->GetArray("Frame")->GetDataType(), VTK_FLOAT);
   EXPECT_EQ(pd->GetArray("Rotation")->GetDataType(), VTK_FLOAT);
-  EXPECT_EQ(pd->GetArray("SH")->GetDataType(), VTK_DOUBLE);
+  // SH is the optimiser's float work vector itself (a double array would hold the same values).
+  EXPECT_EQ(pd->GetArray("SH")->GetDataType(), VTK_FLOAT);
+  vtkPointData* pdd = d.frames->GetPointData();
+  for (const char* name : {"Frame", "Rotation", "SH"})
+    EXPECT_EQ(pdd->GetArray(name)->GetDataType(), VTK_DOUBLE) << name;
   vtkDataArray* F = pd->GetArray("Frame");
   vtkDataArray* R = pd->GetArray("Rotation");
   vtkDataArray* A = pd->GetArray("MetricSqrt");
+  vtkDataArray* M = pd->GetArray("Mask");
+  vtkDataArray* S = pd->GetArray("SH");
   for (vtkIdType v = 0; v < f.frames->GetNumberOfPoints(); ++v) {
-    // F = A^-1 R and R a rotation, to float precision.
+    // F = A^-1 R and R a rotation, to float precision; SH = D(R) x_ref to float precision.
     const Eigen::Matrix3d r = rowMajor(R, v);
     EXPECT_LT((rowMajor(A, v) * rowMajor(F, v) - r).norm(), 1e-6) << v;
     EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 1e-6) << v;
+    if (M->GetTuple1(v) != 0) {
+      mf::SH9 sh;
+      S->GetTuple(v, sh.data());
+      EXPECT_LT((sh - mf::frameSH(mf::quaternionFromMatrix(r))).norm(), 1e-5) << v;
+    }
   }
   EXPECT_NEAR(field(f.frames, "FinalEnergy"),
               field(d.frames, "FinalEnergy"),
@@ -237,7 +251,10 @@ TEST(FrameField, SinglePrecisionGivesFloatFramesAndTheSameCurves)
   for (const char* name : {"NumberOfCurves", "Valence3Curves", "Valence5Curves", "Junctions"})
     EXPECT_EQ(field(f.curves, name), field(d.curves, name)) << name;
   EXPECT_LT(vtkMFFrameField::EstimateMemory(1 << 21, true, true),
-            0.75 * vtkMFFrameField::EstimateMemory(1 << 21, true));
+            0.75 * vtkMFFrameField::EstimateMemory(1 << 21, true, false));
+  // The default's whole run at depth 6 (2^21 voxels) under 400 bytes per voxel, process included
+  // (docs/memory.md: 370 measured).
+  EXPECT_LT(vtkMFFrameField::EstimateMemory(1 << 21, true, true) * 1048576.0 / (1 << 21), 400.0);
 }
 
 TEST(FrameField, FramesAreMetricOrthonormalAndAbortable)
@@ -357,7 +374,7 @@ TEST(FrameField, SingularitiesTakeTheTransportsFromTheCoefficientsPort)
 {
   auto mesh = meshWithMetric("cubeM.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
   auto coef = coefficients(mesh, 3, vtkMFRotationCoefficients::RECOVERED);
-  const Pipeline passed = run(coef, mesh);
+  const Pipeline passed = run(coef, mesh, /*singlePrecision, as the filter below*/ true);
   ASSERT_GT(field(passed.curves, "NumberOfCurves"), 0);
 
   vtkNew<vtkMFFrameField> frames;

@@ -105,7 +105,9 @@ TEST(RunOutputs, EveryArrayIsWrittenOnce)
   }
   for (const char* name : {"SH", "Energy", "Mask", "Constraint"})
     EXPECT_NE(frames->GetPointData()->GetArray(name), nullptr) << name;
-  EXPECT_EQ(frames->GetPointData()->GetArray("SH")->GetDataType(), VTK_DOUBLE);
+  // SH is the optimiser's work vector, stored in float by default (compact storage, docs/memory.md;
+  // `--double-precision` writes it as double).
+  EXPECT_EQ(frames->GetPointData()->GetArray("SH")->GetDataType(), VTK_FLOAT);
 
   // Frame and Rotation in single precision: R orthonormal and F = A^-1 R to float accuracy.
   vtkDataArray* F = frames->GetPointData()->GetArray("Frame");

@@ -298,11 +298,12 @@
                          command="SetSinglePrecision"
                          number_of_elements="1"
                          panel_visibility="advanced"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
-          Store the optimiser's work vectors in single precision and write Frame and Rotation as
-          float arrays: about a third less memory; the field differs beyond its last bits (same
+          Store the optimiser's work vectors and rotations in single precision (computing in
+          double) and make Frame, Rotation and SH float arrays: under 400 instead of about 540
+          bytes per voxel at depth 6. Off: double throughout, the field to its last bits (same
           singular curves, energy within 0.1 % on the thesis experiments).
         </Documentation>
       </IntVectorProperty>
