@@ -44,4 +44,5 @@ mf_add_benchmark(benchMetricDesign VTK::CommonExecutionModel)
 # benchDiscretisation: the study of docs/discretisation.md (accuracy of the four connection
 # schemes against exact references under refinement, their effect on the frame field, their cost);
 # scripts/discretisation-study.sh runs it and plots the results.
-mf_add_benchmark(benchDiscretisation MetricFieldsTestSupport VTK::CommonExecutionModel)
+mf_add_benchmark(benchDiscretisation MetricFieldsTestSupport VTK::CommonExecutionModel
+  VTK::FiltersGeometry)

@@ -6,14 +6,17 @@
 //             sine warp and a twist (R_qp = Q(p)^T Q(q), MATH.md 3) and the conformal metric
 //             A = e^u I (W = [grad u]_x, integrated to round-off along the segment by RK4), on
 //             Kuhn lattices (structured) and TetGen box meshes (unstructured);
-//   effect:   energy, singular curves and their length, and the frame angle to the finest-mesh
-//             recovered solution, for the thesis experiments (2D-analogue and isotropic layers,
-//             radial; k = 10) on two TetGen cube meshes, and for two shared meshes (the ball at
-//             two sizes, the bunny), at one depth;
+//   effect:   energy, singular graph (curves by valence, junctions, ends, length) and the frame
+//             angle to the recovered solution on the finest mesh of the domain, per grid depth
+//             (--depths, default 3, 4, 5; cubic voxels, the same grid for every mesh of a domain),
+//             tet-mesh size (three per domain) and scheme, for the thesis experiments (2D-analogue
+//             and isotropic layers, k = 10 and 4) on the unit cube and for two shared meshes (the
+//             ball with the radial metric, the bunny with the isotropic layers; --domains picks);
 //   cost:     the CPU time of the rotation coefficients (vtkMFRotationCoefficients) per scheme.
 //
 //   benchDiscretisation [--part accuracy|effect|cost|all] [--out DIR] [--levels L] [--depth D]
-//                       [--steps N] [--threads N] [--shared-data DIR]
+//                       [--depths D1,D2,...] [--domains cube,ball,bunny] [--steps N]
+//                       [--threads N] [--shared-data DIR]
 //
 // Writes DIR/accuracy.csv, DIR/effect.csv, DIR/cost.csv (default DIR: .) and prints each row;
 // scripts/plot-discretisation.py turns them into the tables and plots of the report, and
@@ -35,6 +38,7 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -49,6 +53,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <vector>
@@ -299,22 +304,26 @@ struct Experiment
 struct Run
 {
   vtkSmartPointer<vtkImageData> frames;
-  double energy = 0, length = 0, coefficientSeconds = 0, frameSeconds = 0;
-  int curves = 0, valence3 = 0, valence5 = 0;
+  double energy = 0, length = 0, valence3Length = 0, valence5Length = 0;
+  double coefficientSeconds = 0, runSeconds = 0; // CPU, all threads
+  int curves = 0, valence3 = 0, valence5 = 0, junctions = 0, boundaryEnds = 0, interiorEnds = 0;
   bool ok = false;
 };
 
-/// The metric preset, coefficients, frames and singular curves at `depth`; with edgeMetric the
-/// mesh gets the cell array MetricSqrt of mf::tetEdgeLengthMetricSqrt (for piecewise-constant).
+/// The metric preset, coefficients, frames and singular curves at `depth` (cubic voxels over
+/// `bounds`, so that every mesh of a domain gets the same grid); with edgeMetric the mesh gets the
+/// cell array MetricSqrt of mf::tetEdgeLengthMetricSqrt (for piecewise-constant).
 Run runPipeline(vtkUnstructuredGrid* mesh,
                 const Experiment& e,
                 mf::ConnectionScheme scheme,
                 bool edgeMetric,
                 int depth,
+                const double bounds[6],
                 int steps,
                 int threads)
 {
   Run run;
+  const double runCpu = bench::cpuSeconds();
   vtkNew<vtkMFMetricField> metric;
   metric->SetInputData(mesh);
   metric->SetSourceToPreset();
@@ -339,25 +348,25 @@ Run runPipeline(vtkUnstructuredGrid* mesh,
     input->GetCellData()->AddArray(cells);
   }
   const double cpu = bench::cpuSeconds();
-  auto t = std::chrono::steady_clock::now();
   vtkNew<vtkMFRotationCoefficients> coefficients;
   coefficients->SetInputData(input);
   coefficients->SetDepth(depth);
+  coefficients->SetUseCustomBounds(true);
+  coefficients->SetBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
   coefficients->SetScheme(static_cast<int>(scheme));
   bench::applyThreads(coefficients.Get(), threads);
   coefficients->Update();
   run.coefficientSeconds = bench::cpuSeconds() - cpu; // CPU: the machine is shared
-  t = std::chrono::steady_clock::now();
   vtkNew<vtkMFFrameField> frames;
   frames->SetInputData(coefficients->GetOutput());
   frames->SetBoundaryMeshData(metric->GetOutput());
   frames->SetMaximumIterations(steps);
   bench::applyThreads(frames.Get(), threads);
   frames->Update();
-  run.frameSeconds = bench::seconds(t);
   vtkNew<vtkMFSingularities> singular;
   singular->SetInputData(frames->GetOutput());
   singular->Update();
+  run.runSeconds = bench::cpuSeconds() - runCpu;
   if (metric->GetErrorCode() || coefficients->GetErrorCode() || frames->GetErrorCode() ||
       singular->GetErrorCode())
     return run;
@@ -369,7 +378,12 @@ Run runPipeline(vtkUnstructuredGrid* mesh,
   run.curves = static_cast<int>(sf->GetArray("NumberOfCurves")->GetTuple1(0));
   run.valence3 = static_cast<int>(sf->GetArray("Valence3Curves")->GetTuple1(0));
   run.valence5 = static_cast<int>(sf->GetArray("Valence5Curves")->GetTuple1(0));
+  run.junctions = static_cast<int>(sf->GetArray("Junctions")->GetTuple1(0));
+  run.boundaryEnds = static_cast<int>(sf->GetArray("BoundaryEnds")->GetTuple1(0));
+  run.interiorEnds = static_cast<int>(sf->GetArray("InteriorEnds")->GetTuple1(0));
   run.length = sf->GetArray("TotalLength")->GetTuple1(0);
+  run.valence3Length = sf->GetArray("Valence3Length")->GetTuple1(0);
+  run.valence5Length = sf->GetArray("Valence5Length")->GetTuple1(0);
   run.ok = true;
   return run;
 }
@@ -395,6 +409,13 @@ std::vector<Matrix3d> octahedralGroup()
 void frameAngles(vtkImageData* a, vtkImageData* b, double& mean, double& worst)
 {
   static const std::vector<Matrix3d> group = octahedralGroup();
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1] || da[2] != db[2]) {
+    mean = worst = NAN;
+    return;
+  }
   vtkDataArray* ra = a->GetPointData()->GetArray("Rotation");
   vtkDataArray* rb = b->GetPointData()->GetArray("Rotation");
   vtkDataArray* ma = a->GetPointData()->GetArray("Mask");
@@ -422,94 +443,200 @@ void frameAngles(vtkImageData* a, vtkImageData* b, double& mean, double& worst)
   mean = n ? sum / n : NAN;
 }
 
+struct DomainMesh
+{
+  std::string name;
+  vtkSmartPointer<vtkUnstructuredGrid> mesh;
+};
+
 struct Domain
 {
   std::string name;
-  std::vector<std::pair<std::string, vtkSmartPointer<vtkUnstructuredGrid>>> meshes; // coarse first
+  std::vector<DomainMesh> meshes; // coarse first; the last one is the reference's
   std::vector<Experiment> experiments;
 };
 
+double meshVolume(vtkUnstructuredGrid* grid)
+{
+  const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
+  double v = 0;
+  for (const auto& t : mesh.tets) {
+    const Vector3d& a = mesh.points[static_cast<std::size_t>(t[0])];
+    v += std::abs((mesh.points[static_cast<std::size_t>(t[1])] - a)
+                    .dot((mesh.points[static_cast<std::size_t>(t[2])] - a)
+                           .cross(mesh.points[static_cast<std::size_t>(t[3])] - a))) /
+         6;
+  }
+  return v;
+}
+
+/// TetGen's tets of the unit cube (mesh null) or of the boundary surface of `mesh` (the same
+/// domain as the shared mesh, another size); maxVolume <= 0: no bound. Null, with a message, on
+/// failure.
+vtkSmartPointer<vtkUnstructuredGrid> tetgen(vtkUnstructuredGrid* mesh,
+                                            double maxVolume,
+                                            double radiusEdgeRatio = 1.4)
+{
+  vtkNew<vtkMFTetrahedralize> tg;
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  if (mesh) {
+    surface->SetInputData(mesh);
+    tg->SetInputConnection(surface->GetOutputPort());
+  }
+  tg->SetMaxVolume(maxVolume);
+  tg->SetRadiusEdgeRatio(radiusEdgeRatio);
+  tg->Update();
+  if (tg->GetErrorCode() || tg->GetOutput()->GetNumberOfCells() == 0) {
+    std::fprintf(stderr, "TetGen failed\n");
+    return nullptr;
+  }
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->ShallowCopy(tg->GetOutput());
+  return out;
+}
+
+/// The domains of the effect study, three tet-mesh sizes each: the cube (the two TetGen meshes
+/// of Testing/Data and a finer one), the ball (the two shared sphere meshes and a TetGen
+/// refinement of the finer one's surface), the bunny (the shared mesh between TetGen meshes of its
+/// surface: radius-edge bound 2 and no volume bound, the coarsest its surface allows, and a finer
+/// one).
+std::vector<Domain> effectDomains(const std::string& shared, const std::string& only)
+{
+  const std::string data = METRICFIELDS_DATA_DIR;
+  auto wanted = [&](const char* name) {
+    return only.empty() ||
+           ("," + only + ",").find(std::string(",") + name + ",") != std::string::npos;
+  };
+  std::vector<Domain> domains;
+  if (wanted("cube"))
+    domains.push_back({"cube",
+                       {{"cubeS", bench::readMesh(data + "/cubeS.mesh")},
+                        {"cubeM", bench::readMesh(data + "/cubeM.mesh")},
+                        {"cubeL", tetgen(nullptr, 1e-5)}},
+                       {{"layers2d-k10", vtkMFMetricField::PRESET_LAYERS_2D, 10},
+                        {"layers2d-k4", vtkMFMetricField::PRESET_LAYERS_2D, 4},
+                        {"layers-iso-k10", vtkMFMetricField::PRESET_LAYERS_ISOTROPIC, 10},
+                        {"layers-iso-k4", vtkMFMetricField::PRESET_LAYERS_ISOTROPIC, 4}}});
+  if (wanted("ball")) {
+    const auto r12 = bench::readMesh(shared + "/sphere_r0.12.mesh");
+    domains.push_back({"ball",
+                       {{"sphere_r0.17", bench::readMesh(shared + "/sphere_r0.17.mesh")},
+                        {"sphere_r0.12", r12},
+                        {"sphere_fine", r12 ? tetgen(r12, meshVolume(r12) / 30000) : nullptr}},
+                       {{"radial-k10", vtkMFMetricField::PRESET_RADIAL, 10}}});
+  }
+  if (wanted("bunny")) {
+    const auto bunny = bench::readMesh(shared + "/bunny.mesh");
+    domains.push_back({"bunny",
+                       {{"bunny_q2", bunny ? tetgen(bunny, 0, 2.0) : nullptr},
+                        {"bunny", bunny},
+                        {"bunny_fine", bunny ? tetgen(bunny, meshVolume(bunny) / 30000) : nullptr}},
+                       {{"layers-iso-k10", vtkMFMetricField::PRESET_LAYERS_ISOTROPIC, 10}}});
+  }
+  return domains;
+}
+
+/// Per grid depth (the cheap ones first: a cut run still has whole depths), per experiment (those
+/// with k = 10 first), mesh and scheme: the run and its angle to the reference (recovered on the
+/// domain's finest mesh at the same depth).
 void effect(const std::string& out,
             const std::string& shared,
-            int depth,
+            const std::string& only,
+            const std::vector<int>& depths,
             int steps,
             int threads,
             FILE* cost)
 {
   FILE* csv = std::fopen((out + "/effect.csv").c_str(), "w");
   std::fprintf(csv,
-               "domain,experiment,mesh,tets,scheme,energy,curves,valence3,valence5,length,"
-               "mean_angle,max_angle,coefficient_seconds,frame_seconds\n");
-  const std::string data = METRICFIELDS_DATA_DIR;
-  const std::vector<Domain> domains = {
-    {"cube",
-     {{"cubeS", bench::readMesh(data + "/cubeS.mesh")},
-      {"cubeM", bench::readMesh(data + "/cubeM.mesh")}},
-     {{"layers2d-k10", vtkMFMetricField::PRESET_LAYERS_2D, 10},
-      {"layers-iso-k10", vtkMFMetricField::PRESET_LAYERS_ISOTROPIC, 10},
-      {"radial-k10", vtkMFMetricField::PRESET_RADIAL, 10}}},
-    {"ball",
-     {{"sphere_r0.17", bench::readMesh(shared + "/sphere_r0.17.mesh")},
-      {"sphere_r0.12", bench::readMesh(shared + "/sphere_r0.12.mesh")}},
-     {{"radial-k10", vtkMFMetricField::PRESET_RADIAL, 10}}},
-    {"bunny",
-     {{"bunny", bench::readMesh(shared + "/bunny.mesh")}},
-     {{"layers-iso-k10", vtkMFMetricField::PRESET_LAYERS_ISOTROPIC, 10}}},
-  };
-  for (const Domain& d : domains) {
-    for (const Experiment& e : d.experiments) {
-      // The reference first: the recovered scheme on the finest mesh.
-      const Run reference = runPipeline(
-        d.meshes.back().second, e, mf::ConnectionScheme::Recovered, false, depth, steps, threads);
-      for (const auto& m : d.meshes) {
-        for (int s = 0; s < 5; ++s) {
-          const mf::ConnectionScheme scheme = kSchemes[std::min(s, 3)];
-          const std::string name =
-            s < 4 ? mf::connectionSchemeName(scheme) : "piecewise-constant-edge";
-          const bool isReference =
-            &m == &d.meshes.back() && scheme == mf::ConnectionScheme::Recovered;
-          const Run run = isReference
-                            ? reference
-                            : runPipeline(m.second, e, scheme, s == 4, depth, steps, threads);
-          if (!run.ok || !reference.ok) {
-            std::printf("effect %s %s %s %s: failed\n",
-                        d.name.c_str(),
-                        e.name,
-                        m.first.c_str(),
-                        name.c_str());
+               "depth,domain,experiment,mesh,tets,scheme,energy,curves,valence3,valence5,"
+               "junctions,boundary_ends,interior_ends,length,valence3_length,valence5_length,"
+               "mean_angle,max_angle,coefficient_seconds,run_seconds\n");
+  const std::vector<Domain> domains = effectDomains(shared, only);
+  for (const Domain& d : domains)
+    for (const auto& m : d.meshes)
+      std::printf("effect mesh %s %s: %lld tets\n",
+                  d.name.c_str(),
+                  m.name.c_str(),
+                  m.mesh ? static_cast<long long>(m.mesh->GetNumberOfCells()) : -1LL);
+  for (const int depth : depths) {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const Domain& d : domains) {
+        if (std::any_of(
+              d.meshes.begin(), d.meshes.end(), [](const DomainMesh& m) { return !m.mesh; }))
+          continue;
+        double bounds[6];
+        d.meshes.back().mesh->GetBounds(bounds);
+        for (const Experiment& e : d.experiments) {
+          if ((e.k == 10) != (pass == 0))
             continue;
+          const Run reference = runPipeline(d.meshes.back().mesh,
+                                            e,
+                                            mf::ConnectionScheme::Recovered,
+                                            false,
+                                            depth,
+                                            bounds,
+                                            steps,
+                                            threads);
+          for (const auto& m : d.meshes) {
+            for (int s = 0; s < 5; ++s) {
+              const mf::ConnectionScheme scheme = kSchemes[std::min(s, 3)];
+              const std::string name =
+                s < 4 ? mf::connectionSchemeName(scheme) : "piecewise-constant-edge";
+              const bool isReference =
+                &m == &d.meshes.back() && scheme == mf::ConnectionScheme::Recovered;
+              const Run run =
+                isReference ? reference
+                            : runPipeline(m.mesh, e, scheme, s == 4, depth, bounds, steps, threads);
+              if (!run.ok || !reference.ok) {
+                std::printf("effect %d %s %s %s %s: failed\n",
+                            depth,
+                            d.name.c_str(),
+                            e.name,
+                            m.name.c_str(),
+                            name.c_str());
+                continue;
+              }
+              double mean = 0, worst = 0;
+              frameAngles(run.frames, reference.frames, mean, worst);
+              const long long tets = m.mesh->GetNumberOfCells();
+              char row[768];
+              std::snprintf(row,
+                            sizeof row,
+                            "%d,%s,%s,%s,%lld,%s,%.6g,%d,%d,%d,%d,%d,%d,%.6g,%.6g,%.6g,%.4f,%.4f,"
+                            "%.4f,%.4f\n",
+                            depth,
+                            d.name.c_str(),
+                            e.name,
+                            m.name.c_str(),
+                            tets,
+                            name.c_str(),
+                            run.energy,
+                            run.curves,
+                            run.valence3,
+                            run.valence5,
+                            run.junctions,
+                            run.boundaryEnds,
+                            run.interiorEnds,
+                            run.length,
+                            run.valence3Length,
+                            run.valence5Length,
+                            mean,
+                            worst,
+                            run.coefficientSeconds,
+                            run.runSeconds);
+              emit(csv, "effect", row);
+              if (cost)
+                std::fprintf(cost,
+                             "%s,%s,%lld,%d,%s,%.4f\n",
+                             e.name,
+                             m.name.c_str(),
+                             tets,
+                             depth,
+                             name.c_str(),
+                             run.coefficientSeconds);
+            }
           }
-          double mean = 0, worst = 0;
-          frameAngles(run.frames, reference.frames, mean, worst);
-          const long long tets = m.second->GetNumberOfCells();
-          char row[512];
-          std::snprintf(row,
-                        sizeof row,
-                        "%s,%s,%s,%lld,%s,%.6g,%d,%d,%d,%.6g,%.4f,%.4f,%.4f,%.4f\n",
-                        d.name.c_str(),
-                        e.name,
-                        m.first.c_str(),
-                        tets,
-                        name.c_str(),
-                        run.energy,
-                        run.curves,
-                        run.valence3,
-                        run.valence5,
-                        run.length,
-                        mean,
-                        worst,
-                        run.coefficientSeconds,
-                        run.frameSeconds);
-          emit(csv, "effect", row);
-          if (cost)
-            std::fprintf(cost,
-                         "%s,%s,%lld,%d,%s,%.4f\n",
-                         e.name,
-                         m.first.c_str(),
-                         tets,
-                         depth,
-                         name.c_str(),
-                         run.coefficientSeconds);
         }
       }
     }
@@ -559,8 +686,8 @@ int usage()
 {
   std::fprintf(stderr,
                "usage: benchDiscretisation [--part accuracy|effect|cost|all] [--out DIR] "
-               "[--levels L] [--depth D] [--steps N] [--threads N] "
-               "[--shared-data DIR]\n");
+               "[--levels L] [--depth D] [--depths D1,D2,...] [--domains cube,ball,bunny] "
+               "[--steps N] [--threads N] [--shared-data DIR]\n");
   return 2;
 }
 } // namespace
@@ -568,6 +695,8 @@ int usage()
 int main(int argc, char** argv)
 {
   std::string part = "all", out = ".", shared = std::string(METRICFIELDS_DATA_DIR);
+  std::string domains;
+  std::vector<int> depths = {3, 4, 5};
   int levels = 4, depth = 4, steps = 300, threads = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -583,6 +712,17 @@ int main(int argc, char** argv)
       levels = std::atoi(v);
     else if (a == "--depth")
       depth = std::atoi(v);
+    else if (a == "--depths") {
+      depths.clear();
+      for (const char* c = v; *c;) {
+        char* end = nullptr;
+        depths.push_back(static_cast<int>(std::strtol(c, &end, 10)));
+        if (end == c || (*end && *end != ','))
+          return usage();
+        c = *end ? end + 1 : end;
+      }
+    } else if (a == "--domains")
+      domains = v;
     else if (a == "--steps")
       steps = std::atoi(v);
     else if (a == "--threads")
@@ -592,7 +732,10 @@ int main(int argc, char** argv)
     else
       return usage();
   }
-  if (levels < 1 || levels > 6 || depth < 1 || depth > 6 || steps < 1 ||
+  const bool depthsOk = !depths.empty() && std::all_of(depths.begin(), depths.end(), [](int d) {
+    return d >= 1 && d <= 6;
+  });
+  if (levels < 1 || levels > 6 || depth < 1 || depth > 6 || !depthsOk || steps < 1 ||
       (part != "all" && part != "accuracy" && part != "effect" && part != "cost"))
     return usage();
   const int threadCount = bench::setUpThreads(threads);
@@ -607,8 +750,10 @@ int main(int argc, char** argv)
   if (part == "all" || part == "cost")
     cost(costCsv, depth + 1, threads, 2);
   if (part == "all" || part == "effect")
-    effect(out, shared, depth, steps, threads, costCsv);
+    effect(out, shared, domains, depths, steps, threads, costCsv);
   if (costCsv)
     std::fclose(costCsv);
+  std::printf(
+    "benchDiscretisation: %.1f s CPU, peak %.0f MiB\n", bench::cpuSeconds(), bench::peakMiB());
   return 0;
 }

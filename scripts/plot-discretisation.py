@@ -4,8 +4,9 @@ benchDiscretisation writes.
     /usr/bin/python3 scripts/plot-discretisation.py DIR [--figures docs/figures]
 
 Reads DIR/accuracy.csv, DIR/effect.csv, DIR/cost.csv (any may be missing); writes
-discretisation-accuracy.png and discretisation-effect.png into --figures and the Markdown tables
-to DIR/tables.md (also printed).
+discretisation-accuracy.png, discretisation-effect.png (against the tet-mesh size) and
+discretisation-depth.png (against the grid depth) into --figures and the Markdown tables to
+DIR/tables.md (also printed).
 """
 import argparse
 import csv
@@ -77,40 +78,128 @@ def accuracy(data, figures, out):
     out.append("")
 
 
+def experiments_of(data):
+    """(domain, experiment) pairs in study order."""
+    return list(dict.fromkeys((r["domain"], r["experiment"]) for r in data))
+
+
+def meshes_of(data, domain):
+    """The domain's meshes, coarse first (by tet count)."""
+    sizes = {r["mesh"]: int(r["tets"]) for r in data if r["domain"] == domain}
+    return sorted(sizes, key=sizes.get)
+
+
 def effect(data, figures, out):
-    out.append("### Effect on the frame field\n")
-    out.append("| domain | experiment | mesh | tets | scheme | energy | curves (v3 / v5) | length | "
-               "angle to reference, mean / max (deg) | coefficients (s) |")
-    out.append("|---|---|---|---|---|---|---|---|---|---|")
+    depths = sorted({int(r["depth"]) for r in data})
+    schemes = [s for s in SCHEMES if any(r["scheme"] == s for r in data)]
+    out.append("### Effect on the frame field (every run)\n")
+    out.append("Reference: recovered on the domain's finest mesh at the same depth. Curves: total "
+               "(valence 3 / valence 5); ends: on the boundary / inside.\n")
+    out.append("| depth | experiment | mesh | tets | scheme | energy | curves (v3 / v5) | "
+               "junctions | ends (bnd / int) | length | angle to ref., mean / max (deg) | "
+               "run CPU (s) |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in data:
-        out.append("| %s | %s | %s | %s | %s | %.1f | %s (%s / %s) | %.3f | %.2f / %.1f | %.2f |" % (
-            r["domain"], r["experiment"], r["mesh"], r["tets"], r["scheme"], float(r["energy"]),
-            r["curves"], r["valence3"], r["valence5"], float(r["length"]), float(r["mean_angle"]),
-            float(r["max_angle"]), float(r["coefficient_seconds"])))
+        out.append("| %s | %s | %s | %s | %s | %.0f | %s (%s / %s) | %s | %s / %s | %.2f | "
+                   "%.2f / %.0f | %.1f |" % (
+                       r["depth"], r["experiment"], r["mesh"], r["tets"], r["scheme"],
+                       float(r["energy"]), r["curves"], r["valence3"], r["valence5"],
+                       r["junctions"], r["boundary_ends"], r["interior_ends"],
+                       float(r["length"]), float(r["mean_angle"]), float(r["max_angle"]),
+                       float(r["run_seconds"])))
     out.append("")
-    cube = [r for r in data if r["domain"] == "cube"]
-    experiments = list(dict.fromkeys(r["experiment"] for r in cube))
-    if not experiments:
+    # Convergence under grid refinement: the graph on each domain's finest mesh per depth.
+    out.append("### The singular graph under grid refinement (finest mesh of each domain)\n")
+    out.append("Per depth: curves / junctions / ends (all) / length.\n")
+    out.append("| experiment | scheme | " + " | ".join("depth %d" % d for d in depths) + " |")
+    out.append("|---|---|" + "---|" * len(depths))
+    for dom, e in experiments_of(data):
+        finest = meshes_of(data, dom)[-1]
+        for s in schemes:
+            cells = []
+            for d in depths:
+                sel = [r for r in data if r["domain"] == dom and r["experiment"] == e and
+                       r["mesh"] == finest and r["scheme"] == s and int(r["depth"]) == d]
+                cells.append("%s / %s / %d / %.2f" % (
+                    sel[0]["curves"], sel[0]["junctions"],
+                    int(sel[0]["boundary_ends"]) + int(sel[0]["interior_ends"]),
+                    float(sel[0]["length"])) if sel else "")
+            out.append("| %s (%s) | %s | %s |" % (e, finest, s, " | ".join(cells)))
+    out.append("")
+    # Convergence under mesh refinement: mean angle to the reference per depth.
+    out.append("### Mean frame angle to the reference (deg) under mesh refinement\n")
+    for dom, e in experiments_of(data):
+        meshes = meshes_of(data, dom)
+        out.append("| %s, depth | scheme | %s |" % (e, " | ".join(meshes)))
+        out.append("|---|---|" + "---|" * len(meshes))
+        for d in depths:
+            for s in schemes:
+                cells = []
+                for m in meshes:
+                    sel = [r for r in data if r["domain"] == dom and r["experiment"] == e and
+                           r["mesh"] == m and r["scheme"] == s and int(r["depth"]) == d]
+                    cells.append("%.2f" % float(sel[0]["mean_angle"]) if sel else "")
+                out.append("| %d | %s | %s |" % (d, s, " | ".join(cells)))
+        out.append("")
+    pairs = experiments_of(data)
+    if not pairs:
         return
-    fig, axes = plt.subplots(2, len(experiments), figsize=(4.2 * len(experiments), 6.4),
-                             squeeze=False)
-    for j, e in enumerate(experiments):
-        for s in SCHEMES:
-            sel = [r for r in cube if r["experiment"] == e and r["scheme"] == s]
+    # Figure 1: against the mesh size at the finest depth: mean angle to the reference (top),
+    # singular curves (bottom).
+    deepest = depths[-1]
+    fig, axes = plt.subplots(2, len(pairs), figsize=(3.4 * len(pairs), 6.2), squeeze=False)
+    for j, (dom, e) in enumerate(pairs):
+        for s in schemes:
+            sel = sorted((r for r in data if r["domain"] == dom and r["experiment"] == e and
+                          r["scheme"] == s and int(r["depth"]) == deepest),
+                         key=lambda r: int(r["tets"]))
+            if not sel:
+                continue
             tets = [int(r["tets"]) for r in sel]
-            axes[0][j].semilogx(tets, [float(r["mean_angle"]) for r in sel], "o-",
-                                color=COLOURS[s], label=s)
+            # the reference itself (angle 0) is left out
+            other = [r for r in sel if float(r["max_angle"]) > 0]
+            axes[0][j].semilogx([int(r["tets"]) for r in other],
+                                [float(r["mean_angle"]) for r in other], "o-", color=COLOURS[s],
+                                label=s)
             axes[1][j].semilogx(tets, [int(r["curves"]) for r in sel], "o-", color=COLOURS[s],
                                 label=s)
-        axes[0][j].set_title(e)
-        axes[0][j].set_ylabel("mean angle to reference (deg)")
-        axes[1][j].set_ylabel("singular curves")
+        axes[0][j].set_title("%s (%s)" % (e, dom), fontsize=9)
         axes[1][j].set_xlabel("tets")
         for a in axes[:, j]:
             a.grid(True, which="both", alpha=0.3)
-    axes[0][0].legend(fontsize=8)
+    axes[0][0].set_ylabel("mean angle to reference (deg)")
+    axes[1][0].set_ylabel("singular curves")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("depth %d: against the tet-mesh size (reference: recovered on the finest mesh)"
+                 % deepest, fontsize=10)
     fig.tight_layout()
-    fig.savefig(os.path.join(figures, "discretisation-effect.png"), dpi=110)
+    fig.savefig(os.path.join(figures, "discretisation-effect.png"), dpi=100)
+    # Figure 2: against the grid depth on each domain's finest mesh: curves (top), length (bottom).
+    fig, axes = plt.subplots(2, len(pairs), figsize=(3.4 * len(pairs), 6.2), squeeze=False)
+    for j, (dom, e) in enumerate(pairs):
+        finest = meshes_of(data, dom)[-1]
+        for s in schemes:
+            sel = sorted((r for r in data if r["domain"] == dom and r["experiment"] == e and
+                          r["scheme"] == s and r["mesh"] == finest),
+                         key=lambda r: int(r["depth"]))
+            if not sel:
+                continue
+            d = [int(r["depth"]) for r in sel]
+            axes[0][j].plot(d, [int(r["curves"]) for r in sel], "o-", color=COLOURS[s], label=s)
+            axes[1][j].plot(d, [float(r["length"]) for r in sel], "o-", color=COLOURS[s],
+                            label=s)
+        axes[0][j].set_title("%s (%s)" % (e, finest), fontsize=9)
+        axes[1][j].set_xlabel("grid depth")
+        for a in axes[:, j]:
+            a.set_xticks(depths)
+            a.grid(True, alpha=0.3)
+    axes[0][0].set_ylabel("singular curves")
+    axes[1][0].set_ylabel("total curve length")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("the singular graph under grid refinement (finest mesh of each domain)",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "discretisation-depth.png"), dpi=100)
 
 
 def cost(data, out):
