@@ -6,6 +6,7 @@
 #include "vtkMFThreads.h"
 
 #include "mfAdaptiveFrameField.h"
+#include "mfCellMetric.h"
 #include "mfError.h"
 #include "mfMetric.h"
 
@@ -269,6 +270,11 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
     this->UpdateProgress(0.05 + 0.9 * f);
     return !this->CheckAbort();
   };
+  if (this->CellMetric != 0 && this->CellMetric != 1) {
+    vtkErrorMacro("CellMetric " << this->CellMetric
+                                << " is not one of 0 (mean) and 1 (edge lengths).");
+    return 0;
+  }
   mf::AdaptiveFrameField r;
   try {
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
@@ -280,7 +286,8 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
                             association,
                             input,
                             mesh,
-                            static_cast<mf::ConnectionScheme>(this->Scheme));
+                            static_cast<mf::ConnectionScheme>(this->Scheme),
+                            static_cast<mf::CellMetric>(this->CellMetric));
     this->UpdateProgress(0.05);
     r = mf::adaptiveFrameField(mesh, *connection, mf::meshBoundarySurface(mesh), o);
   } catch (const std::exception& e) {
@@ -320,6 +327,7 @@ void vtkMFAdaptiveFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "MetricThreshold: " << this->MetricThreshold << "\n"
      << indent << "ResampleDepth: " << this->ResampleDepth << "\n"
      << indent << "Scheme: " << this->Scheme << "\n"
+     << indent << "CellMetric: " << this->CellMetric << "\n"
      << indent << "Epsilon: " << this->Epsilon << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "IdentityTransportTolerance: " << this->IdentityTransportTolerance << "\n"

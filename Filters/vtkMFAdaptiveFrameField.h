@@ -93,6 +93,11 @@ public:
   /// per level. Defaults RECOVERED (mf::kDefaultConnectionScheme), 1e-6, 300.
   vtkSetClampMacro(Scheme, int, 0, 3); // THESIS .. PIECEWISE_CONSTANT
   vtkGetMacro(Scheme, int);
+  /// PIECEWISE_CONSTANT without a cell array MetricSqrt: each tet's metric from the point values
+  /// (vtkMFRotationCoefficients::CellMetricType: 0 their mean, the default, 1 their edge
+  /// lengths); other values are refused.
+  vtkSetMacro(CellMetric, int);
+  vtkGetMacro(CellMetric, int);
   vtkSetClampMacro(Epsilon, double, 1e-300, 1.0);
   vtkGetMacro(Epsilon, double);
   vtkSetClampMacro(MaximumIterations, int, 1, 1000000);
@@ -138,6 +143,7 @@ protected:
   double HolonomyThreshold = 0.1;
   int ResampleDepth = -1;
   int Scheme = 1; // mf::kDefaultConnectionScheme, set in the constructor
+  int CellMetric = 0;
   double Epsilon = 1e-6;
   int MaximumIterations = 300;
   double IdentityTransportTolerance = 1e-14;

@@ -140,6 +140,7 @@ vtkSmartPointer<vtkImageData> computeCoefficients(vtkMFFrameField* self,
   coef->SetVoxelSize(layout.voxelSize);
   coef->SetStretchedVoxels(layout.stretched);
   coef->SetScheme(self->GetCoefficientScheme());
+  coef->SetCellMetric(self->GetCoefficientCellMetric());
   coef->SetUseAllCores(self->GetUseAllCores());
   coef->SetThreadNumber(self->GetThreadNumber());
   InnerFilterObserver observer;
@@ -707,6 +708,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "BoundaryVoxels: " << this->BoundaryVoxels << "\n"
      << indent << "MaximumNormalBlend: " << this->MaximumNormalBlend << "\n"
      << indent << "CoefficientScheme: " << this->CoefficientScheme << "\n"
+     << indent << "CoefficientCellMetric: " << this->CoefficientCellMetric << "\n"
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "TauMultiplier: " << this->TauMultiplier << "\n"
      << indent << "TauExponent: " << this->TauExponent << "\n"

@@ -140,6 +140,14 @@ public:
   ///@}
 
   ///@{
+  /// CellMetric of the internal vtkMFRotationCoefficients (a
+  /// vtkMFRotationCoefficients::CellMetricType: 0 the mean of the vertex values, 1 their edge
+  /// lengths; used by PIECEWISE_CONSTANT only). Default 0.
+  vtkSetMacro(CoefficientCellMetric, int);
+  vtkGetMacro(CoefficientCellMetric, int);
+  ///@}
+
+  ///@{
   /// Sharp features of the boundary mesh (mf::FeatureEdgeOptions::featureAngle): an edge whose
   /// faces' normals are at least FeatureAngle degrees apart (and not folded beyond 135) is a
   /// convex or concave feature edge and fixes the frames of the voxels it crosses. Default 45
@@ -293,6 +301,7 @@ protected:
   double MaximumNormalBlend;
   // The constructor sets these from the kernel's defaults.
   int CoefficientScheme;
+  int CoefficientCellMetric = 0;
   int MaximumIterations;
   double TauMultiplier;
   double TauExponent;

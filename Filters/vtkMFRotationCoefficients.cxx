@@ -5,11 +5,13 @@
 #include "vtkMFThreads.h"
 #include "vtkMFVoxelLayout.h"
 
+#include "mfCellMetric.h"
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfRotationCoefficients.h"
 #include "mfTetMesh.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
@@ -24,6 +26,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVersionMacros.h"
@@ -50,6 +53,11 @@ static_assert(vtkMFRotationCoefficients::THESIS == static_cast<int>(mf::Connecti
                 vtkMFRotationCoefficients::PIECEWISE_CONSTANT ==
                   static_cast<int>(mf::ConnectionScheme::PiecewiseConstant),
               "vtkMFRotationCoefficients::SchemeType follows mf::ConnectionScheme");
+static_assert(vtkMFRotationCoefficients::CELL_METRIC_MEAN ==
+                  static_cast<int>(mf::CellMetric::VertexMean) &&
+                vtkMFRotationCoefficients::CELL_METRIC_EDGE_LENGTHS ==
+                  static_cast<int>(mf::CellMetric::EdgeLengths),
+              "vtkMFRotationCoefficients::CellMetricType follows mf::CellMetric");
 
 /// Adds a point array of `components` per voxel to the image; returns its memory.
 template<class ArrayT>
@@ -180,6 +188,8 @@ void vtkMFRotationCoefficients::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "Scheme: " << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(this->Scheme))
      << "\n";
+  os << indent
+     << "CellMetric: " << mf::cellMetricName(static_cast<mf::CellMetric>(this->CellMetric)) << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
   os << indent << "UseAllCores: " << this->UseAllCores << "\n";
   os << indent << "ThreadNumber: " << this->ThreadNumber << "\n";
@@ -236,6 +246,12 @@ bool vtkMFRotationCoefficients::ValidateParameters()
       }
     }
   }
+  if (this->CellMetric != CELL_METRIC_MEAN && this->CellMetric != CELL_METRIC_EDGE_LENGTHS) {
+    vtkErrorMacro("CellMetric " << this->CellMetric << " is not one of " << CELL_METRIC_MEAN
+                                << " (mean) and " << CELL_METRIC_EDGE_LENGTHS
+                                << " (edge lengths).");
+    return false;
+  }
   return true;
 }
 
@@ -252,6 +268,7 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
 
   mf::TetMesh mesh;
   std::unique_ptr<mf::Connection> connection;
+  int cellMetricFallbacks = 0;
   try {
     mesh = mfvtk::toTetMesh(input);
     int association = -1;
@@ -261,7 +278,9 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
                                        association,
                                        input,
                                        mesh,
-                                       static_cast<mf::ConnectionScheme>(this->Scheme));
+                                       static_cast<mf::ConnectionScheme>(this->Scheme),
+                                       static_cast<mf::CellMetric>(this->CellMetric),
+                                       &cellMetricFallbacks);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;
@@ -301,6 +320,21 @@ int vtkMFRotationCoefficients::RequestData(vtkInformation*,
                     << this->Epsilon << " (W is rough at this scale, or Epsilon is too small).");
   }
   addFieldData(this, grid, result, output);
+  if (this->Scheme == PIECEWISE_CONSTANT) {
+    const bool given = input->GetCellData()->GetArray("MetricSqrt") != nullptr;
+    vtkNew<vtkStringArray> rule;
+    rule->SetName("CellMetric");
+    rule->InsertNextValue(
+      given ? "cell-array" : mf::cellMetricName(static_cast<mf::CellMetric>(this->CellMetric)));
+    output->GetFieldData()->AddArray(rule);
+    mfvtk::addFieldValue(
+      output->GetFieldData(), vtkNew<vtkIntArray>(), "CellMetricFallbacks", cellMetricFallbacks);
+    if (cellMetricFallbacks > 0) {
+      vtkWarningMacro(<< cellMetricFallbacks << " of " << mesh.numberOfTets()
+                      << " tets have edge lengths that fit no metric (a coarse tet in a strongly "
+                         "varying metric); they keep the mean of their vertex values.");
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

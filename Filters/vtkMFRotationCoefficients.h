@@ -6,7 +6,8 @@
  * `MetricSqrt` (9 components, row-major A = g^(1/2), as written by vtkMFMetricField; another
  * 9-component point array can be chosen with SetInputArrayToProcess(0, ...)). For
  * PIECEWISE_CONSTANT a cell array `MetricSqrt` (9 components) gives the metric of each tet and
- * may replace the point array (default: the mean of the tet's vertex values).
+ * may replace the point array; without one, CellMetric derives it from the point values (the mean
+ * of the tet's vertex values, or the metric with their edge lengths).
  *
  * Output: a vtkImageData whose POINTS ARE THE VOXEL CENTRES (point data; voxel (i, j, k) is point
  * i + nx (j + ny k)). The voxel grid covers the mesh's bounding box, or Bounds when
@@ -31,7 +32,9 @@
  *    PIECEWISE_CONSTANT: the metric each R is expressed in); zero outside the domain.
  * Field data: `VoxelBounds` (6: the box the voxels cover, VTK order; with cubic voxels it
  * includes the padding), `Depth` (-1 when Dimensions or VoxelSize were given), `Epsilon`,
- * `ConnectionScheme` (string), `InvalidPairs` (neighbour pairs inside the grid that are not valid),
+ * `ConnectionScheme` (string), for PIECEWISE_CONSTANT `CellMetric` (string: `cell-array`, `mean`
+ * or `edge-lengths`) and `CellMetricFallbacks` (tets whose edge lengths fit no metric and that kept
+ * the mean; also a warning), `InvalidPairs` (neighbour pairs inside the grid that are not valid),
  * and the diagnostics `SubdivisionCapHits`, `WEvaluations`, `TetsVisited` (summed over all
  * transports).
  *
@@ -139,6 +142,25 @@ public:
   void SetSchemeToConstantMetric() { this->SetScheme(CENTROID); }
   ///@}
 
+  /// The values of mf::CellMetric (static_asserts in the .cxx).
+  enum CellMetricType
+  {
+    CELL_METRIC_MEAN = 0,        ///< the mean of the tet's four vertex values
+    CELL_METRIC_EDGE_LENGTHS = 1 ///< the metric with the vertex metric's six edge lengths
+  };
+
+  ///@{
+  /// PIECEWISE_CONSTANT without a cell array MetricSqrt: how each tet's metric comes from the point
+  /// values (mf::CellMetric; docs/discretisation.md: edge lengths make neighbours agree on their
+  /// shared faces and converge at first order, the mean does not converge). Other schemes ignore
+  /// it; EDGE_LENGTHS with a cell array MetricSqrt is an error (that array is the per-tet metric).
+  /// Values other than 0 and 1 are refused. Default CELL_METRIC_MEAN.
+  vtkSetMacro(CellMetric, int);
+  vtkGetMacro(CellMetric, int);
+  void SetCellMetricToMean() { this->SetCellMetric(CELL_METRIC_MEAN); }
+  void SetCellMetricToEdgeLengths() { this->SetCellMetric(CELL_METRIC_EDGE_LENGTHS); }
+  ///@}
+
   ///@{
   /// Refuse grids with more voxels than this (the output needs about 170 bytes per voxel).
   /// Default 256^3 = 16777216 (depth 7, about 2.9 GB).
@@ -170,6 +192,7 @@ protected:
   int Depth = 4;
   double VoxelSize = 0.0;
   bool StretchedVoxels = false;
+  int CellMetric = CELL_METRIC_MEAN;
   int Dimensions[3] = {0, 0, 0};
   bool UseCustomBounds = false;
   double Bounds[6] = {0.0, 1.0, 0.0, 1.0, 0.0, 1.0};

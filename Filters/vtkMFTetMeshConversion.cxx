@@ -175,7 +175,9 @@ std::unique_ptr<mf::Connection> meshConnection(vtkInformation* arrayInfo,
                                                int association,
                                                vtkDataSet* input,
                                                const mf::TetMesh& mesh,
-                                               mf::ConnectionScheme scheme)
+                                               mf::ConnectionScheme scheme,
+                                               mf::CellMetric cellMetric,
+                                               int* fallbacks)
 {
   // Only the PiecewiseConstant scheme reads it: the others interpolate the point values.
   vtkDataArray* cells = scheme == mf::ConnectionScheme::PiecewiseConstant
@@ -189,6 +191,19 @@ std::unique_ptr<mf::Connection> meshConnection(vtkInformation* arrayInfo,
     vertexA = mf::vertexMeanMetricSqrt(mesh, tetA);
   } else {
     vertexA = metricSqrtFromArray(arrayInfo, pointArray, association, input);
+  }
+  if (fallbacks) {
+    *fallbacks = 0;
+  }
+  if (scheme == mf::ConnectionScheme::PiecewiseConstant &&
+      cellMetric != mf::CellMetric::VertexMean) {
+    if (cells) {
+      throw mf::InputError(std::string("the per-tet metric is given (a cell array MetricSqrt), so "
+                                       "the cell metric rule '") +
+                           mf::cellMetricName(cellMetric) + "' cannot apply; drop one of the two");
+    }
+    // From the unchecked point values: mf::Connection checks them first and names a bad point.
+    tetA = mf::cellMetricSqrt(mesh, vertexA, cellMetric, fallbacks);
   }
   // Cell ids are preserved by toTetMesh, so the per-tet values line up with the input's cells.
   return std::unique_ptr<mf::Connection>(

@@ -4,6 +4,7 @@
 // by the filters, the CLI and the tests. Every function validates its input and throws
 // mf::InputError with a message naming the first bad cell, point or array.
 #include "MetricFieldsFiltersModule.h"
+#include "mfCellMetric.h"
 #include "mfConnection.h"
 #include "mfTetMesh.h"
 #include "vtkType.h"
@@ -46,15 +47,20 @@ METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
 
 /// The connection of a filter's input under `scheme`: the point metric as metricSqrtFromArray
 /// reads it and, for PiecewiseConstant, the per-tet metric of a cell array `MetricSqrt` (9
-/// components, one tuple per cell) when the input has one. A cell array alone suffices for that
-/// scheme: the point values are then the volume-weighted means of the tets around each point.
+/// components, one tuple per cell) when the input has one, else the one `cellMetric` derives from
+/// the point values (mf::cellMetricSqrt; `fallbacks`, if given, counts its tets that kept the
+/// mean). EdgeLengths together with a cell array is an InputError (that array is the per-tet
+/// metric). A cell array alone suffices for that scheme: the point values are then the
+/// volume-weighted means of the tets around each point.
 METRICFIELDSFILTERS_EXPORT std::unique_ptr<mf::Connection> meshConnection(
   vtkInformation* arrayInfo,
   vtkDataArray* pointArray,
   int association,
   vtkDataSet* input,
   const mf::TetMesh& mesh,
-  mf::ConnectionScheme scheme);
+  mf::ConnectionScheme scheme,
+  mf::CellMetric cellMetric = mf::CellMetric::VertexMean,
+  int* fallbacks = nullptr);
 
 /// Builds a vtkUnstructuredGrid of VTK_TETRA cells (double points) from a kernel mesh; the tets
 /// are written with their normalised (positive) orientation.

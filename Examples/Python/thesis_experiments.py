@@ -54,6 +54,12 @@ SCHEMES = {
 
 DEFAULT_SCHEME = "recovered"  # what mfExampleThesis uses
 
+# piecewise-constant: each tet's metric from the point values (docs/discretisation.md)
+CELL_METRICS = {
+    "mean": metricfields.vtkMFRotationCoefficients.CELL_METRIC_MEAN,
+    "edge-lengths": metricfields.vtkMFRotationCoefficients.CELL_METRIC_EDGE_LENGTHS,
+}
+
 PRESETS = {
     "constant": metricfields.vtkMFMetricField.PRESET_CONSTANT,
     "layers2d": metricfields.vtkMFMetricField.PRESET_LAYERS_2D,
@@ -116,6 +122,7 @@ def build_pipeline(args):
     coefficients.SetInputConnection(metric.GetOutputPort())
     coefficients.SetDepth(args.depth)
     coefficients.SetScheme(SCHEMES[args.scheme])
+    coefficients.SetCellMetric(CELL_METRICS[args.cell_metric])
     # The frame field; the mesh's boundary faces give the boundary normals (not the staircase of
     # the voxel mask, which would be wrong on the octopus).
     frames = metricfields.vtkMFFrameField()
@@ -603,6 +610,9 @@ def main(argv=None):
                         help="discretisation of the connection W (default: the C++ run's with "
                         "--compare-with, else %s as in mfExampleThesis; recovered: vertex-"
                         "recovered W, O(h^2))" % DEFAULT_SCHEME)
+    parser.add_argument("--cell-metric", choices=list(CELL_METRICS), default="mean",
+                        help="piecewise-constant scheme: each tet's metric from the vertex values,"
+                        " their mean (default) or the metric with their edge lengths")
     parser.add_argument("--max-volume", type=float, default=1e-4,
                         help="TetGen's tet volume bound for the unit cube (default 1e-4)")
     parser.add_argument("--out", default=".", help="output folder (created if needed)")
@@ -631,6 +641,8 @@ def main(argv=None):
         cxx = os.path.join(args.compare_with or "", name + "-frames.vti")
         args.scheme = scheme_of(cxx) if args.compare_with and os.path.isfile(cxx) else None
         args.scheme = args.scheme or DEFAULT_SCHEME
+    if args.cell_metric != "mean" and SCHEMES[args.scheme] != SCHEMES["piecewise-constant"]:
+        parser.error("--cell-metric applies to --scheme piecewise-constant only")
 
     vtkSMPTools.SetBackend("STDThread")
     prefix = os.path.join(args.out, name)

@@ -55,6 +55,25 @@ mf_cli_test(coefficients.depth1 CODE 0 STDOUT "coefficients: 4 x 4 x 4 voxels, 6
   DEPENDS coefficients.metric ARGS coefficients coeff-cube-l2d.vtu --depth 1 -o coeff.vti)
 mf_cli_test(coefficients.scheme CODE 0 STDOUT "scheme recovered" DEPENDS coefficients.metric
   ARGS coefficients coeff-cube-l2d.vtu --dimensions 3 4 5 --scheme recovered -o coeff-r.vti)
+mf_cli_test(coefficients.cell-metric CODE 0
+  STDOUT "scheme piecewise-constant, cell metric edge-lengths" DEPENDS coefficients.metric
+  ARGS coefficients coeff-cube-l2d.vtu --depth 1 --scheme piecewise-constant
+       --cell-metric edge-lengths -o coeff-pc.vti)
+mf_cli_test(coefficients.bad-cell-metric CODE 2
+  STDERR "--cell-metric: unknown cell metric 'regge' \\(expected mean or edge-lengths\\)"
+  DEPENDS coefficients.metric
+  ARGS coefficients coeff-cube-l2d.vtu --depth 1 --scheme piecewise-constant --cell-metric regge
+       -o x.vti)
+mf_cli_test(coefficients.cell-metric-needs-scheme CODE 2
+  STDERR "--cell-metric applies to --scheme piecewise-constant only" DEPENDS coefficients.metric
+  ARGS coefficients coeff-cube-l2d.vtu --depth 1 --cell-metric edge-lengths -o x.vti)
+mf_cli_test(run.adaptive-cell-metric CODE 0 STDOUT "adaptive"
+  ARGS run --box 0 0 0 1 1 1 --max-volume 0.01 --preset layers2d --adaptive --depth 2
+       --scheme piecewise-constant --cell-metric edge-lengths -o run-adaptive-pc)
+mf_cli_test(run.adaptive-cell-metric-needs-scheme CODE 2
+  STDERR "--cell-metric applies to --scheme piecewise-constant only"
+  ARGS run --box 0 0 0 1 1 1 --preset layers2d --adaptive --depth 2 --cell-metric edge-lengths
+       -o x)
 mf_cli_test(coefficients.no-metric CODE 1 STDERR "missing point array 'MetricSqrt'"
   DEPENDS coefficients.mesh ARGS coefficients coeff-cube.vtu --depth 1 -o x.vti)
 mf_cli_test(coefficients.voxel-size CODE 0 STDOUT "coefficients: 5 x 5 x 5 voxels, 125 inside"

@@ -69,6 +69,7 @@ void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter)
     throw UsageError("--resample-depth must be between 0 and 10, got " + std::to_string(resample));
   filter->SetResampleDepth(static_cast<int>(resample));
   filter->SetScheme(static_cast<int>(scheme(args)));
+  filter->SetCellMetric(static_cast<int>(cellMetric(args)));
   filter->SetEpsilon(positiveEpsilon(args));
   const long long steps = args.integer("--steps", filter->GetMaximumIterations());
   if (steps < 1 || steps > 1000000)

@@ -16,6 +16,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <sstream>
@@ -64,11 +65,20 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
   }
   filter->SetEpsilon(positiveEpsilon(args));
   filter->SetScheme(static_cast<int>(connection));
+  filter->SetCellMetric(static_cast<int>(cellMetric(args)));
   applyThreads(filter);
 }
 } // namespace mfcli
 
 namespace {
+// ", cell metric edge-lengths" for the piecewise-constant scheme (the field array CellMetric).
+std::string cellMetricNote(vtkImageData* image)
+{
+  vtkStringArray* rule =
+    vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("CellMetric"));
+  return rule && rule->GetNumberOfValues() ? ", cell metric " + rule->GetValue(0) : "";
+}
+
 std::string runCoefficients(const mfcli::Arguments& args)
 {
   const std::string output = args.required("-o");
@@ -84,7 +94,7 @@ std::string runCoefficients(const mfcli::Arguments& args)
           << " inside, " << image->GetFieldData()->GetArray("InvalidPairs")->GetTuple1(0)
           << " invalid neighbour pairs; scheme "
           << mf::connectionSchemeName(static_cast<mf::ConnectionScheme>(filter->GetScheme()))
-          << ", eps " << filter->GetEpsilon() << " -> " << output;
+          << cellMetricNote(image) << ", eps " << filter->GetEpsilon() << " -> " << output;
   return summary.str();
 }
 
@@ -101,6 +111,7 @@ std::vector<mfcli::Option> options()
     {"--bounds", 6, "X0 Y0 Z0 X1 Y1 Z1", "voxel box corners (default: the mesh's bounding box)"},
     mfcli::epsilonOption(),
     mfcli::schemeOption(),
+    mfcli::cellMetricOption(),
     {"-o", 1, "OUT", "output image (.vti)"},
   };
 }
@@ -111,7 +122,7 @@ mfcli::Registrar registrar(
    "  metricfields coefficients MESH.vtu [--depth D [--stretched] | --voxel-size H |\n"
    "                            --dimensions NX NY NZ]\n"
    "                            [--bounds X0 Y0 Z0 X1 Y1 Z1] [--eps E]\n"
-   "                            [--scheme NAME] -o COEFFS.vti",
+   "                            [--scheme NAME [--cell-metric RULE]] -o COEFFS.vti",
    options(),
    runCoefficients});
 } // namespace

@@ -53,6 +53,33 @@ mf::ConnectionScheme scheme(const Arguments& args)
   }
 }
 
+Option cellMetricOption()
+{
+  return {"--cell-metric",
+          1,
+          "RULE",
+          "piecewise-constant: each tet's metric from the point values, mean (default) or "
+          "edge-lengths (neighbours agree on shared faces; docs/discretisation.md)"};
+}
+
+mf::CellMetric cellMetric(const Arguments& args)
+{
+  if (!args.has("--cell-metric")) {
+    return mf::CellMetric::VertexMean;
+  }
+  mf::CellMetric rule;
+  try {
+    rule = mf::cellMetricFromName(args.string("--cell-metric"));
+  } catch (const mf::InputError& e) {
+    throw UsageError(std::string("--cell-metric: ") + e.what());
+  }
+  if (scheme(args) != mf::ConnectionScheme::PiecewiseConstant) {
+    throw UsageError("--cell-metric applies to --scheme piecewise-constant only (the other schemes "
+                     "interpolate the point metric)");
+  }
+  return rule;
+}
+
 std::vector<Option> presetOptions()
 {
   return {

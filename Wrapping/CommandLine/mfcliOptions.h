@@ -5,6 +5,7 @@
 // disagree about a default again.
 #include "mfcli.h"
 
+#include "mfCellMetric.h"
 #include "mfConnection.h"
 #include "mfMetric.h"
 
@@ -34,6 +35,11 @@ std::vector<Option> join(std::initializer_list<std::vector<Option>> blocks);
 Option schemeOption(const std::string& scope = "");
 /// The --scheme value, mf::kDefaultConnectionScheme without one; UsageError on an unknown name.
 mf::ConnectionScheme scheme(const Arguments& args);
+/// --cell-metric RULE: the piecewise-constant scheme's per-tet metric from the point values.
+Option cellMetricOption();
+/// The --cell-metric value (mean without one); UsageError on an unknown name or when the scheme
+/// (--scheme) is not piecewise-constant, which has no per-tet metric to choose.
+mf::CellMetric cellMetric(const Arguments& args);
 
 /// --preset NAME and --k K (default mf::kDefaultPresetK).
 std::vector<Option> presetOptions();

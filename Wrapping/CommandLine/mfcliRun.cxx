@@ -475,6 +475,7 @@ std::vector<mfcli::Option> options()
       mfcli::voxelLayoutOptions()[0],
       mfcli::voxelLayoutOptions()[1],
       mfcli::schemeOption(),
+      mfcli::cellMetricOption(),
       mfcli::epsilonOption(),
     },
     mfcli::frameOptions(),

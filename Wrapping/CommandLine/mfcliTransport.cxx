@@ -31,6 +31,7 @@ std::string runTransport(const mfcli::Arguments& args)
   args.required("--segments");
   args.expectPositional(1, "an input mesh with the point array MetricSqrt");
   const mf::ConnectionScheme scheme = mfcli::scheme(args);
+  const mf::CellMetric cellMetric = mfcli::cellMetric(args);
   mf::TransportSettings settings;
   settings.epsilon = mfcli::positiveEpsilon(args);
 
@@ -47,7 +48,7 @@ std::string runTransport(const mfcli::Arguments& args)
     }
     const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
     const std::unique_ptr<mf::Connection> connection = mfvtk::meshConnection(
-      nullptr, metric, vtkDataObject::FIELD_ASSOCIATION_POINTS, grid, mesh, scheme);
+      nullptr, metric, vtkDataObject::FIELD_ASSOCIATION_POINTS, grid, mesh, scheme, cellMetric);
     mf::MeshTransporter transporter(mesh, *connection, settings);
     int hint = -1;
     for (const mfcli::Segment& s : input.segments) {
@@ -91,7 +92,7 @@ mfcli::Registrar registrar(
   {"transport",
    "parallel-transport rotations R_qp along segments (R(p) = R_qp R(q))",
    "  metricfields transport MESH.vtu --segments SEGS.txt [--eps E]\n"
-   "                         [--scheme NAME] -o ROTS.txt\n"
+   "                         [--scheme NAME [--cell-metric RULE]] -o ROTS.txt\n"
    "  SEGS.txt: one segment per line, \"x0 y0 z0 x1 y1 z1\" ('#' starts a comment line).\n"
    "  ROTS.txt: one line per segment, the 9 entries of R_qp row-major (%.17g); 9 times nan\n"
    "  where the segment is not entirely inside the domain (the transport is undefined there).",
@@ -99,6 +100,7 @@ mfcli::Registrar registrar(
      {"--segments", 1, "SEGS", "segments file (see above)"},
      mfcli::epsilonOption(),
      mfcli::schemeOption(),
+     mfcli::cellMetricOption(),
      {"-o", 1, "OUT", "output text file"},
    },
    runTransport});

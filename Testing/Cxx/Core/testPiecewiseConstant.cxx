@@ -2,6 +2,7 @@
 // flat metric pulled back through a piecewise-affine map (every transport is Q(p)^T Q(q), also for
 // segments through edges, vertices and inside faces), and the holonomy around one interior edge of
 // a Regge geometry (the rotation by the deficit angle about the edge).
+#include "mfCellMetric.h"
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfMetric.h"
@@ -404,6 +405,80 @@ TEST(PiecewiseConstantConnection, EdgeLengthMetricAgreesOnSharedFaces)
   for (const Matrix3d& e :
        mf::tetEdgeLengthMetricSqrt(mesh, std::vector<Matrix3d>(mesh.numberOfPoints(), c)))
     EXPECT_LT((e - c).norm(), 1e-13);
+}
+
+TEST(PiecewiseConstantConnection, EdgeLengthRuleReproducesAConstantMetricAndFallsBackWhenNoneFits)
+{
+  // A metric constant on a perturbed lattice: the edge-length rule gives that tensor back in every
+  // tet, so the connection is flat: every transport is the identity.
+  std::vector<Vector3d> points = mftest::latticePoints(3);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  mftest::moveInteriorPoints(
+    points, 3, [&] { return Vector3d(0.06 * Vector3d(u(rng), u(rng), u(rng))); });
+  const mf::TetMesh mesh = mf::TetMesh::create(points, mftest::kuhnTets(3));
+  Matrix3d c;
+  c << 2.0, 0.4, -0.1, 0.4, 1.2, 0.3, -0.1, 0.3, 0.8;
+  const std::vector<Matrix3d> constant(mesh.numberOfPoints(), c);
+  int fallbacks = -1;
+  const std::vector<Matrix3d> cells =
+    mf::cellMetricSqrt(mesh, constant, mf::CellMetric::EdgeLengths, &fallbacks);
+  EXPECT_EQ(fallbacks, 0);
+  for (const Matrix3d& e : cells)
+    EXPECT_LT((e - c).norm(), 1e-12);
+  const mf::Connection flat(mesh, constant, mf::ConnectionScheme::PiecewiseConstant, cells);
+  mf::MeshTransporter transporter(mesh, flat, mf::TransportSettings());
+  const mf::SegmentTransport t =
+    transporter.transport(Vector3d(0.11, 0.23, 0.31), Vector3d(0.87, 0.71, 0.64));
+  ASSERT_TRUE(t.valid);
+  EXPECT_LT((t.rotation - Matrix3d::Identity()).norm(), 1e-12);
+
+  // A varying metric: each rule gives its own function's values, and they differ.
+  std::vector<Matrix3d> a;
+  for (const Vector3d& x : mesh.points)
+    a.push_back(c * (1 + 0.8 * x.x() * x.y()) + Matrix3d::Identity() * x.z());
+  const std::vector<Matrix3d> edge = mf::cellMetricSqrt(mesh, a, mf::CellMetric::EdgeLengths);
+  const std::vector<Matrix3d> mean = mf::cellMetricSqrt(mesh, a, mf::CellMetric::VertexMean);
+  const std::vector<Matrix3d> expected = mf::tetEdgeLengthMetricSqrt(mesh, a);
+  const mf::Connection byDefault(mesh, a, mf::ConnectionScheme::PiecewiseConstant);
+  double worst = 0.0, worstMean = 0.0, apart = 0.0;
+  for (int t = 0; t < mesh.numberOfTets(); ++t) {
+    worst = std::max(worst, (edge[t] - expected[t]).norm());
+    worstMean = std::max(worstMean, (mean[t] - byDefault.tetMetricSqrt()[t]).norm());
+    apart = std::max(apart, (edge[t] - mean[t]).norm());
+  }
+  EXPECT_EQ(worst, 0.0);
+  EXPECT_LT(worstMean, 1e-15);
+  EXPECT_GT(apart, 1e-3);
+
+  // One tet whose edge lengths break the triangle inequality (|01| = 100 > 2 x 35.4 = |02| +
+  // |12|): no metric has them, the tet keeps the mean and is counted.
+  const mf::TetMesh one = mf::TetMesh::create(
+    {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0.5, 0.8, 0), Vector3d(0.5, 0.3, 0.8)},
+    {{0, 1, 2, 3}});
+  const Matrix3d stretched = Eigen::Vector3d(100, 1, 1).asDiagonal();
+  const std::vector<Matrix3d> b = {
+    stretched, stretched, Matrix3d::Identity(), Matrix3d::Identity()};
+  const std::vector<Matrix3d> kept =
+    mf::cellMetricSqrt(one, b, mf::CellMetric::EdgeLengths, &fallbacks);
+  EXPECT_EQ(fallbacks, 1);
+  EXPECT_LT((kept[0] - mf::tetMeanMetricSqrt(one, b)[0]).norm(), 1e-15);
+  mf::cellMetricSqrt(one, b, mf::CellMetric::VertexMean, &fallbacks);
+  EXPECT_EQ(fallbacks, 0);
+}
+
+TEST(PiecewiseConstantConnection, CellMetricNames)
+{
+  EXPECT_EQ(mf::cellMetricFromName("mean"), mf::CellMetric::VertexMean);
+  EXPECT_EQ(mf::cellMetricFromName("edge-lengths"), mf::CellMetric::EdgeLengths);
+  EXPECT_EQ(std::string(mf::cellMetricName(mf::CellMetric::EdgeLengths)), "edge-lengths");
+  EXPECT_EQ(std::string(mf::cellMetricName(mf::CellMetric::VertexMean)), "mean");
+  try {
+    mf::cellMetricFromName("regge");
+    ADD_FAILURE() << "no error";
+  } catch (const mf::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown cell metric 'regge' (expected mean or edge-lengths)");
+  }
 }
 
 TEST(PiecewiseConstantConnection, NamesAndAliases)

@@ -5,6 +5,8 @@
 #include "mfLatticeGrid.h"
 #include "mfTestMeshes.h"
 
+#include "mfPiecewiseConstant.h"
+
 #include "vtkMFMetricField.h"
 #include "vtkMFRotationCoefficients.h"
 
@@ -666,6 +668,91 @@ TEST(RotationCoefficients, PiecewiseConstantTakesACellMetricAndIsExactWhenItIsFl
   const auto r = mftest::update(filter);
   EXPECT_FALSE(r.succeeded);
   EXPECT_TRUE(r.mentions("missing point array 'MetricSqrt'")) << r.all();
+}
+
+TEST(RotationCoefficients, PiecewiseConstantCellMetricFromEdgeLengths)
+{
+  // CellMetric EDGE_LENGTHS: every voxel reports the edge-length metric of the tet that holds it
+  // (for a constant point metric: that constant, and the transports are the identity), and the
+  // field data says which rule made the per-tet metric.
+  const int n = 3;
+  auto mesh = mftest::latticeGrid(n);
+  const mf::TetMesh kernelMesh = mftest::kuhnCube(n); // the same points and cells
+  Matrix3d c;
+  c << 2.0, 0.4, -0.1, 0.4, 1.2, 0.3, -0.1, 0.3, 0.8;
+  auto A = [&](const Vector3d& x) {
+    return Matrix3d(c * (1 + 0.8 * x.x() * x.y()) + Matrix3d::Identity() * x.z());
+  };
+  setMetric(mesh, A);
+  std::vector<Matrix3d> vertexA;
+  for (const Vector3d& x : kernelMesh.points)
+    vertexA.push_back(A(x));
+  int fallbacks = -1; // this metric varies fast enough for one coarse tet to keep the mean
+  const std::vector<Matrix3d> edge = mf::tetEdgeLengthMetricSqrt(kernelMesh, vertexA, &fallbacks);
+  const std::vector<Matrix3d> mean = mf::tetMeanMetricSqrt(kernelMesh, vertexA);
+  vtkNew<vtkMFRotationCoefficients> filter;
+  filter->SetInputData(mesh);
+  filter->SetDepth(1);
+  filter->SetSchemeToPiecewiseConstant();
+  filter->SetCellMetricToEdgeLengths();
+  ASSERT_TRUE(mftest::update(filter).succeeded);
+  vtkImageData* image = filter->GetOutput();
+  vtkFieldData* fd = image->GetFieldData();
+  EXPECT_EQ(
+    std::string(vtkStringArray::SafeDownCast(fd->GetAbstractArray("CellMetric"))->GetValue(0)),
+    "edge-lengths");
+  EXPECT_EQ(fallbacks, 1);
+  EXPECT_EQ(fd->GetArray("CellMetricFallbacks")->GetTuple1(0), fallbacks);
+  double worst = 0.0, apart = 0.0;
+  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v) {
+    Vector3d q;
+    image->GetPoint(v, q.data());
+    const int t = kernelMesh.findTet(q);
+    double a[9];
+    image->GetPointData()->GetArray("MetricSqrt")->GetTuple(v, a);
+    for (int k = 0; k < 9; ++k) {
+      worst = std::max(worst, std::abs(a[k] - edge[t](k / 3, k % 3)));
+      apart = std::max(apart, std::abs(a[k] - mean[t](k / 3, k % 3)));
+    }
+  }
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_GT(apart, 1e-3); // the mean would be another metric
+
+  setMetric(mesh, [&](const Vector3d&) { return c; });
+  ASSERT_TRUE(mftest::update(filter).succeeded);
+  double worstA = 0.0, worstR = 0.0;
+  for (vtkIdType v = 0; v < image->GetNumberOfPoints(); ++v) {
+    double a[9];
+    image->GetPointData()->GetArray("MetricSqrt")->GetTuple(v, a);
+    for (int k = 0; k < 9; ++k)
+      worstA = std::max(worstA, std::abs(a[k] - c(k / 3, k % 3)));
+    for (const char* name : kNames)
+      worstR = std::max(worstR, (rotationAt(image, name, v) - Matrix3d::Identity()).norm());
+  }
+  EXPECT_LT(worstA, 1e-12);
+  EXPECT_LT(worstR, 1e-12);
+  EXPECT_EQ(image->GetFieldData()->GetArray("CellMetricFallbacks")->GetTuple1(0), 0.0);
+
+  // Bad input: a value that is no rule, and the rule together with a given cell metric.
+  filter->SetCellMetric(2);
+  mftest::expectFailure(filter, "CellMetric 2 is not one of 0 (mean) and 1 (edge lengths)");
+  filter->SetCellMetricToEdgeLengths();
+  vtkNew<vtkDoubleArray> cells;
+  cells->SetName("MetricSqrt");
+  cells->SetNumberOfComponents(9);
+  for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t) {
+    const double row[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    cells->InsertNextTypedTuple(row);
+  }
+  mesh->GetCellData()->AddArray(cells);
+  mftest::expectFailure(filter, "the cell metric rule 'edge-lengths' cannot apply");
+  EXPECT_EQ(image->GetNumberOfPoints(), 0);
+  filter->SetCellMetricToMean(); // the cell array is the metric
+  ASSERT_TRUE(mftest::update(filter).succeeded);
+  EXPECT_EQ(
+    std::string(vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("CellMetric"))
+                  ->GetValue(0)),
+    "cell-array");
 }
 
 TEST(RotationCoefficients, BadInputIsRefusedWithAClearMessage)

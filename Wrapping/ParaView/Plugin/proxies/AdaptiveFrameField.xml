@@ -88,6 +88,16 @@
         </EnumerationDomain>
         <Documentation>How W is evaluated inside the tets (as Rotation Coefficients).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CellMetric" command="SetCellMetric" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mean" />
+          <Entry value="1" text="Edge Lengths" />
+        </EnumerationDomain>
+        <Documentation>Piecewise Constant without a cell array MetricSqrt: each tet's metric is
+          the mean of its vertex values or the metric with their edge lengths (as Rotation
+          Coefficients).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1"
                             default_values="1e-6">
         <DoubleRangeDomain name="range" min="1e-300" max="1" />
@@ -121,6 +131,7 @@
       </PropertyGroup>
       <PropertyGroup label="Solve">
         <Property name="Scheme" />
+        <Property name="CellMetric" />
         <Property name="Epsilon" />
         <Property name="MaximumIterations" />
         <Property name="IdentityTransportTolerance" />

@@ -149,6 +149,20 @@
           at the faces (docs/discretisation.md).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CoefficientCellMetric"
+                         command="SetCoefficientCellMetric"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mean" />
+          <Entry value="1" text="Edge Lengths" />
+        </EnumerationDomain>
+        <Documentation>
+          Piecewise Constant without a cell array MetricSqrt: each tet's metric is the mean of
+          its vertex values or the metric with their edge lengths (CellMetric of Rotation
+          Coefficients).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations"
                          command="SetMaximumIterations"
                          number_of_elements="1"
@@ -327,6 +341,7 @@
         <Property name="VoxelSize" />
         <Property name="StretchedVoxels" />
         <Property name="CoefficientScheme" />
+        <Property name="CoefficientCellMetric" />
       </PropertyGroup>
       <PropertyGroup label="Iterations">
         <Property name="MaximumIterations" />

@@ -151,6 +151,22 @@
           docs/discretisation.md.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CellMetric"
+                         command="SetCellMetric"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mean" />
+          <Entry value="1" text="Edge Lengths" />
+        </EnumerationDomain>
+        <Documentation>
+          Piecewise Constant without a cell array MetricSqrt: each tet's metric is the mean of
+          its vertex values, or the metric with the vertex metric's six edge lengths (neighbours
+          then agree on their shared faces; first order under refinement, where the mean does not
+          converge). Ignored by the other schemes; Edge Lengths together with a cell array
+          MetricSqrt is an error.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumNumberOfVoxels"
                          command="SetMaximumNumberOfVoxels"
                          panel_visibility="advanced"
@@ -174,6 +190,7 @@
       <PropertyGroup label="Transport">
         <Property name="SelectInputArray" />
         <Property name="Scheme" />
+        <Property name="CellMetric" />
         <Property name="Epsilon" />
         <Property name="MaximumSubdivisionDepth" />
       </PropertyGroup>
