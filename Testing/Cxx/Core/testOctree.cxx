@@ -2,6 +2,7 @@
 // invariant; leaf volumes and face areas add up to the box; every finest cell is located in the
 // leaf that contains it, and findFrom finds what find does; the refinement criteria (the
 // holonomy one against its closed form).
+#include "mfAdaptiveFrameField.h"
 #include "mfOctree.h"
 #include "mfOctreeRefinement.h"
 #include "mfTransport.h"
@@ -181,11 +182,7 @@ TEST(Octree, BoundaryAndMetricCriteria)
   // The unit cube's boundary: a boundary-refined tree has level-5 leaves exactly on the six
   // faces and is balanced.
   const mf::TetMesh mesh = mftest::kuhnCube(2);
-  std::vector<std::array<Eigen::Vector3d, 3>> tris;
-  for (const auto& f : mesh.boundaryFaces)
-    tris.push_back(
-      {mesh.points[f.vertices[0]], mesh.points[f.vertices[1]], mesh.points[f.vertices[2]]});
-  const mf::BoundarySurface surface(tris);
+  const mf::BoundarySurface surface = mf::meshBoundarySurface(mesh);
   mf::Octree t({{0, 1, 0, 1, 0, 1}}, 5);
   mf::OctreeRefinementOptions o;
   o.minimumLevel = 2;

@@ -4,6 +4,7 @@
 // lowers the energy of every cut.
 #include "mfOctreeOptimizer.h"
 
+#include "mfAdaptiveFrameField.h"
 #include "mfMedit.h"
 #include "mfMetric.h"
 #include "mfOctreeRefinement.h"
@@ -135,11 +136,7 @@ TEST(OctreeOptimizer, BoundaryRefinedBall)
     mesh,
     std::vector<Eigen::Matrix3d>(mesh.points.size(), Eigen::Matrix3d::Identity()),
     mf::ConnectionScheme::Thesis);
-  std::vector<std::array<Eigen::Vector3d, 3>> tris;
-  for (const auto& f : mesh.boundaryFaces)
-    tris.push_back(
-      {mesh.points[f.vertices[0]], mesh.points[f.vertices[1]], mesh.points[f.vertices[2]]});
-  const mf::BoundarySurface surface(tris);
+  const mf::BoundarySurface surface = mf::meshBoundarySurface(mesh);
   mf::Octree t(mf::meshBounds(mesh), 5);
   mf::OctreeRefinementOptions ro;
   ro.minimumLevel = 3;
