@@ -312,6 +312,15 @@ mf_cli_test(run.adaptive-double-precision CODE 2 STDERR "--double-precision appl
 mf_cli_test(run.both-precisions CODE 2 STDERR "give --double-precision or --single-precision, not both"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --double-precision
     --single-precision -o x)
+# --k of the constant preset would change nothing: refused in `metric` and `run`.
+mf_cli_test(metric.k-with-constant CODE 2
+  STDERR "--k applies to the presets layers2d, layers-iso and radial. --preset constant \\(A = I\\) has no parameter"
+  ABSENT k-constant.vtu ARGS metric ${MF_DATA}/sphere_r0.17.mesh --preset constant --k 10
+    -o k-constant.vtu)
+mf_cli_test(run.k-with-constant CODE 2 STDERR "--k applies to the presets layers2d"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --k 4 --depth 2 -o x)
+mf_cli_test(run.adaptive-k-with-constant CODE 2 STDERR "--preset constant \\(A = I\\) has no parameter"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --k 4 --adaptive --depth 3 -o x)
 mf_cli_test(run.octree-option-without-adaptive CODE 2
   STDERR "--boundary-depth applies to the octree only: add --adaptive"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --boundary-depth 2 -o x)

@@ -40,6 +40,10 @@ std::string configureMetric(const Arguments& args, vtkMFMetricField* filter)
   std::ostringstream what;
   if (args.has("--preset")) {
     const mf::MetricPreset preset = mfcli::preset(args);
+    // The constant preset (A = I) has no parameter: a given --k would change nothing.
+    if (preset == mf::MetricPreset::Constant && args.has("--k"))
+      throw UsageError("--k applies to the presets layers2d, layers-iso and radial; --preset "
+                       "constant (A = I) has no parameter");
     filter->SetSourceToPreset();
     filter->SetPreset(static_cast<int>(preset));
     // Option values are checked here, so that a bad one is a usage error (exit 2).
