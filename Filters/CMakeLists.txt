@@ -17,9 +17,10 @@ set(classes
 # Internal helpers shared by the filters, the CLI and the tests (not wrapped, not installed).
 set(private_sources
   vtkMFArrays.cxx vtkMFTetMeshConversion.cxx vtkMFFrameGridSampling.cxx vtkMFThreads.cxx
-  vtkMFSingularGraphOutput.cxx vtkMFVoxelLayout.cxx)
+  vtkMFProgress.cxx vtkMFFrameOptimizerOptions.cxx vtkMFSingularGraphOutput.cxx
+  vtkMFVoxelLayout.cxx)
 set(private_headers vtkMFArrays.h vtkMFTetMeshConversion.h vtkMFFrameGridSampling.h vtkMFThreads.h
-  vtkMFSingularGraphOutput.h vtkMFVoxelLayout.h)
+  vtkMFProgress.h vtkMFFrameOptimizerOptions.h vtkMFSingularGraphOutput.h vtkMFVoxelLayout.h)
 
 vtk_module_add_module(MetricFields::Filters
   CLASSES ${classes}

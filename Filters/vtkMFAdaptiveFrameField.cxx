@@ -1,14 +1,16 @@
 #include "vtkMFAdaptiveFrameField.h"
 
 #include "vtkMFArrays.h"
+#include "vtkMFFrameOptimizerOptions.h"
 #include "vtkMFSingularGraphOutput.h"
 #include "vtkMFTetMeshConversion.h"
-#include "vtkMFThreads.h"
 
 #include "mfAdaptiveFrameField.h"
 #include "mfCellMetric.h"
 #include "mfError.h"
+#include "mfFrameOptimizer.h"
 #include "mfMetric.h"
+#include "mfTransport.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -182,7 +184,10 @@ void addReport(vtkFieldData* fd, const mf::AdaptiveFrameField& r)
 vtkMFAdaptiveFrameField::vtkMFAdaptiveFrameField()
 {
   this->SetNumberOfOutputPorts(3);
+  // The kernel's defaults (IdentityTransportTolerance is this filter's own, see the header).
   this->Scheme = static_cast<int>(mf::kDefaultConnectionScheme);
+  this->Epsilon = mf::kDefaultTransportEpsilon;
+  this->MaximumIterations = mf::FrameOptimizerOptions().maxIterations;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MetricSqrt");
 }
 
@@ -261,15 +266,8 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   o.refinement.singularLevel = level(this->SingularDepth);
   o.refinement.singularBand = this->SingularBand;
   o.coefficients.epsilon = this->Epsilon;
-  o.frames.maxIterations = this->MaximumIterations;
-  o.frames.identityTolerance = this->IdentityTransportTolerance;
-  const mf::ParallelFor pf = vtkMFSMPParallelFor(this->UseAllCores, this->ThreadNumber);
-  o.coefficients.parallelFor = pf;
-  o.frames.parallelFor = pf;
-  o.frames.progress = [this](double f) {
-    this->UpdateProgress(0.05 + 0.9 * f);
-    return !this->CheckAbort();
-  };
+  o.frames = mfvtk::frameOptimizerOptions(this, 0.05, 0.95);
+  o.coefficients.parallelFor = o.frames.parallelFor;
   if (this->CellMetric != 0 && this->CellMetric != 1) {
     vtkErrorMacro("CellMetric " << this->CellMetric
                                 << " is not one of 0 (mean) and 1 (edge lengths).");

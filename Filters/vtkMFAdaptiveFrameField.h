@@ -90,7 +90,8 @@ public:
 
   ///@{
   /// Connection scheme (vtkMFRotationCoefficients::SchemeType), transport tolerance, MBO steps
-  /// per level. Defaults RECOVERED (mf::kDefaultConnectionScheme), 1e-6, 300.
+  /// per level. Defaults the kernel's: RECOVERED (mf::kDefaultConnectionScheme), 1e-6
+  /// (mf::kDefaultTransportEpsilon), 300 (mf::FrameOptimizerOptions::maxIterations).
   vtkSetClampMacro(Scheme, int, 0, 3); // THESIS .. PIECEWISE_CONSTANT
   vtkGetMacro(Scheme, int);
   /// PIECEWISE_CONSTANT without a cell array MetricSqrt: each tet's metric from the point values
@@ -142,10 +143,11 @@ protected:
   double MetricThreshold = 0.1;
   double HolonomyThreshold = 0.1;
   int ResampleDepth = -1;
-  int Scheme = 1; // mf::kDefaultConnectionScheme, set in the constructor
+  // The constructor sets these from the kernel's defaults.
+  int Scheme;
   int CellMetric = 0;
-  double Epsilon = 1e-6;
-  int MaximumIterations = 300;
+  double Epsilon;
+  int MaximumIterations;
   double IdentityTransportTolerance = 1e-14;
   bool UseAllCores = true;
   int ThreadNumber = 1;

@@ -1,8 +1,8 @@
 #include "vtkMFFrameField.h"
 
 #include "vtkMFArrays.h"
+#include "vtkMFFrameOptimizerOptions.h"
 #include "vtkMFRotationCoefficients.h"
-#include "vtkMFThreads.h"
 #include "vtkMFVoxelLayout.h"
 
 #include "mfBoundarySurface.h"
@@ -297,32 +297,6 @@ mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh, double featureAng
   mf::FeatureEdgeOptions features;
   features.featureAngle = featureAngle;
   return mf::BoundarySurface(std::move(triangles), features, inside);
-}
-
-// The filter's settings for the kernel; progress is mapped to [progressFrom, 1].
-mf::FrameOptimizerOptions optimizerOptions(vtkMFFrameField* self, double progressFrom)
-{
-  mf::FrameOptimizerOptions opt;
-  opt.maxIterations = self->GetMaximumIterations();
-  opt.tauMult = self->GetTauMultiplier();
-  opt.tauExp = self->GetTauExponent();
-  opt.refineTau = self->GetRefineTau();
-  opt.relativeTolerance = self->GetRelativeTolerance();
-  opt.cgMaxIterations = self->GetCGMaximumIterations();
-  opt.cgTolerance = self->GetCGTolerance();
-  opt.identityTolerance = self->GetIdentityTransportTolerance();
-  opt.singlePrecision = self->GetSinglePrecision();
-  opt.coarseToFine = self->GetCoarseToFine();
-  opt.coarsestSize = self->GetCoarsestSize();
-  opt.maxCoarseHolonomy = self->GetMaximumCoarseHolonomy();
-  opt.initialField = static_cast<mf::InitialField>(self->GetInitialField());
-  opt.seed = static_cast<unsigned long long>(self->GetSeed());
-  opt.parallelFor = vtkMFSMPParallelFor(self->GetUseAllCores(), self->GetThreadNumber());
-  opt.progress = [self, progressFrom](double p) {
-    self->UpdateProgress(progressFrom + (1.0 - progressFrom) * p);
-    return !self->GetAbortExecute();
-  };
-  return opt;
 }
 
 // ---- 3. the kernel ---------------------------------------------------------------------------
@@ -666,9 +640,12 @@ int vtkMFFrameField::RequestData(vtkInformation*,
   const double progressCoefficients = mesh ? 0.4 : 0.0;
   try {
     mf::FeatureEdgeOptions{this->FeatureAngle}.validate();
-    mf::BoundaryVoxelOptions blend;
-    blend.maxBlend = this->MaximumNormalBlend;
-    blend.validate();
+    mf::BoundaryVoxelOptions boundary;
+    boundary.layer = this->BoundaryVoxels == BOUNDARY_NEIGHBOUR
+                       ? mf::BoundaryVoxelOptions::Layer::MaskedNeighbour
+                       : mf::BoundaryVoxelOptions::Layer::SurfaceCrossing;
+    boundary.maxBlend = this->MaximumNormalBlend;
+    boundary.validate();
     if (mesh) {
       boundaryMesh = mesh;
       coefficients = computeCoefficients(this, mesh, limit, progressCoefficients);
@@ -681,12 +658,10 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
       in.surface = boundarySurface(boundaryMesh, this->FeatureAngle);
       fillFeatureEdges(features, in.surface.features(), this->FeatureAngle);
-      in.boundary.layer = this->BoundaryVoxels == BOUNDARY_NEIGHBOUR
-                            ? mf::BoundaryVoxelOptions::Layer::MaskedNeighbour
-                            : mf::BoundaryVoxelOptions::Layer::SurfaceCrossing;
-      in.boundary.maxBlend = this->MaximumNormalBlend;
+      in.boundary = boundary;
     }
-    mf::FrameFieldResult result = optimize(in, optimizerOptions(this, progressCoefficients));
+    mf::FrameFieldResult result =
+      optimize(in, mfvtk::frameOptimizerOptions(this, progressCoefficients, 1.0));
     fillPointData(
       output, coefficients, in, result, this->PassCoefficientArrays, this->SinglePrecision);
     fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);

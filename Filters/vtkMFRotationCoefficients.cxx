@@ -1,6 +1,7 @@
 #include "vtkMFRotationCoefficients.h"
 
 #include "vtkMFArrays.h"
+#include "vtkMFProgress.h"
 #include "vtkMFTetMeshConversion.h"
 #include "vtkMFThreads.h"
 #include "vtkMFVoxelLayout.h"
@@ -29,7 +30,6 @@
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkVersionMacros.h"
 
 #include <algorithm>
 #include <array>
@@ -95,14 +95,7 @@ mf::RotationCoefficientOptions kernelOptions(vtkMFRotationCoefficients* self)
   options.epsilon = self->GetEpsilon();
   options.maximumSubdivisionDepth = self->GetMaximumSubdivisionDepth();
   options.parallelFor = vtkMFSMPParallelFor(self->GetUseAllCores(), self->GetThreadNumber());
-  options.progress = [self](double p) {
-    self->UpdateProgress(0.02 + 0.98 * p);
-#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
-    return !self->CheckAbort();
-#else
-    return !self->GetAbortExecute();
-#endif
-  };
+  options.progress = mfvtk::kernelProgress(self, 0.02, 1.0, mfvtk::OnAbort::DiscardOutput);
   return options;
 }
 
