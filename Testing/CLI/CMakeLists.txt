@@ -308,6 +308,12 @@ mf_cli_test(run.mesh-with-tetgen-option CODE 2
 mf_cli_test(run.adaptive-double-precision CODE 2 STDERR "--double-precision applies to the uniform"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --double-precision
     -o x)
+# --steps is the one frames option the octree takes, parsed as for `frames`.
+mf_cli_test(run.adaptive-steps CODE 0 STDOUT "run --adaptive: 512 leaves \\(512 inside\\), 3 iterations,"
+  ARGS run --box 0 0 0 1 1 1 --max-volume 0.01 --preset layers2d --adaptive --depth 2 --steps 3
+    -o run-adaptive-steps)
+mf_cli_test(run.adaptive-bad-steps CODE 2 STDERR "--steps must be between 1 and 1000000"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --steps 0 -o x)
 # Both precisions at once: refused (exit 2), nothing written.
 mf_cli_test(run.both-precisions CODE 2 STDERR "give --double-precision or --single-precision, not both"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --double-precision

@@ -71,10 +71,7 @@ void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter)
   filter->SetScheme(static_cast<int>(scheme(args)));
   filter->SetCellMetric(static_cast<int>(cellMetric(args)));
   filter->SetEpsilon(positiveEpsilon(args));
-  const long long steps = args.integer("--steps", filter->GetMaximumIterations());
-  if (steps < 1 || steps > 1000000)
-    throw UsageError("--steps must be between 1 and 1000000");
-  filter->SetMaximumIterations(static_cast<int>(steps));
+  filter->SetMaximumIterations(steps(args, filter->GetMaximumIterations()));
   applyThreads(filter);
 }
 } // namespace mfcli

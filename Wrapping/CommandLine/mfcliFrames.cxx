@@ -62,11 +62,7 @@ std::vector<Option> frameOptions()
 
 void configureFrames(const Arguments& args, vtkMFFrameField* filter)
 {
-  const long long steps = args.integer("--steps", filter->GetMaximumIterations());
-  if (steps < 1 || steps > 1000000) {
-    throw UsageError("--steps must be between 1 and 1000000");
-  }
-  filter->SetMaximumIterations(static_cast<int>(steps));
+  filter->SetMaximumIterations(steps(args, filter->GetMaximumIterations()));
   auto positive = [&](const char* name, double fallback) {
     const double v = args.real(name, fallback);
     if (!(v > 0) || v > 1e12) {

@@ -143,6 +143,14 @@ std::vector<Option> voxelLayoutOptions(const std::string& context)
   };
 }
 
+int steps(const Arguments& args, int fallback)
+{
+  const long long n = args.integer("--steps", fallback);
+  if (n < 1 || n > 1000000)
+    throw UsageError("--steps must be between 1 and 1000000");
+  return static_cast<int>(n);
+}
+
 Option epsilonOption()
 {
   return withDefault("--eps",

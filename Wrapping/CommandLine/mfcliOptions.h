@@ -62,6 +62,10 @@ GridChoice gridChoice(const Arguments& args, int fallback);
 /// --voxel-size and --stretched (`context`: "" or a prefix such as "mesh input").
 std::vector<Option> voxelLayoutOptions(const std::string& context = "");
 
+/// --steps N, the MBO iterations per level of `frames`, `run` and `run --adaptive`: between 1 and
+/// 1000000, `fallback` (the filter's default) without one; UsageError otherwise.
+int steps(const Arguments& args, int fallback);
+
 /// --eps E, the transport subdivision tolerance (default mf::kDefaultTransportEpsilon).
 Option epsilonOption();
 /// The --eps value; UsageError unless finite and > 0 (an option value out of its range is a
