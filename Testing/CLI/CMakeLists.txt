@@ -314,6 +314,15 @@ mf_cli_test(run.adaptive-steps CODE 0 STDOUT "run --adaptive: 512 leaves \\(512 
     -o run-adaptive-steps)
 mf_cli_test(run.adaptive-bad-steps CODE 2 STDERR "--steps must be between 1 and 1000000"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --steps 0 -o x)
+# The boundary options of the frames step (the octree has its own boundary normals).
+mf_cli_test(run.adaptive-max-normal-blend CODE 2
+  STDERR "--max-normal-blend applies to the uniform grid only. --adaptive does not use it"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3
+    --max-normal-blend 45 -o x)
+mf_cli_test(run.adaptive-boundary-voxels CODE 2
+  STDERR "--boundary-voxels applies to the uniform grid only. --adaptive does not use it"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3
+    --boundary-voxels neighbour -o x)
 # Both precisions at once: refused (exit 2), nothing written.
 mf_cli_test(run.both-precisions CODE 2 STDERR "give --double-precision or --single-precision, not both"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 2 --double-precision

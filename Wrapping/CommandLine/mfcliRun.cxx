@@ -51,46 +51,41 @@ struct Pipeline
   vtkNew<vtkMFAdaptiveFrameField> adaptive;
 };
 
+// The uniform pipeline's own output option (the octree writes no coefficients image).
+const mfcli::Option kNoIntermediates = {
+  "--no-intermediates",
+  0,
+  "",
+  "no coefficients.vti (frames.vti then holds the transports, for `singularities`)"};
+
 bool isMeshFile(const std::string& path)
 {
   const std::string ext = mfcli::extension(path);
   return ext == ".vtu" || ext == ".vtk" || ext == ".mesh";
 }
 
-// The octree pipeline takes only --depth, --scheme, --eps and --steps of the uniform one's solve
-// options, and the uniform one none of the octree's: a given option that would be ignored is
-// refused, so that no run silently differs from what its command line asks for.
+// The octree pipeline takes only --depth, --scheme, --cell-metric, --eps and --steps of the
+// uniform one's solve options, and the uniform one none of the octree's: a given option that
+// would be ignored is refused, so that no run silently differs from what its command line asks
+// for. The uniform-only options are those of the steps the octree replaces (the grid layout,
+// frames, singularities), read from their option blocks so that a new option is covered.
 void refuseInapplicable(const mfcli::Arguments& args)
 {
   const bool adaptive = args.has("--adaptive");
-  static const char* const uniformOnly[] = {"--voxel-size",
-                                            "--stretched",
-                                            "--tau-mult",
-                                            "--tau-exp",
-                                            "--refine-tau",
-                                            "--tolerance",
-                                            "--feature-angle",
-                                            "--single-level",
-                                            "--single-precision",
-                                            "--double-precision",
-                                            "--random-start",
-                                            "--max-memory",
-                                            "--all-arrays",
-                                            "--alignment",
-                                            "--smoothing",
-                                            "--junction-core",
-                                            "--raw-edges",
-                                            "--no-intermediates"};
   for (const mfcli::Option& o : mfcli::adaptiveOptions()) {
     if (!adaptive && o.name != "--adaptive" && args.has(o.name))
       throw mfcli::UsageError(o.name + " applies to the octree only: add --adaptive");
   }
-  if (adaptive) {
-    for (const char* name : uniformOnly) {
-      if (args.has(name))
-        throw mfcli::UsageError(std::string(name) +
-                                " applies to the uniform grid only; --adaptive does not use it");
-    }
+  if (!adaptive)
+    return;
+  const std::vector<mfcli::Option> uniform = mfcli::join({mfcli::voxelLayoutOptions(),
+                                                          mfcli::frameOptions(),
+                                                          mfcli::singularityOptions(),
+                                                          {kNoIntermediates}});
+  for (const mfcli::Option& o : uniform) {
+    if (o.name != "--steps" && args.has(o.name))
+      throw mfcli::UsageError(o.name +
+                              " applies to the uniform grid only; --adaptive does not use it");
   }
 }
 
@@ -486,10 +481,7 @@ std::vector<mfcli::Option> options()
       "OUTDIR",
       "folder for mesh.vtu, coefficients.vti, frames.vti, features.vtp, singularities.vtp, "
       "manifest.json"},
-     {"--no-intermediates",
-      0,
-      "",
-      "no coefficients.vti (frames.vti then holds the transports, for `singularities`)"},
+     kNoIntermediates,
      {"--timings", 0, "", "print each stage's compute and write time"},
      {"--dry-run", 0, "", "print the grid and its memory estimate and exit (no -o needed)"}},
   });

@@ -72,8 +72,10 @@ std::string configureMetricDesign(const Arguments& args,
 void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* filter);
 
 // ---- frames (mfcliFrames.cxx) ----------------------------------------------------------------
-/// The optimiser options: --steps, --tau-mult, --tau-exp, --refine-tau, --tolerance,
-/// --single-level, --random-start, --max-memory.
+/// The frames step's options: the optimiser's (--steps, --tau-mult, --tau-exp, --refine-tau,
+/// --tolerance, --single-level, --random-start), the boundary's (--feature-angle,
+/// --boundary-voxels, --max-normal-blend), the precision, --max-memory and --all-arrays. All but
+/// --steps apply to the uniform grid only (`run --adaptive` refuses them).
 std::vector<Option> frameOptions();
 /// The optimiser options, --all-arrays (PassCoefficientArrays) and the common --threads.
 void configureFrames(const Arguments& args, vtkMFFrameField* filter);
