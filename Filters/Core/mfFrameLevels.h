@@ -5,7 +5,7 @@
 // prolongation of a coarse field to the next finer level. The transports are not cached as
 // Wigner matrices: the hot loops apply D(R) on the fly from the input's quaternions (32 bytes per
 // pair, already in memory, instead of 192 bytes of cached phases; measured in benchPipeline). The
-// MBO iteration itself lives in mfFrameOptimizer.cxx; FrameLevel's members are plain data so that
+// MBO iteration itself lives in mfMBOStep.h; FrameLevel's members are plain data so that
 // its hot loops read them directly.
 #include "mfFrameOptimizer.h"
 

@@ -3,6 +3,7 @@
 #include "mfError.h"
 #include "mfFrameLevels.h"
 #include "mfLaplacianSpectrum.h"
+#include "mfMBOStep.h"
 #include "mfMetric.h"
 #include "mfTransportedNeighbours.h"
 
@@ -12,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <ctime>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -24,276 +24,31 @@
 
 namespace mf {
 namespace {
-// ---- the MBO iteration on one level (the hot loops) -------------------------------------------
-// The work vectors are stored as SH9 (double) or, with FrameOptimizerOptions::singlePrecision,
-// as SH9f; every operation reads them into doubles (load) and rounds its result once when it
-// stores it (store), so that the double path is the plain arithmetic.
-using SH9f = Eigen::Matrix<float, 9, 1>;
-inline const SH9& load(const SH9& v)
+// The voxel grid as an MBO system (mfMBOStep.h): mass 1, the 6-neighbour links of the level
+// with D(R_qp) x_q from mfTransportedNeighbours.h (rebuilt on the fly from the input's quaternions,
+// 32 bytes per pair instead of 192 bytes of cached Euler phases, four transports at a time).
+struct VoxelSystem
 {
-  return v;
-}
-inline SH9 load(const SH9f& v)
-{
-  return v.cast<double>();
-}
-inline void store(SH9& to, const SH9& v)
-{
-  to = v;
-}
-inline void store(SH9f& to, const SH9& v)
-{
-  to = v.cast<float>();
-}
-// The rotations likewise: double with SH9 work vectors, float with SH9f (renormalised on load, so
-// that every rotation the optimiser computes with is unit to double precision).
-template<class V>
-using StoredRotation =
-  std::conditional_t<std::is_same_v<V, SH9>, Eigen::Quaterniond, Eigen::Quaternionf>;
-inline const Eigen::Quaterniond& load(const Eigen::Quaterniond& q)
-{
-  return q;
-}
-inline Eigen::Quaterniond load(const Eigen::Quaternionf& q)
-{
-  return q.cast<double>().normalized();
-}
-inline void store(Eigen::Quaterniond& to, const Eigen::Quaterniond& q)
-{
-  to = q;
-}
-inline void store(Eigen::Quaternionf& to, const Eigen::Quaterniond& q)
-{
-  to = q.cast<float>();
-}
+  const FrameLevel& L;
 
-// Restricts the tangent space of a constrained voxel: aligned frames move in span(b0, b1), fixed
-// ones not at all.
-inline void constrain(const FrameLevel& L, long long v, SH9& u)
-{
-  switch (L.kind[static_cast<std::size_t>(v)]) {
-    case VoxelKind::Interior:
-      return;
-    case VoxelKind::Aligned: {
-      const AlignedProjector& P = L.aligned[static_cast<std::size_t>(L.cIndex[v])];
-      u = P.basis(0) * P.basis(0).dot(u) + P.basis(1) * P.basis(1).dot(u);
-      return;
-    }
-    default:
-      u.setZero();
+  long long size() const { return this->L.size(); }
+  bool active(long long v) const { return this->L.inside(v); }
+  double mass(long long) const { return 1; }
+  double degree(long long v) const { return this->L.degree(v); }
+  VoxelKind kind(long long v) const { return this->L.kind[static_cast<std::size_t>(v)]; }
+  const AlignedProjector& aligned(long long v) const
+  {
+    return this->L.aligned[static_cast<std::size_t>(this->L.cIndex[v])];
   }
-}
-
-// (L x)_v = degree_v x_v - sum_links w D(R_qp) x_q, the transported neighbours of
-// mfTransportedNeighbours.h: D(R) is rebuilt on the fly from the input's quaternions (32 bytes per
-// pair instead of 192 bytes of cached Euler phases), four transports at a time.
-template<class V>
-inline SH9 laplacian(const FrameLevel& L,
-                     const TransportedNeighbours<V>& n,
-                     const SH9& xv,
-                     long long v)
-{
-  SH9 out = L.degree(v) * xv;
-  n.forEach(L, v, [&](double w, const SH9& t) { out -= w * t; });
-  return out;
-}
-
-// The level's field x (projected; during the heat step's CG the iterate y, which starts at x and
-// is projected back into x, so that one vector holds both: the projection recomputes the old
-// x = D(R) x_ref from the voxel's rotation for the change it reports), CG's residual r, direction
-// p and q = (I + tau L) p, and the rotations (the projections' warm starts and the result):
-// 4 x 72 + 32 bytes per voxel, single precision 4 x 36 + 16.
-template<class V>
-struct Workspace
-{
-  std::vector<V> x, r, p, q;
-  std::vector<StoredRotation<V>> rot;
-};
-
-// Energy of x (direct sum of squared differences) and optionally the local energies.
-template<class V>
-double levelEnergy(const FrameLevel& L,
-                   const std::vector<V>& x,
-                   const BlockLoop& blocks,
-                   std::vector<double>* local)
-{
-  const auto s = blocks.sum<1>([&](long long b, long long e, double* acc) {
-    forEachWithNeighbours(L, x, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
-      if (!L.inside(v)) {
-        if (local)
-          (*local)[v] = 0;
-        return;
-      }
-      double ev = 0;
-      const auto& xv = load(x[v]);
-      n.forEach(L, v, [&](double w, const SH9& t) { ev += w * (t - xv).squaredNorm(); });
-      if (local)
-        (*local)[v] = 0.5 * ev;
-      acc[0] += 0.5 * ev;
+  long long edges() const { return this->L.linkCount; }
+  template<class V, class Body>
+  void sweep(const std::vector<V>& x, long long b, long long e, const Body& body) const
+  {
+    forEachWithNeighbours(this->L, x, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
+      body(v, [&](const auto& f) { n.forEach(this->L, v, f); });
     });
-  });
-  return s[0];
-}
-
-struct StepStats
-{
-  int cgIterations = 0;
-  long long cold = 0, settled = 0;
-  double change2 = 0, norm2 = 0; // ||x_new - x||^2, ||x||^2
-  double projectionSeconds = 0, projectionCpuSeconds = 0;
-};
-
-double cpuSince(std::clock_t start)
-{
-  return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
-}
-
-// Start of an MBO iteration: warm start y = x of the heat step (I + tau L) y = x, residual
-// r = -tau P L x, p = z = r / (1 + tau deg) (Jacobi). The same pass gives the energy of x (direct
-// sum of squared differences, robust near 0), returned; *rz = r . z.
-template<class V>
-double startStep(const FrameLevel& L,
-                 Workspace<V>& w,
-                 double tau,
-                 const BlockLoop& blocks,
-                 double* rz)
-{
-  const auto a0 = blocks.sum<2>([&](long long b, long long e, double* acc) {
-    forEachWithNeighbours(L, w.x, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
-      if (!L.inside(v)) {
-        w.r[v].setZero();
-        w.p[v].setZero();
-        return;
-      }
-      const auto& xv = load(w.x[v]);
-      SH9 lx = L.degree(v) * xv;
-      double ev = 0;
-      n.forEach(L, v, [&](double wt, const SH9& t) {
-        lx -= wt * t;
-        ev += wt * (t - xv).squaredNorm();
-      });
-      acc[0] += 0.5 * ev;
-      SH9 r = -tau * lx;
-      constrain(L, v, r);
-      store(w.r[v], r);
-      const double d = 1 + tau * L.degree(v);
-      store(w.p[v], r / d);
-      acc[1] += r.squaredNorm() / d;
-    });
-  });
-  *rz = a0[1];
-  return a0[0];
-}
-
-// Rest of the iteration: PCG on the constrained space, then projection of every voxel.
-template<class V>
-StepStats finishStep(const FrameLevel& L,
-                     Workspace<V>& w,
-                     double tau,
-                     double rz,
-                     const FrameOptimizerOptions& opt,
-                     const BlockLoop& blocks)
-{
-  StepStats st;
-  const double stop = opt.cgTolerance * opt.cgTolerance * rz;
-  for (int it = 0; it < opt.cgMaxIterations && rz > stop && rz > 0; ++it) {
-    const auto a1 = blocks.sum<1>([&](long long b, long long e, double* acc) {
-      forEachWithNeighbours(L, w.p, b, e, [&](long long v, const TransportedNeighbours<V>& n) {
-        if (!L.inside(v)) {
-          w.q[v].setZero();
-          return;
-        }
-        const auto& pv = load(w.p[v]);
-        SH9 q = pv + tau * laplacian(L, n, pv, v);
-        constrain(L, v, q);
-        store(w.q[v], q);
-        acc[0] += pv.dot(q);
-      });
-    });
-    if (!(a1[0] > 0))
-      break; // p = 0 up to round-off
-    const double alpha = rz / a1[0];
-    // r -= alpha q and its new preconditioned norm; x += alpha p waits for the direction pass,
-    // which reads p anyway (two passes over r, q and x, p, r instead of x, p, r, q and r, p).
-    const auto a2 = blocks.sum<1>([&](long long b, long long e, double* acc) {
-      for (long long v = b; v < e; ++v) {
-        if (!L.inside(v))
-          continue;
-        store(w.r[v], load(w.r[v]) - alpha * load(w.q[v]));
-        acc[0] += load(w.r[v]).squaredNorm() / (1 + tau * L.degree(v));
-      }
-    });
-    ++st.cgIterations;
-    const double beta = a2[0] / rz;
-    rz = a2[0];
-    const bool last = rz <= stop;
-    blocks.run([&](long long b, long long e) {
-      for (long long v = b; v < e; ++v) {
-        if (!L.inside(v))
-          continue;
-        store(w.x[v], load(w.x[v]) + alpha * load(w.p[v])); // the iterate y (see Workspace)
-        if (!last)
-          store(w.p[v], load(w.r[v]) / (1 + tau * L.degree(v)) + beta * load(w.p[v]));
-      }
-    });
-    if (last)
-      break;
   }
-  // Projection onto the octahedral variety (warm-started) or onto the boundary constraint.
-  const auto projectionStart = std::chrono::steady_clock::now();
-  const std::clock_t projectionCpu = std::clock();
-  // |y - x|^2 <= (t |y|)^2 / 20: the start R already meets the acceptance test |g| <= t |y|.
-  const double settled2 = opt.projection.acceptGradient * opt.projection.acceptGradient / 20;
-  const double skip2 = opt.projectionSkip * opt.projectionSkip / 20;
-  const auto a3 = blocks.sum<4>([&](long long b, long long e, double* acc) {
-    for (long long v = b; v < e; ++v) {
-      if (!L.inside(v))
-        continue;
-      // w.x[v] is y here; fixed voxels were not moved by the heat step (constrain()).
-      const SH9 y = load(w.x[v]);
-      SH9 nx, old;
-      switch (L.kind[v]) {
-        case VoxelKind::Interior: {
-          const auto& r0 = load(w.rot[v]);
-          old = frameSH(r0);
-          const double d2 = (y - old).squaredNorm(), y2 = y.squaredNorm();
-          if (d2 <= settled2 * y2)
-            acc[3] += 1;
-          if (skip2 > 0 && d2 <= skip2 * y2) {
-            nx = old;
-            break;
-          }
-          const OctahedralProjection p = projectOctahedralWarm(y, r0, opt.projection);
-          store(w.rot[v], p.rotation);
-          nx = p.sh;
-          if (!p.warmAccepted)
-            acc[2] += 1;
-          break;
-        }
-        case VoxelKind::Aligned: {
-          old = frameSH(load(w.rot[v]));
-          const AlignedProjection p = L.aligned[L.cIndex[v]].project(y);
-          store(w.rot[v], p.rotation);
-          nx = p.sh;
-          break;
-        }
-        default:
-          old = nx = y;
-      }
-      acc[0] += (nx - old).squaredNorm();
-      acc[1] += old.squaredNorm();
-      store(w.x[v], nx);
-    }
-  });
-  st.change2 = a3[0];
-  st.norm2 = a3[1];
-  st.cold = static_cast<long long>(a3[2]);
-  st.settled = static_cast<long long>(a3[3]);
-  st.projectionSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - projectionStart).count();
-  st.projectionCpuSeconds = cpuSince(projectionCpu);
-  return st;
-}
+};
 
 // Returns the pages of freed blocks to the system: glibc keeps blocks below its (adaptive, up to
 // 32 MiB) mmap threshold in the heap after free(), so the coarser levels' vectors would otherwise
@@ -353,77 +108,6 @@ void setupLevel(FrameLevel& L, const ParallelFor& pf)
       : surfaceBoundaryNormals(L.grid(), L.in->mask, L.in->surface, L.in->boundary, pf));
 }
 
-// How one level's iterations are scheduled and counted in the overall progress.
-struct LevelSchedule
-{
-  bool palmer = false; ///< Palmer's tauMult / (lambda_1 s^tauExp), else refineTau / s^tauExp
-  double lambda1 = 0;
-  double doneWork = 0, totalWork = 1; ///< voxels of the levels before this one, of all levels
-};
-
-// MBO iterations on one level until convergence, maxIterations or an abort (result.aborted),
-// appending to result.energyHistory. The report's dims, iteration counts and energies.
-template<class V>
-FrameFieldLevelReport iterateLevel(const FrameLevel& L,
-                                   Workspace<V>& w,
-                                   const FrameOptimizerOptions& opt,
-                                   const LevelSchedule& schedule,
-                                   const BlockLoop& blocks,
-                                   FrameFieldResult& result)
-{
-  const long long n = L.size();
-  FrameFieldLevelReport rep;
-  rep.dims = L.grid().dims;
-  rep.lambda1 = schedule.lambda1;
-  const double energyFloor = 1e-14 * static_cast<double>(std::max<long long>(L.linkCount, 1));
-  double prevEnergy = 0, prevChange = 0;
-  for (int it = 1;; ++it) {
-    // Coarsest level: Palmer's schedule in the level's own lambda_1. Refinement levels start
-    // from the prolongated (2x2x2-blocky) field: refineTau / it^tauExp in fine grid units.
-    const double tau =
-      schedule.palmer ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
-                      : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
-    // E of the field after iteration it - 1 (the same pass starts the heat step's CG).
-    double rz = 0;
-    const auto heatStart = std::chrono::steady_clock::now();
-    const std::clock_t heatCpu = std::clock();
-    const double E = startStep(L, w, tau, blocks, &rz);
-    rep.heatSeconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - heatStart).count();
-    rep.heatCpuSeconds += cpuSince(heatCpu);
-    if (it == 1) {
-      rep.initialEnergy = E;
-    } else {
-      result.energyHistory.push_back(E);
-      rep.converged = std::abs(E - prevEnergy) <= opt.relativeTolerance * prevEnergy ||
-                      prevChange <= opt.relativeTolerance || E <= energyFloor;
-    }
-    rep.finalEnergy = E;
-    if (rep.converged || it > opt.maxIterations || result.aborted)
-      break;
-    const auto stepStart = std::chrono::steady_clock::now();
-    const std::clock_t stepCpu = std::clock();
-    const StepStats st = finishStep(L, w, tau, rz, opt, blocks);
-    rep.heatSeconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count() -
-      st.projectionSeconds;
-    rep.heatCpuSeconds += cpuSince(stepCpu) - st.projectionCpuSeconds;
-    ++rep.iterations;
-    rep.cgIterations += st.cgIterations;
-    rep.coldProjections += st.cold;
-    rep.settledProjections += st.settled;
-    rep.projectionSeconds += st.projectionSeconds;
-    rep.projectionCpuSeconds += st.projectionCpuSeconds;
-    prevEnergy = E;
-    prevChange = st.norm2 > 0 ? std::sqrt(st.change2 / st.norm2) : 0;
-    const double progress =
-      (schedule.doneWork + static_cast<double>(n) * it / opt.maxIterations) / schedule.totalWork;
-    if (opt.progress && !opt.progress(std::min(progress, 1.0)))
-      result.aborted = true; // the energy of the current field is still recorded
-  }
-  return rep;
-}
-
 // Frees v's memory (v = {} would not: it assigns an empty initializer list and keeps the
 // capacity).
 template<class T>
@@ -464,7 +148,7 @@ std::vector<Eigen::Quaterniond> doubleRotations(std::vector<Eigen::Quaternionf>&
 
 template<class V>
 void finishResult(const FrameLevel& F,
-                  Workspace<V>& w,
+                  MBOWork<V>& w,
                   const ParallelFor& pf,
                   FrameFieldResult& result)
 {
@@ -473,7 +157,7 @@ void finishResult(const FrameLevel& F,
   release(w.p);
   release(w.q);
   result.localEnergy.assign(static_cast<std::size_t>(F.size()), 0.0);
-  result.finalEnergy = levelEnergy(F, w.x, blocks, &result.localEnergy);
+  result.finalEnergy = mboEnergy(VoxelSystem{F}, w.x, blocks, &result.localEnergy);
   result.kind = F.kind;
   result.rotation = doubleRotations(std::move(w.rot));
   if constexpr (std::is_same_v<V, SH9>) {
@@ -503,12 +187,12 @@ void solveLevels(FrameHierarchy& hierarchy,
   auto& levels = hierarchy.levels;
   const int finest = static_cast<int>(levels.size()) - 1;
   const bool given = !opt.initialRotation.empty();
-  LevelSchedule schedule;
-  schedule.totalWork = 0;
+  // Progress: each level's share in proportion to its voxels (the work of one of its steps).
+  double totalWork = 0, doneWork = 0;
   for (int l = first; l <= finest; ++l)
-    schedule.totalWork += static_cast<double>(levels[l]->size());
+    totalWork += static_cast<double>(levels[l]->size());
 
-  Workspace<V> w;
+  MBOWork<V> w;
   for (int l = first; l <= finest; ++l) {
     const auto levelStart = std::chrono::steady_clock::now();
     FrameLevel& L = *levels[l];
@@ -542,14 +226,21 @@ void solveLevels(FrameHierarchy& hierarchy,
     w.p.assign(w.x.size(), V::Zero());
     w.q.assign(w.x.size(), V::Zero());
 
+    MBOSchedule schedule;
     schedule.palmer = l == first && !given;
     schedule.lambda1 = lambdaCoarsest / std::pow(4.0, l);
-    FrameFieldLevelReport rep = iterateLevel(L, w, opt, schedule, blocks, result);
+    schedule.progressFrom = doneWork / totalWork;
+    doneWork += static_cast<double>(n);
+    schedule.progressTo = l == finest ? 1.0 : doneWork / totalWork;
+    FrameFieldLevelReport rep;
+    rep.dims = L.grid().dims;
+    rep.lambda1 = schedule.lambda1;
+    runMBOLevel(
+      VoxelSystem{L}, w, opt, schedule, blocks, rep, result.energyHistory, result.aborted);
     rep.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
     result.totalIterations += rep.iterations;
     result.levels.push_back(rep);
-    schedule.doneWork += static_cast<double>(n);
   }
   finishResult(*levels[finest], w, pf, result);
 }

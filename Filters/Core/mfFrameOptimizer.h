@@ -200,21 +200,23 @@ struct FrameOptimizerOptions
   /// Threads: the hook if set, else threadParallelFor(threads).
   ParallelFor parallelFor;
   int threads = 0;
-  /// Called after every iteration with the overall progress in [0, 1]; return false to abort
-  /// (the result is then the current field, marked aborted).
+  /// Called after every iteration with the overall progress in [0, 1]: non-decreasing, each
+  /// level's share in proportion to its size and, within a level, the share of its steps done as
+  /// its stopping tests predict them (mfMBOStep.h); 1 at the end. Return false to abort (the
+  /// result is then the current field, marked aborted).
   std::function<bool(double)> progress;
 
   /// Throws mf::InputError naming the first invalid option.
   void validate() const;
 };
 
-struct FrameFieldLevelReport
+/// What one level's MBO did (mfMBOStep.h), on the voxel grid and on the octree alike.
+struct MBOLevelReport
 {
-  std::array<int, 3> dims{{0, 0, 0}};
   int iterations = 0;
   int cgIterations = 0;          ///< summed over the level's steps
   long long coldProjections = 0; ///< warm starts that fell back to the seeded projection
-  /// interior voxel projections whose start already met the warm acceptance test (skipped when
+  /// interior projections whose start already met the warm acceptance test (skipped when
   /// FrameOptimizerOptions::projectionSkip allows)
   long long settledProjections = 0;
   double initialEnergy = 0; ///< of the level's starting field
@@ -229,6 +231,11 @@ struct FrameFieldLevelReport
   /// other jobs.
   double projectionCpuSeconds = 0;
   double heatCpuSeconds = 0;
+};
+
+struct FrameFieldLevelReport : MBOLevelReport
+{
+  std::array<int, 3> dims{{0, 0, 0}};
 };
 
 struct FrameFieldResult

@@ -3,6 +3,7 @@
 #include "mfError.h"
 #include "mfFrameLevels.h"
 #include "mfLaplacianSpectrum.h"
+#include "mfMBOStep.h"
 #include "mfRotation.h"
 
 #include <algorithm>
@@ -38,14 +39,33 @@ struct OctreeSystem
   std::vector<int> unknownOf;    // leaf -> unknown, -1 outside the domain
   std::vector<long long> offset; // links of leaf v: link[offset[v] .. offset[v + 1])
   std::vector<Link> link;
-  std::vector<double> mass, degree;
-  std::vector<VoxelKind> kind;
+  std::vector<double> massOf, degreeOf;
+  std::vector<VoxelKind> kindOf;
   std::vector<int> cIndex;
-  std::vector<AlignedProjector> aligned;
+  std::vector<AlignedProjector> alignedSet;
   std::vector<Eigen::Quaterniond> fixedRotation;
   double identityTolerance2 = 0;
   long long faceCount = 0, insideCount = 0, boundaryCount = 0;
 
+  // The MBO system (mfMBOStep.h): the unknowns, their masses and links; every unknown is inside.
+  long long size() const { return this->n; }
+  bool active(long long) const { return true; }
+  double mass(long long v) const { return this->massOf[static_cast<std::size_t>(v)]; }
+  double degree(long long v) const { return this->degreeOf[static_cast<std::size_t>(v)]; }
+  VoxelKind kind(long long v) const { return this->kindOf[static_cast<std::size_t>(v)]; }
+  const AlignedProjector& aligned(long long v) const
+  {
+    return this->alignedSet[static_cast<std::size_t>(this->cIndex[static_cast<std::size_t>(v)])];
+  }
+  long long edges() const { return this->faceCount; }
+  template<class Body>
+  void sweep(const std::vector<SH9>& x, long long b, long long e, const Body& body) const
+  {
+    for (long long v = b; v < e; ++v)
+      body(v, [&](const auto& f) { this->forEachTransported(x, v, f); });
+  }
+
+  // f(w, D(R_qp) x_q) for the links of v.
   template<class F>
   void forEachTransported(const std::vector<SH9>& x, long long v, const F& f) const
   {
@@ -122,7 +142,7 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
     S.offset[v + 1] += S.offset[v];
   S.link.assign(static_cast<std::size_t>(S.offset[S.n]), Link());
   std::vector<long long> fill(S.offset.begin(), S.offset.end() - 1);
-  S.degree.assign(static_cast<std::size_t>(S.n), 0.0);
+  S.degreeOf.assign(static_cast<std::size_t>(S.n), 0.0);
   for (std::size_t f = 0; f < c.faces.size(); ++f) {
     if (!coupled(f))
       continue;
@@ -131,16 +151,16 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
     const double w = face.area / (face.distance * h);
     S.link[fill[lo]++] = {up, static_cast<int>(2 * f), w};
     S.link[fill[up]++] = {lo, static_cast<int>(2 * f + 1), w};
-    S.degree[lo] += w;
-    S.degree[up] += w;
+    S.degreeOf[lo] += w;
+    S.degreeOf[up] += w;
   }
-  S.mass.assign(static_cast<std::size_t>(S.n), 0.0);
-  S.kind.assign(static_cast<std::size_t>(S.n), VoxelKind::Interior);
+  S.massOf.assign(static_cast<std::size_t>(S.n), 0.0);
+  S.kindOf.assign(static_cast<std::size_t>(S.n), VoxelKind::Interior);
   S.cIndex.assign(static_cast<std::size_t>(S.n), -1);
   const bool useSurface = in.surface && !in.surface->empty();
   for (long long v = 0; v < S.n; ++v) {
     const Eigen::Vector3d hv = leafSize(v);
-    S.mass[v] = hv.prod() / (h * h * h);
+    S.massOf[v] = hv.prod() / (h * h * h);
     BoundaryNormals bn;
     bool boundary = false;
     for (int a = 0; a < 3; ++a) {
@@ -171,13 +191,13 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
       }
     }
     const BoundaryConstraint bc = boundaryConstraint(c.metricSqrt[l], bn);
-    S.kind[v] = bc.kind;
+    S.kindOf[v] = bc.kind;
     if (bc.kind == VoxelKind::Fixed) {
       S.cIndex[v] = static_cast<int>(S.fixedRotation.size());
       S.fixedRotation.push_back(bc.fixed);
     } else {
-      S.cIndex[v] = static_cast<int>(S.aligned.size());
-      S.aligned.emplace_back(bc.axis);
+      S.cIndex[v] = static_cast<int>(S.alignedSet.size());
+      S.alignedSet.emplace_back(bc.axis);
     }
   }
   S.insideCount = S.n;
@@ -216,138 +236,17 @@ double uniformLambda1(const OctreeSystem& S)
   return smallestLaplacianEigenvalue(g, mask, links, weight, degree);
 }
 
-void restrictToConstraint(const OctreeSystem& S, long long v, SH9& u)
-{
-  switch (S.kind[static_cast<std::size_t>(v)]) {
-    case VoxelKind::Interior:
-      return;
-    case VoxelKind::Aligned: {
-      const AlignedProjector& P = S.aligned[static_cast<std::size_t>(S.cIndex[v])];
-      u = P.basis(0) * P.basis(0).dot(u) + P.basis(1) * P.basis(1).dot(u);
-      return;
-    }
-    default:
-      u.setZero();
-  }
-}
-
 void applyLeafConstraint(const OctreeSystem& S, long long v, Eigen::Quaterniond& rot, SH9& x)
 {
-  const VoxelKind k = S.kind[static_cast<std::size_t>(v)];
+  const VoxelKind k = S.kind(v);
   if (k == VoxelKind::Aligned) {
-    const AlignedProjection p = S.aligned[static_cast<std::size_t>(S.cIndex[v])].project(x);
+    const AlignedProjection p = S.aligned(v).project(x);
     rot = p.rotation;
     x = p.sh;
   } else if (k == VoxelKind::Fixed) {
     rot = S.fixedRotation[static_cast<std::size_t>(S.cIndex[v])];
     x = frameSH(rot);
   }
-}
-
-struct Work
-{
-  std::vector<SH9> x, r, p, q;
-  std::vector<Eigen::Quaterniond> rot;
-};
-
-// Energy of x, and the start of the heat step (M + tau L) y = M x at y = x: r = -tau P L x,
-// p = r / (m + tau deg). Returns E; *rz = r . p.
-double startStep(const OctreeSystem& S, Work& w, double tau, const BlockLoop& blocks, double* rz)
-{
-  const auto s = blocks.sum<2>([&](long long b, long long e, double* acc) {
-    for (long long v = b; v < e; ++v) {
-      SH9 lx = S.degree[v] * w.x[v];
-      double ev = 0;
-      S.forEachTransported(w.x, v, [&](double wt, const SH9& t) {
-        lx -= wt * t;
-        ev += wt * (t - w.x[v]).squaredNorm();
-      });
-      acc[0] += 0.5 * ev;
-      SH9 r = -tau * lx;
-      restrictToConstraint(S, v, r);
-      w.r[v] = r;
-      const double d = S.mass[v] + tau * S.degree[v];
-      w.p[v] = r / d;
-      acc[1] += r.squaredNorm() / d;
-    }
-  });
-  *rz = s[1];
-  return s[0];
-}
-
-// PCG on the constrained space, then the projection of every leaf. Returns CG iterations; adds
-// |x_new - x|^2, |x|^2 and the cold projections to acc.
-int finishStep(const OctreeSystem& S,
-               Work& w,
-               double tau,
-               double rz,
-               const FrameOptimizerOptions& opt,
-               const BlockLoop& blocks,
-               std::array<double, 3>& acc)
-{
-  int iterations = 0;
-  const double stop = opt.cgTolerance * opt.cgTolerance * rz;
-  for (int it = 0; it < opt.cgMaxIterations && rz > stop && rz > 0; ++it) {
-    const auto a1 = blocks.sum<1>([&](long long b, long long e, double* s) {
-      for (long long v = b; v < e; ++v) {
-        SH9 lp = S.degree[v] * w.p[v];
-        S.forEachTransported(w.p, v, [&](double wt, const SH9& t) { lp -= wt * t; });
-        SH9 q = S.mass[v] * w.p[v] + tau * lp;
-        restrictToConstraint(S, v, q);
-        w.q[v] = q;
-        s[0] += w.p[v].dot(q);
-      }
-    });
-    if (!(a1[0] > 0))
-      break;
-    const double alpha = rz / a1[0];
-    const auto a2 = blocks.sum<1>([&](long long b, long long e, double* s) {
-      for (long long v = b; v < e; ++v) {
-        w.x[v] += alpha * w.p[v];
-        w.r[v] -= alpha * w.q[v];
-        s[0] += w.r[v].squaredNorm() / (S.mass[v] + tau * S.degree[v]);
-      }
-    });
-    ++iterations;
-    const double beta = a2[0] / rz;
-    rz = a2[0];
-    if (rz <= stop)
-      break;
-    blocks.run([&](long long b, long long e) {
-      for (long long v = b; v < e; ++v)
-        w.p[v] = w.r[v] / (S.mass[v] + tau * S.degree[v]) + beta * w.p[v];
-    });
-  }
-  const auto a3 = blocks.sum<3>([&](long long b, long long e, double* s) {
-    for (long long v = b; v < e; ++v) {
-      const SH9 old = frameSH(w.rot[v]);
-      SH9 nx;
-      switch (S.kind[v]) {
-        case VoxelKind::Interior: {
-          const OctahedralProjection p = projectOctahedralWarm(w.x[v], w.rot[v], opt.projection);
-          w.rot[v] = p.rotation;
-          nx = p.sh;
-          if (!p.warmAccepted)
-            s[2] += 1;
-          break;
-        }
-        case VoxelKind::Aligned: {
-          const AlignedProjection p = S.aligned[S.cIndex[v]].project(w.x[v]);
-          w.rot[v] = p.rotation;
-          nx = p.sh;
-          break;
-        }
-        default:
-          nx = old;
-      }
-      s[0] += (nx - old).squaredNorm();
-      s[1] += old.squaredNorm();
-      w.x[v] = nx;
-    }
-  });
-  for (int k = 0; k < 3; ++k)
-    acc[k] += a3[k];
-  return iterations;
 }
 
 } // namespace
@@ -378,7 +277,7 @@ OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& in,
   if (palmer)
     rep.lambda1 = uniformLambda1(S);
 
-  Work w;
+  MBOWork<SH9> w;
   w.rot.assign(static_cast<std::size_t>(S.n), Eigen::Quaterniond::Identity());
   w.x.assign(static_cast<std::size_t>(S.n), SH9::Zero());
   for (long long v = 0; v < S.n; ++v) {
@@ -397,51 +296,27 @@ OctreeFrameField optimizeOctreeLevel(const OctreeLevelInput& in,
   w.q.assign(w.x.size(), SH9::Zero());
 
   OctreeFrameField out;
-  const double energyFloor = 1e-14 * static_cast<double>(std::max<long long>(S.faceCount, 1));
-  double prevEnergy = 0, prevChange = 0;
-  for (int it = 1;; ++it) {
-    const double tau =
-      palmer ? opt.tauMult / (rep.lambda1 * std::pow(static_cast<double>(it), opt.tauExp))
-             : opt.refineTau / std::pow(static_cast<double>(it), opt.tauExp);
-    double rz = 0;
-    const double E = startStep(S, w, tau, blocks, &rz);
-    if (it == 1) {
-      rep.initialEnergy = E;
-    } else {
-      out.energyHistory.push_back(E);
-      rep.converged = std::abs(E - prevEnergy) <= opt.relativeTolerance * prevEnergy ||
-                      prevChange <= opt.relativeTolerance || E <= energyFloor;
-    }
-    rep.finalEnergy = E;
-    if (rep.converged || it > opt.maxIterations || out.aborted)
-      break;
-    std::array<double, 3> acc{{0, 0, 0}};
-    rep.cgIterations += finishStep(S, w, tau, rz, opt, blocks, acc);
-    ++rep.iterations;
-    rep.coldProjections += static_cast<long long>(acc[2]);
-    prevEnergy = E;
-    prevChange = acc[1] > 0 ? std::sqrt(acc[0] / acc[1]) : 0;
-    if (opt.progress && !opt.progress(std::min(1.0, static_cast<double>(it) / opt.maxIterations)))
-      out.aborted = true;
-  }
+  MBOSchedule schedule;
+  schedule.palmer = palmer;
+  schedule.lambda1 = rep.lambda1;
+  runMBOLevel(S, w, opt, schedule, blocks, rep, out.energyHistory, out.aborted);
   // The unknowns back to the leaves (identity and zero outside the domain). The CG vectors are
   // freed first (swap: `= {}` would keep their capacity) for the output arrays.
   std::vector<SH9>().swap(w.r);
   std::vector<SH9>().swap(w.p);
   std::vector<SH9>().swap(w.q);
   out.finalEnergy = rep.finalEnergy;
+  std::vector<double> local(static_cast<std::size_t>(S.n));
+  mboEnergy(S, w.x, blocks, &local);
   const std::size_t leaves = in.leaves->nodes.size();
   out.localEnergy.assign(leaves, 0.0);
   out.kind.assign(leaves, VoxelKind::Masked);
   out.rotation.assign(leaves, Eigen::Quaterniond::Identity());
   out.sh.assign(leaves, SH9::Zero());
   for (long long v = 0; v < S.n; ++v) {
-    double ev = 0;
-    S.forEachTransported(
-      w.x, v, [&](double wt, const SH9& t) { ev += wt * (t - w.x[v]).squaredNorm(); });
     const std::size_t l = static_cast<std::size_t>(S.leaf[v]);
-    out.localEnergy[l] = 0.5 * ev;
-    out.kind[l] = S.kind[v];
+    out.localEnergy[l] = local[static_cast<std::size_t>(v)];
+    out.kind[l] = S.kind(v);
     out.rotation[l] = w.rot[v];
     out.sh[l] = w.x[v];
   }
@@ -533,6 +408,19 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
   OctreeLeaves coarseLeaves;
   std::vector<unsigned char> coarseMask;
   std::vector<OctreeFace> coarseFaces;
+  // Progress: each cut's share in proportion to its leaves (octreeLeaves: the nodes at the cut's
+  // level and the leaves above it).
+  std::vector<double> cutLeaves(static_cast<std::size_t>(tree.maxLevel() + 1), 0.0);
+  for (int n = 0; n < tree.nodeCount(); ++n) {
+    const int level = tree.node(n).level;
+    for (int cut = std::max(startCut, level); cut <= tree.maxLevel(); ++cut) {
+      if (cut == level || tree.isLeaf(n))
+        cutLeaves[static_cast<std::size_t>(cut)] += 1;
+    }
+  }
+  double totalLeaves = 0, doneLeaves = 0;
+  for (int cut = startCut; cut <= tree.maxLevel(); ++cut)
+    totalLeaves += cutLeaves[static_cast<std::size_t>(cut)];
   for (int cut = startCut; cut <= tree.maxLevel(); ++cut) {
     const auto t0 = std::chrono::steady_clock::now();
     OctreeLeaves leaves = octreeLeaves(tree, cut);
@@ -565,8 +453,17 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
     in.leaves = &leaves;
     in.coefficients = &coeffs;
     in.surface = surface;
+    FrameOptimizerOptions cutOptions = options;
+    const double from = doneLeaves / totalLeaves;
+    doneLeaves += cutLeaves[static_cast<std::size_t>(cut)];
+    const double to = cut == tree.maxLevel() ? 1.0 : doneLeaves / totalLeaves;
+    if (options.progress) {
+      cutOptions.progress = [&options, from, to](double f) {
+        return options.progress(f >= 1 ? to : from + (to - from) * f);
+      };
+    }
     OctreeLevelReport rep;
-    OctreeFrameField field = optimizeOctreeLevel(in, options, start, cut == startCut, &rep);
+    OctreeFrameField field = optimizeOctreeLevel(in, cutOptions, start, cut == startCut, &rep);
     rep.coefficientSeconds = coefficientSeconds;
     solve.levels.push_back(rep);
     for (double e : field.energyHistory)

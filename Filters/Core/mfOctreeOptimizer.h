@@ -45,22 +45,15 @@ struct OctreeLevelInput
   const BoundarySurface* surface = nullptr;
 };
 
-struct OctreeLevelReport
+/// One cut's MBO (MBOLevelReport: lambda1 on the coarsest cut only, seconds = the cut's solve).
+struct OctreeLevelReport : MBOLevelReport
 {
   int cutLevel = 0;
   long long leaves = 0;
   long long insideLeaves = 0;
   long long boundaryLeaves = 0;
   long long faces = 0;
-  int iterations = 0;
-  int cgIterations = 0;
-  long long coldProjections = 0;
-  double initialEnergy = 0;
-  double finalEnergy = 0;
-  double lambda1 = 0; ///< coarsest cut only (Palmer's schedule)
-  bool converged = false;
   double coefficientSeconds = 0; ///< wall time of the cut's coefficients
-  double seconds = 0;            ///< wall time of the cut's solve
 };
 
 /// A frame field on the leaves of a cut.

@@ -146,14 +146,32 @@ TEST(OctreeOptimizer, BoundaryRefinedBall)
   mf::refineOctree(t, ro, ri);
 
   mf::FrameOptimizerOptions opt;
+  std::vector<double> progress;
+  opt.progress = [&](double p) {
+    progress.push_back(p);
+    return true;
+  };
   const mf::OctreeSolve s =
     mf::solveOctreeFrameField(mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt);
   ASSERT_EQ(s.levels.size(), 3u); // cuts 3, 4, 5
   EXPECT_LT(s.leaves.size(), 32 * 32 * 32 / 2);
+  double leaves = 0;
   for (const mf::OctreeLevelReport& r : s.levels) {
     EXPECT_LT(r.finalEnergy, r.initialEnergy) << "cut " << r.cutLevel;
     EXPECT_GT(r.boundaryLeaves, 0);
+    leaves += static_cast<double>(r.leaves);
   }
+  // Progress over the cuts in proportion to their leaves: never back, 1 at the end, no jump
+  // above two steps of the finest cut (as for the voxel grid, TestFrameField).
+  ASSERT_GE(progress.size(), 3u);
+  EXPECT_EQ(progress.back(), 1.0);
+  double largest = progress[0];
+  for (std::size_t i = 1; i < progress.size(); ++i) {
+    EXPECT_GE(progress[i], progress[i - 1]) << "event " << i;
+    largest = std::max(largest, progress[i] - progress[i - 1]);
+  }
+  EXPECT_LE(largest,
+            2 * (static_cast<double>(s.leaves.size()) / leaves) / s.levels.back().iterations);
   mf::OctreeLevelInput in;
   in.tree = &t;
   in.leaves = &s.leaves;

@@ -36,6 +36,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace {
 const std::string kDataDir = METRICFIELDS_DATA_DIR;
@@ -291,6 +292,56 @@ TEST(FrameField, FramesAreMetricOrthonormalAndAbortable)
   EXPECT_EQ(field(frames->GetOutput(), "Aborted"), 1);
   EXPECT_LT(field(frames->GetOutput(), "Iterations"), field(p.frames, "Iterations"));
   EXPECT_EQ(frames->GetOutput()->GetNumberOfPoints(), coef->GetNumberOfPoints());
+}
+
+// Progress of the optimiser: it used to advance by steps / MaximumIterations per level and jump
+// from 0.15 to 1 when the finest level stopped early (after 8 of 300 steps at depth 5). Now each
+// level's share follows its voxels and, within the level, the steps its stopping tests predict
+// (mfMBOStep.h): the events never go back, end at 1 and no event jumps by more than two steps of
+// the finest level (its share n_f / N over its step count; one step is the resolution of the
+// events, the second the prediction's error).
+TEST(FrameField, ProgressIsMonotoneAndFollowsTheSteps)
+{
+  auto mesh = meshWithMetric("cubeM.mesh", vtkMFMetricField::PRESET_LAYERS_2D, 10);
+  auto coef = coefficients(mesh, 4, vtkMFRotationCoefficients::RECOVERED);
+  vtkNew<vtkMFFrameField> frames;
+  frames->SetInputData(coef);
+  std::vector<double> events;
+  vtkNew<vtkCallbackCommand> record;
+  record->SetClientData(&events);
+  record->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+    static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(data));
+  });
+  frames->AddObserver(vtkCommand::ProgressEvent, record);
+  const mftest::UpdateResult r = mftest::update(frames);
+  ASSERT_TRUE(r.succeeded) << r.all();
+  vtkFieldData* fd = frames->GetOutput()->GetFieldData();
+  vtkDataArray* dims = fd->GetArray("LevelDimensions");
+  vtkDataArray* its = fd->GetArray("LevelIterations");
+  ASSERT_NE(dims, nullptr);
+  ASSERT_NE(its, nullptr);
+  const vtkIdType levels = its->GetNumberOfTuples();
+  ASSERT_GE(levels, 2);
+  double voxels = 0, finest = 0;
+  for (vtkIdType l = 0; l < levels; ++l) {
+    double d[3];
+    dims->GetTuple(l, d);
+    finest = d[0] * d[1] * d[2];
+    voxels += finest;
+  }
+  const double finestSteps = its->GetTuple1(levels - 1);
+  // The finest level stops early here (the case of the jump), long before MaximumIterations.
+  ASSERT_GE(finestSteps, 2);
+  ASSERT_LT(finestSteps, 0.2 * frames->GetMaximumIterations());
+  const double bound = 2 * (finest / voxels) / finestSteps;
+  ASSERT_GE(events.size(), 3u);
+  EXPECT_EQ(events.back(), 1.0);
+  double largest = 0;
+  for (std::size_t i = 1; i < events.size(); ++i) {
+    EXPECT_GE(events[i], events[i - 1]) << "event " << i;
+    largest = std::max(largest, events[i] - events[i - 1]);
+  }
+  EXPECT_LE(largest, bound);
 }
 
 // ---------------------------------------------------------------------------------------------
