@@ -268,13 +268,9 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   o.coefficients.epsilon = this->Epsilon;
   o.frames = mfvtk::frameOptimizerOptions(this, 0.05, 0.95);
   o.coefficients.parallelFor = o.frames.parallelFor;
-  if (this->CellMetric != 0 && this->CellMetric != 1) {
-    vtkErrorMacro("CellMetric " << this->CellMetric
-                                << " is not one of 0 (mean) and 1 (edge lengths).");
-    return 0;
-  }
   mf::AdaptiveFrameField r;
   try {
+    const mf::CellMetric cellMetric = mfvtk::cellMetricOf(this->CellMetric);
     const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
@@ -285,7 +281,7 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
                             input,
                             mesh,
                             static_cast<mf::ConnectionScheme>(this->Scheme),
-                            static_cast<mf::CellMetric>(this->CellMetric));
+                            cellMetric);
     this->UpdateProgress(0.05);
     r = mf::adaptiveFrameField(mesh, *connection, mf::meshBoundarySurface(mesh), o);
   } catch (const std::exception& e) {

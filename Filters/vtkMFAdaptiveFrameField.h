@@ -35,6 +35,7 @@
 #define vtkMFAdaptiveFrameField_h
 
 #include "MetricFieldsFiltersModule.h"
+#include "vtkMFConnection.h" // for the SchemeType values of Scheme
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkImageData;
@@ -92,7 +93,7 @@ public:
   /// Connection scheme (vtkMFRotationCoefficients::SchemeType), transport tolerance, MBO steps
   /// per level. Defaults the kernel's: RECOVERED (mf::kDefaultConnectionScheme), 1e-6
   /// (mf::kDefaultTransportEpsilon), 300 (mf::FrameOptimizerOptions::maxIterations).
-  vtkSetClampMacro(Scheme, int, 0, 3); // THESIS .. PIECEWISE_CONSTANT
+  vtkSetClampMacro(Scheme, int, vtkMFConnection::THESIS, vtkMFConnection::PIECEWISE_CONSTANT);
   vtkGetMacro(Scheme, int);
   /// PIECEWISE_CONSTANT without a cell array MetricSqrt: each tet's metric from the point values
   /// (vtkMFRotationCoefficients::CellMetricType: 0 their mean, the default, 1 their edge

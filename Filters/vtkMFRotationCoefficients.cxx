@@ -239,10 +239,10 @@ bool vtkMFRotationCoefficients::ValidateParameters()
       }
     }
   }
-  if (this->CellMetric != CELL_METRIC_MEAN && this->CellMetric != CELL_METRIC_EDGE_LENGTHS) {
-    vtkErrorMacro("CellMetric " << this->CellMetric << " is not one of " << CELL_METRIC_MEAN
-                                << " (mean) and " << CELL_METRIC_EDGE_LENGTHS
-                                << " (edge lengths).");
+  try {
+    mfvtk::cellMetricOf(this->CellMetric);
+  } catch (const mf::InputError& e) {
+    vtkErrorMacro(<< e.what());
     return false;
   }
   return true;

@@ -170,6 +170,19 @@ std::vector<Eigen::Matrix3d> metricSqrtFromArray(vtkInformation* arrayInfo,
   return a;
 }
 
+mf::CellMetric cellMetricOf(int value)
+{
+  const int mean = static_cast<int>(mf::CellMetric::VertexMean);
+  const int edges = static_cast<int>(mf::CellMetric::EdgeLengths);
+  if (value != mean && value != edges) {
+    std::ostringstream msg;
+    msg << "CellMetric " << value << " is not one of " << mean << " (mean) and " << edges
+        << " (edge lengths).";
+    throw mf::InputError(msg.str());
+  }
+  return static_cast<mf::CellMetric>(value);
+}
+
 std::unique_ptr<mf::Connection> meshConnection(vtkInformation* arrayInfo,
                                                vtkDataArray* pointArray,
                                                int association,

@@ -45,6 +45,10 @@ METRICFIELDSFILTERS_EXPORT std::vector<Eigen::Matrix3d> metricSqrtFromArray(
   int association,
   vtkDataSet* input);
 
+/// A filter's CellMetric property (the values of mf::CellMetric: 0 the mean of the vertex values,
+/// 1 their edge lengths) as the rule; mf::InputError naming the accepted values for another.
+METRICFIELDSFILTERS_EXPORT mf::CellMetric cellMetricOf(int value);
+
 /// The connection of a filter's input under `scheme`: the point metric as metricSqrtFromArray
 /// reads it and, for PiecewiseConstant, the per-tet metric of a cell array `MetricSqrt` (9
 /// components, one tuple per cell) when the input has one, else the one `cellMetric` derives from

@@ -157,6 +157,9 @@ TEST(AdaptiveFrameField, BadInputIsRefused)
   adaptive->SetHolonomyDepth(13);
   mftest::expectFailure(adaptive, "the criteria's depths must be -1 (off) or in [0, 12]; got 13");
   adaptive->SetHolonomyDepth(-1);
+  adaptive->SetCellMetric(2);
+  mftest::expectFailure(adaptive, "CellMetric 2 is not one of 0 (mean) and 1 (edge lengths)");
+  adaptive->SetCellMetric(0);
   mftest::expectFailure(adaptive, "empty");
 }
 } // namespace
