@@ -91,9 +91,7 @@ void setupConstraints(FrameLevel& L, const std::vector<BoundaryNormals>& normals
   const long long n = in.grid.voxelCount();
   L.kind.assign(static_cast<std::size_t>(n), VoxelKind::Masked);
   L.cIndex.reset(n);
-  L.aligned.clear();
-  L.fixedRotation.clear();
-  L.fixedSH.clear();
+  L.constraints.clear();
   L.boundaryCount = 0;
   for (long long v = 0; v < n; ++v) {
     if (!L.inside(v))
@@ -106,14 +104,7 @@ void setupConstraints(FrameLevel& L, const std::vector<BoundaryNormals>& normals
     ++L.boundaryCount;
     const BoundaryConstraint c = boundaryConstraint(in.metricAt(v), bn);
     L.kind[static_cast<std::size_t>(v)] = c.kind;
-    if (c.kind == VoxelKind::Fixed) {
-      L.cIndex.add(v, static_cast<int>(L.fixedRotation.size()));
-      L.fixedRotation.push_back(c.fixed);
-      L.fixedSH.push_back(frameSH(c.fixed));
-    } else {
-      L.cIndex.add(v, static_cast<int>(L.aligned.size()));
-      L.aligned.emplace_back(c.axis);
-    }
+    L.cIndex.add(v, L.constraints.add(c));
   }
 }
 
@@ -139,17 +130,39 @@ BoundaryConstraint boundaryConstraint(const Eigen::Matrix3d& A, const BoundaryNo
   return c;
 }
 
+void ConstraintRecords::clear()
+{
+  this->aligned.clear();
+  this->fixed.clear();
+}
+
+int ConstraintRecords::add(const BoundaryConstraint& c)
+{
+  if (c.kind == VoxelKind::Fixed) {
+    this->fixed.push_back(c.fixed);
+    return static_cast<int>(this->fixed.size()) - 1;
+  }
+  this->aligned.emplace_back(c.axis);
+  return static_cast<int>(this->aligned.size()) - 1;
+}
+
+void ConstraintRecords::apply(VoxelKind kind, int index, Eigen::Quaterniond& rot, SH9& x) const
+{
+  if (kind == VoxelKind::Aligned) {
+    const AlignedProjection p = this->aligned[static_cast<std::size_t>(index)].project(x);
+    rot = p.rotation;
+    x = p.sh;
+  } else if (kind == VoxelKind::Fixed) {
+    rot = this->fixed[static_cast<std::size_t>(index)];
+    x = frameSH(rot);
+  }
+}
+
 void applyConstraint(const FrameLevel& L, long long v, Eigen::Quaterniond& rot, SH9& x)
 {
   const VoxelKind k = L.kind[static_cast<std::size_t>(v)];
-  if (k == VoxelKind::Aligned) {
-    const AlignedProjection p = L.aligned[static_cast<std::size_t>(L.cIndex[v])].project(x);
-    rot = p.rotation;
-    x = p.sh;
-  } else if (k == VoxelKind::Fixed) {
-    rot = L.fixedRotation[static_cast<std::size_t>(L.cIndex[v])];
-    x = L.fixedSH[static_cast<std::size_t>(L.cIndex[v])];
-  }
+  if (k == VoxelKind::Aligned || k == VoxelKind::Fixed)
+    L.constraints.apply(k, L.cIndex[v], rot, x);
 }
 
 Eigen::Quaterniond halfStepMove(const Eigen::Quaterniond (&H)[3])

@@ -64,6 +64,33 @@ private:
   std::size_t Filled = 0; // words whose Before is set
 };
 
+/// The constraint of a frame with metric A and boundary normals bn: Interior without a normal;
+/// Aligned with one axis along m = A^-1 n (normalised) for one normal; Fixed, [e1, e2, e1 x e2]
+/// with (e1, e2) = orthonormalPair(m1, m2), for two or more (the sources give two only on sharp
+/// features, mfBoundarySurface.h).
+struct BoundaryConstraint
+{
+  VoxelKind kind = VoxelKind::Interior;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< m1 (Aligned, Fixed)
+  Eigen::Quaterniond fixed = Eigen::Quaterniond::Identity(); ///< the frame (Fixed)
+};
+BoundaryConstraint boundaryConstraint(const Eigen::Matrix3d& A, const BoundaryNormals& bn);
+
+/// The records of a level's constrained frames (voxels or octree leaves): an aligned projector
+/// per aligned one, the frame per fixed one, each found by the index add() returned.
+struct ConstraintRecords
+{
+  std::vector<AlignedProjector> aligned;
+  std::vector<Eigen::Quaterniond> fixed;
+
+  void clear();
+  /// Stores the record of c (Aligned or Fixed) and returns its index.
+  int add(const BoundaryConstraint& c);
+  /// The frame after constraint `kind` (Aligned or Fixed) with record `index`: the aligned
+  /// projection of x, or the fixed frame.
+  void apply(VoxelKind kind, int index, Eigen::Quaterniond& rot, SH9& x) const;
+};
+
 /// One level of the solver.
 struct FrameLevel
 {
@@ -73,11 +100,9 @@ struct FrameLevel
   std::vector<VoxelKind> kind;
   std::array<double, 3> weight{{1, 1, 1}};
   double identityTolerance2 = 0; // isIdentityTransport()
-  // Constraints: cIndex[v] indexes aligned (Aligned) or fixed (Fixed).
+  // Constraints: cIndex[v] is the record of a constrained voxel v.
   ConstraintIndex cIndex;
-  std::vector<AlignedProjector> aligned;
-  std::vector<Eigen::Quaterniond> fixedRotation;
-  std::vector<SH9> fixedSH;
+  ConstraintRecords constraints;
   long long linkCount = 0;
   long long boundaryCount = 0;
 
@@ -118,18 +143,6 @@ FrameHierarchy buildFrameHierarchy(const FrameFieldInput& input,
 /// Links (both voxels inside, transport finite) and weights. Sequential: cheap next to one MBO
 /// step.
 void setupLinks(FrameLevel& level);
-
-/// The constraint of a frame with metric A and boundary normals bn: Interior without a normal;
-/// Aligned with one axis along m = A^-1 n (normalised) for one normal; Fixed, [e1, e2, e1 x e2]
-/// with (e1, e2) = orthonormalPair(m1, m2), for two or more (the sources give two only on sharp
-/// features, mfBoundarySurface.h).
-struct BoundaryConstraint
-{
-  VoxelKind kind = VoxelKind::Interior;
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           ///< m1 (Aligned, Fixed)
-  Eigen::Quaterniond fixed = Eigen::Quaterniond::Identity(); ///< the frame (Fixed)
-};
-BoundaryConstraint boundaryConstraint(const Eigen::Matrix3d& A, const BoundaryNormals& bn);
 
 /// Kinds and boundary constraints from the voxels' normals (one per voxel of the level).
 void setupConstraints(FrameLevel& level, const std::vector<BoundaryNormals>& normals);

@@ -38,8 +38,9 @@ struct VoxelSystem
   VoxelKind kind(long long v) const { return this->L.kind[static_cast<std::size_t>(v)]; }
   const AlignedProjector& aligned(long long v) const
   {
-    return this->L.aligned[static_cast<std::size_t>(this->L.cIndex[v])];
+    return this->L.constraints.aligned[static_cast<std::size_t>(this->L.cIndex[v])];
   }
+  SH9 fixedValue(const SH9& y, const Eigen::Quaterniond&) const { return y; }
   long long edges() const { return this->L.linkCount; }
   template<class V, class Body>
   void sweep(const std::vector<V>& x, long long b, long long e, const Body& body) const

@@ -14,6 +14,9 @@
 //   bool active(v)                     false: skipped, its work vectors kept zero;
 //   double mass(v), degree(v)          M and the diagonal of L (sum of the link weights);
 //   VoxelKind kind(v), aligned(v)      the projection set (aligned(v): its AlignedProjector);
+//   fixedValue(y, R)                   what a fixed unknown holds after a step: its heat-step value
+//                                      y or D(R) x_ref (equal but for the sign of zeros, as
+//                                      y = x + alpha 0; each optimiser keeps its own bits);
 //   long long edges()                  links counted once (the energy floor);
 //   sweep(x, b, e, body)               body(v, links) for v = b..e-1 in order, where links(f)
 //                                      calls f(w, D(R_qp) x_q) for every link (q, v) of weight w.
@@ -278,7 +281,7 @@ StepStats project(const S& sys,
           break;
         }
         default:
-          old = nx = y;
+          old = nx = sys.fixedValue(y, load(w.rot[v]));
       }
       acc[0] += (nx - old).squaredNorm();
       acc[1] += old.squaredNorm();

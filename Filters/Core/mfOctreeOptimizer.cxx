@@ -41,9 +41,8 @@ struct OctreeSystem
   std::vector<Link> link;
   std::vector<double> massOf, degreeOf;
   std::vector<VoxelKind> kindOf;
-  std::vector<int> cIndex;
-  std::vector<AlignedProjector> alignedSet;
-  std::vector<Eigen::Quaterniond> fixedRotation;
+  std::vector<int> cIndex; // the record of a constrained unknown
+  ConstraintRecords constraints;
   double identityTolerance2 = 0;
   long long faceCount = 0, insideCount = 0, boundaryCount = 0;
 
@@ -55,8 +54,10 @@ struct OctreeSystem
   VoxelKind kind(long long v) const { return this->kindOf[static_cast<std::size_t>(v)]; }
   const AlignedProjector& aligned(long long v) const
   {
-    return this->alignedSet[static_cast<std::size_t>(this->cIndex[static_cast<std::size_t>(v)])];
+    return this->constraints
+      .aligned[static_cast<std::size_t>(this->cIndex[static_cast<std::size_t>(v)])];
   }
+  SH9 fixedValue(const SH9&, const Eigen::Quaterniond& rot) const { return frameSH(rot); }
   long long edges() const { return this->faceCount; }
   template<class Body>
   void sweep(const std::vector<SH9>& x, long long b, long long e, const Body& body) const
@@ -192,13 +193,7 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
     }
     const BoundaryConstraint bc = boundaryConstraint(c.metricSqrt[l], bn);
     S.kindOf[v] = bc.kind;
-    if (bc.kind == VoxelKind::Fixed) {
-      S.cIndex[v] = static_cast<int>(S.fixedRotation.size());
-      S.fixedRotation.push_back(bc.fixed);
-    } else {
-      S.cIndex[v] = static_cast<int>(S.alignedSet.size());
-      S.alignedSet.emplace_back(bc.axis);
-    }
+    S.cIndex[v] = S.constraints.add(bc);
   }
   S.insideCount = S.n;
 }
@@ -239,14 +234,8 @@ double uniformLambda1(const OctreeSystem& S)
 void applyLeafConstraint(const OctreeSystem& S, long long v, Eigen::Quaterniond& rot, SH9& x)
 {
   const VoxelKind k = S.kind(v);
-  if (k == VoxelKind::Aligned) {
-    const AlignedProjection p = S.aligned(v).project(x);
-    rot = p.rotation;
-    x = p.sh;
-  } else if (k == VoxelKind::Fixed) {
-    rot = S.fixedRotation[static_cast<std::size_t>(S.cIndex[v])];
-    x = frameSH(rot);
-  }
+  if (k == VoxelKind::Aligned || k == VoxelKind::Fixed)
+    S.constraints.apply(k, S.cIndex[static_cast<std::size_t>(v)], rot, x);
 }
 
 } // namespace
