@@ -188,6 +188,7 @@ vtkMFAdaptiveFrameField::vtkMFAdaptiveFrameField()
   this->Scheme = static_cast<int>(mf::kDefaultConnectionScheme);
   this->Epsilon = mf::kDefaultTransportEpsilon;
   this->MaximumIterations = mf::FrameOptimizerOptions().maxIterations;
+  this->MaximumNormalBlend = mf::BoundaryVoxelOptions().maxBlend;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MetricSqrt");
 }
 
@@ -265,6 +266,7 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   o.refinement.holonomyThreshold = this->HolonomyThreshold;
   o.refinement.singularLevel = level(this->SingularDepth);
   o.refinement.singularBand = this->SingularBand;
+  o.maxNormalBlend = this->MaximumNormalBlend;
   o.coefficients.epsilon = this->Epsilon;
   o.frames = mfvtk::frameOptimizerOptions(this, 0.05, 0.95);
   o.coefficients.parallelFor = o.frames.parallelFor;
@@ -319,6 +321,7 @@ void vtkMFAdaptiveFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "BoundaryBand: " << this->BoundaryBand << "\n"
      << indent << "SingularBand: " << this->SingularBand << "\n"
      << indent << "MetricThreshold: " << this->MetricThreshold << "\n"
+     << indent << "MaximumNormalBlend: " << this->MaximumNormalBlend << "\n"
      << indent << "ResampleDepth: " << this->ResampleDepth << "\n"
      << indent << "Scheme: " << this->Scheme << "\n"
      << indent << "CellMetric: " << this->CellMetric << "\n"

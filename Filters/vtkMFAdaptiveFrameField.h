@@ -84,6 +84,15 @@ public:
   ///@}
 
   ///@{
+  /// Degrees, in [0, 90]: off the sharp features a boundary leaf is aligned with the area-weighted
+  /// mean normal of the surface inside its cube where that is at most this far from the normal of
+  /// the triangle nearest to its centre, else with that triangle's normal, as the voxels of
+  /// vtkMFFrameField (mf::BoundaryVoxelOptions::maxBlend). Default 10.
+  vtkSetClampMacro(MaximumNormalBlend, double, 0.0, 90.0);
+  vtkGetMacro(MaximumNormalBlend, double);
+  ///@}
+
+  ///@{
   /// The depth of output 1 (-1: min(Depth, 6)), in [0, 10].
   vtkSetMacro(ResampleDepth, int);
   vtkGetMacro(ResampleDepth, int);
@@ -145,6 +154,7 @@ protected:
   double HolonomyThreshold = 0.1;
   int ResampleDepth = -1;
   // The constructor sets these from the kernel's defaults.
+  double MaximumNormalBlend;
   int Scheme;
   int CellMetric = 0;
   double Epsilon;

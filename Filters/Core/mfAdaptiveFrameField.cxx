@@ -44,7 +44,8 @@ void runPass(const TetMesh& mesh,
                                     &surface,
                                     options.coefficients,
                                     options.frames,
-                                    options.coarsestLevel);
+                                    options.coarsestLevel,
+                                    options.maxNormalBlend);
   pass.leaves = out.solve.leaves.size();
   pass.solveSeconds = secondsSince(t0);
   t0 = std::chrono::steady_clock::now();
@@ -105,6 +106,9 @@ AdaptiveFrameField adaptiveFrameField(const TetMesh& mesh,
   options.refinement.validate();
   options.coefficients.validate();
   options.frames.validate();
+  BoundaryVoxelOptions blend;
+  blend.maxBlend = options.maxNormalBlend;
+  blend.validate();
   const int finest = options.finestLevel;
   OctreeRefinementOptions r = options.refinement;
   r.minimumLevel = std::min(r.minimumLevel, finest);

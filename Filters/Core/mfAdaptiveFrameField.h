@@ -32,6 +32,8 @@ struct AdaptiveFrameFieldOptions
   int coarsestLevel = 3;
   RotationCoefficientOptions coefficients;
   FrameOptimizerOptions frames;
+  /// Boundary leaves off the features: BoundaryVoxelOptions::maxBlend, as for voxels.
+  double maxNormalBlend = BoundaryVoxelOptions().maxBlend;
   double alignmentThreshold = 0.5;
   SingularGraphOptions graph;
 };

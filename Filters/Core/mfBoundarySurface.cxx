@@ -421,6 +421,27 @@ void BoundaryVoxelOptions::validate() const
   }
 }
 
+BoundaryNormals blendedBoundaryNormals(const BoundarySurface& surface,
+                                       const Eigen::AlignedBox3d& box,
+                                       const Eigen::Vector3d& centre,
+                                       double maxBlend,
+                                       bool nearestWhenMissed,
+                                       double tieTolerance)
+{
+  BoundaryNormals bn = surface.boxNormals(box);
+  const bool crossed = bn.count > 0;
+  if (bn.count >= 2 || (!crossed && !nearestWhenMissed) || (crossed && maxBlend >= 90))
+    return bn; // a feature, no boundary, or the mean whatever it blends
+  const BoundaryNormals near = surface.nearestNormals(centre, tieTolerance);
+  // |cos| of the largest blend angle: below it the mean is too far from the nearest face.
+  const double minCos = std::cos(maxBlend * 3.14159265358979323846 / 180);
+  if (!crossed || std::abs(bn.n[0].dot(near.n[0])) < minCos) {
+    bn.count = std::min(near.count, 1);
+    bn.n[0] = near.n[0];
+  }
+  return bn;
+}
+
 std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
                                                     const std::vector<unsigned char>& mask,
                                                     const BoundarySurface& surface,
@@ -430,8 +451,6 @@ std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
   std::vector<BoundaryNormals> out(static_cast<std::size_t>(g.voxelCount()));
   options.validate();
   const bool neighbour = options.layer == BoundaryVoxelOptions::Layer::MaskedNeighbour;
-  // |cos| of the largest blend angle: below it the mean is too far from the nearest face.
-  const double minCos = std::cos(options.maxBlend * 3.14159265358979323846 / 180);
   const double tie = 1e-6 * g.spacing.minCoeff();
   const ParallelFor pf = parallelFor ? parallelFor : threadParallelFor();
   BlockLoop blocks(pf, g.voxelCount());
@@ -439,18 +458,8 @@ std::vector<BoundaryNormals> surfaceBoundaryNormals(const VoxelGrid& g,
     for (long long v = b; v < e; ++v) {
       if (!mask[static_cast<std::size_t>(v)] || (neighbour && !isBoundaryVoxel(g, mask, v)))
         continue;
-      BoundaryNormals bn = surface.boxNormals(voxelBox(g, v));
-      const bool crossed = bn.count > 0;
-      if (!crossed && !neighbour)
-        continue;                                                // not a boundary voxel
-      if (bn.count < 2 && (!crossed || options.maxBlend < 90)) { // not on a feature
-        const BoundaryNormals near = surface.nearestNormals(voxelCentre(g, v), tie);
-        if (!crossed || std::abs(bn.n[0].dot(near.n[0])) < minCos) {
-          bn.count = std::min(near.count, 1);
-          bn.n[0] = near.n[0];
-        }
-      }
-      out[static_cast<std::size_t>(v)] = bn;
+      out[static_cast<std::size_t>(v)] = blendedBoundaryNormals(
+        surface, voxelBox(g, v), voxelCentre(g, v), options.maxBlend, neighbour, tie);
     }
   });
   // A MaskedNeighbour voxel must get a normal even if the surface is degenerate around it.

@@ -111,15 +111,28 @@ struct BoundaryVoxelOptions
   void validate() const;
 };
 
+/// The normals of one boundary voxel or octree leaf (box: its closed box, centre: its centre), the
+/// one rule of the uniform and the adaptive solve: a feature edge or corner inside the box fixes
+/// the frame (boxNormals()); off the features the area-weighted mean of the surface inside the box
+/// where it is at most maxBlend degrees from the normal of the triangle nearest to the centre
+/// (BoundaryVoxelOptions::maxBlend), else that triangle's normal. Where the surface misses the box:
+/// the nearest triangle's normal when nearestWhenMissed, else count 0. tieTolerance: see
+/// BoundarySurface::nearestNormals().
+BoundaryNormals blendedBoundaryNormals(const BoundarySurface& surface,
+                                       const Eigen::AlignedBox3d& box,
+                                       const Eigen::Vector3d& centre,
+                                       double maxBlend,
+                                       bool nearestWhenMissed,
+                                       double tieTolerance);
+
 /// Names for the command line ("crossing", "neighbour"); the parser throws mf::InputError naming
 /// the accepted values.
 const char* layerName(BoundaryVoxelOptions::Layer layer);
 BoundaryVoxelOptions::Layer layerFromName(const std::string& name);
 
-/// Normals of the boundary voxels (options.layer), empty normals elsewhere. A feature edge or
-/// corner inside the voxel's box fixes its frame in every mode (boxNormals()); otherwise the one
-/// normal is the mean or the nearest triangle's (options.maxBlend; the nearest triangle's where
-/// the surface misses the box of a MaskedNeighbour voxel). Throws mf::InputError for invalid
+/// Normals of the boundary voxels (options.layer), empty normals elsewhere, by
+/// blendedBoundaryNormals() (the nearest triangle's normal where the surface misses the box of a
+/// MaskedNeighbour voxel). Throws mf::InputError for invalid
 /// options or when a MaskedNeighbour voxel finds no triangle.
 std::vector<BoundaryNormals> surfaceBoundaryNormals(
   const VoxelGrid& grid,

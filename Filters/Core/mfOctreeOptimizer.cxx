@@ -87,6 +87,9 @@ void checkInput(const OctreeLevelInput& in)
 {
   if (!in.tree || !in.leaves || !in.coefficients)
     throw InputError("octree optimiser: the tree, its leaves and their coefficients are required");
+  BoundaryVoxelOptions blend;
+  blend.maxBlend = in.maxNormalBlend;
+  blend.validate();
   const OctreeCoefficients& c = *in.coefficients;
   const std::size_t n = in.leaves->nodes.size();
   if (c.mask.size() != n || c.metricSqrt.size() != n || c.transport.size() != c.faces.size() ||
@@ -177,13 +180,16 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
     ++S.boundaryCount;
     const int l = S.leaf[v];
     if (useSurface) {
-      // As for voxels with the AreaWeighted option: the surface inside the leaf's cube (features
-      // first), else the nearest triangles (a leaf whose uncovered face the surface crosses only
-      // outside its cube).
+      // As for voxels: the features in the leaf's cube, else the blended normal; the nearest
+      // triangle's where the surface misses the cube (a leaf whose uncovered face the surface
+      // crosses only outside it).
       const Eigen::Vector3d x = tree.centre(leaves.nodes[static_cast<std::size_t>(l)]);
-      bn = in.surface->boxNormals(Eigen::AlignedBox3d(x - 0.5 * hv, x + 0.5 * hv));
-      if (bn.count == 0)
-        bn = in.surface->nearestNormals(x, 1e-6 * h);
+      bn = blendedBoundaryNormals(*in.surface,
+                                  Eigen::AlignedBox3d(x - 0.5 * hv, x + 0.5 * hv),
+                                  x,
+                                  in.maxNormalBlend,
+                                  true,
+                                  1e-6 * h);
       if (bn.count == 0) {
         std::ostringstream msg;
         msg << "boundary surface: no triangle found near boundary leaf " << l << " at ("
@@ -383,7 +389,8 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
                                   const BoundarySurface* surface,
                                   const RotationCoefficientOptions& coefficientOptions,
                                   const FrameOptimizerOptions& options,
-                                  int coarsestLevel)
+                                  int coarsestLevel,
+                                  double maxNormalBlend)
 {
   options.validate();
   int minLeafLevel = tree.maxLevel();
@@ -442,6 +449,7 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
     in.leaves = &leaves;
     in.coefficients = &coeffs;
     in.surface = surface;
+    in.maxNormalBlend = maxNormalBlend;
     FrameOptimizerOptions cutOptions = options;
     const double from = doneLeaves / totalLeaves;
     doneLeaves += cutLeaves[static_cast<std::size_t>(cut)];

@@ -14,8 +14,9 @@
 //    projection of every leaf (warm-started Newton inside, the closed form on the boundary).
 //  * Boundary leaves: those whose faces are not covered by inside neighbours (the box boundary, a
 //    masked neighbour or a pair whose segment leaves the domain); their normals come from the
-//    surface inside the leaf's cube (BoundarySurface::boxNormals, the voxels' AreaWeighted
-//    option; the nearest triangles where it misses the cube) or, without a surface, from the
+//    surface by the voxels' rule (blendedBoundaryNormals, mfBoundarySurface.h: the features in
+//    the leaf's cube, else the area-weighted mean within maxNormalBlend of the nearest triangle's
+//    normal; that normal where the surface misses the cube) or, without a surface, from the
 //    uncovered face directions; the constraint is the voxel grid's (boundaryConstraint,
 //    mfFrameLevels.h).
 //  * Coarse to fine over the cuts of the tree: the coarsest cut is uniform and runs Palmer's
@@ -43,6 +44,8 @@ struct OctreeLevelInput
   const OctreeLeaves* leaves = nullptr;
   const OctreeCoefficients* coefficients = nullptr;
   const BoundarySurface* surface = nullptr;
+  /// Off the features: BoundaryVoxelOptions::maxBlend, in [0, 90] degrees.
+  double maxNormalBlend = BoundaryVoxelOptions().maxBlend;
 };
 
 /// One cut's MBO (MBOLevelReport: lambda1 on the coarsest cut only, seconds = the cut's solve).
@@ -96,7 +99,7 @@ std::vector<Eigen::Quaterniond> prolongateOctreeCut(
 
 /// The whole adaptive solve: the cuts coarsestLevel .. tree.maxLevel(), coefficients and MBO on
 /// each, coarse to fine (coarsestLevel is lowered to the tree's coarsest leaf level, so that the
-/// first cut is uniform).
+/// first cut is uniform). maxNormalBlend: OctreeLevelInput::maxNormalBlend.
 struct OctreeSolve
 {
   OctreeLeaves leaves;                   ///< the finest cut (the tree's leaves)
@@ -110,7 +113,8 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
                                   const BoundarySurface* surface,
                                   const RotationCoefficientOptions& coefficientOptions,
                                   const FrameOptimizerOptions& options,
-                                  int coarsestLevel = 3);
+                                  int coarsestLevel = 3,
+                                  double maxNormalBlend = BoundaryVoxelOptions().maxBlend);
 } // namespace mf
 
 #endif

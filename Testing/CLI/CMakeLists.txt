@@ -298,6 +298,14 @@ mf_cli_test(run.adaptive-uniform-option CODE 2
   STDERR "--feature-angle applies to the uniform grid only. --adaptive does not use it"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --feature-angle 30
     -o x)
+# --max-normal-blend applies to both pipelines (the same rule for voxels and leaves).
+mf_cli_test(run.adaptive-max-normal-blend CODE 0 STDOUT "run --adaptive: "
+  ARGS run --box 0 0 0 1 1 1 --max-volume 0.01 --preset constant --adaptive --depth 2
+    --max-normal-blend 0 -o run-adaptive-blend)
+mf_cli_test(run.adaptive-bad-max-normal-blend CODE 2
+  STDERR "--max-normal-blend must be in \\[0, 90\\] degrees, got 91"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3
+    --max-normal-blend 91 -o x)
 mf_cli_test(run.adaptive-single-precision CODE 2 STDERR "--single-precision applies to the uniform"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --single-precision
     -o x)
@@ -314,11 +322,8 @@ mf_cli_test(run.adaptive-steps CODE 0 STDOUT "run --adaptive: 512 leaves \\(512 
     -o run-adaptive-steps)
 mf_cli_test(run.adaptive-bad-steps CODE 2 STDERR "--steps must be between 1 and 1000000"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --steps 0 -o x)
-# The boundary options of the frames step (the octree has its own boundary normals).
-mf_cli_test(run.adaptive-max-normal-blend CODE 2
-  STDERR "--max-normal-blend applies to the uniform grid only. --adaptive does not use it"
-  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3
-    --max-normal-blend 45 -o x)
+# --boundary-voxels: the octree's boundary leaves are those with uncovered faces, there is no
+# layer to choose.
 mf_cli_test(run.adaptive-boundary-voxels CODE 2
   STDERR "--boundary-voxels applies to the uniform grid only. --adaptive does not use it"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3

@@ -71,6 +71,7 @@ void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter)
   filter->SetScheme(static_cast<int>(scheme(args)));
   filter->SetCellMetric(static_cast<int>(cellMetric(args)));
   filter->SetEpsilon(positiveEpsilon(args));
+  filter->SetMaximumNormalBlend(maxNormalBlend(args));
   filter->SetMaximumIterations(steps(args, filter->GetMaximumIterations()));
   applyThreads(filter);
 }

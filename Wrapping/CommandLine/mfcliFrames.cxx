@@ -100,11 +100,7 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
                                   mf::BoundaryVoxelOptions::Layer::MaskedNeighbour
                                 ? vtkMFFrameField::BOUNDARY_NEIGHBOUR
                                 : vtkMFFrameField::BOUNDARY_CROSSING);
-  const double blend = args.real("--max-normal-blend", filter->GetMaximumNormalBlend());
-  if (!(blend >= 0 && blend <= 90)) {
-    throw UsageError("--max-normal-blend must be in [0, 90] degrees, got " + number(blend));
-  }
-  filter->SetMaximumNormalBlend(blend);
+  filter->SetMaximumNormalBlend(maxNormalBlend(args));
   filter->SetCoarseToFine(!args.has("--single-level"));
   if (args.has("--double-precision") && args.has("--single-precision"))
     throw UsageError("give --double-precision or --single-precision, not both");

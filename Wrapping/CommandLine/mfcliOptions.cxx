@@ -1,6 +1,7 @@
 // Options shared by several subcommands (mfcliOptions.h).
 #include "mfcliOptions.h"
 
+#include "mfBoundarySurface.h"
 #include "mfError.h"
 #include "mfTransport.h"
 
@@ -166,5 +167,13 @@ double positiveEpsilon(const Arguments& args)
     throw UsageError("--eps must be finite and > 0, got " + number(eps));
   }
   return eps;
+}
+
+double maxNormalBlend(const Arguments& args)
+{
+  const double blend = args.real("--max-normal-blend", mf::BoundaryVoxelOptions().maxBlend);
+  if (!(blend >= 0 && blend <= 90))
+    throw UsageError("--max-normal-blend must be in [0, 90] degrees, got " + number(blend));
+  return blend;
 }
 } // namespace mfcli

@@ -72,6 +72,10 @@ Option epsilonOption();
 /// usage error, exit 2, in every subcommand).
 double positiveEpsilon(const Arguments& args);
 
+/// The --max-normal-blend value of `frames` and `run` (uniform and --adaptive; default
+/// mf::BoundaryVoxelOptions::maxBlend); UsageError unless in [0, 90] degrees.
+double maxNormalBlend(const Arguments& args);
+
 /// Maps the common option --threads onto a filter's thread properties (vtkMFThreads.h): 0 (the
 /// default) is all cores, N > 0 is N threads.
 template<typename Filter>

@@ -64,8 +64,9 @@ bool isMeshFile(const std::string& path)
   return ext == ".vtu" || ext == ".vtk" || ext == ".mesh";
 }
 
-// The octree pipeline takes only --depth, --scheme, --cell-metric, --eps and --steps of the
-// uniform one's solve options, and the uniform one none of the octree's: a given option that
+// The octree pipeline takes only --depth, --scheme, --cell-metric, --eps, --steps and
+// --max-normal-blend (the same boundary-normal rule for leaves as for voxels) of the uniform one's
+// solve options, and the uniform one none of the octree's: a given option that
 // would be ignored is refused, so that no run silently differs from what its command line asks
 // for. The uniform-only options are those of the steps the octree replaces (the grid layout,
 // frames, singularities), read from their option blocks so that a new option is covered.
@@ -83,7 +84,7 @@ void refuseInapplicable(const mfcli::Arguments& args)
                                                           mfcli::singularityOptions(),
                                                           {kNoIntermediates}});
   for (const mfcli::Option& o : uniform) {
-    if (o.name != "--steps" && args.has(o.name))
+    if (o.name != "--steps" && o.name != "--max-normal-blend" && args.has(o.name))
       throw mfcli::UsageError(o.name +
                               " applies to the uniform grid only; --adaptive does not use it");
   }

@@ -75,7 +75,7 @@ void configureCoefficients(const Arguments& args, vtkMFRotationCoefficients* fil
 /// The frames step's options: the optimiser's (--steps, --tau-mult, --tau-exp, --refine-tau,
 /// --tolerance, --single-level, --random-start), the boundary's (--feature-angle,
 /// --boundary-voxels, --max-normal-blend), the precision, --max-memory and --all-arrays. All but
-/// --steps apply to the uniform grid only (`run --adaptive` refuses them).
+/// --steps and --max-normal-blend apply to the uniform grid only (`run --adaptive` refuses them).
 std::vector<Option> frameOptions();
 /// The optimiser options, --all-arrays (PassCoefficientArrays) and the common --threads.
 void configureFrames(const Arguments& args, vtkMFFrameField* filter);

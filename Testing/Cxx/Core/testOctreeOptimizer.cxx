@@ -5,6 +5,7 @@
 #include "mfOctreeOptimizer.h"
 
 #include "mfAdaptiveFrameField.h"
+#include "mfError.h"
 #include "mfMedit.h"
 #include "mfMetric.h"
 #include "mfOctreeRefinement.h"
@@ -15,6 +16,7 @@
 #include <cmath>
 
 namespace {
+constexpr double kPi = 3.14159265358979323846;
 std::vector<Eigen::Matrix3d> layerMetric(const mf::TetMesh& mesh)
 {
   std::vector<Eigen::Matrix3d> A(mesh.points.size(), Eigen::Matrix3d::Identity());
@@ -183,20 +185,41 @@ TEST(OctreeOptimizer, BoundaryRefinedBall)
   for (double e : s.field.localEnergy)
     sum += e;
   EXPECT_NEAR(sum, s.field.finalEnergy, 1e-12 * s.field.finalEnergy);
-  // Aligned leaves: one frame axis along the surface's normal in the leaf (A = I).
-  int aligned = 0;
-  for (std::size_t l = 0; l < s.leaves.nodes.size(); ++l) {
-    if (s.field.kind[l] != mf::VoxelKind::Aligned)
-      continue;
-    ++aligned;
-    const Eigen::Vector3d x = t.centre(s.leaves.nodes[l]);
-    const Eigen::Vector3d half = 0.5 * t.cellSize(t.node(s.leaves.nodes[l]).level);
-    mf::BoundaryNormals bn = surface.boxNormals(Eigen::AlignedBox3d(x - half, x + half));
-    if (bn.count == 0)
-      bn = surface.nearestNormals(x, 1e-6 * t.cellSize(5).minCoeff());
-    const Eigen::Matrix3d R = s.field.rotation[l].toRotationMatrix();
-    EXPECT_NEAR((R.transpose() * bn.n[0]).cwiseAbs().maxCoeff(), 1, 1e-12);
-  }
-  EXPECT_GT(aligned, 1000);
+  // Aligned leaves: one frame axis along the surface's normal in the leaf (A = I), by the voxels'
+  // rule: the mean inside the cube within the largest blend of the nearest triangle's normal,
+  // else that normal (the nearest triangle's too where the surface misses the cube). With blend
+  // 0 every aligned leaf takes the nearest triangle's normal. `apart` counts the leaves whose
+  // normal is more than 1 degree from the mean, so that a solve ignoring the blend fails here (on
+  // this coarse ball: 7 leaves with the default 10 degrees, 1007 with 0).
+  auto checkAligned = [&](const mf::OctreeSolve& solve, double blend, int* apart) {
+    int aligned = 0;
+    for (std::size_t l = 0; l < solve.leaves.nodes.size(); ++l) {
+      if (solve.field.kind[l] != mf::VoxelKind::Aligned)
+        continue;
+      ++aligned;
+      const Eigen::Vector3d x = t.centre(solve.leaves.nodes[l]);
+      const Eigen::Vector3d half = 0.5 * t.cellSize(t.node(solve.leaves.nodes[l]).level);
+      const Eigen::AlignedBox3d box(x - half, x + half);
+      const double tie = 1e-6 * t.cellSize(5).minCoeff();
+      const mf::BoundaryNormals bn = mf::blendedBoundaryNormals(surface, box, x, blend, true, tie);
+      const mf::BoundaryNormals mean = surface.boxNormals(box);
+      if (mean.count == 1 && std::abs(mean.n[0].dot(bn.n[0])) < std::cos(kPi / 180))
+        ++*apart;
+      const Eigen::Matrix3d R = solve.field.rotation[l].toRotationMatrix();
+      EXPECT_NEAR((R.transpose() * bn.n[0]).cwiseAbs().maxCoeff(), 1, 1e-12) << "blend " << blend;
+    }
+    return aligned;
+  };
+  int apart = 0;
+  EXPECT_GT(checkAligned(s, 10, &apart), 1000);
+  EXPECT_GT(apart, 0);
+  const mf::OctreeSolve nearest = mf::solveOctreeFrameField(
+    mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt, 3, 0.0);
+  apart = 0;
+  EXPECT_GT(checkAligned(nearest, 0, &apart), 1000);
+  EXPECT_GT(apart, 500);
+  EXPECT_THROW(mf::solveOctreeFrameField(
+                 mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt, 3, 91.0),
+               mf::InputError);
 }
 } // namespace

@@ -73,6 +73,16 @@
         <DoubleRangeDomain name="range" min="0" max="100" />
         <Documentation>Distance of the singular criterion, in leaf sizes.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumNormalBlend" command="SetMaximumNormalBlend"
+                            number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="90" />
+        <Documentation>
+          Off the sharp features a boundary leaf is aligned with the area-weighted mean normal of
+          the surface inside its cube where that is at most this many degrees from the normal of
+          the triangle nearest to its centre, else with that triangle's normal (as Frame Field's
+          voxels). 0: always the nearest triangle's; 90: always the mean.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="ResampleDepth" command="SetResampleDepth" number_of_elements="1"
                          default_values="-1">
         <IntRangeDomain name="range" min="-1" max="10" />
@@ -128,6 +138,9 @@
         <Property name="HolonomyThreshold" />
         <Property name="SingularDepth" />
         <Property name="SingularBand" />
+      </PropertyGroup>
+      <PropertyGroup label="Boundary">
+        <Property name="MaximumNormalBlend" />
       </PropertyGroup>
       <PropertyGroup label="Solve">
         <Property name="Scheme" />
