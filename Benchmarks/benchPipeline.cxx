@@ -25,8 +25,9 @@
 // the same threads (24 bytes per element counted, as STREAM does), and one D(R) v applied from
 // cached Euler phases (192 bytes per transport, the old optimiser's table) against one applied
 // from the quaternion (32 bytes, what the optimiser reads), from ZYZ Euler angles (24 bytes, 3
-// cos/sin pairs per application) and from the quaternion four at a time in SIMD lanes
-// (mf::applyWignerBatch, what the optimiser runs), streaming over 2^20 transports.
+// cos/sin pairs per application), from the quaternion four at a time in SIMD lanes
+// (mf::applyWignerBatch, what --double-precision runs) and eight at a time in float lanes
+// (mf::applyWignerBatchFloat, what the compact default runs), streaming over 2^20 transports.
 // Per depth, the finest level's heat steps and projections are converted to bytes moved (the
 // model in kHeatBytes...) and GB/s, to compare with the triad.
 #include "benchCommon.h"
@@ -81,9 +82,19 @@ int usage()
 // r, p (144). One CG iteration: Laplacian pass reads p (72), transports (96), 3 bytes, writes q
 // (72); residual pass reads r, q (144), writes r (72); update pass reads x, p, r (216), writes
 // x, p (144), 2 bytes. Projection: reads x (72), the rotation (32), 2 bytes; writes both (104).
-constexpr double kHeatStartBytes = 72 + 96 + 3 + 144;
-constexpr double kCGIterationBytes = (72 + 96 + 3 + 72) + (144 + 72 + 1) + (216 + 144 + 2);
-constexpr double kProjectionBytes = 72 + 32 + 2 + 104;
+// Those are the double path's; the compact default stores vectors (36) and rotations (16) in
+// float, the transports stay double.
+struct PassBytes
+{
+  double heatStart, cgIteration, projection;
+};
+PassBytes passBytes(bool singlePrecision)
+{
+  const double v = singlePrecision ? 36 : 72, rot = singlePrecision ? 16 : 32;
+  return {v + 96 + 3 + 2 * v,
+          (v + 96 + 3 + v) + (2 * v + v + 1) + (3 * v + 2 * v + 2),
+          v + rot + 2 + v + rot};
+}
 
 // Best of 5 STREAM-like triads over 3 arrays of 2^24 doubles on the given threads, in GB/s.
 double triadGBs(int threads)
@@ -142,9 +153,14 @@ void countTransports(vtkImageData* image, double tolerance, long long* links, lo
 }
 
 // CPU ns per D(R) v over 2^20 random transports (one thread): from cached phases, from
-// quaternions, from ZYZ angles, and from quaternions four at a time (mf::applyWignerBatch, in runs
-// of 32 as the optimiser calls it).
-void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs, double* batchNs)
+// quaternions, from ZYZ angles, from quaternions four at a time (mf::applyWignerBatch, in runs
+// of 32 as the optimiser calls it, what the double path runs) and eight at a time in float lanes
+// on float vectors (mf::applyWignerBatchFloat, what the compact default runs).
+void wignerRates(double* cachedNs,
+                 double* onTheFlyNs,
+                 double* anglesNs,
+                 double* batchNs,
+                 double* floatNs)
 {
   const int n = 1 << 20;
   mf::SplitMix rng(7);
@@ -159,9 +175,14 @@ void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs, double*
     x[i] = mf::frameSH(mf::randomRotation(rng));
   }
   std::vector<mf::WignerBatchItem> items(n);
-  for (int i = 0; i < n; ++i)
+  std::vector<Eigen::Matrix<float, 9, 1>> xf(n), yf(n);
+  std::vector<mf::WignerBatchItemF> itemsF(n);
+  for (int i = 0; i < n; ++i) {
     items[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), x[i].data(), y[i].data()};
-  double best[4] = {1e30, 1e30, 1e30, 1e30};
+    xf[i] = x[i].cast<float>();
+    itemsF[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), xf[i].data(), yf[i].data()};
+  }
+  double best[5] = {1e30, 1e30, 1e30, 1e30, 1e30};
   for (int rep = 0; rep < 3; ++rep) {
     double t = threadSeconds();
     for (int i = 0; i < n; ++i)
@@ -179,11 +200,16 @@ void wignerRates(double* cachedNs, double* onTheFlyNs, double* anglesNs, double*
     for (int i = 0; i < n; i += 32)
       mf::applyWignerBatch(items.data() + i, 32, false);
     best[3] = std::min(best[3], (threadSeconds() - t) / n * 1e9);
+    t = threadSeconds();
+    for (int i = 0; i < n; i += 32)
+      mf::applyWignerBatchFloat(itemsF.data() + i, 32, false);
+    best[4] = std::min(best[4], (threadSeconds() - t) / n * 1e9);
   }
   *cachedNs = best[0] + 0 * y[n / 2][0];
   *onTheFlyNs = best[1];
   *anglesNs = best[2];
   *batchNs = best[3];
+  *floatNs = best[4];
 }
 
 // Resident memory around one stage: before, the stage's own peak, after (MiB).
@@ -262,19 +288,21 @@ int main(int argc, char** argv)
               singlePrecision ? "" : ", double precision");
 
   const double triad = triadGBs(common.threads);
-  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0, batchNs = 0;
-  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs, &batchNs);
+  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0, batchNs = 0, floatNs = 0;
+  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs, &batchNs, &floatNs);
   std::printf("machine: STREAM-like triad %.2f GB/s on %d threads; D(R) v (1 thread, 2^20 "
               "transports streamed, CPU time): %.1f ns from cached phases (192 B each), %.1f ns "
               "from the quaternion (32 B), %.1f ns from ZYZ angles (24 B), %.1f ns from the "
-              "quaternion four at a time (%s, what the optimiser runs)\n",
+              "quaternion four at a time (%s, what --double-precision runs), %.1f ns eight at "
+              "a time in float (what the compact default runs)\n",
               triad,
               threadCount,
               cachedNs,
               onTheFlyNs,
               anglesNs,
               batchNs,
-              mf::wignerBatchUsesAvx2() ? "AVX2" : "SSE2");
+              mf::wignerBatchUsesAvx2() ? "AVX2" : "SSE2",
+              floatNs);
 
   for (int depth = common.firstDepth; depth <= common.lastDepth; ++depth) {
     StageMemory mMetric, mCoefficients, mFrames, mSingular;
@@ -411,10 +439,11 @@ int main(int argc, char** argv)
                 100.0 * static_cast<double>(rotated) / static_cast<double>(std::max(links, 1LL)),
                 2.0 * static_cast<double>(rotated) / static_cast<double>(n));
     if (f >= 0 && lcg && lh && lp) {
+      const PassBytes bytes = passBytes(singlePrecision);
       const double its = li->GetTuple1(f), cg = lcg->GetTuple1(f);
       const double heatBytes =
-        static_cast<double>(n) * ((its + 1) * kHeatStartBytes + cg * kCGIterationBytes);
-      const double projectionBytes = static_cast<double>(n) * its * kProjectionBytes;
+        static_cast<double>(n) * ((its + 1) * bytes.heatStart + cg * bytes.cgIteration);
+      const double projectionBytes = static_cast<double>(n) * its * bytes.projection;
       std::printf(
         "  finest level: %d iterations, %d CG iterations; heat steps %.2f s wall, %.0f "
         "B per voxel per CG iteration, %.2f GB/s (%.0f %% of the triad); projections "
@@ -423,7 +452,7 @@ int main(int argc, char** argv)
         static_cast<int>(its),
         static_cast<int>(cg),
         lh->GetTuple1(f),
-        kCGIterationBytes,
+        bytes.cgIteration,
         heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9,
         100.0 * heatBytes / std::max(lh->GetTuple1(f), 1e-9) / 1e9 / triad,
         lp->GetTuple1(f),
@@ -450,7 +479,7 @@ int main(int argc, char** argv)
                     100.0 * heatBytes / (hc / threadCount) / 1e9 / triad,
                     pc,
                     pc / perVoxelIteration * 1e9,
-                    kProjectionBytes,
+                    bytes.projection,
                     projectionBytes / (pc / threadCount) / 1e9);
       }
     }

@@ -3,9 +3,11 @@
 // The frame optimiser's neighbour values moved to each voxel, D(R_qp) x_q for every link (q the
 // neighbour, p the voxel), for a run of consecutive voxels at a time: the transports of the run
 // go through applyWignerBatch (mfWignerBatch.h) four at a time instead of one WignerD each,
-// which is what the Laplacian, the heat step's start and the energy spend their time on. The
-// values are those of WignerD(T).apply / applyTranspose bit for bit, so the loops that consume
-// them add them up exactly as before.
+// which is what the Laplacian, the heat step's start and the energy spend their time on. With
+// double work vectors the values are those of WignerD(T).apply / applyTranspose bit for bit; with
+// the compact float ones they come from the float lanes (applyWignerBatchFloat, eight at a
+// time, within a few float roundings of them: the vectors themselves are stored rounded to
+// float).
 #include "mfFrameLevels.h"
 #include "mfWignerBatch.h"
 
@@ -15,8 +17,8 @@
 #include <vector>
 
 namespace mf {
-/// Runs of up to kRun voxels: 6 x kRun transported values (and as many staged float inputs)
-/// stay in the first-level cache.
+/// Runs of up to kRun voxels: 6 x kRun transported values (V: SH9 or float) stay in the
+/// first-level cache.
 template<class V>
 class TransportedNeighbours
 {
@@ -42,15 +44,18 @@ public:
           const long long q = minus ? v - s : v + s;
           const Eigen::Quaterniond t = in.transportAt(a, minus ? q : v);
           const int i = static_cast<int>(v - b);
-          SH9& out = this->Value[slot][i];
-          const double* xq = this->input(x, q, slot, i);
+          V& out = this->Value[slot][i];
+          const V& xq = x[static_cast<std::size_t>(q)];
           if (isIdentityTransport(t, L.identityTolerance2)) {
-            out = Eigen::Map<const SH9>(xq);
+            out = xq;
             continue;
           }
-          this->Items[count++] = WignerBatchItem{t.w(), t.x(), t.y(), t.z(), xq, out.data()};
+          this->Items[count++] = Item{t.w(), t.x(), t.y(), t.z(), xq.data(), out.data()};
         }
-        applyWignerBatch(this->Items, count, !minus);
+        if constexpr (std::is_same_v<V, SH9>)
+          applyWignerBatch(this->Items, count, !minus);
+        else
+          applyWignerBatchFloat(this->Items, count, !minus);
       }
     }
   }
@@ -64,30 +69,23 @@ public:
     const int i = static_cast<int>(v - this->Begin);
     for (int a = 0; a < 3; ++a) {
       if (plusLink(l, a))
-        f(L.weight[a], this->Value[2 * a][i]);
+        f(L.weight[a], asDouble(this->Value[2 * a][i]));
       if (minusLink(l, a))
-        f(L.weight[a], this->Value[2 * a + 1][i]);
+        f(L.weight[a], asDouble(this->Value[2 * a + 1][i]));
     }
   }
 
 private:
-  // x_q as doubles: in place for double work vectors, else rounded up into Stage.
-  const double* input(const std::vector<V>& x, long long q, int slot, int i)
-  {
-    if constexpr (std::is_same_v<V, SH9>) {
-      (void)slot;
-      (void)i;
-      return x[static_cast<std::size_t>(q)].data();
-    } else {
-      this->Stage[slot][i] = x[static_cast<std::size_t>(q)].template cast<double>();
-      return this->Stage[slot][i].data();
-    }
-  }
+  // Double work vectors go through the double lanes (the values of WignerD bit for bit), float
+  // ones (the compact default) through the float lanes, which read them as stored.
+  // (The float lanes compute in float, so their values are stored without loss as float.)
+  using Item = std::conditional_t<std::is_same_v<V, SH9>, WignerBatchItem, WignerBatchItemF>;
+  static const SH9& asDouble(const SH9& t) { return t; }
+  static SH9 asDouble(const Eigen::Matrix<float, 9, 1>& t) { return t.template cast<double>(); }
 
   long long Begin = 0;
-  SH9 Value[6][kRun];
-  std::conditional_t<std::is_same_v<V, SH9>, char, SH9> Stage[6][kRun];
-  WignerBatchItem Items[kRun];
+  V Value[6][kRun];
+  Item Items[kRun];
 };
 
 /// body(v, neighbours) for v = b..e-1 in order, the neighbours filled run by run.

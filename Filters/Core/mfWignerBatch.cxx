@@ -9,7 +9,9 @@
 // for the portable target (SSE2 on x86-64: two instructions per operation) and for AVX2, picked
 // at run time. The AVX2 copy enables neither FMA nor anything that could contract a * b + c, so
 // both copies round exactly as WignerD does: the phases and factors are the templates of
-// mfWignerFactors.h that WignerD runs in double.
+// mfWignerFactors.h that WignerD runs in double. The float kernel (8 floats, applyWignerBatchFloat)
+// runs the same factor templates with float constants and its own phases, twice as many lanes
+// per instruction; it is not meant to round as WignerD does (testWignerBatch bounds its error).
 #if defined(__GNUC__) && defined(__x86_64__)
 #define MF_WIGNER_BATCH_DISPATCH 1
 #endif
@@ -21,12 +23,28 @@ namespace mf {
 namespace {
 typedef double V4 __attribute__((vector_size(32)));
 typedef long long M4 __attribute__((vector_size(32)));
+typedef float F8 __attribute__((vector_size(32)));
+typedef float F4 __attribute__((vector_size(16)));
+// Unaligned views (a vector of 9 floats starts anywhere): loads and stores in registers, not
+// through a copy on the stack.
+typedef float F8u __attribute__((vector_size(32), aligned(4), may_alias));
+typedef double V4u __attribute__((vector_size(32), aligned(8), may_alias));
+typedef double D4 __attribute__((vector_size(32)));
+typedef int M8 __attribute__((vector_size(32)));
 #define MF_LANES inline __attribute__((always_inline))
 
 MF_LANES V4 sqrt4(const V4& a)
 {
   V4 r;
   for (int l = 0; l < 4; ++l)
+    r[l] = std::sqrt(a[l]);
+  return r;
+}
+
+MF_LANES F8 sqrt8(const F8& a)
+{
+  F8 r;
+  for (int l = 0; l < 8; ++l)
     r[l] = std::sqrt(a[l]);
   return r;
 }
@@ -77,6 +95,152 @@ MF_LANES void group4(const WignerBatchItem* items, int m)
   }
 }
 
+// The phases in float: e^{i alpha} = a^ b^, e^{i gamma} = a^ conj(b^) with the unit complex
+// numbers a^ = (w + iz) / |a|, b^ = (y - ix) / |b| (genericPhases' a b / p, one factor at a time,
+// so that no product of two small squares can underflow), and e^{i beta} as there. Where
+// |b|^2 <= 1e-20 |q|^2 (beta below 2e-10) b^ is taken as 1, where |a|^2 is that small a^ is:
+// D(R) then depends only on alpha + gamma (alpha - gamma), which a^ b^ and a^ conj(b^) still give,
+// and the rest moves D by O(beta) (pi - beta), far below float rounding. ok[l] = 0 where |q|^2 is
+// outside [1e-10, 1e30] (float range) or not finite: that lane takes WignerD in double.
+MF_LANES M8 phases8(const F8& w, const F8& x, const F8& y, const F8& z, F8 C[3][4], F8 S[3][4])
+{
+  const F8 r1sq = w * w + z * z;
+  const F8 r2sq = x * x + y * y;
+  const F8 nsq = r1sq + r2sq;
+  const F8 inv = 1.0f / nsq;
+  const F8 ra = sqrt8(r1sq), rb = sqrt8(r2sq);
+  const M8 aOk = r1sq > 1e-20f * nsq, bOk = r2sq > 1e-20f * nsq;
+  const F8 ia = 1.0f / ra, ib = 1.0f / rb;
+  const F8 zero = {}, one = zero + 1.0f;
+  const F8 aw = aOk ? w * ia : one, az = aOk ? z * ia : zero;
+  const F8 by = bOk ? y * ib : one, bx = bOk ? x * ib : zero;
+  wigner::powers<F8, float>(aw * by + az * bx, az * by - aw * bx, C[0], S[0]);
+  wigner::powers<F8, float>((r1sq - r2sq) * inv, 2.0f * ra * rb * inv, C[1], S[1]);
+  wigner::powers<F8, float>(aw * by - az * bx, aw * bx + az * by, C[2], S[2]);
+  return (nsq >= 1e-10f) & (nsq <= 1e30f);
+}
+
+// The 8 x 8 transpose of r (r[l][k] -> r[k][l]) in 24 shuffles, the usual unpack / shufps /
+// 128-bit-lane sequence: it turns 8 items' first 8 floats into 8 lane vectors and back.
+#define MF_SHUF8(a, b, i0, i1, i2, i3, i4, i5, i6, i7)                                             \
+  __builtin_shufflevector(a, b, i0, i1, i2, i3, i4, i5, i6, i7)
+MF_LANES void transpose8(F8 r[8])
+{
+  F8 t[8], u[8];
+  for (int p = 0; p < 4; ++p) {
+    t[2 * p] = MF_SHUF8(r[2 * p], r[2 * p + 1], 0, 8, 1, 9, 4, 12, 5, 13);
+    t[2 * p + 1] = MF_SHUF8(r[2 * p], r[2 * p + 1], 2, 10, 3, 11, 6, 14, 7, 15);
+  }
+  for (int h = 0; h < 2; ++h) {
+    u[4 * h] = MF_SHUF8(t[4 * h], t[4 * h + 2], 0, 1, 8, 9, 4, 5, 12, 13);
+    u[4 * h + 1] = MF_SHUF8(t[4 * h], t[4 * h + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+    u[4 * h + 2] = MF_SHUF8(t[4 * h + 1], t[4 * h + 3], 0, 1, 8, 9, 4, 5, 12, 13);
+    u[4 * h + 3] = MF_SHUF8(t[4 * h + 1], t[4 * h + 3], 2, 3, 10, 11, 6, 7, 14, 15);
+  }
+  for (int k = 0; k < 4; ++k) {
+    r[k] = MF_SHUF8(u[k], u[k + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+    r[k + 4] = MF_SHUF8(u[k], u[k + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  }
+}
+
+// Eight items in and out of the lanes (the last group padded with copies of its first item,
+// whose results are dropped). Shuffles (AVX2): whole-vector loads and stores moved by shuffles,
+// as lane by lane writes would go through the stack, where a 32-byte load of smaller stores
+// stalls store forwarding; every vector has 9 floats, so its first 8 are one 32-byte vector.
+// Without AVX the 32-byte shuffles become scalar code, so the portable copy moves lane by lane.
+// Either way the lanes hold the same values: the two copies give the same bits.
+template<bool Shuffles>
+MF_LANES void loadItems8(const WignerBatchItemF* const it[8], F8& w, F8& x, F8& y, F8& z, F8 v[9])
+{
+  if (!Shuffles) {
+    for (int l = 0; l < 8; ++l) {
+      w[l] = static_cast<float>(it[l]->w);
+      x[l] = static_cast<float>(it[l]->x);
+      y[l] = static_cast<float>(it[l]->y);
+      z[l] = static_cast<float>(it[l]->z);
+      for (int k = 0; k < 9; ++k)
+        v[k][l] = it[l]->in[k];
+    }
+    return;
+  }
+  F4 q[8];
+  for (int l = 0; l < 8; ++l) {
+    // w, x, y, z are consecutive.
+    q[l] = __builtin_convertvector(V4(*reinterpret_cast<const V4u*>(&it[l]->w)), F4);
+  }
+  F8 Q[4];
+  for (int l = 0; l < 4; ++l)
+    Q[l] = __builtin_shufflevector(q[l], q[l + 4], 0, 1, 2, 3, 4, 5, 6, 7);
+  const F8 u0 = MF_SHUF8(Q[0], Q[1], 0, 8, 1, 9, 4, 12, 5, 13);
+  const F8 u1 = MF_SHUF8(Q[0], Q[1], 2, 10, 3, 11, 6, 14, 7, 15);
+  const F8 u2 = MF_SHUF8(Q[2], Q[3], 0, 8, 1, 9, 4, 12, 5, 13);
+  const F8 u3 = MF_SHUF8(Q[2], Q[3], 2, 10, 3, 11, 6, 14, 7, 15);
+  w = MF_SHUF8(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13);
+  x = MF_SHUF8(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
+  y = MF_SHUF8(u1, u3, 0, 1, 8, 9, 4, 5, 12, 13);
+  z = MF_SHUF8(u1, u3, 2, 3, 10, 11, 6, 7, 14, 15);
+  for (int l = 0; l < 8; ++l)
+    v[l] = *reinterpret_cast<const F8u*>(it[l]->in);
+  v[8] = F8{it[0]->in[8],
+            it[1]->in[8],
+            it[2]->in[8],
+            it[3]->in[8],
+            it[4]->in[8],
+            it[5]->in[8],
+            it[6]->in[8],
+            it[7]->in[8]};
+  transpose8(v);
+}
+
+template<bool Transpose, bool Shuffles>
+MF_LANES void group8(const WignerBatchItemF* items, int m)
+{
+  const WignerBatchItemF* it[8];
+  for (int l = 0; l < 8; ++l)
+    it[l] = items + (l < m ? l : 0);
+  F8 w, x, y, z, v[9] = {}, C[3][4], S[3][4], out[9];
+  loadItems8<Shuffles>(it, w, x, y, z, v);
+  const M8 ok = phases8(w, x, y, z, C, S);
+  if (Transpose)
+    wigner::applyTranspose<F8, float>(C, S, v, out);
+  else
+    wigner::apply<F8, float>(C, S, v, out);
+  if (Shuffles)
+    transpose8(out);
+  for (int l = 0; l < m; ++l) {
+    const WignerBatchItemF& i = items[l];
+    if (!ok[l]) {
+      const WignerD d(Eigen::Quaterniond(i.w, i.x, i.y, i.z));
+      const SH9 in = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(i.in).cast<double>();
+      Eigen::Map<Eigen::Matrix<float, 9, 1>>(i.out) =
+        (Transpose ? d.applyTranspose(in) : d.apply(in)).cast<float>();
+    } else if (Shuffles) {
+      *reinterpret_cast<F8u*>(i.out) = out[l];
+      i.out[8] = out[8][l];
+    } else {
+      for (int k = 0; k < 9; ++k)
+        i.out[k] = out[k][l];
+    }
+  }
+}
+
+template<bool Shuffles>
+MF_LANES void batchFloat(const WignerBatchItemF* items, int n, bool transpose)
+{
+  for (int i = 0; i < n; i += 8) {
+    const int m = n - i < 8 ? n - i : 8;
+    if (transpose)
+      group8<true, Shuffles>(items + i, m);
+    else
+      group8<false, Shuffles>(items + i, m);
+  }
+}
+
+void batchFloatPortable(const WignerBatchItemF* items, int n, bool transpose)
+{
+  batchFloat<false>(items, n, transpose);
+}
+
 MF_LANES void batch(const WignerBatchItem* items, int n, bool transpose)
 {
   for (int i = 0; i < n; i += 4) {
@@ -99,6 +263,13 @@ __attribute__((target("avx2"))) void batchAvx2(const WignerBatchItem* items, int
   batch(items, n, transpose);
 }
 
+__attribute__((target("avx2"))) void batchFloatAvx2(const WignerBatchItemF* items,
+                                                    int n,
+                                                    bool transpose)
+{
+  batchFloat<true>(items, n, transpose);
+}
+
 bool hasAvx2()
 {
   static const bool has = __builtin_cpu_supports("avx2");
@@ -116,6 +287,17 @@ void applyWignerBatch(const WignerBatchItem* items, int n, bool transpose, bool 
   }
 #endif
   batchPortable(items, n, transpose);
+}
+
+void applyWignerBatchFloat(const WignerBatchItemF* items, int n, bool transpose, bool portable)
+{
+#ifdef MF_WIGNER_BATCH_DISPATCH
+  if (!portable && hasAvx2()) {
+    batchFloatAvx2(items, n, transpose);
+    return;
+  }
+#endif
+  batchFloatPortable(items, n, transpose);
 }
 
 bool wignerBatchUsesAvx2()

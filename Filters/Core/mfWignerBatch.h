@@ -24,6 +24,24 @@ struct WignerBatchItem
 /// or non-finite quaternion. portable: the SSE2 code even where AVX2 is available (for tests).
 void applyWignerBatch(const WignerBatchItem* items, int n, bool transpose, bool portable = false);
 
+/// One pair for the float lanes: the quaternion as above, the vector in float (the compact work
+/// vectors of the frame optimiser) and the result in float (what the float lanes compute).
+struct WignerBatchItemF
+{
+  double w, x, y, z;
+  const float* in; ///< 9 floats
+  float* out;      ///< 9 floats, may not alias in
+};
+
+/// out_i = D(R(q_i)) in_i (or D^T) computed in float arithmetic, eight pairs at a time (AVX2;
+/// two halves of four on SSE2): within 2e-6 |in_i| of the exact product (testWignerBatch),
+/// about the rounding of the float inputs, at half the cost of the double lanes. Throws
+/// mf::InputError like WignerD for a zero or non-finite quaternion.
+void applyWignerBatchFloat(const WignerBatchItemF* items,
+                           int n,
+                           bool transpose,
+                           bool portable = false);
+
 /// Whether applyWignerBatch runs on AVX2 on this machine (else SSE2).
 bool wignerBatchUsesAvx2();
 } // namespace mf

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace {
@@ -81,7 +82,111 @@ void checkBatch(bool transpose, bool portable)
   EXPECT_EQ(differ, 0);
 #endif
 }
+// The float lanes against WignerD in double, on float inputs (the optimiser's stored vectors).
+// Bound: the quaternion's components round by u = 2^-24 (a rotation error of at most ~2u, moved
+// by at most l = 4 times that in band 4: 8u |v|); the phases are a few float operations each
+// (cos/sin of 4 beta after 4 complex products: ~20u); each of the five sparse factors rounds
+// every output once or twice per term (<= 4u |v| each, the factors being orthogonal): all in all
+// about 50u = 3e-6 |v| in the worst case; errors of random sign add up as a square root, so the
+// typical error is a few u. Measured: max 1.0e-6 |v|, rms 3.7e-7 |v| over these items.
+using SH9f = Eigen::Matrix<float, 9, 1>;
+
+// Max and rms of |out - WignerD(q) in| / |in| over the items, for each instruction set; differ:
+// the entries where the two instruction sets disagree (none: both copies perform the same float
+// operations).
+void floatLaneErrors(bool transpose, double err[2], double rms[2], int* differ)
+{
+  const std::vector<Eigen::Quaterniond> q = testQuaternions(397);
+  const int n = static_cast<int>(q.size());
+  mf::SplitMix rng(9);
+  std::vector<SH9f> in(n);
+  std::vector<SH9f> out[2] = {std::vector<SH9f>(n, SH9f::Constant(NAN)),
+                              std::vector<SH9f>(n, SH9f::Constant(NAN))};
+  std::vector<mf::WignerBatchItemF> items(n);
+  for (int i = 0; i < n; ++i)
+    in[i] = (i % 2 ? mf::frameSH(mf::randomRotation(rng)) : SH9::Random()).cast<float>();
+  for (int portable = 0; portable < 2; ++portable) {
+    for (int i = 0; i < n; ++i)
+      items[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), in[i].data(), out[portable][i].data()};
+    mf::applyWignerBatchFloat(items.data(), n, transpose, portable);
+    double sum2 = 0;
+    err[portable] = 0;
+    for (int i = 0; i < n; ++i) {
+      const mf::WignerD d(q[i]);
+      const SH9 x = in[i].cast<double>();
+      const SH9 ref = transpose ? d.applyTranspose(x) : d.apply(x);
+      const double e = (out[portable][i].cast<double>() - ref).norm() / x.norm();
+      err[portable] = std::max(err[portable], e);
+      sum2 += e * e;
+    }
+    rms[portable] = std::sqrt(sum2 / n);
+  }
+  *differ = 0;
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 9; ++k)
+      *differ += out[0][i][k] != out[1][i][k];
+}
 } // namespace
+
+TEST(WignerBatch, FloatLanesWithinTheirRoundingOfWignerD)
+{
+  for (const bool transpose : {false, true}) {
+    double err[2], rms[2];
+    int differ = -1;
+    floatLaneErrors(transpose, err, rms, &differ);
+    for (int portable = 0; portable < 2; ++portable) {
+      EXPECT_LT(err[portable], 3e-6) << "transpose " << transpose << " portable " << portable;
+      EXPECT_LT(rms[portable], 1e-6) << "transpose " << transpose << " portable " << portable;
+      // Not accidentally the double code: float rounding shows.
+      EXPECT_GT(err[portable], 1e-8);
+      std::printf("float lanes%s%s: max %.3g, rms %.3g relative\n",
+                  portable ? " (SSE2)" : "",
+                  transpose ? ", transpose" : "",
+                  err[portable],
+                  rms[portable]);
+    }
+    // Same float operations on both instruction sets: the compact field does not depend on the
+    // machine.
+    EXPECT_EQ(differ, 0) << "transpose " << transpose;
+  }
+}
+
+TEST(WignerBatch, FloatLanesEdgeCases)
+{
+  // Empty, one item, and beta within 1e-12 of 0 and pi (b^ or a^ taken as 1: D depends on
+  // alpha + gamma or alpha - gamma only), a quaternion below the float range (WignerD in double).
+  mf::applyWignerBatchFloat(nullptr, 0, false);
+  const std::vector<Eigen::Quaterniond> q = {
+    Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized(),
+    Eigen::Quaterniond(std::cos(0.4), 1e-13, -2e-13, std::sin(0.4)),
+    Eigen::Quaterniond(1e-13, std::cos(1.1), std::sin(1.1), 3e-13),
+    Eigen::Quaterniond(1, 0, 0, 0),
+    Eigen::Quaterniond(0, 0, 1, 0),
+    Eigen::Quaterniond(3e-7, 2e-7, 0, 1e-7)};
+  const SH9f in = SH9f::LinSpaced(-1, 1);
+  for (const bool portable : {false, true})
+    for (int i = 0; i < static_cast<int>(q.size()); ++i) {
+      SH9f out;
+      const mf::WignerBatchItemF item{
+        q[i].w(), q[i].x(), q[i].y(), q[i].z(), in.data(), out.data()};
+      mf::applyWignerBatchFloat(&item, 1, false, portable);
+      EXPECT_LT((out.cast<double>() - mf::applyWigner(q[i], in.cast<double>())).norm(),
+                3e-6 * in.norm())
+        << "item " << i;
+      mf::applyWignerBatchFloat(&item, 1, true, portable);
+      EXPECT_LT((out.cast<double>() - mf::applyWignerTranspose(q[i], in.cast<double>())).norm(),
+                3e-6 * in.norm())
+        << "item " << i;
+    }
+  std::vector<SH9f> out(3);
+  std::vector<mf::WignerBatchItemF> items;
+  for (int i = 0; i < 3; ++i)
+    items.push_back({1, 0.5, 0.5, 0.5, in.data(), out[i].data()});
+  items[1].w = items[1].x = items[1].y = items[1].z = 0;
+  EXPECT_THROW(mf::applyWignerBatchFloat(items.data(), 3, false), mf::InputError);
+  items[1].w = NAN;
+  EXPECT_THROW(mf::applyWignerBatchFloat(items.data(), 3, true, true), mf::InputError);
+}
 
 TEST(WignerBatch, EqualsWignerDAndTheMatrixExponential)
 {
