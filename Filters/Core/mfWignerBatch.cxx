@@ -102,7 +102,9 @@ MF_LANES void group4(const WignerBatchItem* items, int m)
 // D(R) then depends only on alpha + gamma (alpha - gamma), which a^ b^ and a^ conj(b^) still give,
 // and the rest moves D by O(beta) (pi - beta), far below float rounding. ok[l] = 0 where |q|^2 is
 // outside [1e-10, 1e30] (float range) or not finite: that lane takes WignerD in double.
-MF_LANES M8 phases8(const F8& w, const F8& x, const F8& y, const F8& z, F8 C[3][4], F8 S[3][4])
+// c[k], s[k]: cos and sin of alpha, beta, gamma (k = 0, 1, 2); their multiples are formed where
+// they are used (applyFloat), so that fewer vectors live at once.
+MF_LANES M8 phases8(const F8& w, const F8& x, const F8& y, const F8& z, F8 c[3], F8 s[3])
 {
   const F8 r1sq = w * w + z * z;
   const F8 r2sq = x * x + y * y;
@@ -114,10 +116,38 @@ MF_LANES M8 phases8(const F8& w, const F8& x, const F8& y, const F8& z, F8 C[3][
   const F8 zero = {}, one = zero + 1.0f;
   const F8 aw = aOk ? w * ia : one, az = aOk ? z * ia : zero;
   const F8 by = bOk ? y * ib : one, bx = bOk ? x * ib : zero;
-  wigner::powers<F8, float>(aw * by + az * bx, az * by - aw * bx, C[0], S[0]);
-  wigner::powers<F8, float>((r1sq - r2sq) * inv, 2.0f * ra * rb * inv, C[1], S[1]);
-  wigner::powers<F8, float>(aw * by - az * bx, aw * bx + az * by, C[2], S[2]);
+  c[0] = aw * by + az * bx;
+  s[0] = az * by - aw * bx;
+  c[1] = (r1sq - r2sq) * inv;
+  s[1] = 2.0f * ra * rb * inv;
+  c[2] = aw * by - az * bx;
+  s[2] = aw * bx + az * by;
   return (nsq >= 1e-10f) & (nsq <= 1e30f);
+}
+
+// wigner::apply / applyTranspose with the multiples of each angle formed just before its Dz.
+template<bool Transpose>
+MF_LANES void applyFloat(const F8 c[3], const F8 s[3], const F8* v, F8* out)
+{
+  F8 C[4], S[4], a[9], b[9];
+  const int first = Transpose ? 0 : 2, last = Transpose ? 2 : 0;
+  wigner::powers<F8, float>(c[first], s[first], C, S);
+  if (Transpose)
+    wigner::dzT<F8>(C, S, v, a);
+  else
+    wigner::dz<F8>(C, S, v, a);
+  wigner::xMul<F8, float>(a, b);
+  wigner::powers<F8, float>(c[1], s[1], C, S);
+  if (Transpose)
+    wigner::dzT<F8>(C, S, b, a);
+  else
+    wigner::dz<F8>(C, S, b, a);
+  wigner::xTMul<F8, float>(a, b);
+  wigner::powers<F8, float>(c[last], s[last], C, S);
+  if (Transpose)
+    wigner::dzT<F8>(C, S, b, out);
+  else
+    wigner::dz<F8>(C, S, b, out);
 }
 
 // The 8 x 8 transpose of r (r[l][k] -> r[k][l]) in 24 shuffles, the usual unpack / shufps /
@@ -198,13 +228,10 @@ MF_LANES void group8(const WignerBatchItemF* items, int m)
   const WignerBatchItemF* it[8];
   for (int l = 0; l < 8; ++l)
     it[l] = items + (l < m ? l : 0);
-  F8 w, x, y, z, v[9] = {}, C[3][4], S[3][4], out[9];
+  F8 w, x, y, z, v[9] = {}, c[3], s[3], out[9];
   loadItems8<Shuffles>(it, w, x, y, z, v);
-  const M8 ok = phases8(w, x, y, z, C, S);
-  if (Transpose)
-    wigner::applyTranspose<F8, float>(C, S, v, out);
-  else
-    wigner::apply<F8, float>(C, S, v, out);
+  const M8 ok = phases8(w, x, y, z, c, s);
+  applyFloat<Transpose>(c, s, v, out);
   if (Shuffles)
     transpose8(out);
   for (int l = 0; l < m; ++l) {
