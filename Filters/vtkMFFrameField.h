@@ -222,7 +222,8 @@ public:
   ///@{
   /// Compact storage (default on; off = the kernel's double arithmetic throughout,
   /// mf::FrameOptimizerOptions::singlePrecision): the optimiser stores its work vectors and
-  /// rotations as floats (computing in double), and the output's `Frame`, `Rotation` and `SH`
+  /// rotations as floats (computing in double, but for the neighbours' transports D(R) v, in
+  /// float lanes), and the output's `Frame`, `Rotation` and `SH`
   /// are float arrays (SH is then the float work vector itself; Frame and Rotation are written
   /// as float by metricfields anyway), which takes the peak memory of a depth-6 run from about
   /// 540 to under 400 bytes per voxel (docs/memory.md). The field differs beyond its last bits

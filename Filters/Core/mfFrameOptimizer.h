@@ -191,7 +191,10 @@ struct FrameOptimizerOptions
   double identityTolerance = 0;
   /// Store the work vectors x, r, p, q (36 instead of 72 bytes each per voxel) and the rotations
   /// (16 instead of 32) in single precision; every operation still computes in double (a stored
-  /// rotation is renormalised when read) and rounds once when it stores; the result is double.
+  /// rotation is renormalised when read) and rounds once when it stores, but the transports
+  /// D(R) v of the neighbours' values, which run in float lanes on the stored floats
+  /// (applyWignerBatchFloat, mfWignerBatch.h; the sums over them are double); the result is
+  /// double.
   /// Off here, so that the kernel's default is its exact double arithmetic (the kernel tests pin
   /// it to 1e-12); vtkMFFrameField and metricfields turn it on by default: the field differs
   /// beyond its last bits, with the same singular graph and the energy within 0.1 % on the

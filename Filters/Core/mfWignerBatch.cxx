@@ -263,7 +263,7 @@ MF_LANES void batchFloat(const WignerBatchItemF* items, int n, bool transpose)
   }
 }
 
-void batchFloatPortable(const WignerBatchItemF* items, int n, bool transpose)
+void batchPortable(const WignerBatchItemF* items, int n, bool transpose)
 {
   batchFloat<false>(items, n, transpose);
 }
@@ -290,9 +290,7 @@ __attribute__((target("avx2"))) void batchAvx2(const WignerBatchItem* items, int
   batch(items, n, transpose);
 }
 
-__attribute__((target("avx2"))) void batchFloatAvx2(const WignerBatchItemF* items,
-                                                    int n,
-                                                    bool transpose)
+__attribute__((target("avx2"))) void batchAvx2(const WignerBatchItemF* items, int n, bool transpose)
 {
   batchFloat<true>(items, n, transpose);
 }
@@ -305,26 +303,32 @@ bool hasAvx2()
 #endif
 } // namespace
 
-void applyWignerBatch(const WignerBatchItem* items, int n, bool transpose, bool portable)
+namespace {
+// The AVX2 copy for the double or the float lanes (by the item type) where the machine has it and
+// the caller allows it, else the portable one.
+template<class Item>
+void dispatch(const Item* items, int n, bool transpose, bool portable)
 {
 #ifdef MF_WIGNER_BATCH_DISPATCH
   if (!portable && hasAvx2()) {
     batchAvx2(items, n, transpose);
     return;
   }
+#else
+  (void)portable;
 #endif
   batchPortable(items, n, transpose);
+}
+} // namespace
+
+void applyWignerBatch(const WignerBatchItem* items, int n, bool transpose, bool portable)
+{
+  dispatch(items, n, transpose, portable);
 }
 
 void applyWignerBatchFloat(const WignerBatchItemF* items, int n, bool transpose, bool portable)
 {
-#ifdef MF_WIGNER_BATCH_DISPATCH
-  if (!portable && hasAvx2()) {
-    batchFloatAvx2(items, n, transpose);
-    return;
-  }
-#endif
-  batchFloatPortable(items, n, transpose);
+  dispatch(items, n, transpose, portable);
 }
 
 bool wignerBatchUsesAvx2()

@@ -34,8 +34,9 @@ struct WignerBatchItemF
 };
 
 /// out_i = D(R(q_i)) in_i (or D^T) computed in float arithmetic, eight pairs at a time (AVX2;
-/// two halves of four on SSE2): within 2e-6 |in_i| of the exact product (testWignerBatch),
-/// about the rounding of the float inputs, at half the cost of the double lanes. Throws
+/// two halves of four on SSE2, the same bits), at half the cost of the double lanes: within
+/// 3e-6 |in_i| of the exact product (the bound testWignerBatch derives; measured 1.0e-6, rms
+/// 3.7e-7: about the rounding of the float inputs). Throws
 /// mf::InputError like WignerD for a zero or non-finite quaternion.
 void applyWignerBatchFloat(const WignerBatchItemF* items,
                            int n,

@@ -49,7 +49,7 @@ std::vector<Option> frameOptions()
      0,
      "",
      "double work vectors and Frame/Rotation/SH arrays: about 40 % more memory, the field to its "
-     "last bits (default: float storage, computing in double; docs/memory.md)"},
+     "last bits (default: float storage, computing in double but D(R) v in float; docs/memory.md)"},
     {"--single-precision", 0, "", "float storage (the default; kept for older command lines)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
     {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},

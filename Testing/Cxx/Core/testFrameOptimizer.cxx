@@ -727,8 +727,8 @@ TEST(FrameOptimizer, MemoryEstimateGrowsLinearly)
 
 TEST(FrameOptimizer, SinglePrecisionKeepsTheGraphAndTheEnergy)
 {
-  // Float work vectors (computing in double): the thesis layers at k = 10 end with the same
-  // singular curves and an energy within 0.1 % of the double run's.
+  // Float work vectors (computing in double, D(R) v in float lanes): the thesis layers at k = 10
+  // end with the same singular curves and an energy within 0.1 % of the double run's.
   const mf::FrameFieldInput in = layers2D(32, 10);
   mf::FrameOptimizerOptions single;
   single.singlePrecision = true;

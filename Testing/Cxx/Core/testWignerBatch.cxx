@@ -178,14 +178,6 @@ TEST(WignerBatch, FloatLanesEdgeCases)
                 3e-6 * in.norm())
         << "item " << i;
     }
-  std::vector<SH9f> out(3);
-  std::vector<mf::WignerBatchItemF> items;
-  for (int i = 0; i < 3; ++i)
-    items.push_back({1, 0.5, 0.5, 0.5, in.data(), out[i].data()});
-  items[1].w = items[1].x = items[1].y = items[1].z = 0;
-  EXPECT_THROW(mf::applyWignerBatchFloat(items.data(), 3, false), mf::InputError);
-  items[1].w = NAN;
-  EXPECT_THROW(mf::applyWignerBatchFloat(items.data(), 3, true, true), mf::InputError);
 }
 
 TEST(WignerBatch, EqualsWignerDAndTheMatrixExponential)
@@ -213,15 +205,24 @@ TEST(WignerBatch, EmptyAndSingleBatches)
   EXPECT_LT((out - mf::applyWignerTranspose(q, in)).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(WignerBatch, BadQuaternionThrowsLikeWignerD)
+// A zero quaternion among good ones throws (AVX2 where there is one), and so does a NaN one
+// (portable copy, transposed): the double lanes (Vector SH9) or the float lanes (SH9f).
+template<class Vector, class Item>
+void expectBadQuaternionsThrow(void (*apply)(const Item*, int, bool, bool))
 {
-  const SH9 in = SH9::Ones();
-  std::vector<SH9> out(5);
-  std::vector<mf::WignerBatchItem> items;
+  const Vector in = Vector::Ones();
+  std::vector<Vector> out(5);
+  std::vector<Item> items;
   for (int i = 0; i < 5; ++i)
     items.push_back({1, 0.5, 0.5, 0.5, in.data(), out[i].data()});
   items[3].w = items[3].x = items[3].y = items[3].z = 0;
-  EXPECT_THROW(mf::applyWignerBatch(items.data(), 5, false), mf::InputError);
+  EXPECT_THROW(apply(items.data(), 5, false, false), mf::InputError);
   items[3].w = NAN;
-  EXPECT_THROW(mf::applyWignerBatch(items.data(), 5, true, true), mf::InputError);
+  EXPECT_THROW(apply(items.data(), 5, true, true), mf::InputError);
+}
+
+TEST(WignerBatch, BadQuaternionThrowsLikeWignerD)
+{
+  expectBadQuaternionsThrow<SH9, mf::WignerBatchItem>(mf::applyWignerBatch);
+  expectBadQuaternionsThrow<SH9f, mf::WignerBatchItemF>(mf::applyWignerBatchFloat);
 }
