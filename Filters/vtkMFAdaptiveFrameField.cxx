@@ -9,6 +9,7 @@
 #include "mfCellMetric.h"
 #include "mfError.h"
 #include "mfFrameOptimizer.h"
+#include "mfInputFile.h"
 #include "mfMetric.h"
 #include "mfTransport.h"
 
@@ -35,6 +36,33 @@
 vtkStandardNewMacro(vtkMFAdaptiveFrameField);
 
 namespace {
+// The kernel's input: the tet mesh, its connection from the metric array, the boundary surface.
+struct KernelInput
+{
+  mf::CellMetric cellMetric; // checked first, as in vtkMFRotationCoefficients
+  mf::TetMesh mesh;
+  std::unique_ptr<mf::Connection> connection;
+  mf::BoundarySurface surface;
+
+  KernelInput(vtkInformation* arrayInfo,
+              vtkDataArray* array,
+              int association,
+              vtkUnstructuredGrid* input,
+              vtkMFAdaptiveFrameField* filter)
+    : cellMetric(mfvtk::cellMetricOf(filter->GetCellMetric())),
+      mesh(mfvtk::toTetMesh(input)),
+      connection(mfvtk::meshConnection(arrayInfo,
+                                       array,
+                                       association,
+                                       input,
+                                       this->mesh,
+                                       static_cast<mf::ConnectionScheme>(filter->GetScheme()),
+                                       this->cellMetric)),
+      surface(mf::meshBoundarySurface(this->mesh))
+  {
+  }
+};
+
 // The frame arrays of vtkMFFrameField, filled per leaf (cells) or per voxel (points).
 struct FrameArrays
 {
@@ -228,22 +256,16 @@ int vtkMFAdaptiveFrameField::RequestInformation(vtkInformation*,
   return 1;
 }
 
-int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
-                                         vtkInformationVector** inputVector,
-                                         vtkInformationVector* outputVector)
+bool vtkMFAdaptiveFrameField::KernelOptions(mf::AdaptiveFrameFieldOptions& o)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
-  vtkUnstructuredGrid* leaves = vtkUnstructuredGrid::GetData(outputVector, 0);
-  vtkImageData* image = vtkImageData::GetData(outputVector, 1);
-  vtkPolyData* graph = vtkPolyData::GetData(outputVector, 2);
   if (this->Depth < 0 || this->Depth > 12) {
     vtkErrorMacro("Depth must be in [0, 12]; got " << this->Depth << ".");
-    return 0;
+    return false;
   }
   const int resample = this->EffectiveResampleDepth();
   if (resample < 0 || resample > 10) {
     vtkErrorMacro("ResampleDepth must be -1 or in [0, 10]; got " << this->ResampleDepth << ".");
-    return 0;
+    return false;
   }
   for (int d : {this->InteriorDepth,
                 this->BoundaryDepth,
@@ -252,9 +274,8 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
                 this->SingularDepth})
     if (d < -2 || d > 12) {
       vtkErrorMacro("the criteria's depths must be -1 (off) or in [0, 12]; got " << d << ".");
-      return 0;
+      return false;
     }
-  mf::AdaptiveFrameFieldOptions o;
   o.finestLevel = this->Depth + 1;
   auto level = [this](int d) { return d == -2 ? this->Depth + 1 : d < 0 ? -1 : d + 1; };
   o.refinement.minimumLevel = std::max(0, level(this->InteriorDepth));
@@ -270,28 +291,70 @@ int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
   o.coefficients.epsilon = this->Epsilon;
   o.frames = mfvtk::frameOptimizerOptions(this, 0.05, 0.95);
   o.coefficients.parallelFor = o.frames.parallelFor;
+  o.resampleLevel = resample + 1; // a depth is the tree level minus one
+  o.memoryLimit =
+    this->MaximumMemory > 0 ? this->MaximumMemory * 1024.0 * 1024.0 : mf::defaultMemoryLimit();
+  return true;
+}
+
+int vtkMFAdaptiveFrameField::EstimateSize(vtkUnstructuredGrid* input)
+{
+  mf::AdaptiveFrameFieldOptions o;
+  if (!input) {
+    vtkErrorMacro("EstimateSize needs a mesh.");
+    return 0;
+  }
+  if (!this->KernelOptions(o))
+    return 0;
+  try {
+    int association = -1;
+    vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+    const KernelInput in(this->GetInputArrayInformation(0), array, association, input, this);
+    const auto estimate = std::make_shared<const mf::AdaptiveSizeEstimate>(
+      mf::estimateAdaptiveFrameField(in.mesh, *in.connection, in.surface, o));
+    const mf::AdaptiveSizeEstimate& e = *estimate;
+    this->EstimatedLeaves = e.passes.back().leaves;
+    this->EstimatedFirstPassLeaves = e.passes.size() > 1 ? e.passes.front().leaves : 0.0;
+    this->EstimateLacksSingularBand = e.singularBandMissing;
+    this->EstimatedResampledVoxels = e.resampledVoxels;
+    this->EstimatedMemory = e.bytes / (1024.0 * 1024.0);
+    this->Estimate = estimate;
+    this->EstimateInput = input;
+    this->EstimateTime = std::max(this->GetMTime(), input->GetMTime());
+  } catch (const std::exception& e) {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
+
+int vtkMFAdaptiveFrameField::RequestData(vtkInformation*,
+                                         vtkInformationVector** inputVector,
+                                         vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* leaves = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkImageData* image = vtkImageData::GetData(outputVector, 1);
+  vtkPolyData* graph = vtkPolyData::GetData(outputVector, 2);
+  mf::AdaptiveFrameFieldOptions o;
+  if (!this->KernelOptions(o))
+    return 0;
   mf::AdaptiveFrameField r;
   try {
-    const mf::CellMetric cellMetric = mfvtk::cellMetricOf(this->CellMetric);
-    const mf::TetMesh mesh = mfvtk::toTetMesh(input);
     int association = -1;
     vtkDataArray* array = this->GetInputArrayToProcess(0, inputVector, association);
-    const std::unique_ptr<mf::Connection> connection =
-      mfvtk::meshConnection(this->GetInputArrayInformation(0),
-                            array,
-                            association,
-                            input,
-                            mesh,
-                            static_cast<mf::ConnectionScheme>(this->Scheme),
-                            cellMetric);
+    const KernelInput in(this->GetInputArrayInformation(0), array, association, input, this);
+    if (this->Estimate && input == this->EstimateInput &&
+        std::max(this->GetMTime(), input->GetMTime()) == this->EstimateTime)
+      o.knownEstimate = this->Estimate.get();
     this->UpdateProgress(0.05);
-    r = mf::adaptiveFrameField(mesh, *connection, mf::meshBoundarySurface(mesh), o);
+    r = mf::adaptiveFrameField(in.mesh, *in.connection, in.surface, o);
   } catch (const std::exception& e) {
     vtkErrorMacro(<< e.what());
     return 0;
   }
   fillLeaves(leaves, r);
-  fillResampled(image, r, resample + 1); // a depth is the tree level minus one
+  fillResampled(image, r, o.resampleLevel);
   mfvtk::fillSingularGraph(graph, r.network, r.graph, false);
   mfvtk::SingularEdgeSummary summary;
   summary.loopsTested = r.counts.loopsTested;
@@ -329,5 +392,6 @@ void vtkMFAdaptiveFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "MaximumIterations: " << this->MaximumIterations << "\n"
      << indent << "IdentityTransportTolerance: " << this->IdentityTransportTolerance << "\n"
      << indent << "UseAllCores: " << this->UseAllCores << "\n"
-     << indent << "ThreadNumber: " << this->ThreadNumber << "\n";
+     << indent << "ThreadNumber: " << this->ThreadNumber << "\n"
+     << indent << "MaximumMemory: " << this->MaximumMemory << "\n";
 }

@@ -38,8 +38,14 @@
 #include "vtkMFConnection.h" // for the SchemeType values of Scheme
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <memory>
+
 class vtkImageData;
 class vtkPolyData;
+namespace mf {
+struct AdaptiveFrameFieldOptions;
+struct AdaptiveSizeEstimate;
+}
 
 class METRICFIELDSFILTERS_EXPORT vtkMFAdaptiveFrameField : public vtkUnstructuredGridAlgorithm
 {
@@ -132,6 +138,29 @@ public:
   vtkGetMacro(ThreadNumber, int);
   ///@}
 
+  ///@{
+  /// Refuse, before any tree is allocated, a run whose estimated peak memory exceeds this many
+  /// MiB (0, the default: 3/4 of the physical memory). The estimate counts the tree on coarse
+  /// levels and extrapolates the finer ones (mf::estimateAdaptiveFrameField).
+  vtkSetClampMacro(MaximumMemory, double, 0.0, 1e12);
+  vtkGetMacro(MaximumMemory, double);
+  ///@}
+
+  /// The size of a run on `mesh` (a tet mesh with its metric, as the input) with the current
+  /// settings, without running it: the Estimated* values below. Returns 0 (error reported) on bad
+  /// input or settings.
+  int EstimateSize(vtkUnstructuredGrid* mesh);
+  ///@{
+  /// Set by EstimateSize: leaves of the final tree and of the first pass (0 without the
+  /// singular-curve criterion), whether the final tree lacks the singular criterion's band (it
+  /// is known only after the first pass), the voxels of output 1 and the peak memory in MiB.
+  vtkGetMacro(EstimatedLeaves, double);
+  vtkGetMacro(EstimatedFirstPassLeaves, double);
+  vtkGetMacro(EstimateLacksSingularBand, bool);
+  vtkGetMacro(EstimatedResampledVoxels, double);
+  vtkGetMacro(EstimatedMemory, double);
+  ///@}
+
   vtkImageData* GetResampledOutput();
   vtkPolyData* GetSingularGraphOutput();
 
@@ -162,11 +191,24 @@ protected:
   double IdentityTransportTolerance = 1e-14;
   bool UseAllCores = true;
   int ThreadNumber = 1;
+  double MaximumMemory = 0;
+  double EstimatedLeaves = 0;
+  double EstimatedFirstPassLeaves = 0;
+  bool EstimateLacksSingularBand = false;
+  double EstimatedResampledVoxels = 0;
+  double EstimatedMemory = 0;
 
 private:
+  // The last EstimateSize, reused by RequestData for the same input and settings.
+  std::shared_ptr<const mf::AdaptiveSizeEstimate> Estimate;
+  vtkUnstructuredGrid* EstimateInput = nullptr;
+  vtkMTimeType EstimateTime = 0;
+
   vtkMFAdaptiveFrameField(const vtkMFAdaptiveFrameField&) = delete;
   void operator=(const vtkMFAdaptiveFrameField&) = delete;
   int EffectiveResampleDepth() const;
+  /// The kernel's options from the properties; false (error reported) for invalid ones.
+  bool KernelOptions(mf::AdaptiveFrameFieldOptions& o);
 };
 
 #endif

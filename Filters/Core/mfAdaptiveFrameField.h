@@ -9,6 +9,7 @@
 #include "mfBoundarySurface.h"
 #include "mfConnection.h"
 #include "mfOctree.h"
+#include "mfOctreeEstimate.h"
 #include "mfOctreeOptimizer.h"
 #include "mfOctreeRefinement.h"
 #include "mfOctreeSingularities.h"
@@ -19,6 +20,8 @@
 #include <vector>
 
 namespace mf {
+struct AdaptiveSizeEstimate;
+
 struct AdaptiveFrameFieldOptions
 {
   /// The tree's finest level (depth + 1); the criteria's levels are capped at it.
@@ -36,6 +39,29 @@ struct AdaptiveFrameFieldOptions
   double maxNormalBlend = BoundaryVoxelOptions().maxBlend;
   double alignmentThreshold = 0.5;
   SingularGraphOptions graph;
+  /// Refuse (mf::InputError, before a tree is built) a run whose estimated peak memory
+  /// (estimateAdaptiveFrameField) exceeds this many bytes; 0: no check.
+  double memoryLimit = 0;
+  /// The level of the uniform grid the caller resamples the field to, counted in the memory
+  /// estimate (-1: none).
+  int resampleLevel = -1;
+  /// An estimate made before for this input and these options (estimateAdaptiveFrameField): the
+  /// first memory check uses it instead of counting again. Not owned; may be null.
+  const AdaptiveSizeEstimate* knownEstimate = nullptr;
+};
+
+/// The size of a run before it allocates a tree (mfOctreeEstimate.h), and the peak memory it
+/// implies.
+struct AdaptiveSizeEstimate
+{
+  /// The tree of each pass: one, or two with the singular-curve criterion. Before the first pass
+  /// has found its curves the second one lacks the singular criterion's band (singularBandMissing).
+  std::vector<OctreeLeafEstimate> passes;
+  bool singularBandMissing = false;
+  double resampledVoxels = 0;
+  double bytes = 0; ///< estimated peak resident memory of the whole run
+  /// The larger estimate of the passes' leaves.
+  double leaves() const;
 };
 
 struct AdaptivePass
@@ -62,6 +88,18 @@ AdaptiveFrameField adaptiveFrameField(const TetMesh& mesh,
                                       const Connection& connection,
                                       const BoundarySurface& surface,
                                       const AdaptiveFrameFieldOptions& options);
+
+/// The size of adaptiveFrameField(mesh, connection, surface, options), counted on coarse trees.
+/// Throws mf::InputError as adaptiveFrameField for invalid options.
+AdaptiveSizeEstimate estimateAdaptiveFrameField(const TetMesh& mesh,
+                                                const Connection& connection,
+                                                const BoundarySurface& surface,
+                                                const AdaptiveFrameFieldOptions& options);
+
+/// Peak resident bytes of a run whose largest tree has `leaves` leaves, `insideLeaves` of them in
+/// the domain (the unknowns), resampled to `resampledVoxels` voxels (fitted to the ball and the 2D
+/// analogue, docs/adaptive.md).
+double adaptiveFrameFieldBytes(double leaves, double insideLeaves, double resampledVoxels);
 
 /// The boundary faces of a tet mesh as the surface the boundary criterion and the boundary
 /// normals use.

@@ -165,10 +165,15 @@ double cubeFaceHolonomy(const Octree& tree, int node, MeshTransporter& transport
   return worst;
 }
 
-void refineOctree(Octree& tree,
-                  const OctreeRefinementOptions& options,
-                  const OctreeRefinementInput& input,
-                  const ParallelFor& parallelFor)
+struct OctreeCriteria::Buckets : PointBuckets
+{
+  using PointBuckets::PointBuckets;
+};
+
+OctreeCriteria::OctreeCriteria(const Octree& tree,
+                               const OctreeRefinementOptions& options,
+                               const OctreeRefinementInput& input)
+  : Tree(tree), Options(options), Input(input)
 {
   options.validate();
   if (options.boundaryLevel >= 0 && (!input.surface || input.surface->empty()))
@@ -177,42 +182,67 @@ void refineOctree(Octree& tree,
       (!input.mesh || !input.connection))
     throw InputError(
       "octree refinement: the metric and holonomy criteria need the mesh and its connection");
-  std::unique_ptr<MeshTransporterPool> transporters;
   if (options.holonomyLevel >= 0)
-    transporters.reset(new MeshTransporterPool(*input.mesh, *input.connection, input.transport));
-  std::unique_ptr<PointBuckets> singular;
+    this->Transporters.reset(
+      new MeshTransporterPool(*input.mesh, *input.connection, input.transport));
   if (options.singularLevel >= 0 && !options.singularPoints.empty())
-    singular.reset(new PointBuckets(options.singularPoints, tree, options.singularLevel));
+    this->SingularPoints.reset(new Buckets(options.singularPoints, tree, options.singularLevel));
+}
 
-  tree.refine(
-    [&](int n) {
-      const int l = tree.node(n).level;
-      if (l < options.minimumLevel)
-        return true;
-      const Eigen::Vector3d h = tree.cellSize(l);
-      const double halfDiagonal = 0.5 * h.norm();
-      if (l < options.boundaryLevel) {
-        double d = 0;
-        input.surface->nearestNormals(tree.centre(n), 0, &d);
-        if (d <= halfDiagonal + options.boundaryBand * h.maxCoeff())
-          return true;
-      }
-      if (l < options.metricLevel &&
-          metricVariation(tree, n, *input.mesh, *input.connection) > options.metricThreshold)
-        return true;
-      if (transporters && l < options.holonomyLevel) {
-        std::unique_ptr<MeshTransporter> t = transporters->take();
-        const double angle = cubeFaceHolonomy(tree, n, *t);
-        transporters->give(std::move(t));
-        if (angle > options.holonomyThreshold)
-          return true;
-      }
-      if (singular && l < options.singularLevel &&
-          singular->within(tree.centre(n), halfDiagonal + options.singularBand * h.maxCoeff()))
-        return true;
-      return false;
-    },
-    parallelFor);
+OctreeCriteria::~OctreeCriteria() = default;
+
+unsigned OctreeCriteria::firing(int n, bool all) const
+{
+  const OctreeRefinementOptions& o = this->Options;
+  const int l = this->Tree.node(n).level;
+  unsigned out = 0;
+  if (l < o.minimumLevel) {
+    out |= Base;
+    if (!all)
+      return out;
+  }
+  const Eigen::Vector3d h = this->Tree.cellSize(l);
+  const double halfDiagonal = 0.5 * h.norm();
+  if (l < o.boundaryLevel) {
+    double d = 0;
+    this->Input.surface->nearestNormals(this->Tree.centre(n), 0, &d);
+    if (d <= halfDiagonal + o.boundaryBand * h.maxCoeff()) {
+      out |= Boundary;
+      if (!all)
+        return out;
+    }
+  }
+  if (l < o.metricLevel &&
+      metricVariation(this->Tree, n, *this->Input.mesh, *this->Input.connection) >
+        o.metricThreshold) {
+    out |= Metric;
+    if (!all)
+      return out;
+  }
+  if (this->Transporters && l < o.holonomyLevel) {
+    std::unique_ptr<MeshTransporter> t = this->Transporters->take();
+    const double angle = cubeFaceHolonomy(this->Tree, n, *t);
+    this->Transporters->give(std::move(t));
+    if (angle > o.holonomyThreshold) {
+      out |= Holonomy;
+      if (!all)
+        return out;
+    }
+  }
+  if (this->SingularPoints && l < o.singularLevel &&
+      this->SingularPoints->within(this->Tree.centre(n),
+                                   halfDiagonal + o.singularBand * h.maxCoeff()))
+    out |= Singular;
+  return out;
+}
+
+void refineOctree(Octree& tree,
+                  const OctreeRefinementOptions& options,
+                  const OctreeRefinementInput& input,
+                  const ParallelFor& parallelFor)
+{
+  const OctreeCriteria criteria(tree, options, input);
+  tree.refine([&](int n) { return criteria.firing(n, false) != 0; }, parallelFor);
   tree.balance();
 }
 } // namespace mf

@@ -23,9 +23,12 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace mf {
+class MeshTransporterPool;
+
 struct OctreeRefinementOptions
 {
   int minimumLevel = 1;
@@ -67,6 +70,41 @@ double metricVariation(const Octree& tree,
 /// cube: for each face the transports along its four edges in turn (R(p) = R_qp R(q)), composed.
 /// A face with an edge that leaves the domain is skipped; 0 when none is usable.
 double cubeFaceHolonomy(const Octree& tree, int node, MeshTransporter& transporter);
+
+/// The chosen criteria on one tree, node by node: what refineOctree splits by, and what the leaf
+/// estimate (mfOctreeEstimate.h) counts with. Thread-safe: firing() may run concurrently.
+class OctreeCriteria
+{
+public:
+  enum Criterion : unsigned
+  {
+    Base = 1u,
+    Boundary = 2u,
+    Metric = 4u,
+    Holonomy = 8u,
+    Singular = 16u
+  };
+  /// Validates the options; throws mf::InputError when a chosen criterion lacks its input. Keeps
+  /// references to the tree, the options and the input.
+  OctreeCriteria(const Octree& tree,
+                 const OctreeRefinementOptions& options,
+                 const OctreeRefinementInput& input);
+  ~OctreeCriteria();
+  OctreeCriteria(const OctreeCriteria&) = delete;
+  OctreeCriteria& operator=(const OctreeCriteria&) = delete;
+
+  /// The criteria that ask for node n to be split (bits of Criterion; 0: none). With all = false
+  /// only the first that does (in the order of the enum), which is enough to decide a split.
+  unsigned firing(int n, bool all) const;
+
+private:
+  struct Buckets;
+  const Octree& Tree;
+  const OctreeRefinementOptions& Options;
+  const OctreeRefinementInput& Input;
+  std::unique_ptr<MeshTransporterPool> Transporters;
+  std::unique_ptr<Buckets> SingularPoints;
+};
 
 /// Refines `tree` by the chosen criteria, then balances it. Throws mf::InputError when a chosen
 /// criterion lacks its input.

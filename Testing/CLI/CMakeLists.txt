@@ -287,8 +287,29 @@ mf_cli_test(run.adaptive-bad-depth CODE 2 STDERR "--boundary-depth must be -1 \\
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --boundary-depth 5 -o x)
 mf_cli_test(run.adaptive-no-depth CODE 2 STDERR "--depth D is required with --adaptive"
   ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive -o x)
-mf_cli_test(run.adaptive-dry-run CODE 2 STDERR "does not apply to --adaptive"
-  ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --dry-run)
+# run --adaptive counts the octree on its coarse levels before allocating the fine ones:
+# --dry-run prints the estimate, and a tree over the memory limit is refused with nothing written.
+mf_cli_test(run.adaptive-dry-run CODE 0
+  STDOUT "run --adaptive --dry-run: depth 3: an estimated 4096 leaves, 4096 resampled voxels, estimated peak memory [0-9]+ MiB"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --dry-run -o x)
+mf_cli_test(run.adaptive-dry-run-ball CODE 0
+  STDOUT "depth 5: an estimated 52767 leaves, 262144 resampled voxels"
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 5 --dry-run)
+mf_cli_test(run.adaptive-dry-run-two-passes CODE 0
+  STDOUT "leaves without the singular criterion's band \\(known after the first pass. checked again then\\), [0-9]+ in the first pass"
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 5
+    --singular-depth 5 --dry-run)
+mf_cli_test(run.adaptive-too-large CODE 1
+  STDERR "the octree of --adaptive --depth 12 has an estimated 549755813888 leaves and needs about [0-9]+ MiB, more than the limit of [0-9]+ MiB \\(3/4 of the RAM. --max-memory sets it\\)"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 12
+    --interior-depth 12 -o x)
+mf_cli_test(run.adaptive-max-memory CODE 1
+  STDERR "the octree of --adaptive --depth 5 has an estimated 52767 leaves and needs about [0-9]+ MiB, more than --max-memory 10 MiB"
+  ABSENT x ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 5
+    --max-memory 10 -o x)
+mf_cli_test(run.adaptive-bad-max-memory CODE 2 STDERR "--max-memory must be in \\[0, 1e12\\]"
+  ABSENT x ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 5
+    --max-memory -3 -o x)
 mf_cli_test(frames.wrong-input-type CODE 1
   STDERR "'x.vtp' is neither a coefficients image \\(.vti\\) nor a tet mesh \\(.vtu, .vtk or .mesh\\)"
   ARGS frames x.vtp -o x.vti)

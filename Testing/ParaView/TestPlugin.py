@@ -504,6 +504,15 @@ class TestPipeline(unittest.TestCase):
         np.testing.assert_allclose(np.sort(np.abs(r), axis=2)[:, :, :2], 0, rtol=0, atol=1e-6)
         curves = sm.Fetch(adaptive, idx=2)
         self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
+        # A tree over MaximumMemory (MiB) is refused before it is allocated: no leaves, an error.
+        adaptive.MaximumMemory = 1
+        errors = []
+        algorithm = adaptive.GetClientSideObject()
+        algorithm.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
+        algorithm.GetExecutive().AddObserver("ErrorEvent", lambda o, e: None)
+        adaptive.UpdatePipeline()
+        self.assertEqual(adaptive.GetDataInformation().GetNumberOfCells(), 0)
+        self.assertTrue(errors)
         for proxy in (adaptive, metric, box):
             Delete(proxy)
 

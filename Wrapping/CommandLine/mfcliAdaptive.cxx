@@ -73,6 +73,7 @@ void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter)
   filter->SetEpsilon(positiveEpsilon(args));
   filter->SetMaximumNormalBlend(maxNormalBlend(args));
   filter->SetMaximumIterations(steps(args, filter->GetMaximumIterations()));
+  filter->SetMaximumMemory(maximumMemory(args));
   applyThreads(filter);
 }
 } // namespace mfcli

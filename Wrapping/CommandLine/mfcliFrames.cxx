@@ -52,7 +52,10 @@ std::vector<Option> frameOptions()
      "last bits (default: float storage, computing in double but D(R) v in float; docs/memory.md)"},
     {"--single-precision", 0, "", "float storage (the default; kept for older command lines)"},
     {"--random-start", 1, "SEED", "start from random frames (default: the identity)"},
-    {"--max-memory", 1, "MIB", "refuse grids needing more (default: 3/4 of the RAM)"},
+    {"--max-memory",
+     1,
+     "MIB",
+     "refuse grids (and octrees of run --adaptive) needing more (default: 3/4 of the RAM)"},
     {"--all-arrays",
      0,
      "",
@@ -109,14 +112,7 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
     filter->SetInitialField(vtkMFFrameField::INITIAL_RANDOM);
     filter->SetSeed(static_cast<int>(args.integer("--random-start", 1)));
   }
-  const double memory = args.real("--max-memory", 0.0);
-  // The filter clamps to 1e12 MiB: inf or 1e300 would be printed back as a limit never given.
-  if (!(memory >= 0 && memory <= 1e12)) {
-    throw UsageError(
-      "--max-memory must be in [0, 1e12] (MiB; 0 = 3/4 of the physical memory), got " +
-      number(memory));
-  }
-  filter->SetMaximumMemory(memory);
+  filter->SetMaximumMemory(maximumMemory(args));
   // The coefficient arrays live in the coefficients image; only asked for, they are repeated.
   filter->SetPassCoefficientArrays(args.has("--all-arrays"));
   applyThreads(filter);

@@ -176,4 +176,16 @@ double maxNormalBlend(const Arguments& args)
     throw UsageError("--max-normal-blend must be in [0, 90] degrees, got " + number(blend));
   return blend;
 }
+
+double maximumMemory(const Arguments& args)
+{
+  const double memory = args.real("--max-memory", 0.0);
+  // The filters clamp to 1e12 MiB: inf or 1e300 would be printed back as a limit never given.
+  if (!(memory >= 0 && memory <= 1e12)) {
+    throw UsageError(
+      "--max-memory must be in [0, 1e12] (MiB; 0 = 3/4 of the physical memory), got " +
+      number(memory));
+  }
+  return memory;
+}
 } // namespace mfcli

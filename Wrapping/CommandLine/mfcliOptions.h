@@ -76,6 +76,10 @@ double positiveEpsilon(const Arguments& args);
 /// mf::BoundaryVoxelOptions::maxBlend); UsageError unless in [0, 90] degrees.
 double maxNormalBlend(const Arguments& args);
 
+/// The --max-memory value in MiB (0 without one: 3/4 of the physical memory); UsageError
+/// outside [0, 1e12].
+double maximumMemory(const Arguments& args);
+
 /// Maps the common option --threads onto a filter's thread properties (vtkMFThreads.h): 0 (the
 /// default) is all cores, N > 0 is N threads.
 template<typename Filter>

@@ -64,7 +64,7 @@ bool isMeshFile(const std::string& path)
   return ext == ".vtu" || ext == ".vtk" || ext == ".mesh";
 }
 
-// The octree pipeline takes only --depth, --scheme, --cell-metric, --eps, --steps and
+// The octree pipeline takes only --depth, --scheme, --cell-metric, --eps, --steps, --max-memory and
 // --max-normal-blend (the same boundary-normal rule for leaves as for voxels) of the uniform one's
 // solve options, and the uniform one none of the octree's: a given option that
 // would be ignored is refused, so that no run silently differs from what its command line asks
@@ -84,7 +84,8 @@ void refuseInapplicable(const mfcli::Arguments& args)
                                                           mfcli::singularityOptions(),
                                                           {kNoIntermediates}});
   for (const mfcli::Option& o : uniform) {
-    if (o.name != "--steps" && o.name != "--max-normal-blend" && args.has(o.name))
+    if (o.name != "--steps" && o.name != "--max-normal-blend" && o.name != "--max-memory" &&
+        args.has(o.name))
       throw mfcli::UsageError(o.name +
                               " applies to the uniform grid only; --adaptive does not use it");
   }
@@ -177,6 +178,18 @@ std::string gridWords(const mf::VoxelGrid& g)
   return s.str();
 }
 
+// The memory limit's words in a message: the given --max-memory or the default.
+std::string limitWords(double given)
+{
+  std::ostringstream s;
+  if (given > 0)
+    s << "--max-memory " << given << " MiB";
+  else
+    s << "the limit of " << std::lround(mf::defaultMemoryLimit() / (1024.0 * 1024.0))
+      << " MiB (3/4 of the RAM; --max-memory sets it)";
+  return s.str();
+}
+
 // Refuses before anything is computed a grid that a later stage would refuse: more voxels than
 // the coefficients accept, or more memory than the limit the frame filter applies (--max-memory,
 // else 3/4 of the RAM), so that --dry-run says what the run will do.
@@ -197,11 +210,7 @@ void checkMemory(Pipeline& p, const mf::VoxelGrid& grid)
   if (need > limit) {
     std::ostringstream msg;
     msg << "the grid " << gridWords(grid) << " needs about " << std::lround(need)
-        << " MiB, more than ";
-    if (given > 0)
-      msg << "--max-memory " << given << " MiB";
-    else
-      msg << "the limit of " << std::lround(limit) << " MiB (3/4 of the RAM; --max-memory sets it)";
+        << " MiB, more than " << limitWords(given);
     throw mfcli::Failure(msg.str());
   }
 }
@@ -226,6 +235,41 @@ std::string dryRun(Pipeline& p, const mf::VoxelGrid& grid)
     s << " (limit " << std::lround(mf::defaultMemoryLimit() / (1024.0 * 1024.0))
       << " MiB, 3/4 of the RAM)";
   s << "; nothing computed";
+  return s.str();
+}
+
+// run --adaptive: the size of the octree, counted on its coarse levels before any fine one is
+// allocated (vtkMFAdaptiveFrameField::EstimateSize); refused (Failure) above the memory limit.
+// Returns the --dry-run line.
+std::string checkAdaptiveMemory(Pipeline& p, vtkUnstructuredGrid* withMetric)
+{
+  vtkMFAdaptiveFrameField* a = p.adaptive;
+  a->SetInputData(withMetric);
+  if (!a->EstimateSize(withMetric))
+    throw mfcli::Failure("run --adaptive: the size of the octree cannot be estimated");
+  std::ostringstream leaves;
+  leaves << "an estimated " << std::llround(a->GetEstimatedLeaves()) << " leaves";
+  if (a->GetEstimateLacksSingularBand())
+    leaves << " without the singular criterion's band (known after the first pass; checked again "
+              "then)";
+  if (a->GetEstimatedFirstPassLeaves() > 0)
+    leaves << ", " << std::llround(a->GetEstimatedFirstPassLeaves()) << " in the first pass";
+  const double need = a->GetEstimatedMemory();
+  const double given = a->GetMaximumMemory();
+  const double limit = given > 0 ? given : mf::defaultMemoryLimit() / (1024.0 * 1024.0);
+  if (need > limit) {
+    std::ostringstream msg;
+    msg << "the octree of --adaptive --depth " << a->GetDepth() << " has " << leaves.str()
+        << " and needs about " << std::llround(need) << " MiB, more than " << limitWords(given)
+        << ": use a smaller --depth, fewer or shallower criteria, or a smaller --resample-depth";
+    throw mfcli::Failure(msg.str());
+  }
+  std::ostringstream s;
+  s << "run --adaptive --dry-run: depth " << a->GetDepth() << ": " << leaves.str() << ", "
+    << std::llround(a->GetEstimatedResampledVoxels()) << " resampled voxels, estimated peak memory "
+    << std::llround(need) << " MiB (" << (given > 0 ? "--max-memory " : "limit ")
+    << std::llround(limit) << " MiB" << (given > 0 ? "" : ", 3/4 of the RAM")
+    << "); meshed and the metric assigned, nothing solved";
   return s.str();
 }
 
@@ -350,12 +394,12 @@ T* step(vtkAlgorithm* filter,
 // and the singular graph, from one filter.
 std::string adaptiveSteps(const mfcli::Arguments& args,
                           Pipeline& p,
-                          vtkUnstructuredGrid* withMetric,
                           const mfcli::MeshStamp& stamp,
                           mfcli::RunFolder& folder,
                           StageTimes& times)
 {
-  p.adaptive->SetInputData(withMetric);
+  // The input is set by checkAdaptiveMemory: setting it again would make the filter count the
+  // tree again.
   vtkUnstructuredGrid* leaves = step<vtkUnstructuredGrid>(p.adaptive, "adaptive", stamp, times);
   vtkImageData* image = p.adaptive->GetResampledOutput();
   vtkPolyData* curves = p.adaptive->GetSingularGraphOutput();
@@ -390,25 +434,22 @@ std::string runPipeline(const mfcli::Arguments& args)
     args.required("-o");
   Pipeline p;
   configure(args, p);
-  if (args.has("--dry-run") && args.has("--adaptive"))
-    throw mfcli::UsageError(
-      "--dry-run estimates the uniform grid; it does not apply to --adaptive");
-  if (args.has("--dry-run")) {
+  const bool adaptive = args.has("--adaptive");
+  if (args.has("--dry-run") && !adaptive) {
     const std::array<double, 6> box = inputBounds(args);
     const mf::VoxelGrid grid = plannedGrid(p, box.data());
     checkMemory(p, grid);
     return dryRun(p, grid);
   }
   // A box's grid is known before meshing it; any other as soon as its tets are there.
-  if (args.has("--box"))
+  if (args.has("--box") && !adaptive)
     checkMemory(p, plannedGrid(p, inputBounds(args).data()));
-  // The folder only once there is a mesh: a missing or bad input leaves nothing behind.
+  // The folder only once there is a mesh with its metric (and an octree's size is known): a
+  // missing or bad input leaves nothing behind.
   const vtkSmartPointer<vtkUnstructuredGrid> mesh = meshStep(args, p);
-  checkMemory(p, plannedGrid(p, mesh->GetBounds()));
+  if (!adaptive)
+    checkMemory(p, plannedGrid(p, mesh->GetBounds()));
   times.computed("mesh");
-  const std::string outdir = args.required("-o");
-  mfcli::RunFolder folder(outdir);
-  const bool intermediates = !args.has("--no-intermediates");
 
   // 2. metric
   p.metric->SetInputData(mesh);
@@ -416,9 +457,18 @@ std::string runPipeline(const mfcli::Arguments& args)
   vtkUnstructuredGrid* withMetric = p.metric->GetOutput();
   const mfcli::MeshStamp stamp = mfcli::stampOf(withMetric);
   times.computed("metric");
+  if (adaptive) {
+    const std::string estimate = checkAdaptiveMemory(p, withMetric);
+    if (args.has("--dry-run"))
+      return estimate;
+    times.computed("estimate");
+  }
+  const std::string outdir = args.required("-o");
+  mfcli::RunFolder folder(outdir);
+  const bool intermediates = !args.has("--no-intermediates");
   times.write(folder, withMetric, "mesh.vtu");
-  if (args.has("--adaptive"))
-    return adaptiveSteps(args, p, withMetric, stamp, folder, times);
+  if (adaptive)
+    return adaptiveSteps(args, p, stamp, folder, times);
 
   // 3. coefficients
   p.coefficients->SetInputData(withMetric);
@@ -484,7 +534,11 @@ std::vector<mfcli::Option> options()
       "manifest.json"},
      kNoIntermediates,
      {"--timings", 0, "", "print each stage's compute and write time"},
-     {"--dry-run", 0, "", "print the grid and its memory estimate and exit (no -o needed)"}},
+     {"--dry-run",
+      0,
+      "",
+      "print the grid (--adaptive: the octree's estimated leaves) and its memory estimate and "
+      "exit (no -o needed)"}},
   });
 }
 

@@ -90,7 +90,8 @@ void configureSingularities(const Arguments& args, vtkMFSingularities* filter);
 /// --adaptive and the refinement criteria: --interior-depth, --boundary-depth, --boundary-band,
 /// --metric-depth, --metric-threshold, --singular-depth, --singular-band, --resample-depth.
 std::vector<Option> adaptiveOptions();
-/// --depth (the finest, 0..12), the criteria, --eps, --scheme, --steps and --threads.
+/// --depth (the finest, 0..12), the criteria, --eps, --scheme, --steps, --max-memory and
+/// --threads.
 void configureAdaptive(const Arguments& args, vtkMFAdaptiveFrameField* filter);
 } // namespace mfcli
 

@@ -143,6 +143,47 @@ TEST(AdaptiveFrameField, EverySchemeIsTaken)
   EXPECT_EQ(adaptive->GetScheme(), 3);
 }
 
+TEST(AdaptiveFrameField, SizeIsEstimatedAndTooLargeIsRefused)
+{
+  // The ball's tree at depth 4 fits the estimate's count: the estimate is its exact leaf count,
+  // and the resampled voxels are 8^(ResampleDepth + 1).
+  auto metric = ballMetric(vtkMFMetricField::PRESET_CONSTANT);
+  metric->Update();
+  vtkNew<vtkMFAdaptiveFrameField> adaptive;
+  adaptive->SetInputConnection(metric->GetOutputPort());
+  adaptive->SetDepth(4);
+  adaptive->SetInteriorDepth(2);
+  adaptive->SetResampleDepth(3);
+  ASSERT_EQ(adaptive->EstimateSize(metric->GetOutput()), 1);
+  EXPECT_EQ(adaptive->GetEstimatedFirstPassLeaves(), 0);
+  EXPECT_FALSE(adaptive->GetEstimateLacksSingularBand());
+  EXPECT_EQ(adaptive->GetEstimatedResampledVoxels(), 4096);
+  EXPECT_GT(adaptive->GetEstimatedMemory(), 64);
+  ASSERT_TRUE(mftest::update(adaptive).succeeded);
+  EXPECT_EQ(adaptive->GetEstimatedLeaves(), field(adaptive->GetOutput(), "Leaves"));
+
+  // With the singular-curve criterion the first pass is estimated, the final tree without the
+  // singular band.
+  adaptive->SetSingularDepth(4);
+  ASSERT_EQ(adaptive->EstimateSize(metric->GetOutput()), 1);
+  EXPECT_GT(adaptive->GetEstimatedFirstPassLeaves(), 0);
+  EXPECT_LT(adaptive->GetEstimatedFirstPassLeaves(), adaptive->GetEstimatedLeaves());
+  EXPECT_TRUE(adaptive->GetEstimateLacksSingularBand());
+
+  // Every leaf to depth 12: 8^13 leaves, refused before anything is allocated; and a limit below
+  // the estimate of a small tree.
+  adaptive->SetSingularDepth(-1);
+  adaptive->SetDepth(12);
+  adaptive->SetInteriorDepth(12);
+  mftest::expectFailure(adaptive,
+                        "the octree of depth 12 needs an estimated 549755813888 leaves and 4096 "
+                        "resampled voxels");
+  adaptive->SetDepth(4);
+  adaptive->SetInteriorDepth(2);
+  adaptive->SetMaximumMemory(10);
+  mftest::expectFailure(adaptive, "more than the limit of 10 MiB; refused before allocating");
+}
+
 TEST(AdaptiveFrameField, BadInputIsRefused)
 {
   vtkNew<vtkMFAdaptiveFrameField> adaptive;

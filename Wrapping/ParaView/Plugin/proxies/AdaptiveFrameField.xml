@@ -127,6 +127,18 @@
           MBO time on flat metrics; 0: only exact identities).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumMemory"
+                            command="SetMaximumMemory"
+                            number_of_elements="1"
+                            panel_visibility="advanced"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="131072" />
+        <Documentation>
+          Refuse trees whose estimated memory (the leaves counted on the coarse levels, before the
+          fine ones are allocated) exceeds this many MiB; 0 means three quarters of the machine's
+          physical memory.
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Refinement">
         <Property name="Depth" />
         <Property name="InteriorDepth" />
@@ -149,6 +161,7 @@
         <Property name="MaximumIterations" />
         <Property name="IdentityTransportTolerance" />
         <Property name="ResampleDepth" />
+        <Property name="MaximumMemory" />
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="MetricFields" />
