@@ -162,6 +162,17 @@ mf_cli_test(export.run CODE 0 STDOUT "export: [0-9]+ tet frames -> run-l2d.fra \
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --perm -o run-l2d.fra)
 mf_cli_test(export.not-frames CODE 1 STDERR "has no 9-component point array 'SH'"
   DEPENDS run.box ARGS export run-l2d/coefficients.vti run-l2d/mesh.vtu -o x.fra)
+# Frames made in a metric, exported onto the same tets without it: refused (the .fra would hold
+# the frames of A = I), nothing written.
+mf_cli_test(run.ball-radial CODE 0 STDOUT "run: [0-9]+ voxels"
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset radial --depth 2 -o run-ball-radial)
+mf_cli_test(export.mesh-without-metric CODE 1
+  STDERR "'run-ball-radial/frames.vti' was computed with a metric, but '.*sphere_r0.17.mesh' has no MetricSqrt: its tets would get the frames of A = I"
+  DEPENDS run.ball-radial ABSENT ball-radial.fra ball-radial.mesh
+  ARGS export run-ball-radial/frames.vti ${MF_DATA}/sphere_r0.17.mesh -o ball-radial.fra)
+mf_cli_test(export.mesh-with-metric CODE 0 STDOUT "export: [0-9]+ tet frames -> ball-radial-ok.fra"
+  DEPENDS run.ball-radial EXISTS ball-radial-ok.fra ball-radial-ok.mesh
+  ARGS export run-ball-radial/frames.vti run-ball-radial/mesh.vtu -o ball-radial-ok.fra)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
 

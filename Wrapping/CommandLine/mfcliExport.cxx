@@ -108,6 +108,16 @@ std::string runExport(const mfcli::Arguments& args)
                            "; export writes OUT.mesh and OUT.perm beside OUT.fra");
     }
   }
+  // Frames made in a metric are F = A^-1 R: without the mesh's MetricSqrt the tets would get the
+  // frames of A = I, silently wrong.
+  const mfcli::MeshStamp from = mfcli::stampIn(image);
+  if (!grid->GetPointData()->GetArray("MetricSqrt") && !from.empty() && from.metric != "none") {
+    throw mfcli::Failure("'" + args.positional[0] + "' was computed with a metric, but '" +
+                         args.positional[1] +
+                         "' has no MetricSqrt: its tets would get the frames of A = I; give "
+                         "the mesh with its metric (the run's mesh.vtu, or the output of "
+                         "`metricfields metric`)");
+  }
   try {
     const mf::TetMesh mesh = mfvtk::toTetMesh(grid);
     std::vector<Eigen::Matrix3d> vertexA(static_cast<std::size_t>(mesh.numberOfPoints()),
