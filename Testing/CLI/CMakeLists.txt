@@ -36,6 +36,11 @@ mf_cli_test(mesh.surface CODE 0 STDOUT "tets"
   ARGS mesh ${MF_DATA}/fandisk.off --max-volume 0.05 -o fandisk.vtu)
 mf_cli_test(mesh.flat-box CODE 2 STDERR "axis 2 has \\[1, 1\\]"
   ARGS mesh --box 0 0 1 1 1 1 -o flat.vtu)
+# A repeated option would silently replace the first value: refused, nothing written.
+mf_cli_test(run.repeated-option CODE 2 STDERR "option --depth is given twice: give it once"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 1 --depth 2 -o x)
+mf_cli_test(run.repeated-output CODE 2 STDERR "option -o is given twice: give it once"
+  ABSENT x y ARGS run --box 0 0 0 1 1 1 --preset constant --depth 1 -o x -o y)
 mf_cli_test(mesh.missing-value CODE 2 STDERR "--box needs 6 values" ARGS mesh --box 0 0 -o x.vtu)
 mf_cli_test(mesh.missing-output CODE 2 STDERR "missing required option -o"
   ARGS mesh --box 0 0 0 1 1 1)

@@ -148,8 +148,8 @@ void printMainHelp(std::ostream& os)
   printOptions(os, globalOptions());
   os << "\nExit status: 0 success; 1 the input data is bad or the computation failed; 2 usage "
         "error\n"
-        "(unknown option, missing value, or a value out of its range such as --eps 0, --k 1e300,\n"
-        "a --matrix that is not positive definite, a degenerate --box).\n"
+        "(unknown option, missing value, an option given twice, or a value out of its range such\n"
+        "as --eps 0, --k 1e300, a --matrix that is not positive definite, a degenerate --box).\n"
         "Outputs are VTK XML files (.vtu, .vti, .vtp) that ParaView reads.\n";
 }
 
@@ -188,8 +188,11 @@ mfcli::Arguments parse(const mfcli::Command& command, int argc, char* argv[], in
       if (!option) {
         throw mfcli::UsageError("unknown option " + token);
       }
+      // A second occurrence would silently replace the first: refused.
+      if (args.has(token)) {
+        throw mfcli::UsageError("option " + token + " is given twice: give it once");
+      }
       auto& values = args.values[token];
-      values.clear();
       for (int k = 0; k < option->values; ++k) {
         // The next option ends the values (negative numbers start with one '-' only): --matrix
         // with 8 numbers used to swallow "-o" and report a missing -o.
@@ -206,6 +209,9 @@ mfcli::Arguments parse(const mfcli::Command& command, int argc, char* argv[], in
     } else if (token == "-o") {
       if (i + 1 >= argc) {
         throw mfcli::UsageError("option -o needs a value");
+      }
+      if (args.has("-o")) {
+        throw mfcli::UsageError("option -o is given twice: give it once");
       }
       args.values["-o"] = {argv[++i]};
     } else {
