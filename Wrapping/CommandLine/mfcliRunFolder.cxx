@@ -232,13 +232,21 @@ RunFolder::RunFolder(const std::string& folder) : Folder(folder)
 {
   std::error_code ec;
   this->Created = !std::filesystem::exists(folder, ec);
-  std::filesystem::create_directories(folder, ec);
-  if (ec) {
-    throw Failure("cannot create the output folder '" + folder + "': " + ec.message());
-  }
-  this->Lock = std::make_unique<FolderLock>(folder);
+  // Registered for the signal handler before the folder exists: a signal between its creation
+  // and the lock's would leave the folder behind with only the lock file in it.
   if (this->Created) {
     setNewFolder(folder, folder + "/" + kLock);
+  }
+  std::filesystem::create_directories(folder, ec);
+  if (ec) {
+    clearNewFolder();
+    throw Failure("cannot create the output folder '" + folder + "': " + ec.message());
+  }
+  try {
+    this->Lock = std::make_unique<FolderLock>(folder);
+  } catch (...) {
+    clearNewFolder();
+    throw;
   }
   mf::removeStaleTemporaries(folder);
 }
