@@ -36,6 +36,11 @@ mf_cli_test(mesh.surface CODE 0 STDOUT "tets"
   ARGS mesh ${MF_DATA}/fandisk.off --max-volume 0.05 -o fandisk.vtu)
 mf_cli_test(mesh.flat-box CODE 2 STDERR "axis 2 has \\[1, 1\\]"
   ARGS mesh --box 0 0 1 1 1 1 -o flat.vtu)
+# An output that is a directory is refused before the work (it used to fail at the rename, after
+# it). The regex's '.' stands for the message's ';', which would split the CMake list.
+mf_cli_test(mesh.output-is-a-directory CODE 1
+  STDERR "the output '${MF_CLI_WORK}' is a directory. -o names the file to write"
+  ARGS mesh --box 0 0 0 1 1 1 -o ${MF_CLI_WORK})
 # A repeated option would silently replace the first value: refused, nothing written.
 mf_cli_test(run.repeated-option CODE 2 STDERR "option --depth is given twice: give it once"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 1 --depth 2 -o x)
@@ -180,6 +185,23 @@ mf_cli_test(export.mesh-with-metric CODE 0 STDOUT "export: [0-9]+ tet frames -> 
   ARGS export run-ball-radial/frames.vti run-ball-radial/mesh.vtu -o ball-radial-ok.fra)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
+# -o naming a directory is refused before the work, by every command writing a file (main());
+# export also refuses a directory OUT.mesh, whose rename would fail after OUT.fra's.
+add_test(NAME cli.output-directories COMMAND "${CMAKE_COMMAND}" -E make_directory
+  "${MF_CLI_WORK}/dir-out.vti" "${MF_CLI_WORK}/dir-out.fra" "${MF_CLI_WORK}/dir-export.mesh")
+set_tests_properties(cli.output-directories PROPERTIES LABELS "cli")
+mf_cli_test(coefficients.output-is-a-directory CODE 1
+  STDERR "the output 'dir-out.vti' is a directory. -o names the file to write"
+  DEPENDS coefficients.metric output-directories
+  ARGS coefficients coeff-cube-l2d.vtu --depth 1 -o dir-out.vti)
+mf_cli_test(export.output-is-a-directory CODE 1
+  STDERR "the output 'dir-out.fra' is a directory. -o names the file to write"
+  DEPENDS run.box output-directories ABSENT dir-out.mesh
+  ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o dir-out.fra)
+mf_cli_test(export.mesh-is-a-directory CODE 1
+  STDERR "the output 'dir-export.mesh' is a directory. export writes OUT.mesh and OUT.perm beside OUT.fra"
+  DEPENDS run.box output-directories ABSENT dir-export.fra
+  ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o dir-export.fra)
 
 # singularities of the exported per-tet field (values: Testing/Cxx/Filters/TestTetSingularities),
 # with the .perm and with the matchings recomputed from the .fra, then bad inputs.

@@ -110,6 +110,10 @@ void info(const std::string& line);
 
 /// Lower-case extension including the dot, e.g. ".vtu".
 std::string extension(const std::string& path);
+
+/// Failure "the output 'PATH' is a directory; WHY" if `path` is a directory (or a link to one):
+/// the final rename onto it would fail only after all the work.
+void refuseDirectory(const std::string& path, const std::string& why);
 } // namespace mfcli
 
 #endif

@@ -101,6 +101,9 @@ std::string runExport(const mfcli::Arguments& args)
     outputs.push_back(stem(output) + ".perm");
   }
   for (const std::string& path : outputs) {
+    // OUT.fra itself was checked by main(); a directory OUT.mesh would fail its rename after
+    // OUT.fra's.
+    mfcli::refuseDirectory(path, "export writes OUT.mesh and OUT.perm beside OUT.fra");
     try {
       mf::checkNotProtected(path);
     } catch (const mf::InputError& e) {
@@ -163,7 +166,8 @@ std::string runExport(const mfcli::Arguments& args)
         permFile->commit(false);
       // An earlier export's .perm would pair with the new frames without matching them.
       std::error_code error;
-      removedPerm = !perm && std::filesystem::remove(stalePerm, error);
+      removedPerm = !perm && !std::filesystem::is_directory(stalePerm, error) &&
+                    std::filesystem::remove(stalePerm, error);
     }
     const std::string folder = std::filesystem::path(output).parent_path().string();
     mf::syncFolder(folder.empty() ? "." : folder);

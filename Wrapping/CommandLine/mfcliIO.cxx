@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -278,6 +279,14 @@ vtkSmartPointer<T> readByExtension(const std::string& path, bool surface, const 
                 "' for '" + path + "' (expected " + list + ")");
 }
 } // namespace
+
+void refuseDirectory(const std::string& path, const std::string& why)
+{
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw Failure("the output '" + path + "' is a directory; " + why);
+  }
+}
 
 std::string extension(const std::string& path)
 {

@@ -294,6 +294,8 @@ int main(int argc, char* argv[])
     // its files are in place. `run` locks its -o, the folder itself (here its parent would be).
     std::unique_ptr<mfcli::FolderLock> lock;
     if (args.has("-o") && command->name != "run") {
+      // Found only at the final rename otherwise, after all the work.
+      mfcli::refuseDirectory(args.string("-o"), "-o names the file to write");
       lock = mfcli::FolderLock::ofFolderOf(args.string("-o"));
     }
     mfcli::info(command->run(args));
