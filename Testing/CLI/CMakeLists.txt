@@ -183,6 +183,14 @@ mf_cli_test(export.mesh-without-metric CODE 1
 mf_cli_test(export.mesh-with-metric CODE 0 STDOUT "export: [0-9]+ tet frames -> ball-radial-ok.fra"
   DEPENDS run.ball-radial EXISTS ball-radial-ok.fra ball-radial-ok.mesh
   ARGS export run-ball-radial/frames.vti run-ball-radial/mesh.vtu -o ball-radial-ok.fra)
+# Frames made with A = I everywhere (the constant preset) are exact on the tets without a
+# MetricSqrt: the .mesh file they were computed on is taken, without the A = I warning.
+mf_cli_test(run.ball-constant CODE 0 STDOUT "run: [0-9]+ voxels"
+  ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --depth 2 -o run-ball-constant)
+mf_cli_test(export.identity-metric-without-metric CODE 0
+  STDOUT "export: [0-9]+ tet frames -> ball-constant.fra" STDERR "^$"
+  DEPENDS run.ball-constant EXISTS ball-constant.fra ball-constant.mesh
+  ARGS export run-ball-constant/frames.vti ${MF_DATA}/sphere_r0.17.mesh -o ball-constant.fra)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
 # -o naming a directory is refused before the work, by every command writing a file (main());

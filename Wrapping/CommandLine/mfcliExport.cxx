@@ -113,8 +113,12 @@ std::string runExport(const mfcli::Arguments& args)
   }
   // Frames made in a metric are F = A^-1 R: without the mesh's MetricSqrt the tets would get the
   // frames of A = I, silently wrong.
+  // Frames made with A = I everywhere (the constant preset) are exact without it.
   const mfcli::MeshStamp from = mfcli::stampIn(image);
-  if (!grid->GetPointData()->GetArray("MetricSqrt") && !from.empty() && from.metric != "none") {
+  const bool hasMetric = grid->GetPointData()->GetArray("MetricSqrt") != nullptr;
+  const bool madeWithIdentity =
+    !from.empty() && from.metric == mfcli::identityMetricHash(grid->GetNumberOfPoints());
+  if (!hasMetric && !from.empty() && from.metric != "none" && !madeWithIdentity) {
     throw mfcli::Failure("'" + args.positional[0] + "' was computed with a metric, but '" +
                          args.positional[1] +
                          "' has no MetricSqrt: its tets would get the frames of A = I; give "
@@ -128,7 +132,7 @@ std::string runExport(const mfcli::Arguments& args)
     vtkDataArray* metric = grid->GetPointData()->GetArray("MetricSqrt");
     if (metric) {
       vertexA = mfvtk::toMatrices(metric, mesh.numberOfPoints(), "MetricSqrt of the mesh");
-    } else {
+    } else if (!madeWithIdentity) {
       std::cerr << "warning: the mesh has no MetricSqrt array; frames use A = I\n";
     }
     const bool perm = args.has("--perm");

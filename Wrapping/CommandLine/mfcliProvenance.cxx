@@ -87,6 +87,17 @@ MeshStamp stampOf(vtkUnstructuredGrid* mesh)
   return s;
 }
 
+std::string identityMetricHash(long long points)
+{
+  // As stampOf hashes a 9-component MetricSqrt: every component as a double, tuple by tuple.
+  mf::Blake2b values(16);
+  const double identity[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (long long i = 0; i < points; ++i) {
+    values.update(identity, sizeof identity);
+  }
+  return values.hexDigest();
+}
+
 void stamp(vtkDataObject* data, const MeshStamp& s)
 {
   if (s.empty()) {

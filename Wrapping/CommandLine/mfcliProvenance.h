@@ -21,6 +21,9 @@ struct MeshStamp
 /// The stamp of a tet mesh. Tet vertex ids are hashed in sorted order so that a copy of the mesh
 /// with reoriented tets (export's .mesh) has the same stamp; other cells are ignored.
 MeshStamp stampOf(vtkUnstructuredGrid* mesh);
+/// The metric hash stampOf gives a mesh of `points` points whose MetricSqrt is I everywhere (the
+/// constant preset): frames with it are exact on the same tets without a MetricSqrt.
+std::string identityMetricHash(long long points);
 /// Adds the stamp to `data`'s field data (replacing an older one).
 void stamp(vtkDataObject* data, const MeshStamp& s);
 /// The stamp `data` carries; empty if none (files of older versions or other programs).
