@@ -41,6 +41,12 @@ mf_cli_test(mesh.flat-box CODE 2 STDERR "axis 2 has \\[1, 1\\]"
 mf_cli_test(mesh.output-is-a-directory CODE 1
   STDERR "the output '${MF_CLI_WORK}' is a directory. -o names the file to write"
   ARGS mesh --box 0 0 0 1 1 1 -o ${MF_CLI_WORK})
+# run's -o naming a file is refused before the meshing, --dry-run included (it failed only when
+# the folder was made: "cannot create the output folder ...: Not a directory"); the file stays.
+mf_cli_test(run.output-is-a-file CODE 1
+  STDERR "the output 'cube.vtu' is a file. run's -o names the folder to write"
+  DEPENDS mesh.box EXISTS cube.vtu
+  ARGS run --box 0 0 0 1 1 1 --preset constant --depth 1 --dry-run -o cube.vtu)
 # A repeated option would silently replace the first value: refused, nothing written.
 mf_cli_test(run.repeated-option CODE 2 STDERR "option --depth is given twice: give it once"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --depth 1 --depth 2 -o x)

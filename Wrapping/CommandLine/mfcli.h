@@ -114,6 +114,9 @@ std::string extension(const std::string& path);
 /// Failure "the output 'PATH' is a directory; WHY" if `path` is a directory (or a link to one):
 /// the final rename onto it would fail only after all the work.
 void refuseDirectory(const std::string& path, const std::string& why);
+/// Failure "the output 'PATH' is a file; run's -o names the folder to write" if `path` exists and
+/// is not a directory (`run` makes or replaces a folder there).
+void refuseNonFolder(const std::string& path);
 } // namespace mfcli
 
 #endif

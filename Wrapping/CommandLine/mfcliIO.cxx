@@ -288,6 +288,15 @@ void refuseDirectory(const std::string& path, const std::string& why)
   }
 }
 
+void refuseNonFolder(const std::string& path)
+{
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::exists(status) && !std::filesystem::is_directory(status)) {
+    throw Failure("the output '" + path + "' is a file; run's -o names the folder to write");
+  }
+}
+
 std::string extension(const std::string& path)
 {
   const auto dot = path.find_last_of('.');

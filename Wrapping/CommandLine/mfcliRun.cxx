@@ -434,6 +434,10 @@ std::string runPipeline(const mfcli::Arguments& args)
     args.required("-o");
   Pipeline p;
   configure(args, p);
+  // Found only when the folder is made, after the meshing; a dry run that exits 0 is a run that
+  // will start.
+  if (args.has("-o"))
+    mfcli::refuseNonFolder(args.string("-o"));
   const bool adaptive = args.has("--adaptive");
   if (args.has("--dry-run") && !adaptive) {
     const std::array<double, 6> box = inputBounds(args);
