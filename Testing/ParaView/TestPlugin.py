@@ -294,6 +294,17 @@ class TestProxyDefinitions(unittest.TestCase):
 
 
 class TestPipeline(unittest.TestCase):
+    def assert_update_fails(self, proxy):
+        """Updating `proxy` reports an error and produces no cells."""
+        errors = []
+        algorithm = proxy.GetClientSideObject()
+        algorithm.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
+        # The executive's "returned failure" report too (keeps the log readable).
+        algorithm.GetExecutive().AddObserver("ErrorEvent", lambda o, e: None)
+        proxy.UpdatePipeline()
+        self.assertEqual(proxy.GetDataInformation().GetNumberOfCells(), 0)
+        self.assertTrue(errors)
+
     def fetch_tets(self, proxy):
         proxy.UpdatePipeline()
         grid = sm.Fetch(proxy)
@@ -506,13 +517,7 @@ class TestPipeline(unittest.TestCase):
         self.assertEqual(curves.GetFieldData().GetArray("NumberOfCurves").GetValue(0), 0)
         # A tree over MaximumMemory (MiB) is refused before it is allocated: no leaves, an error.
         adaptive.MaximumMemory = 1
-        errors = []
-        algorithm = adaptive.GetClientSideObject()
-        algorithm.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
-        algorithm.GetExecutive().AddObserver("ErrorEvent", lambda o, e: None)
-        adaptive.UpdatePipeline()
-        self.assertEqual(adaptive.GetDataInformation().GetNumberOfCells(), 0)
-        self.assertTrue(errors)
+        self.assert_update_fails(adaptive)
         for proxy in (adaptive, metric, box):
             Delete(proxy)
 
@@ -645,14 +650,7 @@ class TestPipeline(unittest.TestCase):
 
     def test_bad_input_fails_cleanly(self):
         reader = MeditMeshReader(FileName=util.data_file("no-such-file.mesh"))
-        errors = []
-        algorithm = reader.GetClientSideObject()
-        algorithm.AddObserver("ErrorEvent", lambda o, e: errors.append(e))
-        # The executive's "returned failure" report too (keeps the log readable).
-        algorithm.GetExecutive().AddObserver("ErrorEvent", lambda o, e: None)
-        reader.UpdatePipeline()
-        self.assertEqual(reader.GetDataInformation().GetNumberOfCells(), 0)
-        self.assertTrue(errors)
+        self.assert_update_fails(reader)
         Delete(reader)
 
 
