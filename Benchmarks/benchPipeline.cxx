@@ -160,7 +160,8 @@ void wignerRates(double* cachedNs,
                  double* onTheFlyNs,
                  double* anglesNs,
                  double* batchNs,
-                 double* floatNs)
+                 double* floatNs,
+                 double* pairNs)
 {
   const int n = 1 << 20;
   mf::SplitMix rng(7);
@@ -182,7 +183,12 @@ void wignerRates(double* cachedNs,
     xf[i] = x[i].cast<float>();
     itemsF[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), xf[i].data(), yf[i].data()};
   }
-  double best[5] = {1e30, 1e30, 1e30, 1e30, 1e30};
+  // The same 2^20 applications as 2^19 transports applied both ways (applyWignerPairsFloat, the
+  // optimiser's x links): item 2i's rotation on vector 2i (transposed) and on vector 2i + 1.
+  std::vector<mf::WignerPairItemF> pairsF(n / 2);
+  for (int i = 0; i < n / 2; ++i)
+    pairsF[i] = {itemsF[2 * i], xf[2 * i + 1].data(), yf[2 * i + 1].data()};
+  double best[6] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30};
   for (int rep = 0; rep < 3; ++rep) {
     double t = threadSeconds();
     for (int i = 0; i < n; ++i)
@@ -204,12 +210,17 @@ void wignerRates(double* cachedNs,
     for (int i = 0; i < n; i += 32)
       mf::applyWignerBatchFloat(itemsF.data() + i, 32, false);
     best[4] = std::min(best[4], (threadSeconds() - t) / n * 1e9);
+    t = threadSeconds();
+    for (int i = 0; i < n / 2; i += 16)
+      mf::applyWignerPairsFloat(pairsF.data() + i, 16);
+    best[5] = std::min(best[5], (threadSeconds() - t) / n * 1e9);
   }
   *cachedNs = best[0] + 0 * y[n / 2][0];
   *onTheFlyNs = best[1];
   *anglesNs = best[2];
   *batchNs = best[3];
   *floatNs = best[4];
+  *pairNs = best[5];
 }
 
 // Resident memory around one stage: before, the stage's own peak, after (MiB).
@@ -288,13 +299,14 @@ int main(int argc, char** argv)
               singlePrecision ? "" : ", double precision");
 
   const double triad = triadGBs(common.threads);
-  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0, batchNs = 0, floatNs = 0;
-  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs, &batchNs, &floatNs);
+  double cachedNs = 0, onTheFlyNs = 0, anglesNs = 0, batchNs = 0, floatNs = 0, pairNs = 0;
+  wignerRates(&cachedNs, &onTheFlyNs, &anglesNs, &batchNs, &floatNs, &pairNs);
   std::printf("machine: STREAM-like triad %.2f GB/s on %d threads; D(R) v (1 thread, 2^20 "
               "transports streamed, CPU time): %.1f ns from cached phases (192 B each), %.1f ns "
               "from the quaternion (32 B), %.1f ns from ZYZ angles (24 B), %.1f ns from the "
               "quaternion four at a time (%s, what --double-precision runs), %.1f ns eight at "
-              "a time in float (what the compact default runs)\n",
+              "a time in float (what the compact default runs), %.1f ns in float pairs (both "
+              "ways of one transport, the x links)\n",
               triad,
               threadCount,
               cachedNs,
@@ -302,7 +314,8 @@ int main(int argc, char** argv)
               anglesNs,
               batchNs,
               mf::wignerBatchUsesAvx2() ? "AVX2" : "SSE2",
-              floatNs);
+              floatNs,
+              pairNs);
 
   for (int depth = common.firstDepth; depth <= common.lastDepth; ++depth) {
     StageMemory mMetric, mCoefficients, mFrames, mSingular;

@@ -7,7 +7,8 @@
 // double work vectors the values are those of WignerD(T).apply / applyTranspose bit for bit; with
 // the compact float ones they come from the float lanes (applyWignerBatchFloat, eight at a
 // time, within a few float roundings of them: the vectors themselves are stored rounded to
-// float).
+// float), and the x links inside a run take both directions of their transport at once
+// (applyWignerPairsFloat, the same bits).
 #include "mfFrameLevels.h"
 #include "mfWignerBatch.h"
 
@@ -32,6 +33,12 @@ public:
     const VoxelGrid& g = L.grid();
     const FrameFieldInput& in = *L.in;
     for (int a = 0; a < 3; ++a) {
+      if constexpr (!std::is_same_v<V, SH9>) {
+        if (a == 0) {
+          this->fillXPairs(L, x, b, e);
+          continue;
+        }
+      }
       const long long s = voxelStride(g, a);
       for (int minus = 0; minus < 2; ++minus) {
         const int slot = 2 * a + minus;
@@ -76,6 +83,50 @@ public:
   }
 
 private:
+  // The x links of [b, e) in the float lanes, each pair (v, v + 1) inside the run once for both
+  // directions (applyWignerPairsFloat: its phases once; the same bits as one item per direction):
+  // +x of v is D(T_x[v])^T x_{v+1}, -x of v + 1 is D(T_x[v]) x_v. The run's ends link outside it
+  // one way only: the -x of b and the +x of e - 1 are single items.
+  void fillXPairs(const FrameLevel& L, const std::vector<V>& x, long long b, long long e)
+  {
+    const FrameFieldInput& in = *L.in;
+    // At most one single item each way: the +x one in Items[0], the -x one in Items[1]; single()
+    // returns how many items it made (0 for an identity transport, whose value is xq).
+    int pairs = 0, plus = 0, minus = 0;
+    const auto single = [&](const Eigen::Quaterniond& t, const V& xq, V& out, int slot) {
+      if (isIdentityTransport(t, L.identityTolerance2)) {
+        out = xq;
+        return 0;
+      }
+      this->Items[slot] = Item{t.w(), t.x(), t.y(), t.z(), xq.data(), out.data()};
+      return 1;
+    };
+    if (minusLink(L.links[static_cast<std::size_t>(b)], 0))
+      minus =
+        single(in.transportAt(0, b - 1), x[static_cast<std::size_t>(b - 1)], this->Value[1][0], 1);
+    for (long long v = b; v < e; ++v) {
+      if (!plusLink(L.links[static_cast<std::size_t>(v)], 0))
+        continue;
+      const Eigen::Quaterniond t = in.transportAt(0, v);
+      const int i = static_cast<int>(v - b);
+      const V& xq = x[static_cast<std::size_t>(v + 1)];
+      if (v + 1 == e) {
+        plus = single(t, xq, this->Value[0][i], 0);
+      } else if (isIdentityTransport(t, L.identityTolerance2)) {
+        this->Value[0][i] = xq;
+        this->Value[1][i + 1] = x[static_cast<std::size_t>(v)];
+      } else {
+        this->Pairs[pairs++] =
+          WignerPairItemF{Item{t.w(), t.x(), t.y(), t.z(), xq.data(), this->Value[0][i].data()},
+                          x[static_cast<std::size_t>(v)].data(),
+                          this->Value[1][i + 1].data()};
+      }
+    }
+    applyWignerPairsFloat(this->Pairs, pairs);
+    applyWignerBatchFloat(this->Items, plus, true);
+    applyWignerBatchFloat(this->Items + 1, minus, false);
+  }
+
   // Double work vectors go through the double lanes (the values of WignerD bit for bit), float
   // ones (the compact default) through the float lanes, which read them as stored.
   // (The float lanes compute in float, so their values are stored without loss as float.)
@@ -86,6 +137,7 @@ private:
   long long Begin = 0;
   V Value[6][kRun];
   Item Items[kRun];
+  std::conditional_t<std::is_same_v<V, SH9>, char, WignerPairItemF> Pairs[kRun];
 };
 
 /// body(v, neighbours) for v = b..e-1 in order, the neighbours filled run by run.

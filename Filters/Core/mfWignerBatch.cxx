@@ -180,16 +180,33 @@ MF_LANES void transpose8(F8 r[8])
 // Without AVX the 32-byte shuffles become scalar code, so the portable copy moves lane by lane.
 // Either way the lanes hold the same values: the two copies give the same bits.
 template<bool Shuffles>
+MF_LANES void loadVectors8(const float* const in[8], F8 v[9])
+{
+  if (!Shuffles) {
+    for (int l = 0; l < 8; ++l)
+      for (int k = 0; k < 9; ++k)
+        v[k][l] = in[l][k];
+    return;
+  }
+  for (int l = 0; l < 8; ++l)
+    v[l] = *reinterpret_cast<const F8u*>(in[l]);
+  v[8] = F8{in[0][8], in[1][8], in[2][8], in[3][8], in[4][8], in[5][8], in[6][8], in[7][8]};
+  transpose8(v);
+}
+
+template<bool Shuffles>
 MF_LANES void loadItems8(const WignerBatchItemF* const it[8], F8& w, F8& x, F8& y, F8& z, F8 v[9])
 {
+  const float* in[8];
+  for (int l = 0; l < 8; ++l)
+    in[l] = it[l]->in;
+  loadVectors8<Shuffles>(in, v);
   if (!Shuffles) {
     for (int l = 0; l < 8; ++l) {
       w[l] = static_cast<float>(it[l]->w);
       x[l] = static_cast<float>(it[l]->x);
       y[l] = static_cast<float>(it[l]->y);
       z[l] = static_cast<float>(it[l]->z);
-      for (int k = 0; k < 9; ++k)
-        v[k][l] = it[l]->in[k];
     }
     return;
   }
@@ -209,17 +226,42 @@ MF_LANES void loadItems8(const WignerBatchItemF* const it[8], F8& w, F8& x, F8& 
   x = MF_SHUF8(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
   y = MF_SHUF8(u1, u3, 0, 1, 8, 9, 4, 5, 12, 13);
   z = MF_SHUF8(u1, u3, 2, 3, 10, 11, 6, 7, 14, 15);
-  for (int l = 0; l < 8; ++l)
-    v[l] = *reinterpret_cast<const F8u*>(it[l]->in);
-  v[8] = F8{it[0]->in[8],
-            it[1]->in[8],
-            it[2]->in[8],
-            it[3]->in[8],
-            it[4]->in[8],
-            it[5]->in[8],
-            it[6]->in[8],
-            it[7]->in[8]};
-  transpose8(v);
+}
+
+// The result of lane l to item i (out as applyFloat left it, transposed back where Shuffles);
+// where the lane was not ok, WignerD in double.
+template<bool Transpose, bool Shuffles>
+MF_LANES void storeItem(const WignerBatchItemF& i, bool ok, const F8 out[9], int l)
+{
+  if (!ok) {
+    const WignerD d(Eigen::Quaterniond(i.w, i.x, i.y, i.z));
+    const SH9 in = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(i.in).cast<double>();
+    Eigen::Map<Eigen::Matrix<float, 9, 1>>(i.out) =
+      (Transpose ? d.applyTranspose(in) : d.apply(in)).cast<float>();
+  } else if (Shuffles) {
+    *reinterpret_cast<F8u*>(i.out) = out[l];
+    i.out[8] = out[8][l];
+  } else {
+    for (int k = 0; k < 9; ++k)
+      i.out[k] = out[k][l];
+  }
+}
+
+// D(R) v (or D^T) in the lanes, stored to item(l) for the m lanes in use.
+template<bool Transpose, bool Shuffles, class ItemOf>
+MF_LANES void applyAndStore(const F8 c[3],
+                            const F8 s[3],
+                            const F8* v,
+                            const M8& ok,
+                            int m,
+                            const ItemOf& item)
+{
+  F8 out[9];
+  applyFloat<Transpose>(c, s, v, out);
+  if (Shuffles)
+    transpose8(out);
+  for (int l = 0; l < m; ++l)
+    storeItem<Transpose, Shuffles>(item(l), ok[l], out, l);
 }
 
 template<bool Transpose, bool Shuffles>
@@ -228,27 +270,35 @@ MF_LANES void group8(const WignerBatchItemF* items, int m)
   const WignerBatchItemF* it[8];
   for (int l = 0; l < 8; ++l)
     it[l] = items + (l < m ? l : 0);
-  F8 w, x, y, z, v[9] = {}, c[3], s[3], out[9];
+  F8 w, x, y, z, v[9] = {}, c[3], s[3];
   loadItems8<Shuffles>(it, w, x, y, z, v);
   const M8 ok = phases8(w, x, y, z, c, s);
-  applyFloat<Transpose>(c, s, v, out);
-  if (Shuffles)
-    transpose8(out);
-  for (int l = 0; l < m; ++l) {
-    const WignerBatchItemF& i = items[l];
-    if (!ok[l]) {
-      const WignerD d(Eigen::Quaterniond(i.w, i.x, i.y, i.z));
-      const SH9 in = Eigen::Map<const Eigen::Matrix<float, 9, 1>>(i.in).cast<double>();
-      Eigen::Map<Eigen::Matrix<float, 9, 1>>(i.out) =
-        (Transpose ? d.applyTranspose(in) : d.apply(in)).cast<float>();
-    } else if (Shuffles) {
-      *reinterpret_cast<F8u*>(i.out) = out[l];
-      i.out[8] = out[8][l];
-    } else {
-      for (int k = 0; k < 9; ++k)
-        i.out[k] = out[k][l];
-    }
+  applyAndStore<Transpose, Shuffles>(
+    c, s, v, ok, m, [&](int l) -> const WignerBatchItemF& { return items[l]; });
+}
+
+// Both directions of eight transports: the phases once, then D^T on t.in and D on in (the second
+// vectors loaded after the first are stored, so that fewer vectors live at once). The same
+// operations as group8<true> on the t items and group8<false> on the others: the same bits.
+template<bool Shuffles>
+MF_LANES void pairs8(const WignerPairItemF* items, int m)
+{
+  const WignerBatchItemF* it[8];
+  const float* in[8];
+  for (int l = 0; l < 8; ++l) {
+    it[l] = &items[l < m ? l : 0].t;
+    in[l] = items[l < m ? l : 0].in;
   }
+  F8 w, x, y, z, v[9] = {}, c[3], s[3];
+  loadItems8<Shuffles>(it, w, x, y, z, v);
+  const M8 ok = phases8(w, x, y, z, c, s);
+  applyAndStore<true, Shuffles>(
+    c, s, v, ok, m, [&](int l) -> const WignerBatchItemF& { return items[l].t; });
+  loadVectors8<Shuffles>(in, v);
+  applyAndStore<false, Shuffles>(c, s, v, ok, m, [&](int l) {
+    const WignerPairItemF& p = items[l];
+    return WignerBatchItemF{p.t.w, p.t.x, p.t.y, p.t.z, p.in, p.out};
+  });
 }
 
 template<bool Shuffles>
@@ -266,6 +316,18 @@ MF_LANES void batchFloat(const WignerBatchItemF* items, int n, bool transpose)
 void batchPortable(const WignerBatchItemF* items, int n, bool transpose)
 {
   batchFloat<false>(items, n, transpose);
+}
+
+template<bool Shuffles>
+MF_LANES void batchPairs(const WignerPairItemF* items, int n)
+{
+  for (int i = 0; i < n; i += 8)
+    pairs8<Shuffles>(items + i, n - i < 8 ? n - i : 8);
+}
+
+void batchPortable(const WignerPairItemF* items, int n, bool)
+{
+  batchPairs<false>(items, n);
 }
 
 MF_LANES void batch(const WignerBatchItem* items, int n, bool transpose)
@@ -293,6 +355,11 @@ __attribute__((target("avx2"))) void batchAvx2(const WignerBatchItem* items, int
 __attribute__((target("avx2"))) void batchAvx2(const WignerBatchItemF* items, int n, bool transpose)
 {
   batchFloat<true>(items, n, transpose);
+}
+
+__attribute__((target("avx2"))) void batchAvx2(const WignerPairItemF* items, int n, bool)
+{
+  batchPairs<true>(items, n);
 }
 
 bool hasAvx2()
@@ -329,6 +396,11 @@ void applyWignerBatch(const WignerBatchItem* items, int n, bool transpose, bool 
 void applyWignerBatchFloat(const WignerBatchItemF* items, int n, bool transpose, bool portable)
 {
   dispatch(items, n, transpose, portable);
+}
+
+void applyWignerPairsFloat(const WignerPairItemF* items, int n, bool portable)
+{
+  dispatch(items, n, false, portable);
 }
 
 bool wignerBatchUsesAvx2()

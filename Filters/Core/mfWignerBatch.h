@@ -43,6 +43,21 @@ void applyWignerBatchFloat(const WignerBatchItemF* items,
                            bool transpose,
                            bool portable = false);
 
+/// One transport applied both ways, as the two voxels of a pair take it: t.out = D(R)^T t.in
+/// and out = D(R) in, with R = R(t.w, t.x, t.y, t.z).
+struct WignerPairItemF
+{
+  WignerBatchItemF t;
+  const float* in; ///< 9 floats
+  float* out;      ///< 9 floats, may not alias any in
+};
+
+/// applyWignerBatchFloat both ways on each pair, the phases of R computed once for both: the
+/// same bits as applyWignerBatchFloat(transposed) on the t items and (not transposed) on the
+/// others, for about 25 % less per D(R) v (one quaternion read and one set of phases for two
+/// products; benchPipeline's machine line).
+void applyWignerPairsFloat(const WignerPairItemF* items, int n, bool portable = false);
+
 /// Whether applyWignerBatch runs on AVX2 on this machine (else SSE2).
 bool wignerBatchUsesAvx2();
 } // namespace mf

@@ -151,6 +151,44 @@ TEST(WignerBatch, FloatLanesWithinTheirRoundingOfWignerD)
   }
 }
 
+TEST(WignerBatch, FloatPairsAreTheTwoDirectionsBitForBit)
+{
+  // applyWignerPairsFloat computes the phases once for both directions: the same bits as the
+  // transposed batch on the first vectors and the plain one on the second, on both instruction
+  // sets: beta near 0 and pi (testQuaternions) and a quaternion below the float range (WignerD
+  // in double) included.
+  std::vector<Eigen::Quaterniond> q = testQuaternions(397);
+  q.insert(q.begin() + 20, Eigen::Quaterniond(3e-7, 2e-7, 0, 1e-7));
+  const int n = static_cast<int>(q.size());
+  mf::SplitMix rng(11);
+  std::vector<SH9f> a(n), b(n), aT(n), bD(n), pT(n), pD(n);
+  for (int i = 0; i < n; ++i) {
+    a[i] = mf::frameSH(mf::randomRotation(rng)).cast<float>();
+    b[i] = SH9::Random().cast<float>();
+  }
+  for (const bool portable : {false, true}) {
+    std::vector<mf::WignerBatchItemF> t(n), d(n);
+    std::vector<mf::WignerPairItemF> p(n);
+    for (int i = 0; i < n; ++i) {
+      t[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), a[i].data(), aT[i].data()};
+      d[i] = {q[i].w(), q[i].x(), q[i].y(), q[i].z(), b[i].data(), bD[i].data()};
+      p[i] = {{q[i].w(), q[i].x(), q[i].y(), q[i].z(), a[i].data(), pT[i].data()},
+              b[i].data(),
+              pD[i].data()};
+    }
+    mf::applyWignerBatchFloat(t.data(), n, true, portable);
+    mf::applyWignerBatchFloat(d.data(), n, false, portable);
+    // Runs of 32 (the optimiser's) and a last partial group.
+    for (int i = 0; i < n; i += 32)
+      mf::applyWignerPairsFloat(p.data() + i, std::min(32, n - i), portable);
+    int differ = 0;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 9; ++k)
+        differ += (pT[i][k] != aT[i][k]) + (pD[i][k] != bD[i][k]);
+    EXPECT_EQ(differ, 0) << "portable " << portable;
+  }
+}
+
 TEST(WignerBatch, FloatLanesEdgeCases)
 {
   // Empty, one item, and beta within 1e-12 of 0 and pi (b^ or a^ taken as 1: D depends on
