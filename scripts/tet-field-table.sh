@@ -60,13 +60,16 @@ for mesh in "$@"; do
   name=$(basename "$mesh"); name=${name%.*}
   depths=$DEPTHS
   [[ $RUNARGS == *--voxel-size* ]] && depths=h
+  # run --adaptive writes no coefficients.vti and refuses --no-intermediates.
+  intermediates=(--no-intermediates)
+  [[ " $RUNARGS " == *" --adaptive "* ]] && intermediates=()
   for d in $depths; do
     base="$OUT/$name-d$d"
     depth=(--depth "$d")
     [ "$d" = h ] && depth=()
     t0=$(now)
     # shellcheck disable=SC2086 # RUNARGS is a list of options
-    "$M" run "$mesh" --preset constant "${depth[@]}" $RUNARGS --no-intermediates -o "$base" --quiet
+    "$M" run "$mesh" --preset constant "${depth[@]}" $RUNARGS "${intermediates[@]}" -o "$base" --quiet
     t1=$(now)
     "$M" export "$base/frames.vti" "$base/mesh.vtu" --perm -o "$base.fra" --quiet
     line=$("$M" singularities "$base.mesh" --fra "$base.fra" --perm "$base.perm" \
