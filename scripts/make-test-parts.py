@@ -3,6 +3,8 @@
     /usr/bin/python3 scripts/make-test-parts.py gear OUT.off [teeth] [root_radius] [tip_radius] [height]
     /usr/bin/python3 scripts/make-test-parts.py rotated-box OUT.off
     /usr/bin/python3 scripts/make-test-parts.py bracket OUT.off
+    /usr/bin/python3 scripts/make-test-parts.py holed-plate OUT.off [thickness]
+    /usr/bin/python3 scripts/make-test-parts.py rotated-holed-plate OUT.off [thickness]
 
 gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
 a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
@@ -11,6 +13,10 @@ rotated-box: the box [0,1] x [0,0.5] x [0,0.25] turned by 0.7 rad about (1, 2, 3
 bracket: an L-shaped angle bracket (arms 2 long, 0.6 thick, extruded 0.8) whose outer corner
 is chamfered at 45 degrees (two convex edges of dihedral 135, the in-between case) and whose inner
 corner is a concave edge of 270; the other edges are convex at 90.
+holed-plate: a genus-3 plate, 7 x 3 cells of side 1/7 with three square through-holes (cells
+(1,1), (3,1), (5,1)), 0.1 thick by default: a thin part whose every edge is convex at 90 or
+concave at 270, so a polycube hex mesh of it exists and its right frame field has no singular
+curve (as the box's); rotated-holed-plate: the same turned as rotated-box is.
 Then: metricfields mesh OUT.off [--max-volume V] -o OUT.mesh
 """
 import math
@@ -29,15 +35,20 @@ def write(verts, faces):
     print("wrote", out, len(verts), "vertices", len(faces), "triangles")
 
 
-if kind == "rotated-box":
+def rotated(points):
+    """The points turned by 0.7 rad about (1, 2, 3) (Rodrigues)."""
     x, y, z = (c / math.sqrt(14) for c in (1, 2, 3))
     c, s = math.cos(0.7), math.sin(0.7)
     R = [[c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
          [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s],
          [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)]]
+    return [[sum(R[r][q] * p[q] for q in range(3)) for r in range(3)] for p in points]
+
+
+if kind == "rotated-box":
     size = (1.0, 0.5, 0.25)
     corners = [(i * size[0], j * size[1], k * size[2]) for k in (0, 1) for j in (0, 1) for i in (0, 1)]
-    verts = [[sum(R[r][q] * p[q] for q in range(3)) for r in range(3)] for p in corners]
+    verts = rotated(corners)
     quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
     write(verts, [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))])
     sys.exit(0)
@@ -63,6 +74,39 @@ def extrude(profile, height, centre=(0.0, 0.0)):
 if kind == "bracket":
     extrude([(0.3, 0.0), (2.0, 0.0), (2.0, 0.6), (0.6, 0.6), (0.6, 2.0), (0.0, 2.0), (0.0, 0.3)],
             0.8, centre=(0.3, 0.3))
+    sys.exit(0)
+
+if kind in ("holed-plate", "rotated-holed-plate"):
+    thickness = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+    cell = 1.0 / 7.0
+    solid = {(i, j) for i in range(7) for j in range(3)} - {(1, 1), (3, 1), (5, 1)}
+    index = {}
+    verts, faces = [], []
+
+    def vertex(i, j, k):
+        if (i, j, k) not in index:
+            index[(i, j, k)] = len(verts)
+            verts.append((i * cell, j * cell, k * thickness))
+        return index[(i, j, k)]
+
+    def quad(a, b, c, d):  # counter-clockwise seen from outside
+        faces.append((a, b, c))
+        faces.append((a, c, d))
+
+    for i, j in sorted(solid):
+        quad(vertex(i, j, 0), vertex(i, j + 1, 0), vertex(i + 1, j + 1, 0), vertex(i + 1, j, 0))
+        quad(vertex(i, j, 1), vertex(i + 1, j, 1), vertex(i + 1, j + 1, 1), vertex(i, j + 1, 1))
+        if (i - 1, j) not in solid:
+            quad(vertex(i, j, 0), vertex(i, j, 1), vertex(i, j + 1, 1), vertex(i, j + 1, 0))
+        if (i + 1, j) not in solid:
+            quad(vertex(i + 1, j, 0), vertex(i + 1, j + 1, 0), vertex(i + 1, j + 1, 1),
+                 vertex(i + 1, j, 1))
+        if (i, j - 1) not in solid:
+            quad(vertex(i, j, 0), vertex(i + 1, j, 0), vertex(i + 1, j, 1), vertex(i, j, 1))
+        if (i, j + 1) not in solid:
+            quad(vertex(i, j + 1, 0), vertex(i, j + 1, 1), vertex(i + 1, j + 1, 1),
+                 vertex(i + 1, j + 1, 0))
+    write(rotated(verts) if kind == "rotated-holed-plate" else verts, faces)
     sys.exit(0)
 
 teeth = int(sys.argv[3]) if len(sys.argv) > 3 else 12

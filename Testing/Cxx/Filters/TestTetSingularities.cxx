@@ -2,9 +2,9 @@
 // field with one straight singular line gives one valence curve between two boundary ends, with the
 // cells and arrays as for voxel frames; listed face matchings (FaceMatchings) are used instead of
 // the recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a
-// box, on a rotated box and on a 1 x 0.5 x 0.25 box (cubic voxels) gives no singular curve,
-// neither on the voxels nor exported to the tets, and the exported ball has the voxel graph's 8
-// junctions and 20 valence-3 curves.
+// box, on a rotated box, on a 1 x 0.5 x 0.25 box (cubic voxels) and on a thin genus-3 plate,
+// straight and turned, gives no singular curve, neither on the voxels nor exported to the tets,
+// and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
 #include "vtkMFMeditReader.h"
 #include "vtkMFSingularities.h"
 
@@ -27,8 +27,11 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -243,6 +246,75 @@ TEST(TetSingularities, ConstantMetricOnABoxAndARotatedBoxHasNoCurve)
   mftest::expectCli("frames " + dir + "/flat/mesh.vtu --depth 5 --steps 1 -o " + dir + "/f.vti",
                     0,
                     "frames: 64 x 32 x 16 voxels");
+  std::filesystem::remove_all(dir);
+}
+
+// The surface of a thin genus-3 plate (scripts/make-test-parts.py holed-plate): 7 x 3 cells of
+// side 1/7 without cells (1,1), (3,1), (5,1), `thickness` thick, turned by Q.
+void writeHoledPlate(const std::string& path, double thickness, const Eigen::Matrix3d& Q)
+{
+  const double cell = 1.0 / 7.0;
+  const auto solid = [](int i, int j) {
+    return i >= 0 && i < 7 && j >= 0 && j < 3 && !(j == 1 && (i == 1 || i == 3 || i == 5));
+  };
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> triangles;
+  std::map<std::array<int, 3>, int> index;
+  const auto vertex = [&](int i, int j, int k) {
+    const auto found = index.emplace(std::array<int, 3>{i, j, k}, int(points.size()));
+    if (found.second)
+      points.push_back(Q * Eigen::Vector3d(i * cell, j * cell, k * thickness));
+    return found.first->second;
+  };
+  const auto quad = [&](int a, int b, int c, int d) { // counter-clockwise from outside
+    triangles.push_back({a, b, c});
+    triangles.push_back({a, c, d});
+  };
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (!solid(i, j))
+        continue;
+      quad(vertex(i, j, 0), vertex(i, j + 1, 0), vertex(i + 1, j + 1, 0), vertex(i + 1, j, 0));
+      quad(vertex(i, j, 1), vertex(i + 1, j, 1), vertex(i + 1, j + 1, 1), vertex(i, j + 1, 1));
+      if (!solid(i - 1, j))
+        quad(vertex(i, j, 0), vertex(i, j, 1), vertex(i, j + 1, 1), vertex(i, j + 1, 0));
+      if (!solid(i + 1, j))
+        quad(vertex(i + 1, j, 0),
+             vertex(i + 1, j + 1, 0),
+             vertex(i + 1, j + 1, 1),
+             vertex(i + 1, j, 1));
+      if (!solid(i, j - 1))
+        quad(vertex(i, j, 0), vertex(i + 1, j, 0), vertex(i + 1, j, 1), vertex(i, j, 1));
+      if (!solid(i, j + 1))
+        quad(vertex(i, j + 1, 0),
+             vertex(i, j + 1, 1),
+             vertex(i + 1, j + 1, 1),
+             vertex(i + 1, j + 1, 0));
+    }
+  std::ofstream off(path);
+  off.precision(17);
+  off << "OFF\n" << points.size() << " " << triangles.size() << " 0\n";
+  for (const Eigen::Vector3d& p : points)
+    off << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (const auto& t : triangles)
+    off << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  ASSERT_TRUE(off.good());
+}
+
+TEST(TetSingularities, ThinGenusThreePlateHasNoCurve)
+{
+  // A thin part with holes whose every edge is convex at 90 or concave at 270 degrees: a polycube
+  // hex mesh of it exists, so the right field has no singular curve, however few voxels cross
+  // its thickness (0.1: 3 voxels at depth 4) and however the grid is turned against it.
+  const std::string dir = mftest::workDir("mf-tet-plate");
+  const std::string none = "0 singular curves (0 valence 3, 0 valence 5, 0 half turn, 0 other), "
+                           "0 junctions, 0 boundary ends, 0 interior ends";
+  writeHoledPlate(dir + "/plate.off", 0.1, Eigen::Matrix3d::Identity());
+  expectGraphOnVoxelsAndTets(dir + "/plate.off", 4, dir + "/plate", none);
+  writeHoledPlate(dir + "/turned.off",
+                  0.1,
+                  Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix());
+  expectGraphOnVoxelsAndTets(dir + "/turned.off", 4, dir + "/turned", none);
   std::filesystem::remove_all(dir);
 }
 
