@@ -22,6 +22,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
+#include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <Eigen/Dense>
@@ -204,6 +205,28 @@ void expectGraphOnVoxelsAndTets(const std::string& mesh,
                     "singularities: " + graph);
 }
 
+// What run and singularities print for a field without singular curves.
+const std::string kNoCurve = "0 singular curves (0 valence 3, 0 valence 5, 0 half turn, 0 other), "
+                             "0 junctions, 0 boundary ends, 0 interior ends";
+
+// The tets turned by 0.7 rad about axis, written to path.
+void writeTurned(vtkUnstructuredGrid* tets, const Eigen::Vector3d& axis, const std::string& path)
+{
+  vtkNew<vtkUnstructuredGrid> turned;
+  turned->DeepCopy(tets);
+  const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, axis.normalized()).toRotationMatrix();
+  for (vtkIdType i = 0; i < turned->GetNumberOfPoints(); ++i) {
+    double p[3];
+    turned->GetPoint(i, p);
+    const Eigen::Vector3d q = Q * Eigen::Vector3d(p[0], p[1], p[2]);
+    turned->GetPoints()->SetPoint(i, q.data());
+  }
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputData(turned);
+  writer->SetFileName(path.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+}
+
 TEST(TetSingularities, ConstantMetricOnABoxAndARotatedBoxHasNoCurve)
 {
   const std::string dir = mftest::workDir("mf-tet-sing");
@@ -212,24 +235,10 @@ TEST(TetSingularities, ConstantMetricOnABoxAndARotatedBoxHasNoCurve)
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
   reader->Update();
-  vtkNew<vtkUnstructuredGrid> rotated;
-  rotated->DeepCopy(reader->GetOutput());
-  const Eigen::Matrix3d Q =
-    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 3).normalized()).toRotationMatrix();
-  for (vtkIdType i = 0; i < rotated->GetNumberOfPoints(); ++i) {
-    double p[3];
-    rotated->GetPoint(i, p);
-    const Eigen::Vector3d q = Q * Eigen::Vector3d(p[0], p[1], p[2]);
-    rotated->GetPoints()->SetPoint(i, q.data());
-  }
+  writeTurned(reader->GetOutput(), Eigen::Vector3d(1, -2, 3), dir + "/rotated.vtu");
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetInputData(rotated);
-  writer->SetFileName((dir + "/rotated.vtu").c_str());
-  ASSERT_EQ(writer->Write(), 1);
-  const std::string none = "0 singular curves (0 valence 3, 0 valence 5, 0 half turn, 0 other), "
-                           "0 junctions, 0 boundary ends, 0 interior ends";
-  expectGraphOnVoxelsAndTets(kDataDir + "/cubeS.mesh", 3, dir + "/box", none);
-  expectGraphOnVoxelsAndTets(dir + "/rotated.vtu", 3, dir + "/rotated", none);
+  expectGraphOnVoxelsAndTets(kDataDir + "/cubeS.mesh", 3, dir + "/box", kNoCurve);
+  expectGraphOnVoxelsAndTets(dir + "/rotated.vtu", 3, dir + "/rotated", kNoCurve);
   // The same tets scaled to 1 x 0.5 x 0.25 at depth 5: cubic voxels, 64 x 32 x 16 of them.
   vtkNew<vtkUnstructuredGrid> flat;
   flat->DeepCopy(reader->GetOutput());
@@ -242,79 +251,28 @@ TEST(TetSingularities, ConstantMetricOnABoxAndARotatedBoxHasNoCurve)
   writer->SetInputData(flat);
   writer->SetFileName((dir + "/flat.vtu").c_str());
   ASSERT_EQ(writer->Write(), 1);
-  expectGraphOnVoxelsAndTets(dir + "/flat.vtu", 5, dir + "/flat", none);
+  expectGraphOnVoxelsAndTets(dir + "/flat.vtu", 5, dir + "/flat", kNoCurve);
   mftest::expectCli("frames " + dir + "/flat/mesh.vtu --depth 5 --steps 1 -o " + dir + "/f.vti",
                     0,
                     "frames: 64 x 32 x 16 voxels");
   std::filesystem::remove_all(dir);
 }
 
-// The surface of a thin genus-3 plate (scripts/make-test-parts.py holed-plate): 7 x 3 cells of
-// side 1/7 without cells (1,1), (3,1), (5,1), `thickness` thick, turned by Q.
-void writeHoledPlate(const std::string& path, double thickness, const Eigen::Matrix3d& Q)
-{
-  const double cell = 1.0 / 7.0;
-  const auto solid = [](int i, int j) {
-    return i >= 0 && i < 7 && j >= 0 && j < 3 && !(j == 1 && (i == 1 || i == 3 || i == 5));
-  };
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 3>> triangles;
-  std::map<std::array<int, 3>, int> index;
-  const auto vertex = [&](int i, int j, int k) {
-    const auto found = index.emplace(std::array<int, 3>{i, j, k}, int(points.size()));
-    if (found.second)
-      points.push_back(Q * Eigen::Vector3d(i * cell, j * cell, k * thickness));
-    return found.first->second;
-  };
-  const auto quad = [&](int a, int b, int c, int d) { // counter-clockwise from outside
-    triangles.push_back({a, b, c});
-    triangles.push_back({a, c, d});
-  };
-  for (int i = 0; i < 7; ++i)
-    for (int j = 0; j < 3; ++j) {
-      if (!solid(i, j))
-        continue;
-      quad(vertex(i, j, 0), vertex(i, j + 1, 0), vertex(i + 1, j + 1, 0), vertex(i + 1, j, 0));
-      quad(vertex(i, j, 1), vertex(i + 1, j, 1), vertex(i + 1, j + 1, 1), vertex(i, j + 1, 1));
-      if (!solid(i - 1, j))
-        quad(vertex(i, j, 0), vertex(i, j, 1), vertex(i, j + 1, 1), vertex(i, j + 1, 0));
-      if (!solid(i + 1, j))
-        quad(vertex(i + 1, j, 0),
-             vertex(i + 1, j + 1, 0),
-             vertex(i + 1, j + 1, 1),
-             vertex(i + 1, j, 1));
-      if (!solid(i, j - 1))
-        quad(vertex(i, j, 0), vertex(i + 1, j, 0), vertex(i + 1, j, 1), vertex(i, j, 1));
-      if (!solid(i, j + 1))
-        quad(vertex(i, j + 1, 0),
-             vertex(i, j + 1, 1),
-             vertex(i + 1, j + 1, 1),
-             vertex(i + 1, j + 1, 0));
-    }
-  std::ofstream off(path);
-  off.precision(17);
-  off << "OFF\n" << points.size() << " " << triangles.size() << " 0\n";
-  for (const Eigen::Vector3d& p : points)
-    off << p.x() << " " << p.y() << " " << p.z() << "\n";
-  for (const auto& t : triangles)
-    off << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
-  ASSERT_TRUE(off.good());
-}
-
 TEST(TetSingularities, ThinGenusThreePlateHasNoCurve)
 {
-  // A thin part with holes whose every edge is convex at 90 or concave at 270 degrees: a polycube
-  // hex mesh of it exists, so the right field has no singular curve, however few voxels cross
-  // its thickness (0.1: 3 voxels at depth 4) and however the grid is turned against it.
+  // Testing/Data/holed-plate.off (scripts/make-test-parts.py holed-plate): a thin part with holes
+  // whose every edge is convex at 90 or concave at 270 degrees. A polycube hex mesh of it exists,
+  // so the right field has no singular curve, however few voxels cross its thickness (0.1: 3
+  // voxels at depth 4) and however the grid is turned against it.
   const std::string dir = mftest::workDir("mf-tet-plate");
-  const std::string none = "0 singular curves (0 valence 3, 0 valence 5, 0 half turn, 0 other), "
-                           "0 junctions, 0 boundary ends, 0 interior ends";
-  writeHoledPlate(dir + "/plate.off", 0.1, Eigen::Matrix3d::Identity());
-  expectGraphOnVoxelsAndTets(dir + "/plate.off", 4, dir + "/plate", none);
-  writeHoledPlate(dir + "/turned.off",
-                  0.1,
-                  Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix());
-  expectGraphOnVoxelsAndTets(dir + "/turned.off", 4, dir + "/turned", none);
+  mftest::expectCli(
+    "mesh " + kDataDir + "/holed-plate.off --max-volume 2e-5 -o " + dir + "/plate.vtu", 0, "mesh:");
+  expectGraphOnVoxelsAndTets(dir + "/plate.vtu", 4, dir + "/plate", kNoCurve);
+  vtkNew<vtkXMLUnstructuredGridReader> plate;
+  plate->SetFileName((dir + "/plate.vtu").c_str());
+  plate->Update();
+  writeTurned(plate->GetOutput(), Eigen::Vector3d(1, 2, 3), dir + "/turned.vtu");
+  expectGraphOnVoxelsAndTets(dir + "/turned.vtu", 4, dir + "/turned", kNoCurve);
   std::filesystem::remove_all(dir);
 }
 
