@@ -77,7 +77,12 @@ if kind == "bracket":
     sys.exit(0)
 
 if kind in ("holed-plate", "rotated-holed-plate"):
-    thickness = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+    try:
+        thickness = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+    except ValueError:
+        thickness = float("nan")
+    if not thickness > 0:
+        sys.exit("make-test-parts.py: the thickness must be a number > 0, not '%s'" % sys.argv[3])
     cell = 1.0 / 7.0
     solid = {(i, j) for i in range(7) for j in range(3)} - {(1, 1), (3, 1), (5, 1)}
     index = {}
