@@ -23,6 +23,11 @@ tets).
     /usr/bin/python3 scripts/singular-curve-places.py mesh-stats MESH.mesh [H...]
         edge lengths of a Medit tet mesh (all and boundary), and per voxel size H the mean edge
         over H and the tets per inside voxel
+    /usr/bin/python3 scripts/singular-curve-places.py alignment [--row] MESH.mesh FIELD.fra...
+        how well a per-tet field is aligned with the boundary, as a hex mesher needs it: per
+        boundary face the angle between its normal and the nearest (normalised) frame vector of
+        its tet; area-weighted mean, 90th percentile, share of the area more than 10 degrees off
+        (--row: "MEAN / P90" only, for scripts/tet-field-table.sh; constant metric)
 """
 import argparse
 import collections
@@ -285,6 +290,44 @@ def mesh_stats(args):
                                                                           len(tets) * h ** 3 / volume))
 
 
+def read_fra(path, tets):
+    words = open(path).read().split()
+    if len(words) < 5 or words[0] != "FRA":
+        raise SystemExit("%s: not a .fra file" % path)
+    n = int(words[2])
+    if n != tets:
+        raise SystemExit("%s: %d frames for %d tets" % (path, n, tets))
+    return np.array(words[5:5 + 9 * n], float).reshape(n, 3, 3)  # a line per frame vector
+
+
+def boundary_alignment(points, tets, frames):
+    faces = np.vstack([tets[:, [1, 2, 3]], tets[:, [0, 2, 3]], tets[:, [0, 1, 3]], tets[:, [0, 1, 2]]])
+    owner = np.tile(np.arange(len(tets)), 4)
+    _, inverse, count = np.unique(np.sort(faces, 1), axis=0, return_inverse=True, return_counts=True)
+    boundary = count[inverse.ravel()] == 1
+    faces, owner = faces[boundary], owner[boundary]
+    normal = np.cross(points[faces[:, 1]] - points[faces[:, 0]], points[faces[:, 2]] - points[faces[:, 0]])
+    area = np.linalg.norm(normal, axis=1)
+    normal /= area[:, None]
+    axes = frames[owner] / np.linalg.norm(frames[owner], axis=2, keepdims=True)
+    angle = np.degrees(np.arccos(np.clip(np.abs(np.einsum("fij,fj->fi", axes, normal)).max(1), -1, 1)))
+    weight = area / area.sum()
+    order = np.argsort(angle)
+    p90 = angle[order][min(np.searchsorted(np.cumsum(weight[order]), 0.9), len(order) - 1)]
+    return (weight * angle).sum(), p90, 100 * weight[angle > 10].sum()
+
+
+def alignment(args):
+    points, tets = read_medit(args.mesh)
+    for path in args.fra:
+        mean, p90, off = boundary_alignment(points, tets, read_fra(path, len(tets)))
+        if args.row:
+            print("%.2f / %.2f" % (mean, p90))
+        else:
+            print("%s: mean %.2f deg, 90th percentile %.2f deg, %.1f %% of the area more than 10 deg off"
+                  % (path, mean, p90, off))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -305,6 +348,11 @@ def main():
     p.add_argument("mesh")
     p.add_argument("h", nargs="*", type=float)
     p.set_defaults(fn=mesh_stats)
+    p = sub.add_parser("alignment")
+    p.add_argument("--row", action="store_true")
+    p.add_argument("mesh")
+    p.add_argument("fra", nargs="+")
+    p.set_defaults(fn=alignment)
     args = parser.parse_args()
     args.fn(args)
 

@@ -7,18 +7,22 @@
 # order) is analysed the same way (matchings: the nearest of the 24 rotations).
 #
 #   scripts/tet-field-table.sh [--build DIR] [--depths "4 5"] [--peer DIR] [--out DIR]
-#                              [--run-args "ARGS"] MESH...
+#                              [--run-args "ARGS"] [--export-args "ARGS"] MESH...
 # (--run-args: more options for `run`, e.g. "--stretched" for the grids before cubic voxels;
-# with "--voxel-size H" there, --depth is not passed and one row per mesh is written.)
+# with "--voxel-size H" there, --depth is not passed and one row per mesh is written.
+# --export-args: more options for `export`, e.g. "--sampled-boundary".)
 #
 # Columns: singular edges; curves; summed length of the singular edges; share of the singular
 # edges that hug the boundary (touch it, or their midpoint is closer to it than their length);
-# boundary ends of the curves, and per unit of singular edge length; wall time of `run`.
+# boundary ends of the curves, and per unit of singular edge length; wall time of `run`; boundary
+# alignment of the exported field (area-weighted mean and 90th percentile of the angle between a
+# boundary face's normal and its tet's nearest frame vector, scripts/singular-curve-places.py alignment).
 set -euo pipefail
 BUILD=build
 DEPTHS="4 5"
 PEER=""
 RUNARGS=""
+EXPORTARGS=""
 OUT=${TMPDIR:-/tmp}/tet-field-table
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -27,7 +31,8 @@ while [ $# -gt 0 ]; do
     --peer) PEER=$2; shift 2 ;;
     --out) OUT=$2; shift 2 ;;
     --run-args) RUNARGS=$2; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --export-args) EXPORTARGS=$2; shift 2 ;;
+    -h|--help) sed -n "2,19p" "$0"; exit 0 ;;
     -*) echo "unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
@@ -38,8 +43,8 @@ M="$BUILD/bin/metricfields"
 mkdir -p "$OUT"
 
 # The summary line of `singularities` on tets -> the table's cells.
-row() { # NAME TOOL SUMMARY SECONDS
-  local name=$1 tool=$2 line=$3 seconds=$4
+row() { # NAME TOOL SUMMARY SECONDS ALIGNMENT
+  local name=$1 tool=$2 line=$3 seconds=$4 alignment=$5
   local curves ends edges length hugging share perlength
   curves=$(sed -E 's/.*singularities: ([0-9]+) singular curves.*/\1/' <<<"$line")
   ends=$(sed -E 's/.* ([0-9]+) boundary ends,.*/\1/' <<<"$line")
@@ -48,14 +53,16 @@ row() { # NAME TOOL SUMMARY SECONDS
   share=$(sed -E 's/.*, ([0-9]+) % hugging the boundary.*/\1/' <<<"$line")
   hugging=$(sed -E 's/.*% hugging the boundary \(([0-9]+)\).*/\1/' <<<"$line")
   perlength=$(sed -E 's/.*\), ([0-9.e+-]+) boundary ends per unit.*/\1/' <<<"$line")
-  printf '| %s | %s | %s | %s | %.3g | %s %% (%s) | %s | %.3g | %s |\n' \
-    "$name" "$tool" "$edges" "$curves" "$length" "$share" "$hugging" "$ends" "$perlength" "$seconds"
+  printf '| %s | %s | %s | %s | %.3g | %s %% (%s) | %s | %.3g | %s | %s |\n' \
+    "$name" "$tool" "$edges" "$curves" "$length" "$share" "$hugging" "$ends" "$perlength" "$seconds" \
+    "$alignment"
 }
 
 now() { date +%s.%N; }
 
-echo "| mesh | field | singular edges | curves | length | hugging | boundary ends | ends per length | run time |"
-echo "|---|---|---|---|---|---|---|---|---|"
+ALIGN="/usr/bin/python3 $(dirname "$0")/singular-curve-places.py alignment --row"
+echo "| mesh | field | singular edges | curves | length | hugging | boundary ends | ends per length | run time | boundary alignment (mean / 90 %, deg) |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
 for mesh in "$@"; do
   name=$(basename "$mesh"); name=${name%.*}
   depths=$DEPTHS
@@ -71,13 +78,15 @@ for mesh in "$@"; do
     # shellcheck disable=SC2086 # RUNARGS is a list of options
     "$M" run "$mesh" --preset constant "${depth[@]}" $RUNARGS "${intermediates[@]}" -o "$base" --quiet
     t1=$(now)
-    "$M" export "$base/frames.vti" "$base/mesh.vtu" --perm -o "$base.fra" --quiet
+    # shellcheck disable=SC2086 # EXPORTARGS is a list of options
+    "$M" export "$base/frames.vti" "$base/mesh.vtu" --perm $EXPORTARGS -o "$base.fra" --quiet
     line=$("$M" singularities "$base.mesh" --fra "$base.fra" --perm "$base.perm" \
       -o "$base-tets.vtp")
-    row "$name" "MetricFields${depth:+ d$d}${RUNARGS:+ $RUNARGS}" "$line" "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")"
+    row "$name" "MetricFields${depth:+ d$d}${RUNARGS:+ $RUNARGS}${EXPORTARGS:+, export $EXPORTARGS}" "$line" \
+      "$(awk "BEGIN { printf \"%.2f s\", $t1 - $t0 }")" "$($ALIGN "$base.mesh" "$base.fra")"
   done
   if [ -n "$PEER" ] && [ -f "$PEER/$name.fra" ]; then
     line=$("$M" singularities "$mesh" --fra "$PEER/$name.fra" -o "$OUT/$name-peer-tets.vtp")
-    row "$name" "peer" "$line" "-"
+    row "$name" "peer" "$line" "-" "$($ALIGN "$mesh" "$PEER/$name.fra")"
   fi
 done

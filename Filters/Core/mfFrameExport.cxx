@@ -2,6 +2,8 @@
 
 #include "mfConnection.h"
 #include "mfError.h"
+#include "mfFeatureEdges.h"
+#include "mfFrameLevels.h"
 #include "mfSingularities.h"
 
 #include <Eigen/Dense>
@@ -9,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
 
 namespace mf {
 Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d& x)
@@ -60,11 +64,118 @@ Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d
   return projectOctahedral(sum, 3).rotation;
 }
 
+void TetBoundaryOptions::validate() const
+{
+  FeatureEdgeOptions{this->featureAngle}.validate();
+}
+
+namespace {
+bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+// The boundary normals of the tets, by the solver's rule for voxels (mf::BoundarySurface::
+// boxNormals): a tet at a feature corner (one of its vertices) or on a feature edge (one of its
+// edges) of the mesh's boundary surface is fixed by that feature's two face normals, so that every
+// tet along a sharp edge gets the same frame, as the voxels there do; any other tet with boundary
+// faces takes the area-weighted mean line of their normals (within the feature angle of each
+// other, or their shared edge would be a feature).
+class TetBoundaryNormals
+{
+public:
+  TetBoundaryNormals(const TetMesh& mesh, double featureAngle) : Mesh(mesh)
+  {
+    if (mesh.boundaryFaces.empty())
+      return;
+    std::vector<std::array<Eigen::Vector3d, 3>> soup;
+    std::vector<Eigen::Vector3d> inside;
+    for (const BoundaryFace& f : mesh.boundaryFaces) {
+      soup.push_back({{mesh.points[static_cast<std::size_t>(f.vertices[0])],
+                       mesh.points[static_cast<std::size_t>(f.vertices[1])],
+                       mesh.points[static_cast<std::size_t>(f.vertices[2])]}});
+      inside.push_back(mesh.vertex(f.tet, f.local));
+    }
+    this->Features = classifyFeatureEdges(soup, FeatureEdgeOptions{featureAngle}, inside);
+    // Welded ids of the mesh's points (the welded points are in lexicographic order).
+    this->Welded.assign(mesh.points.size(), -1);
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+      const auto& P = this->Features.points;
+      const auto it = std::lower_bound(P.begin(), P.end(), mesh.points[v], lexLess);
+      if (it != P.end() && *it == mesh.points[v])
+        this->Welded[v] = static_cast<int>(it - P.begin());
+    }
+  }
+
+  BoundaryNormals of(int t) const
+  {
+    BoundaryNormals bn;
+    const FeatureEdges& f = this->Features;
+    if (f.points.empty())
+      return bn;
+    int w[4];
+    for (int k = 0; k < 4; ++k)
+      w[k] = this->Welded[static_cast<std::size_t>(this->Mesh.tets[t][k])];
+    int feature = -1, corner = -1;
+    for (int k = 0; k < 4; ++k) {
+      const auto it = std::lower_bound(f.corners.begin(), f.corners.end(), w[k]);
+      if (w[k] >= 0 && it != f.corners.end() && *it == w[k] &&
+          (corner < 0 || w[k] < f.corners[corner]))
+        corner = static_cast<int>(it - f.corners.begin());
+    }
+    if (corner >= 0)
+      feature = f.cornerEdges[static_cast<std::size_t>(corner)];
+    for (int i = 0; i < 4 && corner < 0; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        if (w[i] < 0 || w[j] < 0)
+          continue;
+        const std::array<int, 2> key{{std::min(w[i], w[j]), std::max(w[i], w[j])}};
+        const auto it = std::lower_bound(
+          f.edges.begin(),
+          f.edges.end(),
+          key,
+          [](const SurfaceEdge& e, const std::array<int, 2>& k) { return e.vertices < k; });
+        if (it != f.edges.end() && it->vertices == key && it->isFeature()) {
+          const int id = static_cast<int>(it - f.edges.begin());
+          feature = feature < 0 ? id : std::min(feature, id);
+        }
+      }
+    if (feature >= 0) {
+      const SurfaceEdge& e = f.edges[static_cast<std::size_t>(feature)];
+      bn.count = 2;
+      bn.n[0] = f.faceNormals[static_cast<std::size_t>(e.faces[0])];
+      bn.n[1] = f.faceNormals[static_cast<std::size_t>(e.faces[1])];
+      return bn;
+    }
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k) {
+      if (this->Mesh.neighbors[t][k] >= 0)
+        continue;
+      const auto& v = TetMesh::faceVertices[k];
+      const Eigen::Vector3d c = (this->Mesh.vertex(t, v[1]) - this->Mesh.vertex(t, v[0]))
+                                  .cross(this->Mesh.vertex(t, v[2]) - this->Mesh.vertex(t, v[0]));
+      sum += (sum.dot(c) < 0 ? -1.0 : 1.0) * c; // |c| = twice the area; lines, not directions
+    }
+    if (sum.norm() > 0) {
+      bn.count = 1;
+      bn.n[0] = sum.normalized();
+    }
+    return bn;
+  }
+
+private:
+  const TetMesh& Mesh;
+  FeatureEdges Features;
+  std::vector<int> Welded; // per mesh point: its welded id, -1 off the boundary
+};
+} // namespace
+
 TetFrameField resampleOntoTets(const TetMesh& mesh,
                                const std::vector<Eigen::Matrix3d>& vertexA,
                                const SHGrid& grid,
                                const Connection* connection,
-                               const TransportSettings& settings)
+                               const TransportSettings& settings,
+                               const TetBoundaryOptions& boundary)
 {
   if (static_cast<int>(vertexA.size()) != mesh.numberOfPoints()) {
     throw InputError("the metric has " + std::to_string(vertexA.size()) + " values for " +
@@ -75,6 +186,10 @@ TetFrameField resampleOntoTets(const TetMesh& mesh,
       static_cast<long long>(grid.mask.size()) != nodes) {
     throw InputError("the frame grid's arrays do not match its dimensions");
   }
+  boundary.validate();
+  std::unique_ptr<TetBoundaryNormals> boundaryNormals;
+  if (boundary.align)
+    boundaryNormals = std::make_unique<TetBoundaryNormals>(mesh, boundary.featureAngle);
   TetFrameField result;
   const int n = mesh.numberOfTets();
   result.rotations.resize(n);
@@ -88,6 +203,14 @@ TetFrameField resampleOntoTets(const TetMesh& mesh,
       A += 0.25 * vertexA[mesh.tets[t][v]];
     }
     result.rotations[t] = sampleFrameRotation(grid, centroids[t]);
+    const BoundaryNormals bn = boundaryNormals ? boundaryNormals->of(t) : BoundaryNormals();
+    if (bn.count > 0) {
+      const BoundaryConstraint c = boundaryConstraint(A, bn);
+      result.rotations[t] =
+        c.kind == VoxelKind::Fixed
+          ? c.fixed
+          : AlignedProjector(c.axis).project(frameSH(result.rotations[t])).rotation;
+    }
     result.frames[t] = A.inverse() * result.rotations[t].toRotationMatrix();
   }
   if (!connection) {

@@ -3,6 +3,7 @@
 // Resampling a voxel frame field onto the tets of a mesh, for the hex-meshing tools that read a
 // Medit .mesh plus a .fra frame file (CubeCover and tools built on it), and the face matchings
 // of a .perm file (mfFrameFiles.h).
+#include "mfFeatureEdges.h"
 #include "mfFrameFiles.h"
 #include "mfSphericalHarmonics.h"
 #include "mfTetMesh.h"
@@ -44,16 +45,36 @@ struct TetFrameField
   int invalidTransports = 0;
 };
 
+/// What resampleOntoTets() does with the tets that have faces on the boundary.
+struct TetBoundaryOptions
+{
+  /// Snap their sampled frames onto the boundary the way the solver constrains its boundary
+  /// voxels (mf::boundaryConstraint, docs/real-parts.md): a tet at a feature corner or on a
+  /// feature edge of the mesh's boundary surface (mf::classifyFeatureEdges with featureAngle) gets
+  /// the frame that feature's two face normals fix, any other tet with boundary faces the nearest
+  /// frame with one axis along A^-1 n, n the area-weighted mean line of those faces. Hex meshers
+  /// need the boundary aligned exactly; the trilinear sample of the voxels near the surface is
+  /// aligned only to a few degrees.
+  bool align = true;
+  /// mf::FeatureEdgeOptions::featureAngle (the same default as the solver's).
+  double featureAngle = FeatureEdgeOptions().featureAngle;
+  /// Throws mf::InputError unless featureAngle is in [1, 89].
+  void validate() const;
+};
+
 /// Samples the field at every tet centroid (A there: the mean of the tet's vertex A) and, if
 /// `connection` is given, matches the frames of every pair of face-adjacent tets a, b after
 /// transporting along centroid(a) -> centroid(shared face) -> centroid(b) (R_b ~ R_ab R_a G, G
 /// nearest in the octahedral group). Each of the two pieces lies in its own closed tet, so every
-/// interior face is matched, on non-convex domains too, with the W of those two tets only.
+/// interior face is matched, on non-convex domains too, with the W of those two tets only. The
+/// tets on the boundary are snapped first (`boundary`), so the matchings are those of the written
+/// frames.
 TetFrameField resampleOntoTets(const TetMesh& mesh,
                                const std::vector<Eigen::Matrix3d>& vertexA,
                                const SHGrid& grid,
                                const Connection* connection,
-                               const TransportSettings& settings = TransportSettings());
+                               const TransportSettings& settings = TransportSettings(),
+                               const TetBoundaryOptions& boundary = TetBoundaryOptions());
 } // namespace mf
 
 #endif

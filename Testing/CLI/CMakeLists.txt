@@ -197,6 +197,14 @@ mf_cli_test(export.identity-metric-without-metric CODE 0
   STDOUT "export: [0-9]+ tet frames -> ball-constant.fra" STDERR "^$"
   DEPENDS run.ball-constant EXISTS ball-constant.fra ball-constant.mesh
   ARGS export run-ball-constant/frames.vti ${MF_DATA}/sphere_r0.17.mesh -o ball-constant.fra)
+# Boundary tets are snapped onto their faces by default; --sampled-boundary keeps the samples
+# (the values: testFrameExport); the feature angle is checked before anything is read.
+mf_cli_test(export.sampled-boundary CODE 0 STDOUT "export: [0-9]+ tet frames -> run-l2d-sampled.fra"
+  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --sampled-boundary
+    --feature-angle 60 -o run-l2d-sampled.fra)
+mf_cli_test(export.bad-feature-angle CODE 2
+  STDERR "--feature-angle must be in \\[1, 89\\] degrees, got 90" ABSENT x.fra
+  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --feature-angle 90 -o x.fra)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
 # -o naming a directory is refused before the work, by every command writing a file (main());

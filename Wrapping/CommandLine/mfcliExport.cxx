@@ -1,6 +1,7 @@
 // metricfields export: the frame field resampled onto the tets of a mesh, for the hex-meshing
 // tools that read a Medit .mesh plus a .fra frame file (and optionally a .perm matching file).
 #include "mfcli.h"
+#include "mfcliOptions.h"
 #include "mfcliProvenance.h"
 #include "mfcliSignals.h"
 
@@ -91,6 +92,13 @@ std::string runExport(const mfcli::Arguments& args)
   if (mfcli::extension(output) != ".fra") {
     throw mfcli::UsageError("the output must be a .fra file");
   }
+  mf::TetBoundaryOptions boundary;
+  boundary.align = !args.has("--sampled-boundary");
+  boundary.featureAngle = args.real("--feature-angle", boundary.featureAngle);
+  if (!(boundary.featureAngle >= 1 && boundary.featureAngle <= 89)) {
+    throw mfcli::UsageError("--feature-angle must be in [1, 89] degrees, got " +
+                            mfcli::number(boundary.featureAngle));
+  }
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
   auto grid = mfcli::readMesh(args.positional[1]);
   mfcli::requireSameMesh(image, args.positional[0], grid, args.positional[1]);
@@ -140,8 +148,8 @@ std::string runExport(const mfcli::Arguments& args)
     if (perm) {
       connection = std::make_unique<mf::Connection>(mesh, vertexA, schemeOfFrames(image));
     }
-    const mf::TetFrameField field =
-      mf::resampleOntoTets(mesh, vertexA, shGridFromImage(image), connection.get());
+    const mf::TetFrameField field = mf::resampleOntoTets(
+      mesh, vertexA, shGridFromImage(image), connection.get(), mf::TransportSettings(), boundary);
     // The files belong together (a hex mesher pairs them by name): all are written and synced
     // before the first is renamed into place, so that a failure or a signal while writing leaves
     // the previous export whole, never a new .fra beside an old .mesh or .perm.
@@ -197,13 +205,24 @@ std::string runExport(const mfcli::Arguments& args)
 mfcli::Registrar registrar(
   {"export",
    "frame field on the tets of a mesh: .fra (+ .mesh, optional .perm) for CubeCover-style tools",
-   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] -o OUT.fra",
+   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] [--sampled-boundary] -o "
+   "OUT.fra",
    {
      {"--perm",
       0,
       "",
       "also write OUT.perm: face matchings that are not the identity (without it, an earlier "
       "OUT.perm is removed)"},
+     {"--feature-angle",
+      1,
+      "DEG",
+      "boundary tets whose boundary faces' normals are at least DEG apart get the frame both fix "
+      "(default 45, as run's)"},
+     {"--sampled-boundary",
+      0,
+      "",
+      "keep the sampled frames of the boundary tets (default: each snapped onto its boundary "
+      "faces' normal, as the solver does for boundary voxels)"},
      {"-o", 1, "OUT.fra", "output frame file; OUT.mesh (the tets, positively oriented) beside it"},
    },
    runExport});

@@ -1,4 +1,6 @@
-// Resampling voxel frames onto tets (.fra export) and face matchings (.perm export).
+// Resampling voxel frames onto tets (.fra export) and face matchings (.perm export); the boundary
+// tets snapped onto their faces (an axis along A^-1 n, g F_i parallel to n; on a feature edge or
+// corner the frame its two faces fix).
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfFrameExport.h"
@@ -34,6 +36,13 @@ mf::SHGrid gridOf(int n, const std::function<Eigen::Quaterniond(const Eigen::Vec
   return g;
 }
 
+mf::TetBoundaryOptions sampledBoundary()
+{
+  mf::TetBoundaryOptions o;
+  o.align = false;
+  return o;
+}
+
 // Frame distance modulo the octahedral group (0 for the same frame).
 double frameDistance(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B)
 {
@@ -53,7 +62,8 @@ TEST(FrameExport, ConstantFieldIsReproducedOnEveryTet)
   const Eigen::Matrix3d A = Eigen::Vector3d(2, 1, 0.5).asDiagonal();
   const std::vector<Eigen::Matrix3d> vertexA(mesh.numberOfPoints(), A);
   const mf::Connection connection(mesh, vertexA, mf::ConnectionScheme::Thesis);
-  const mf::TetFrameField field = mf::resampleOntoTets(mesh, vertexA, grid, &connection);
+  const mf::TetFrameField field =
+    mf::resampleOntoTets(mesh, vertexA, grid, &connection, {}, sampledBoundary());
   ASSERT_EQ(static_cast<int>(field.frames.size()), mesh.numberOfTets());
   EXPECT_EQ(field.invalidTransports, 0);
   for (int t = 0; t < mesh.numberOfTets(); ++t) {
@@ -81,7 +91,8 @@ TEST(FrameExport, MatchingsFollowTheFieldAndRoundTripThroughFiles)
   });
   const std::vector<Eigen::Matrix3d> vertexA(mesh.numberOfPoints(), Eigen::Matrix3d::Identity());
   const mf::Connection connection(mesh, vertexA, mf::ConnectionScheme::Thesis);
-  const mf::TetFrameField field = mf::resampleOntoTets(mesh, vertexA, grid, &connection);
+  const mf::TetFrameField field =
+    mf::resampleOntoTets(mesh, vertexA, grid, &connection, {}, sampledBoundary());
   for (int t = 0; t < mesh.numberOfTets(); ++t) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int v = 0; v < 4; ++v)
@@ -112,6 +123,98 @@ TEST(FrameExport, MatchingsFollowTheFieldAndRoundTripThroughFiles)
     EXPECT_EQ(back[f].tetA, field.matchings[f].tetA);
     EXPECT_EQ(back[f].tetB, field.matchings[f].tetB);
     EXPECT_EQ(back[f].targetAxis, field.matchings[f].targetAxis);
+  }
+}
+
+TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
+{
+  // The unit cube's tets and a constant frame off the axes. A tet with a boundary face and no edge
+  // on a cube edge must get a frame with an axis R_i parallel to A^-1 n, so that g F_i = A R_i is
+  // parallel to n (MATH.md 5), here in a constant non-diagonal metric; a tet with an edge on a
+  // cube edge (a convex feature, 90 degrees) or a vertex at a corner has its frame fixed by the two
+  // faces there (with A = I: the cube's axes); the interior tets keep the sampled frame.
+  const mf::TetMesh mesh = mftest::kuhnCube(3);
+  const Eigen::Quaterniond R0 =
+    Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  const mf::SHGrid grid = gridOf(6, [&](const Eigen::Vector3d&) { return R0; });
+  Eigen::Matrix3d A;
+  A << 2, 0.3, 0, 0.3, 1, 0.2, 0, 0.2, 0.5;
+  const std::vector<Eigen::Matrix3d> vertexA(mesh.numberOfPoints(), A);
+  const std::vector<Eigen::Matrix3d> flat(mesh.numberOfPoints(), Eigen::Matrix3d::Identity());
+  const mf::Connection connection(mesh, vertexA, mf::ConnectionScheme::Thesis);
+  const mf::TetFrameField metric = mf::resampleOntoTets(mesh, vertexA, grid, &connection);
+  const mf::TetFrameField euclidean = mf::resampleOntoTets(mesh, flat, grid, nullptr);
+  // The cube faces a point lies on, as a bit set (bit 2a + side).
+  auto facesOf = [](const Eigen::Vector3d& p) {
+    int bits = 0;
+    for (int a = 0; a < 3; ++a)
+      bits |= (p[a] == 0 ? 1 : 0) << (2 * a) | (p[a] == 1 ? 1 : 0) << (2 * a + 1);
+    return bits;
+  };
+  auto popcount = [](int bits) {
+    int n = 0;
+    for (; bits; bits &= bits - 1)
+      ++n;
+    return n;
+  };
+  int aligned = 0, fixed = 0, interior = 0;
+  for (int t = 0; t < mesh.numberOfTets(); ++t) {
+    EXPECT_LT((A * metric.frames[t] - metric.rotations[t].toRotationMatrix()).norm(), 1e-12);
+    int onFeature = 0; // the cube faces of a feature edge or corner the tet touches
+    for (int i = 0; i < 4; ++i)
+      for (int j = i; j < 4; ++j) {
+        // An edge on a cube edge (two shared faces), or a vertex at a corner (three).
+        const int both = facesOf(mesh.vertex(t, i)) & facesOf(mesh.vertex(t, j));
+        if (popcount(both) >= (i == j ? 3 : 2) && !onFeature)
+          onFeature = both;
+      }
+    std::vector<Eigen::Vector3d> normals;
+    for (int k = 0; k < 4; ++k) {
+      if (mesh.neighbors[t][k] >= 0)
+        continue;
+      const auto& f = mf::TetMesh::faceVertices[k];
+      normals.push_back((mesh.vertex(t, f[1]) - mesh.vertex(t, f[0]))
+                          .cross(mesh.vertex(t, f[2]) - mesh.vertex(t, f[0]))
+                          .normalized());
+    }
+    const Eigen::Matrix3d R = metric.rotations[t].toRotationMatrix();
+    const Eigen::Matrix3d E = euclidean.rotations[t].toRotationMatrix();
+    if (onFeature) {
+      ++fixed;
+      // The feature's two faces' normals are frame axes (any two of a corner's three are too).
+      for (int a = 0; a < 3; ++a) {
+        if (onFeature & (3 << (2 * a))) {
+          EXPECT_NEAR((E.transpose() * Eigen::Vector3d::Unit(a)).cwiseAbs().maxCoeff(), 1, 1e-12)
+            << "tet " << t;
+        }
+      }
+    } else if (!normals.empty()) {
+      ++aligned;
+      ASSERT_EQ(normals.size(), 1u); // two faces of a tet share an edge: a cube edge
+      double best = 0;
+      for (int i = 0; i < 3; ++i)
+        best = std::max(best, std::abs((A * R.col(i)).normalized().dot(normals[0])));
+      EXPECT_NEAR(best, 1, 1e-12) << "tet " << t;
+    } else {
+      ++interior;
+      EXPECT_LT(frameDistance(R, R0.toRotationMatrix()), 1e-9) << "tet " << t;
+    }
+  }
+  EXPECT_GT(aligned, 0);
+  EXPECT_GT(fixed, 0);
+  EXPECT_GT(interior, 0);
+  // (That the matchings are those of the snapped frames: the octopus test below, which snaps.)
+  // Snapping an aligned field changes nothing: the identity is aligned with every cube face.
+  const mf::SHGrid identity =
+    gridOf(6, [](const Eigen::Vector3d&) { return Eigen::Quaterniond::Identity(); });
+  const mf::TetFrameField same = mf::resampleOntoTets(mesh, flat, identity, nullptr);
+  for (int t = 0; t < mesh.numberOfTets(); ++t)
+    EXPECT_LT(frameDistance(same.rotations[t].toRotationMatrix(), Eigen::Matrix3d::Identity()),
+              1e-9);
+  mf::TetBoundaryOptions bad;
+  for (double angle : {0.5, 90.0, std::nan("")}) {
+    bad.featureAngle = angle;
+    EXPECT_THROW(mf::resampleOntoTets(mesh, flat, identity, nullptr, {}, bad), mf::InputError);
   }
 }
 
