@@ -76,9 +76,9 @@ bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 }
 
 // The boundary normals of the tets, by the solver's rule for voxels (mf::BoundarySurface::
-// boxNormals): a tet at a feature corner (one of its vertices) or on a feature edge (one of its
-// edges) of the mesh's boundary surface is fixed by that feature's two face normals, so that every
-// tet along a sharp edge gets the same frame, as the voxels there do; any other tet with boundary
+// boxNormals): a tet at a feature corner, on a feature edge or with a vertex on one (in that
+// order) of the mesh's boundary surface is fixed by that feature's two face normals, so that every
+// tet around a sharp edge gets the same frame, as the voxels there do; any other tet with boundary
 // faces takes the area-weighted mean line of their normals (within the feature angle of each
 // other, or their shared edge would be a feature).
 class TetBoundaryNormals
@@ -97,6 +97,11 @@ public:
       inside.push_back(mesh.vertex(f.tet, f.local));
     }
     this->Features = classifyFeatureEdges(soup, FeatureEdgeOptions{featureAngle}, inside);
+    this->VertexFeature.assign(this->Features.points.size(), -1);
+    for (int e : this->Features.featureEdges) // ascending
+      for (int v : this->Features.edges[static_cast<std::size_t>(e)].vertices)
+        if (this->VertexFeature[static_cast<std::size_t>(v)] < 0)
+          this->VertexFeature[static_cast<std::size_t>(v)] = e;
     // Welded ids of the mesh's points (the welded points are in lexicographic order).
     this->Welded.assign(mesh.points.size(), -1);
     for (std::size_t v = 0; v < mesh.points.size(); ++v) {
@@ -140,6 +145,13 @@ public:
           feature = feature < 0 ? id : std::min(feature, id);
         }
       }
+    // A tet that touches a feature edge only at a vertex takes it too: else, beside an edge whose
+    // dihedral is not a right angle (the bracket's 135-degree chamfer), a tet aligned with one
+    // face would meet one aligned with the other, 45 degrees apart, and their matching would be a
+    // tie between two rotations.
+    for (int k = 0; k < 4 && feature < 0; ++k)
+      if (w[k] >= 0 && this->VertexFeature[static_cast<std::size_t>(w[k])] >= 0)
+        feature = this->VertexFeature[static_cast<std::size_t>(w[k])];
     if (feature >= 0) {
       const SurfaceEdge& e = f.edges[static_cast<std::size_t>(feature)];
       bn.count = 2;
@@ -166,7 +178,8 @@ public:
 private:
   const TetMesh& Mesh;
   FeatureEdges Features;
-  std::vector<int> Welded; // per mesh point: its welded id, -1 off the boundary
+  std::vector<int> Welded;        // per mesh point: its welded id, -1 off the boundary
+  std::vector<int> VertexFeature; // per welded point: its lowest-id feature edge, or -1
 };
 } // namespace
 

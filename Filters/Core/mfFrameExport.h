@@ -49,9 +49,9 @@ struct TetFrameField
 struct TetBoundaryOptions
 {
   /// Snap their sampled frames onto the boundary the way the solver constrains its boundary
-  /// voxels (mf::boundaryConstraint, docs/real-parts.md): a tet at a feature corner or on a
-  /// feature edge of the mesh's boundary surface (mf::classifyFeatureEdges with featureAngle) gets
-  /// the frame that feature's two face normals fix, any other tet with boundary faces the nearest
+  /// voxels (mf::boundaryConstraint, docs/real-parts.md): a tet that touches a feature corner or
+  /// edge of the mesh's boundary surface (mf::classifyFeatureEdges with featureAngle) gets the
+  /// frame that feature's two face normals fix, any other tet with boundary faces the nearest
   /// frame with one axis along A^-1 n, n the area-weighted mean line of those faces. Hex meshers
   /// need the boundary aligned exactly; the trilinear sample of the voxels near the surface is
   /// aligned only to a few degrees.

@@ -128,11 +128,11 @@ TEST(FrameExport, MatchingsFollowTheFieldAndRoundTripThroughFiles)
 
 TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
 {
-  // The unit cube's tets and a constant frame off the axes. A tet with a boundary face and no edge
-  // on a cube edge must get a frame with an axis R_i parallel to A^-1 n, so that g F_i = A R_i is
-  // parallel to n (MATH.md 5), here in a constant non-diagonal metric; a tet with an edge on a
-  // cube edge (a convex feature, 90 degrees) or a vertex at a corner has its frame fixed by the two
-  // faces there (with A = I: the cube's axes); the interior tets keep the sampled frame.
+  // The unit cube's tets and a constant frame off the axes. A tet with a boundary face and no
+  // vertex on a cube edge must get a frame with an axis R_i parallel to A^-1 n, so that g F_i =
+  // A R_i is parallel to n (MATH.md 5), here in a constant non-diagonal metric; a tet with a vertex
+  // on a cube edge (a convex feature, 90 degrees) or corner has its frame fixed by the two faces
+  // there (with A = I: the cube's axes); the interior tets keep the sampled frame.
   const mf::TetMesh mesh = mftest::kuhnCube(3);
   const Eigen::Quaterniond R0 =
     Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
@@ -161,13 +161,12 @@ TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
   for (int t = 0; t < mesh.numberOfTets(); ++t) {
     EXPECT_LT((A * metric.frames[t] - metric.rotations[t].toRotationMatrix()).norm(), 1e-12);
     int onFeature = 0; // the cube faces of a feature edge or corner the tet touches
-    for (int i = 0; i < 4; ++i)
-      for (int j = i; j < 4; ++j) {
-        // An edge on a cube edge (two shared faces), or a vertex at a corner (three).
-        const int both = facesOf(mesh.vertex(t, i)) & facesOf(mesh.vertex(t, j));
-        if (popcount(both) >= (i == j ? 3 : 2) && !onFeature)
-          onFeature = both;
-      }
+    for (int i = 0; i < 4 && !onFeature; ++i) {
+      // A vertex on a cube edge (two faces) or corner (three): the tet takes that feature.
+      const int faces = facesOf(mesh.vertex(t, i));
+      if (popcount(faces) >= 2)
+        onFeature = faces;
+    }
     std::vector<Eigen::Vector3d> normals;
     for (int k = 0; k < 4; ++k) {
       if (mesh.neighbors[t][k] >= 0)
