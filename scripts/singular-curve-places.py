@@ -27,7 +27,9 @@ tets).
         how well a per-tet field is aligned with the boundary, as a hex mesher needs it: per
         boundary face the angle between its normal and the nearest (normalised) frame vector of
         its tet; area-weighted mean, 90th percentile, share of the area more than 10 degrees off
-        (--row: "MEAN / P90" only, for scripts/tet-field-table.sh; constant metric)
+        (--row: "MEAN / P90" only, for scripts/tet-field-table.sh; constant metric;
+        --plot OUT.png: the share of the boundary area within each angle, one curve per field,
+        --label NAME once per field for the legend)
 """
 import argparse
 import collections
@@ -314,18 +316,43 @@ def boundary_alignment(points, tets, frames):
     weight = area / area.sum()
     order = np.argsort(angle)
     p90 = angle[order][min(np.searchsorted(np.cumsum(weight[order]), 0.9), len(order) - 1)]
-    return (weight * angle).sum(), p90, 100 * weight[angle > 10].sum()
+    return (weight * angle).sum(), p90, 100 * weight[angle > 10].sum(), angle[order], np.cumsum(weight[order])
 
 
 def alignment(args):
     points, tets = read_medit(args.mesh)
+    labels = args.label or []
+    if args.plot and labels and len(labels) != len(args.fra):
+        raise SystemExit("give one --label per field (%d fields, %d labels)" % (len(args.fra), len(labels)))
+    curves = []
     for path in args.fra:
-        mean, p90, off = boundary_alignment(points, tets, read_fra(path, len(tets)))
+        mean, p90, off, angles, shares = boundary_alignment(points, tets, read_fra(path, len(tets)))
+        curves.append((angles, shares, mean))
         if args.row:
             print("%.2f / %.2f" % (mean, p90))
         else:
             print("%s: mean %.2f deg, 90th percentile %.2f deg, %.1f %% of the area more than 10 deg off"
                   % (path, mean, p90, off))
+    if args.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        for k, (angles, shares, mean) in enumerate(curves):
+            name = labels[k] if labels else args.fra[k]
+            ax.step(np.concatenate([[0], angles]), 100 * np.concatenate([[0], shares]), where="post",
+                    label="%s (mean %.2f deg)" % (name, mean))
+        ax.set_xscale("symlog", linthresh=0.1)
+        ax.set_xlim(0, 90)
+        ax.set_ylim(0, 100)
+        ax.set_xlabel("angle between a boundary face's normal and its tet's nearest frame vector (deg)")
+        ax.set_ylabel("boundary area within that angle (%)")
+        ax.set_title(args.mesh.split("/")[-1])
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="lower right", fontsize=8)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=120)
+        print("wrote", args.plot)
 
 
 def main():
@@ -350,6 +377,8 @@ def main():
     p.set_defaults(fn=mesh_stats)
     p = sub.add_parser("alignment")
     p.add_argument("--row", action="store_true")
+    p.add_argument("--plot")
+    p.add_argument("--label", action="append")
     p.add_argument("mesh")
     p.add_argument("fra", nargs="+")
     p.set_defaults(fn=alignment)
