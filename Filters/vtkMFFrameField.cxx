@@ -665,6 +665,9 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     fillPointData(
       output, coefficients, in, result, this->PassCoefficientArrays, this->SinglePrecision);
     fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);
+    if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) // export classifies the same features
+      mfvtk::addFieldValue(
+        output->GetFieldData(), vtkNew<vtkDoubleArray>(), "FeatureAngle", this->FeatureAngle);
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;

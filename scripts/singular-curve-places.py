@@ -25,9 +25,10 @@ tets).
         over H and the tets per inside voxel
     /usr/bin/python3 scripts/singular-curve-places.py alignment [--row] MESH.mesh FIELD.fra...
         how well a per-tet field is aligned with the boundary, as a hex mesher needs it: per
-        boundary face the angle between its normal and the nearest (normalised) frame vector of
-        its tet; area-weighted mean, 90th percentile, share of the area more than 10 degrees off
-        (--row: "MEAN / P90" only, for scripts/tet-field-table.sh; constant metric;
+        boundary face the angle between its normal and the nearest normal F_j x F_k of a plane of
+        two frame vectors of its tet (the nearest frame vector when A = I); area-weighted mean,
+        90th percentile, share of the area more than 10 degrees off
+        (--row: "MEAN / P90" only, for scripts/tet-field-table.sh;
         --plot OUT.png: the share of the boundary area within each angle, one curve per field,
         --label NAME once per field for the legend)
 """
@@ -311,8 +312,12 @@ def boundary_alignment(points, tets, frames):
     normal = np.cross(points[faces[:, 1]] - points[faces[:, 0]], points[faces[:, 2]] - points[faces[:, 0]])
     area = np.linalg.norm(normal, axis=1)
     normal /= area[:, None]
-    axes = frames[owner] / np.linalg.norm(frames[owner], axis=2, keepdims=True)
-    angle = np.degrees(np.arccos(np.clip(np.abs(np.einsum("fij,fj->fi", axes, normal)).max(1), -1, 1)))
+    # A face is aligned when it is spanned by two frame vectors: its normal along F_j x F_k (in a
+    # metric the frame is g-orthonormal, so F_i itself is not along n; with A = I it is).
+    F = frames[owner]
+    planes = np.stack([np.cross(F[:, 1], F[:, 2]), np.cross(F[:, 2], F[:, 0]), np.cross(F[:, 0], F[:, 1])], 1)
+    planes /= np.linalg.norm(planes, axis=2, keepdims=True)
+    angle = np.degrees(np.arccos(np.clip(np.abs(np.einsum("fij,fj->fi", planes, normal)).max(1), -1, 1)))
     weight = area / area.sum()
     order = np.argsort(angle)
     p90 = angle[order][min(np.searchsorted(np.cumsum(weight[order]), 0.9), len(order) - 1)]
@@ -345,7 +350,7 @@ def alignment(args):
         ax.set_xscale("symlog", linthresh=0.1)
         ax.set_xlim(0, 90)
         ax.set_ylim(0, 100)
-        ax.set_xlabel("angle between a boundary face's normal and its tet's nearest frame vector (deg)")
+        ax.set_xlabel("angle between a boundary face and its tet's nearest frame plane (deg)")
         ax.set_ylabel("boundary area within that angle (%)")
         ax.set_title(args.mesh.split("/")[-1])
         ax.grid(True, alpha=0.3)

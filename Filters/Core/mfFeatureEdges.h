@@ -54,7 +54,7 @@ struct FeatureEdgeOptions
 
 struct FeatureEdges
 {
-  std::vector<Eigen::Vector3d> points;           ///< welded points
+  std::vector<Eigen::Vector3d> points;           ///< welded points, in lexicographic order
   std::vector<std::array<int, 3>> triangles;     ///< welded ids, oriented outward
   std::vector<Eigen::Vector3d> faceNormals;      ///< unit, outward
   std::vector<SurfaceEdge> edges;                ///< every edge, sorted by its vertex pair

@@ -75,12 +75,13 @@ bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
 }
 
-// The boundary normals of the tets, by the solver's rule for voxels (mf::BoundarySurface::
-// boxNormals): a tet at a feature corner, on a feature edge or with a vertex on one (in that
-// order) of the mesh's boundary surface is fixed by that feature's two face normals, so that every
-// tet around a sharp edge gets the same frame, as the voxels there do; any other tet with boundary
-// faces takes the area-weighted mean line of their normals (within the feature angle of each
-// other, or their shared edge would be a feature).
+// The boundary normals of the tets, after the solver's features (mf::BoundarySurface::boxNormals
+// fixes a voxel holding a feature): a tet at a feature corner, on a feature edge or with a vertex
+// on one (in that order; the lowest id among several) of the mesh's boundary surface is fixed by
+// that feature's two face normals, so that the tets around a sharp edge get one frame, as the
+// voxels there do; any other tet with boundary faces takes the area-weighted mean line of their
+// normals (faces of one tet share an edge, smooth or a knife edge here, so one line; the voxels'
+// blend limit is not needed at the scale of one tet).
 class TetBoundaryNormals
 {
 public:
@@ -122,6 +123,7 @@ public:
     for (int k = 0; k < 4; ++k)
       w[k] = this->Welded[static_cast<std::size_t>(this->Mesh.tets[t][k])];
     int feature = -1, corner = -1;
+    bool ownEdge = false;
     for (int k = 0; k < 4; ++k) {
       const auto it = std::lower_bound(f.corners.begin(), f.corners.end(), w[k]);
       if (w[k] >= 0 && it != f.corners.end() && *it == w[k] &&
@@ -143,15 +145,18 @@ public:
         if (it != f.edges.end() && it->vertices == key && it->isFeature()) {
           const int id = static_cast<int>(it - f.edges.begin());
           feature = feature < 0 ? id : std::min(feature, id);
+          ownEdge = true;
         }
       }
     // A tet that touches a feature edge only at a vertex takes it too: else, beside an edge whose
     // dihedral is not a right angle (the bracket's 135-degree chamfer), a tet aligned with one
     // face would meet one aligned with the other, 45 degrees apart, and their matching would be a
     // tie between two rotations.
-    for (int k = 0; k < 4 && feature < 0; ++k)
-      if (w[k] >= 0 && this->VertexFeature[static_cast<std::size_t>(w[k])] >= 0)
-        feature = this->VertexFeature[static_cast<std::size_t>(w[k])];
+    for (int k = 0; k < 4 && corner < 0; ++k) {
+      const int e = w[k] >= 0 ? this->VertexFeature[static_cast<std::size_t>(w[k])] : -1;
+      if (e >= 0 && (feature < 0 || (!ownEdge && e < feature)))
+        feature = e; // the lowest id: independent of the tet's vertex order
+    }
     if (feature >= 0) {
       const SurfaceEdge& e = f.edges[static_cast<std::size_t>(feature)];
       bn.count = 2;

@@ -67,8 +67,8 @@ struct TetBoundaryOptions
 /// transporting along centroid(a) -> centroid(shared face) -> centroid(b) (R_b ~ R_ab R_a G, G
 /// nearest in the octahedral group). Each of the two pieces lies in its own closed tet, so every
 /// interior face is matched, on non-convex domains too, with the W of those two tets only. The
-/// tets on the boundary are snapped first (`boundary`), so the matchings are those of the written
-/// frames.
+/// tets with boundary faces, and those touching a sharp feature, are snapped first (`boundary`),
+/// so the matchings are those of the written frames.
 TetFrameField resampleOntoTets(const TetMesh& mesh,
                                const std::vector<Eigen::Matrix3d>& vertexA,
                                const SHGrid& grid,

@@ -197,14 +197,25 @@ mf_cli_test(export.identity-metric-without-metric CODE 0
   STDOUT "export: [0-9]+ tet frames -> ball-constant.fra" STDERR "^$"
   DEPENDS run.ball-constant EXISTS ball-constant.fra ball-constant.mesh
   ARGS export run-ball-constant/frames.vti ${MF_DATA}/sphere_r0.17.mesh -o ball-constant.fra)
-# Boundary tets are snapped onto their faces by default; --sampled-boundary keeps the samples
-# (the values: testFrameExport); the feature angle is checked before anything is read.
-mf_cli_test(export.sampled-boundary CODE 0 STDOUT "export: [0-9]+ tet frames -> run-l2d-sampled.fra"
+# Boundary tets are snapped onto the boundary by default, with the features of the frames' own
+# FeatureAngle; --sampled-boundary keeps the samples (the values: testFrameExport); the feature
+# angle is checked before anything is read.
+mf_cli_test(export.snapped-boundary CODE 0 STDOUT "; boundary snapped, feature angle 45\\)"
+  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o run-l2d-snapped.fra)
+mf_cli_test(frames.feature-angle-30 CODE 0 EXISTS frames-fa30.vti
+  DEPENDS run.box ARGS frames run-l2d/coefficients.vti --mesh run-l2d/mesh.vtu --feature-angle 30
+    --steps 5 -o frames-fa30.vti)
+mf_cli_test(export.feature-angle-of-the-frames CODE 0 STDOUT "; boundary snapped, feature angle 30\\)"
+  DEPENDS frames.feature-angle-30 ARGS export frames-fa30.vti run-l2d/mesh.vtu -o fa30.fra)
+mf_cli_test(export.sampled-boundary CODE 0 STDOUT "; boundary as sampled\\)"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --sampled-boundary
-    --feature-angle 60 -o run-l2d-sampled.fra)
+    -o run-l2d-sampled.fra)
 mf_cli_test(export.bad-feature-angle CODE 2
   STDERR "--feature-angle must be in \\[1, 89\\] degrees, got 90" ABSENT x.fra
-  DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu --feature-angle 90 -o x.fra)
+  ARGS export no-such-frames.vti no-such-mesh.vtu --feature-angle 90 -o x.fra)
+mf_cli_test(export.feature-angle-with-sampled-boundary CODE 2
+  STDERR "--sampled-boundary snaps none" ABSENT x.fra
+  ARGS export no-such-frames.vti no-such-mesh.vtu --feature-angle 30 --sampled-boundary -o x.fra)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
 # -o naming a directory is refused before the work, by every command writing a file (main());

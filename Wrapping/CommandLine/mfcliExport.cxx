@@ -94,12 +94,23 @@ std::string runExport(const mfcli::Arguments& args)
   }
   mf::TetBoundaryOptions boundary;
   boundary.align = !args.has("--sampled-boundary");
-  boundary.featureAngle = args.real("--feature-angle", boundary.featureAngle);
-  if (!(boundary.featureAngle >= 1 && boundary.featureAngle <= 89)) {
-    throw mfcli::UsageError("--feature-angle must be in [1, 89] degrees, got " +
-                            mfcli::number(boundary.featureAngle));
+  if (!boundary.align && args.has("--feature-angle")) {
+    throw mfcli::UsageError("--feature-angle classifies the features the boundary tets are snapped "
+                            "to; --sampled-boundary snaps none");
   }
+  if (args.has("--feature-angle"))
+    boundary.featureAngle = mfcli::featureAngle(args, boundary.featureAngle);
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
+  // The features the solver used: the frames image's FeatureAngle (vtkMFFrameField), unless given.
+  vtkDataArray* solverAngle = image->GetFieldData()->GetArray("FeatureAngle");
+  if (!args.has("--feature-angle") && solverAngle && solverAngle->GetNumberOfTuples() > 0) {
+    boundary.featureAngle = solverAngle->GetComponent(0, 0);
+    try {
+      boundary.validate();
+    } catch (const mf::InputError& e) {
+      throw mfcli::Failure("the frames image's FeatureAngle: " + std::string(e.what()));
+    }
+  }
   auto grid = mfcli::readMesh(args.positional[1]);
   mfcli::requireSameMesh(image, args.positional[0], grid, args.positional[1]);
   // All three names are checked before anything is written: a refusal of OUT.mesh after OUT.fra
@@ -193,6 +204,9 @@ std::string runExport(const mfcli::Arguments& args)
       if (field.invalidTransports > 0)
         summary << "; " << field.invalidTransports << " faces left unmatched";
     }
+    summary << "; boundary "
+            << (boundary.align ? "snapped, feature angle " + mfcli::number(boundary.featureAngle)
+                               : std::string("as sampled"));
     if (removedPerm)
       summary << "; removed the earlier export's " << stalePerm << ", which would not match";
     summary << ")";
@@ -205,8 +219,8 @@ std::string runExport(const mfcli::Arguments& args)
 mfcli::Registrar registrar(
   {"export",
    "frame field on the tets of a mesh: .fra (+ .mesh, optional .perm) for CubeCover-style tools",
-   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] [--sampled-boundary] -o "
-   "OUT.fra",
+   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] [--feature-angle DEG | "
+   "--sampled-boundary] -o OUT.fra",
    {
      {"--perm",
       0,
@@ -216,13 +230,15 @@ mfcli::Registrar registrar(
      {"--feature-angle",
       1,
       "DEG",
-      "boundary tets whose boundary faces' normals are at least DEG apart get the frame both fix "
-      "(default 45, as run's)"},
+      "sharp edges of the tets' boundary: faces' normals at least DEG apart; every tet touching "
+      "one gets the frame its two faces fix (default: the FeatureAngle the frames were computed "
+      "with, else " +
+        mfcli::number(mf::FeatureEdgeOptions().featureAngle) + ")"},
      {"--sampled-boundary",
       0,
       "",
-      "keep the sampled frames of the boundary tets (default: each snapped onto its boundary "
-      "faces' normal, as the solver does for boundary voxels)"},
+      "keep the sampled frames of the boundary tets (default: snapped onto the boundary, as the "
+      "solver constrains boundary voxels)"},
      {"-o", 1, "OUT.fra", "output frame file; OUT.mesh (the tets, positively oriented) beside it"},
    },
    runExport});

@@ -85,11 +85,7 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
     throw UsageError("--tolerance must be in [0, 1]");
   }
   filter->SetRelativeTolerance(tol);
-  const double feature = args.real("--feature-angle", filter->GetFeatureAngle());
-  if (!(feature >= 1 && feature <= 89)) {
-    throw UsageError("--feature-angle must be in [1, 89] degrees, got " + number(feature));
-  }
-  filter->SetFeatureAngle(feature);
+  filter->SetFeatureAngle(featureAngle(args, filter->GetFeatureAngle()));
   // A misspelt choice is a usage error that names the option and the accepted values.
   auto choice = [&](const char* name, auto parse) {
     try {

@@ -177,6 +177,14 @@ double maxNormalBlend(const Arguments& args)
   return blend;
 }
 
+double featureAngle(const Arguments& args, double fallback)
+{
+  const double angle = args.real("--feature-angle", fallback);
+  if (!(angle >= 1 && angle <= 89))
+    throw UsageError("--feature-angle must be in [1, 89] degrees, got " + number(angle));
+  return angle;
+}
+
 double maximumMemory(const Arguments& args)
 {
   const double memory = args.real("--max-memory", 0.0);

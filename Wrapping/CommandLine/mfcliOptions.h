@@ -76,6 +76,11 @@ double positiveEpsilon(const Arguments& args);
 /// mf::BoundaryVoxelOptions::maxBlend); UsageError unless in [0, 90] degrees.
 double maxNormalBlend(const Arguments& args);
 
+/// The --feature-angle value of `frames`, `run` and `export` (fallback: the default of
+/// mf::FeatureEdgeOptions, or what the caller read from its input); UsageError unless in [1, 89]
+/// degrees.
+double featureAngle(const Arguments& args, double fallback);
+
 /// The --max-memory value in MiB (0 without one: 3/4 of the physical memory); UsageError
 /// outside [0, 1e12].
 double maximumMemory(const Arguments& args);

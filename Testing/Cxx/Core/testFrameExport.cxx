@@ -132,7 +132,8 @@ TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
   // vertex on a cube edge must get a frame with an axis R_i parallel to A^-1 n, so that g F_i =
   // A R_i is parallel to n (MATH.md 5), here in a constant non-diagonal metric; a tet with a vertex
   // on a cube edge (a convex feature, 90 degrees) or corner has its frame fixed by the two faces
-  // there (with A = I: the cube's axes); the interior tets keep the sampled frame.
+  // there (in the metric: an axis along m_a x m_b; with A = I: the cube's axes); the interior tets
+  // keep the sampled frame.
   const mf::TetMesh mesh = mftest::kuhnCube(3);
   const Eigen::Quaterniond R0 =
     Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
@@ -157,7 +158,7 @@ TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
       ++n;
     return n;
   };
-  int aligned = 0, fixed = 0, interior = 0;
+  int aligned = 0, fixed = 0, fixedOnOneEdge = 0, interior = 0;
   for (int t = 0; t < mesh.numberOfTets(); ++t) {
     EXPECT_LT((A * metric.frames[t] - metric.rotations[t].toRotationMatrix()).norm(), 1e-12);
     int onFeature = 0; // the cube faces of a feature edge or corner the tet touches
@@ -180,6 +181,22 @@ TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
     const Eigen::Matrix3d E = euclidean.rotations[t].toRotationMatrix();
     if (onFeature) {
       ++fixed;
+      // In the metric the two faces' metric directions m = A^-1 n are not orthogonal: the fixed
+      // frame is their symmetric orthonormalisation, whose third axis is along m_a x m_b (where
+      // the tet touches one cube edge only, so that the feature is known).
+      int touched = 0;
+      for (int i = 0; i < 4; ++i)
+        touched |= popcount(facesOf(mesh.vertex(t, i))) >= 2 ? facesOf(mesh.vertex(t, i)) : 0;
+      if (popcount(touched) == 2) {
+        Eigen::Vector3d m[2];
+        int found = 0;
+        for (int a = 0; a < 3; ++a)
+          if (touched & (3 << (2 * a)))
+            m[found++] = A.ldlt().solve(Eigen::Vector3d::Unit(a)).normalized();
+        const Eigen::Vector3d axis = m[0].cross(m[1]).normalized();
+        EXPECT_NEAR((R.transpose() * axis).cwiseAbs().maxCoeff(), 1, 1e-12) << "tet " << t;
+        ++fixedOnOneEdge;
+      }
       // The feature's two faces' normals are frame axes (any two of a corner's three are too).
       for (int a = 0; a < 3; ++a) {
         if (onFeature & (3 << (2 * a))) {
@@ -201,6 +218,7 @@ TEST(FrameExport, BoundaryTetsAreSnappedOntoTheirFaces)
   }
   EXPECT_GT(aligned, 0);
   EXPECT_GT(fixed, 0);
+  EXPECT_GT(fixedOnOneEdge, 0);
   EXPECT_GT(interior, 0);
   // (That the matchings are those of the snapped frames: the octopus test below, which snaps.)
   // Snapping an aligned field changes nothing: the identity is aligned with every cube face.
