@@ -207,16 +207,6 @@ AdaptiveSizeEstimate estimateAdaptiveFrameField(const TetMesh& mesh,
   return e;
 }
 
-BoundarySurface meshBoundarySurface(const TetMesh& mesh)
-{
-  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
-  triangles.reserve(mesh.boundaryFaces.size());
-  for (const BoundaryFace& f : mesh.boundaryFaces)
-    triangles.push_back(
-      {{mesh.points[f.vertices[0]], mesh.points[f.vertices[1]], mesh.points[f.vertices[2]]}});
-  return BoundarySurface(std::move(triangles));
-}
-
 std::vector<Eigen::Vector3d> singularCurvePoints(const SingularGraph& graph, double spacing)
 {
   std::vector<Eigen::Vector3d> out;

@@ -101,10 +101,6 @@ AdaptiveSizeEstimate estimateAdaptiveFrameField(const TetMesh& mesh,
 /// analogue, docs/adaptive.md).
 double adaptiveFrameFieldBytes(double leaves, double insideLeaves, double resampledVoxels);
 
-/// The boundary faces of a tet mesh as the surface the boundary criterion and the boundary
-/// normals use.
-BoundarySurface meshBoundarySurface(const TetMesh& mesh);
-
 /// Points along the smoothed curves of a graph, at most `spacing` apart (the input of the
 /// singular-curve criterion).
 std::vector<Eigen::Vector3d> singularCurvePoints(const SingularGraph& graph, double spacing);

@@ -312,6 +312,21 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
   return out;
 }
 
+BoundarySurface meshBoundarySurface(const TetMesh& mesh, const FeatureEdgeOptions& features)
+{
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  std::vector<Eigen::Vector3d> inside;
+  triangles.reserve(mesh.boundaryFaces.size());
+  inside.reserve(mesh.boundaryFaces.size());
+  for (const BoundaryFace& f : mesh.boundaryFaces) {
+    triangles.push_back({{mesh.points[static_cast<std::size_t>(f.vertices[0])],
+                          mesh.points[static_cast<std::size_t>(f.vertices[1])],
+                          mesh.points[static_cast<std::size_t>(f.vertices[2])]}});
+    inside.push_back(mesh.vertex(f.tet, f.local));
+  }
+  return BoundarySurface(std::move(triangles), features, inside);
+}
+
 Eigen::AlignedBox3d voxelBox(const VoxelGrid& g, long long v)
 {
   const Eigen::Vector3d c = voxelCentre(g, v);

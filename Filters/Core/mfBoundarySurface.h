@@ -6,6 +6,7 @@
 // is no surface.
 #include "mfFeatureEdges.h"
 #include "mfParallel.h"
+#include "mfTetMesh.h"
 #include "mfVoxelGrid.h"
 
 #include <Eigen/Core>
@@ -82,6 +83,12 @@ private:
   };
   std::shared_ptr<const Data> D;
 };
+
+/// The boundary faces of a tet mesh (in mesh.boundaryFaces order: triangle t is boundary face t)
+/// as a BoundarySurface, each oriented exactly by the vertex of its tet off the face
+/// (classifyFeatureEdges' inside points, so cavities are told from the outer boundary).
+BoundarySurface meshBoundarySurface(const TetMesh& mesh,
+                                    const FeatureEdgeOptions& features = FeatureEdgeOptions());
 
 /// The closed box of voxel v, grown by 1e-6 of its size on every side so that a surface lying on
 /// the grid planes (an axis-aligned box meshed over the grid's bounding box) counts for the voxels

@@ -1,5 +1,6 @@
 #include "mfFrameExport.h"
 
+#include "mfBoundarySurface.h"
 #include "mfConnection.h"
 #include "mfError.h"
 #include "mfFeatureEdges.h"
@@ -89,15 +90,7 @@ public:
   {
     if (mesh.boundaryFaces.empty())
       return;
-    std::vector<std::array<Eigen::Vector3d, 3>> soup;
-    std::vector<Eigen::Vector3d> inside;
-    for (const BoundaryFace& f : mesh.boundaryFaces) {
-      soup.push_back({{mesh.points[static_cast<std::size_t>(f.vertices[0])],
-                       mesh.points[static_cast<std::size_t>(f.vertices[1])],
-                       mesh.points[static_cast<std::size_t>(f.vertices[2])]}});
-      inside.push_back(mesh.vertex(f.tet, f.local));
-    }
-    this->Features = classifyFeatureEdges(soup, FeatureEdgeOptions{featureAngle}, inside);
+    this->Features = meshBoundarySurface(mesh, FeatureEdgeOptions{featureAngle}).features();
     this->VertexFeature.assign(this->Features.points.size(), -1);
     for (int e : this->Features.featureEdges) // ascending
       for (int v : this->Features.edges[static_cast<std::size_t>(e)].vertices)

@@ -90,15 +90,8 @@ void markHuggingEdges(const TetMesh& mesh, TetSingularities& out)
     e.hugsBoundary = onBoundary[static_cast<std::size_t>(e.points[0])] ||
                      onBoundary[static_cast<std::size_t>(e.points[1])];
     if (!e.hugsBoundary) {
-      if (!surface) {
-        std::vector<std::array<Eigen::Vector3d, 3>> triangles;
-        triangles.reserve(mesh.boundaryFaces.size());
-        for (const BoundaryFace& f : mesh.boundaryFaces)
-          triangles.push_back({{mesh.points[static_cast<std::size_t>(f.vertices[0])],
-                                mesh.points[static_cast<std::size_t>(f.vertices[1])],
-                                mesh.points[static_cast<std::size_t>(f.vertices[2])]}});
-        surface.reset(new BoundarySurface(std::move(triangles)));
-      }
+      if (!surface)
+        surface = std::make_unique<BoundarySurface>(meshBoundarySurface(mesh));
       const Eigen::Vector3d mid = 0.5 * (mesh.points[static_cast<std::size_t>(e.points[0])] +
                                          mesh.points[static_cast<std::size_t>(e.points[1])]);
       double distance = 0;
