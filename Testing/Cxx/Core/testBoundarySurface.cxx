@@ -1,12 +1,14 @@
-// Tests of mfBoundarySurface: nearest-triangle normals of a cube surface (faces, edges, corners,
-// far outside), independent of the triangle order, and the rejection of degenerate triangles;
-// box normals (feature corners and edges fix frames, faces give one area-weighted normal, boxes
-// the surface misses none) on a cube, a rotated cube and a coarse cylinder; the boundary voxels
-// of a grid are those the surface crosses (or, as an option, those with a masked neighbour: both
-// counted independently on an octahedron), and their normal off the features is the area-weighted
-// mean unless it is more than maxBlend from the nearest face's (closed forms at a smooth crease).
+// Tests of mfBoundarySurface: a tet mesh's boundary as a surface (oriented by its tets);
+// nearest-triangle normals of a cube surface (faces, edges, corners, far outside), independent of
+// the triangle order, and the rejection of degenerate triangles; box normals (feature corners and
+// edges fix frames, faces give one area-weighted normal, boxes the surface misses none) on a cube,
+// a rotated cube and a coarse cylinder; the boundary voxels of a grid are those the surface crosses
+// (or, as an option, those with a masked neighbour: both counted independently on an octahedron),
+// and their normal off the features is the area-weighted mean unless it is more than maxBlend from
+// the nearest face's (closed forms at a smooth crease).
 #include "mfBoundarySurface.h"
 #include "mfError.h"
+#include "mfTestMeshes.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -309,6 +311,26 @@ TEST(BoundarySurface, TheMeanNormalUnlessItBlendsACreaseTooFar)
     ASSERT_EQ(bn.count, 1);
     EXPECT_NEAR(bn.n[0].x(), std::sin(pi / 12), 1e-12);
     EXPECT_NEAR(bn.n[0].z(), std::cos(pi / 12), 1e-12);
+  }
+}
+
+TEST(BoundarySurface, ATetMeshsBoundaryIsItsSurfaceOrientedByItsTets)
+{
+  // kuhnCube(2): the unit cube's 8 cells, each in 6 tets. Its boundary: 6 faces x 4 squares x 2
+  // triangles, every cube edge cut in 2 convex 90-degree feature edges, the 8 corners; triangle t
+  // is boundary face t, oriented outward by its tet's far vertex.
+  const mf::TetMesh mesh = mftest::kuhnCube(2);
+  const mf::BoundarySurface surface = mf::meshBoundarySurface(mesh);
+  const mf::FeatureEdges& f = surface.features();
+  ASSERT_EQ(f.triangles.size(), mesh.boundaryFaces.size());
+  EXPECT_EQ(f.triangles.size(), 48u);
+  EXPECT_EQ(f.count(mf::FeatureKind::Convex), 24);
+  EXPECT_EQ(f.count(mf::FeatureKind::Concave), 0);
+  EXPECT_EQ(f.corners.size(), 8u);
+  for (std::size_t t = 0; t < f.triangles.size(); ++t) {
+    const mf::BoundaryFace& b = mesh.boundaryFaces[t];
+    EXPECT_NEAR(f.faceNormals[t].dot(b.normal), 1, 1e-12) << "triangle " << t;
+    EXPECT_LT(f.faceNormals[t].dot(mesh.vertex(b.tet, b.local) - mesh.points[b.vertices[0]]), 0);
   }
 }
 
