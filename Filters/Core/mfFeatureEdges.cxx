@@ -160,6 +160,29 @@ int FeatureEdges::count(FeatureKind kind) const
                                         [kind](const SurfaceEdge& e) { return e.kind == kind; }));
 }
 
+int FeatureEdges::pointId(const Eigen::Vector3d& p) const
+{
+  const auto it = std::lower_bound(this->points.begin(), this->points.end(), p, lexLess);
+  return it != this->points.end() && *it == p ? static_cast<int>(it - this->points.begin()) : -1;
+}
+
+int FeatureEdges::edgeId(int a, int b) const
+{
+  const std::array<int, 2> key{{std::min(a, b), std::max(a, b)}};
+  const auto it = std::lower_bound(
+    this->edges.begin(), this->edges.end(), key, [](const SurfaceEdge& e, const auto& k) {
+      return e.vertices < k;
+    });
+  return it != this->edges.end() && it->vertices == key ? static_cast<int>(it - this->edges.begin())
+                                                        : -1;
+}
+
+int FeatureEdges::cornerIndex(int v) const
+{
+  const auto it = std::lower_bound(this->corners.begin(), this->corners.end(), v);
+  return it != this->corners.end() && *it == v ? static_cast<int>(it - this->corners.begin()) : -1;
+}
+
 std::array<Eigen::Vector3d, 2> orthonormalPair(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   // (a + b) and (a - b) are orthogonal for unit a, b; rotating them by 45 degrees back gives the

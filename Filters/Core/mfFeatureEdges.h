@@ -65,6 +65,12 @@ struct FeatureEdges
   /// one whose dihedral is nearest to 90 or 270; lowest id on ties).
   std::vector<int> cornerEdges;
   int count(FeatureKind kind) const;
+  /// The welded id of p (exact equality), -1 when p is no point of the surface.
+  int pointId(const Eigen::Vector3d& p) const;
+  /// The edge between welded points a and b (either order), -1 when there is none.
+  int edgeId(int a, int b) const;
+  /// The index of welded point v in corners, -1 when v is no corner.
+  int cornerIndex(int v) const;
 };
 
 /// Classifies the edges of a closed triangle surface given as a soup (three points per triangle).

@@ -71,11 +71,6 @@ void TetBoundaryOptions::validate() const
 }
 
 namespace {
-bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
-}
-
 // The boundary normals of the tets, after the solver's features (mf::BoundarySurface::boxNormals
 // fixes a voxel holding a feature): a tet at a feature corner, on a feature edge or with a vertex
 // on one (in that order; the lowest id among several) of the mesh's boundary surface is fixed by
@@ -90,66 +85,53 @@ public:
   {
     if (mesh.boundaryFaces.empty())
       return;
-    this->Features = meshBoundarySurface(mesh, FeatureEdgeOptions{featureAngle}).features();
-    this->VertexFeature.assign(this->Features.points.size(), -1);
-    for (int e : this->Features.featureEdges) // ascending
-      for (int v : this->Features.edges[static_cast<std::size_t>(e)].vertices)
+    this->Surface = meshBoundarySurface(mesh, FeatureEdgeOptions{featureAngle});
+    const FeatureEdges& f = this->Surface.features();
+    this->VertexFeature.assign(f.points.size(), -1);
+    for (int e : f.featureEdges) // ascending
+      for (int v : f.edges[static_cast<std::size_t>(e)].vertices)
         if (this->VertexFeature[static_cast<std::size_t>(v)] < 0)
           this->VertexFeature[static_cast<std::size_t>(v)] = e;
-    // Welded ids of the mesh's points (the welded points are in lexicographic order).
-    this->Welded.assign(mesh.points.size(), -1);
-    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      const auto& P = this->Features.points;
-      const auto it = std::lower_bound(P.begin(), P.end(), mesh.points[v], lexLess);
-      if (it != P.end() && *it == mesh.points[v])
-        this->Welded[v] = static_cast<int>(it - P.begin());
-    }
+    this->Welded.resize(mesh.points.size());
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      this->Welded[v] = f.pointId(mesh.points[v]);
   }
 
   BoundaryNormals of(int t) const
   {
     BoundaryNormals bn;
-    const FeatureEdges& f = this->Features;
-    if (f.points.empty())
+    if (this->Surface.empty())
       return bn;
+    const FeatureEdges& f = this->Surface.features();
     int w[4];
     for (int k = 0; k < 4; ++k)
       w[k] = this->Welded[static_cast<std::size_t>(this->Mesh.tets[t][k])];
     int feature = -1, corner = -1;
-    bool ownEdge = false;
     for (int k = 0; k < 4; ++k) {
-      const auto it = std::lower_bound(f.corners.begin(), f.corners.end(), w[k]);
-      if (w[k] >= 0 && it != f.corners.end() && *it == w[k] &&
-          (corner < 0 || w[k] < f.corners[corner]))
-        corner = static_cast<int>(it - f.corners.begin());
+      const int c = w[k] >= 0 ? f.cornerIndex(w[k]) : -1;
+      if (c >= 0 && (corner < 0 || w[k] < f.corners[static_cast<std::size_t>(corner)]))
+        corner = c;
     }
     if (corner >= 0)
       feature = f.cornerEdges[static_cast<std::size_t>(corner)];
     for (int i = 0; i < 4 && corner < 0; ++i)
       for (int j = i + 1; j < 4; ++j) {
-        if (w[i] < 0 || w[j] < 0)
-          continue;
-        const std::array<int, 2> key{{std::min(w[i], w[j]), std::max(w[i], w[j])}};
-        const auto it = std::lower_bound(
-          f.edges.begin(),
-          f.edges.end(),
-          key,
-          [](const SurfaceEdge& e, const std::array<int, 2>& k) { return e.vertices < k; });
-        if (it != f.edges.end() && it->vertices == key && it->isFeature()) {
-          const int id = static_cast<int>(it - f.edges.begin());
-          feature = feature < 0 ? id : std::min(feature, id);
-          ownEdge = true;
-        }
+        const int e = w[i] >= 0 && w[j] >= 0 ? f.edgeId(w[i], w[j]) : -1;
+        if (e >= 0 && f.edges[static_cast<std::size_t>(e)].isFeature())
+          feature = feature < 0 ? e : std::min(feature, e);
       }
     // A tet that touches a feature edge only at a vertex takes it too: else, beside an edge whose
     // dihedral is not a right angle (the bracket's 135-degree chamfer), a tet aligned with one
     // face would meet one aligned with the other, 45 degrees apart, and their matching would be a
     // tie between two rotations.
-    for (int k = 0; k < 4 && corner < 0; ++k) {
+    int vertexFeature = -1;
+    for (int k = 0; k < 4 && corner < 0 && feature < 0; ++k) {
       const int e = w[k] >= 0 ? this->VertexFeature[static_cast<std::size_t>(w[k])] : -1;
-      if (e >= 0 && (feature < 0 || (!ownEdge && e < feature)))
-        feature = e; // the lowest id: independent of the tet's vertex order
+      if (e >= 0)
+        vertexFeature = vertexFeature < 0 ? e : std::min(vertexFeature, e);
     }
+    if (feature < 0)
+      feature = vertexFeature; // the lowest id: independent of the tet's vertex order
     if (feature >= 0) {
       const SurfaceEdge& e = f.edges[static_cast<std::size_t>(feature)];
       bn.count = 2;
@@ -175,7 +157,7 @@ public:
 
 private:
   const TetMesh& Mesh;
-  FeatureEdges Features;
+  BoundarySurface Surface;
   std::vector<int> Welded;        // per mesh point: its welded id, -1 off the boundary
   std::vector<int> VertexFeature; // per welded point: its lowest-id feature edge, or -1
 };

@@ -104,6 +104,20 @@ TEST(FeatureEdges, BoxHasTwelveConvexLinesAndEightCorners)
       const auto& v = f.edges[f.cornerEdges[k]].vertices;
       EXPECT_TRUE(v[0] == f.corners[k] || v[1] == f.corners[k]);
     }
+    // The lookups: every point, edge and corner found by its own ids, nothing else found.
+    for (std::size_t v = 0; v < f.points.size(); ++v) {
+      EXPECT_EQ(f.pointId(f.points[v]), static_cast<int>(v));
+      const auto it = std::find(f.corners.begin(), f.corners.end(), static_cast<int>(v));
+      EXPECT_EQ(f.cornerIndex(static_cast<int>(v)),
+                it == f.corners.end() ? -1 : static_cast<int>(it - f.corners.begin()));
+    }
+    EXPECT_EQ(f.pointId(Vector3d(0.5, 0.25, 0.125)), -1);
+    for (std::size_t e = 0; e < f.edges.size(); ++e) {
+      const auto& v = f.edges[e].vertices;
+      EXPECT_EQ(f.edgeId(v[0], v[1]), static_cast<int>(e));
+      EXPECT_EQ(f.edgeId(v[1], v[0]), static_cast<int>(e));
+    }
+    EXPECT_EQ(f.edgeId(f.corners[0], f.corners[0]), -1);
     const int flat = static_cast<int>(f.edges.size()) - 12 * n;
     EXPECT_EQ(f.count(mf::FeatureKind::Smooth), flat);
     // Euler: V - E + F = 2.
