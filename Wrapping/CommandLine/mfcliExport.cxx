@@ -94,16 +94,16 @@ std::string runExport(const mfcli::Arguments& args)
   }
   mf::TetBoundaryOptions boundary;
   boundary.align = !args.has("--sampled-boundary");
-  if (!boundary.align && args.has("--feature-angle")) {
+  const bool angleGiven = args.has("--feature-angle");
+  if (!boundary.align && angleGiven) {
     throw mfcli::UsageError("--feature-angle classifies the features the boundary tets are snapped "
                             "to; --sampled-boundary snaps none");
   }
-  if (args.has("--feature-angle"))
-    boundary.featureAngle = mfcli::featureAngle(args, boundary.featureAngle);
+  boundary.featureAngle = mfcli::featureAngle(args, boundary.featureAngle);
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
   // The features the solver used: the frames image's FeatureAngle (vtkMFFrameField), unless given.
   vtkDataArray* solverAngle = image->GetFieldData()->GetArray("FeatureAngle");
-  if (!args.has("--feature-angle") && solverAngle && solverAngle->GetNumberOfTuples() > 0) {
+  if (!angleGiven && solverAngle && solverAngle->GetNumberOfTuples() > 0) {
     boundary.featureAngle = solverAngle->GetComponent(0, 0);
     try {
       boundary.validate();
