@@ -2,6 +2,7 @@
 
 #include "mfError.h"
 #include "mfPredicates.h"
+#include "mfSingularities.h"
 
 #include <Eigen/Geometry>
 
@@ -194,6 +195,26 @@ std::array<Eigen::Vector3d, 2> orthonormalPair(const Eigen::Vector3d& a, const E
   return {{s * (u + w), s * (u - w)}};
 }
 
+namespace {
+// Normals exactly featureAngle apart count as a feature (|phi - 180| < featureAngle is smooth). A
+// mesher's points lie off their planes by rounding, which moves the dihedral of an exact CAD
+// chamfer at the bound by 1e-14 degrees either way, edge by edge: without this margin (1e-7
+// degrees) the chamfer line would break into pieces, each piece end shedding curves.
+constexpr double kFeatureTie = 1e-9;
+
+// The frame an edge's two face normals fix (mf::boundaryConstraint's, in a Euclidean metric).
+Eigen::Matrix3d edgeFrame(const FeatureEdges& f, int edge)
+{
+  const SurfaceEdge& e = f.edges[static_cast<std::size_t>(edge)];
+  const auto pair = orthonormalPair(f.faceNormals[static_cast<std::size_t>(e.faces[0])],
+                                    f.faceNormals[static_cast<std::size_t>(e.faces[1])]);
+  Eigen::Matrix3d R;
+  R << pair[0], pair[1], pair[0].cross(pair[1]);
+  return R;
+}
+
+} // namespace
+
 FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 3>>& triangles,
                                   const FeatureEdgeOptions& options,
                                   const std::vector<Eigen::Vector3d>& insidePoints)
@@ -276,7 +297,7 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
                               : 0;
       if (side == 0)
         e.kind = c > 0 ? FeatureKind::Smooth : FeatureKind::Knife;
-      else if (c > cosFeature)
+      else if (c > cosFeature + kFeatureTie)
         e.kind = FeatureKind::Smooth;
       else if (c < cosKnife)
         e.kind = FeatureKind::Knife;
@@ -297,14 +318,37 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
     if (incident[v].size() < 3)
       continue;
     out.corners.push_back(static_cast<int>(v));
-    int best = incident[v][0];
+    // The corner takes the frame of one of its edges; the tets or voxels along each of its edges
+    // take that edge's frame. Where one edge is in between (a 135-degree chamfer meeting a cap at
+    // 90), the cap edges' frames are 45 degrees apart and the chamfer's halfway: a corner fixed by
+    // a cap edge would meet the other cap edge's frames at 45 degrees, a tie between two
+    // matchings, and shed curves there. So the edge whose frame is nearest to all the others' (the
+    // largest worst trace); among equals (every edge at a corner of right angles) the one whose
+    // dihedral is nearest to 90 or 270, then the lowest id.
+    auto worstTrace = [&](int f) {
+      const Eigen::Matrix3d R = edgeFrame(out, f);
+      double worst = 3;
+      for (int g : incident[v]) {
+        double trace = 3;
+        nearestOctahedral(R.transpose() * edgeFrame(out, g), &trace);
+        worst = std::min(worst, trace);
+      }
+      return worst;
+    };
     auto offRight = [&](int f) {
       const double d = out.edges[static_cast<std::size_t>(f)].dihedral;
       return std::min(std::abs(d - 90), std::abs(d - 270));
     };
-    for (int f : incident[v])
-      if (offRight(f) < offRight(best))
+    int best = incident[v][0];
+    double bestTrace = worstTrace(best);
+    for (int f : incident[v]) {
+      const double trace = worstTrace(f);
+      if (trace > bestTrace + 1e-12 ||
+          (std::abs(trace - bestTrace) <= 1e-12 && offRight(f) < offRight(best))) {
         best = f;
+        bestTrace = trace;
+      }
+    }
     out.cornerEdges.push_back(best);
   }
   return out;

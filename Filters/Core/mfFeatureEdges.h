@@ -45,8 +45,10 @@ struct SurfaceEdge
 
 struct FeatureEdgeOptions
 {
-  /// An edge is a feature when its faces' normals are at least this many degrees apart and its
-  /// dihedral does not round to 0 or 360 (in [1, 89]; 45: rounding to the nearest multiple of 90).
+  /// An edge is a feature when its faces' normals are at least this many degrees apart (to 1e-7
+  /// degrees: an exact chamfer at the bound is one feature line, not pieces split by rounding) and
+  /// its dihedral does not round to 0 or 360 (in [1, 89]; 45: rounding to the nearest multiple of
+  /// 90, an exact 135 or 225 a feature).
   double featureAngle = 45;
   /// Throws mf::InputError unless featureAngle is in [1, 89].
   void validate() const;
@@ -61,8 +63,11 @@ struct FeatureEdges
   std::vector<std::array<int, 3>> triangleEdges; ///< edge ids of triangle t: (v0 v1, v1 v2, v2 v0)
   std::vector<int> featureEdges;                 ///< ids of the convex and concave edges, ascending
   std::vector<int> corners; ///< point ids where >= 3 feature edges meet, ascending
-  /// For each corner (same order): the feature edge whose two normals fix the corner's frame (the
-  /// one whose dihedral is nearest to 90 or 270; lowest id on ties).
+  /// For each corner (same order): the feature edge whose two normals fix the corner's frame: the
+  /// one whose frame is nearest (modulo the octahedral group) to the frames of all the corner's
+  /// feature edges, so that no edge beside it is fixed 45 degrees away (where a chamfer meets a
+  /// cap, the chamfer); among equals (a corner of right angles) the one whose dihedral is nearest
+  /// to 90 or 270, then the lowest id.
   std::vector<int> cornerEdges;
   int count(FeatureKind kind) const;
   /// The welded id of p (exact equality), -1 when p is no point of the surface.

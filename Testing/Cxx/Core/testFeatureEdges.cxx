@@ -1,7 +1,8 @@
 // Tests of mfFeatureEdges against closed forms: a subdivided box (12 convex feature lines, 8
 // corners), an L-shaped prism (one concave edge), a sphere (no feature), a cylinder (two circular
-// convex edges of dihedral 90), a 120-degree wedge decided by the feature angle; independence of
-// the triangle order and orientation, inside points, and the refusal of bad surfaces.
+// convex edges of dihedral 90), a 120-degree wedge decided by the feature angle, a chamfer at
+// exactly the feature angle (one line, its corners fixed by it); independence of the triangle order
+// and orientation, inside points, and the refusal of bad surfaces.
 #include "mfError.h"
 #include "mfFeatureEdges.h"
 
@@ -220,6 +221,81 @@ TEST(FeatureEdges, InBetweenDihedralFollowsTheFeatureAngle)
     EXPECT_EQ(at30, 2);
     EXPECT_EQ(f.corners.size(), angle < 60 ? 2u : 0u);
   }
+}
+
+// A prism over a convex polygon (caps fanned from its mean point) whose sides are split into
+// `columns` x `layers` quads, so that every vertical edge is a chain of short edges and the side
+// faces hold points rounded off their planes (as a mesher's are).
+Soup layeredPrism(const std::vector<Vector3d>& poly, double h, int columns, int layers)
+{
+  Soup s;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3d& a = poly[i];
+    const Vector3d& b = poly[(i + 1) % n];
+    auto P = [&](int c, int k) {
+      const Vector3d base = c == columns ? b : c == 0 ? a : Vector3d(a + (b - a) * c / columns);
+      return Vector3d(base.x(), base.y(), k == layers ? h : h * k / layers); // top exactly at h
+    };
+    for (int c = 0; c < columns; ++c)
+      for (int k = 0; k < layers; ++k)
+        quad(s, P(c, k), P(c + 1, k), P(c + 1, k + 1), P(c, k + 1));
+  }
+  // The caps fanned from the polygon's mean point, their edges split as the sides' are.
+  const Vector3d up(0, 0, h);
+  std::vector<Vector3d> ring;
+  Vector3d centre = Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    centre += poly[i] / static_cast<double>(n);
+    for (int c = 0; c < columns; ++c)
+      ring.push_back(c == 0 ? poly[i] : poly[i] + (poly[(i + 1) % n] - poly[i]) * c / columns);
+  }
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vector3d& a = ring[i];
+    const Vector3d& b = ring[(i + 1) % ring.size()];
+    s.push_back({{centre, b, a}});
+    s.push_back({{centre + up, a + up, b + up}});
+  }
+  return s;
+}
+
+TEST(FeatureEdges, ChamferAtTheFeatureAngleIsOneFeatureLineWithItsOwnCorners)
+{
+  // A unit square prism with one vertical edge chamfered at 45 degrees: two side edges of
+  // dihedral 135, exactly the default feature angle's bound, which counts as a feature. The side
+  // faces' points rounded off their planes put 6 of the 18 short edges of the chamfer lines
+  // 1e-14 degrees on the smooth side; the lines must not break into pieces.
+  const std::vector<Vector3d> poly{{0, 0, 0}, {1, 0, 0}, {1, 0.3, 0}, {0.3, 1, 0}, {0, 1, 0}};
+  const mf::FeatureEdges f = mf::classifyFeatureEdges(layeredPrism(poly, 0.9, 3, 9));
+  int chamfer = 0;
+  for (const auto& e : f.edges) {
+    const Vector3d& a = f.points[e.vertices[0]];
+    const Vector3d& b = f.points[e.vertices[1]];
+    if (a.head<2>() != b.head<2>() || !(a.x() == 0.3 || a.y() == 0.3))
+      continue;
+    ++chamfer;
+    EXPECT_NEAR(e.dihedral, 135, 1e-9);
+    EXPECT_EQ(e.kind, mf::FeatureKind::Convex) << "at z = " << a.z() << " .. " << b.z();
+  }
+  EXPECT_EQ(chamfer, 18);
+  // Every vertical edge and cap edge is a feature (5 x 9 and 2 x 5 x 3); 10 corners.
+  expectCounts(f, 5 * 9 + 2 * 5 * 3, 0, 10);
+  // Where a chamfer line meets a cap, the corner takes the chamfer's frame: it has the cap's
+  // normal as an axis and is 22.5 degrees off both side faces, where the cap edges' frames are 45
+  // degrees off one of them.
+  int chamferCorners = 0;
+  for (std::size_t k = 0; k < f.corners.size(); ++k) {
+    const Vector3d& p = f.points[f.corners[k]];
+    const mf::SurfaceEdge& e = f.edges[f.cornerEdges[k]];
+    if (!(p.x() == 0.3 || p.y() == 0.3))
+      continue;
+    ++chamferCorners;
+    EXPECT_NEAR(e.dihedral, 135, 1e-9) << "corner " << p.transpose();
+    const auto pair = mf::orthonormalPair(f.faceNormals[e.faces[0]], f.faceNormals[e.faces[1]]);
+    EXPECT_NEAR(std::abs(pair[0].cross(pair[1]).z()), 1, 1e-12);
+    EXPECT_NEAR(std::acos(std::abs(pair[0].dot(f.faceNormals[e.faces[0]]))), kPi / 8, 1e-12);
+  }
+  EXPECT_EQ(chamferCorners, 4);
 }
 
 TEST(FeatureEdges, IndependentOfTriangleOrderAndOrientation)

@@ -276,6 +276,27 @@ TEST(TetSingularities, ThinGenusThreePlateHasNoCurve)
   std::filesystem::remove_all(dir);
 }
 
+TEST(TetSingularities, ChamferedBracketHasOnlyItsForcedCurve)
+{
+  // Testing/Data/bracket.off (scripts/make-test-parts.py bracket): an L profile whose outer corner
+  // is a 45-degree chamfer. Its two 135-degree edges are features at the default feature angle, so
+  // the profile's corners count 6 convex and 1 concave quarter turns, one convex more than a disk
+  // allows: the field needs index -1/4 inside, one valence-5 curve through the extrusion from cap
+  // to cap, and nothing else. Before the chamfer lines were kept whole (rounding split them into
+  // pieces at the bound) and their corners fixed by the chamfer's frame, valence-3 spurs grew
+  // from the piece ends and the chamfer's corners (depth 4: 4 curves on the voxels; 6 on the tets,
+  // where frames fixed 45 degrees apart met, a tie between two matchings).
+  const std::string dir = mftest::workDir("mf-tet-bracket");
+  mftest::expectCli(
+    "mesh " + kDataDir + "/bracket.off --max-volume 2e-4 -o " + dir + "/bracket.vtu", 0, "mesh:");
+  expectGraphOnVoxelsAndTets(dir + "/bracket.vtu",
+                             4,
+                             dir + "/bracket",
+                             "1 singular curves (0 valence 3, 1 valence 5, 0 half turn, 0 other), "
+                             "0 junctions, 2 boundary ends, 0 interior ends");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TetSingularities, ExportedBallHasTheVoxelGraph)
 {
   // The unit ball, constant metric, depth 4: the cube-shaped graph (8 junctions where three cube
