@@ -198,8 +198,9 @@ std::array<Eigen::Vector3d, 2> orthonormalPair(const Eigen::Vector3d& a, const E
 namespace {
 // Normals exactly featureAngle apart count as a feature (|phi - 180| < featureAngle is smooth). A
 // mesher's points lie off their planes by rounding, which moves the dihedral of an exact CAD
-// chamfer at the bound by 1e-14 degrees either way, edge by edge: without this margin (1e-7
-// degrees) the chamfer line would break into pieces, each piece end shedding curves.
+// chamfer at the bound by 1e-14 degrees either way, edge by edge: without this margin (in the
+// cosine; about 1e-7 degrees at 45) the chamfer line would break into pieces, each piece end
+// shedding curves.
 constexpr double kFeatureTie = 1e-9;
 
 // The frame an edge's two face normals fix (mf::boundaryConstraint's, in a Euclidean metric).
@@ -346,7 +347,7 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
       if (trace > bestTrace + 1e-12 ||
           (std::abs(trace - bestTrace) <= 1e-12 && offRight(f) < offRight(best))) {
         best = f;
-        bestTrace = trace;
+        bestTrace = std::max(bestTrace, trace); // the running maximum: ties do not drift down
       }
     }
     out.cornerEdges.push_back(best);

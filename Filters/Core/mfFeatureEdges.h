@@ -11,7 +11,8 @@
 //             treated like a smooth edge.
 // "About 180" is the band |phi - 180| < featureAngle (the angle between the two faces' normals);
 // featureAngle = 45 is plain rounding, a smaller one also makes the in-between dihedrals (around
-// 135 and 225) features, a larger one leaves them smooth.
+// 135 and 225) features, a larger one leaves them smooth; an edge exactly at the bound is a
+// feature.
 // Feature corners are the vertices where three or more feature edges meet.
 //
 // Convex or concave is an exact decision: the sign of orient3d of one face and the far vertex of
@@ -45,10 +46,10 @@ struct SurfaceEdge
 
 struct FeatureEdgeOptions
 {
-  /// An edge is a feature when its faces' normals are at least this many degrees apart (to 1e-7
-  /// degrees: an exact chamfer at the bound is one feature line, not pieces split by rounding) and
-  /// its dihedral does not round to 0 or 360 (in [1, 89]; 45: rounding to the nearest multiple of
-  /// 90, an exact 135 or 225 a feature).
+  /// An edge is a feature when its faces' normals are at least this many degrees apart (to 1e-9
+  /// in the cosine, about 1e-7 degrees at 45: an exact chamfer at the bound is one feature line,
+  /// not pieces split by rounding) and its dihedral does not round to 0 or 360 (in [1, 89]; 45:
+  /// rounding to the nearest multiple of 90, an exact 135 or 225 a feature).
   double featureAngle = 45;
   /// Throws mf::InputError unless featureAngle is in [1, 89].
   void validate() const;
@@ -65,8 +66,9 @@ struct FeatureEdges
   std::vector<int> corners; ///< point ids where >= 3 feature edges meet, ascending
   /// For each corner (same order): the feature edge whose two normals fix the corner's frame: the
   /// one whose frame is nearest (modulo the octahedral group) to the frames of all the corner's
-  /// feature edges, so that no edge beside it is fixed 45 degrees away (where a chamfer meets a
-  /// cap, the chamfer); among equals (a corner of right angles) the one whose dihedral is nearest
+  /// feature edges (the largest worst residual is the smallest; where a chamfer meets a cap, the
+  /// chamfer, 22.5 degrees from either cap edge's frame, not a cap edge, 45 from the other's);
+  /// among equals (a corner of right angles) the one whose dihedral is nearest
   /// to 90 or 270, then the lowest id.
   std::vector<int> cornerEdges;
   int count(FeatureKind kind) const;
