@@ -296,6 +296,16 @@ TEST(FeatureEdges, ChamferAtTheFeatureAngleIsOneFeatureLineWithItsOwnCorners)
     EXPECT_NEAR(std::acos(std::abs(pair[0].dot(f.faceNormals[e.faces[0]]))), kPi / 8, 1e-12);
   }
   EXPECT_EQ(chamferCorners, 4);
+  // The same corners and corner edges with the triangles in reverse order, every other one flipped
+  // (their normals then come from other vertex orders).
+  Soup shuffled = layeredPrism(poly, 0.9, 3, 9);
+  std::reverse(shuffled.begin(), shuffled.end());
+  for (std::size_t t = 0; t < shuffled.size(); t += 2)
+    std::swap(shuffled[t][1], shuffled[t][2]);
+  const mf::FeatureEdges g = mf::classifyFeatureEdges(shuffled);
+  EXPECT_EQ(g.corners, f.corners);
+  EXPECT_EQ(g.cornerEdges, f.cornerEdges);
+  EXPECT_EQ(g.featureEdges, f.featureEdges);
 }
 
 TEST(FeatureEdges, IndependentOfTriangleOrderAndOrientation)
