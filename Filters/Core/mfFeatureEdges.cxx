@@ -16,6 +16,13 @@ namespace mf {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
+// Normals exactly featureAngle apart count as a feature (|phi - 180| < featureAngle is smooth). A
+// mesher's points lie off their planes by rounding, which moves the dihedral of an exact CAD
+// chamfer at the bound by 1e-14 degrees either way, edge by edge: without this margin (in the
+// cosine; about 1e-7 degrees at 45) the chamfer line would break into pieces, each piece end
+// shedding curves.
+constexpr double kFeatureTie = 1e-9;
+
 bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   for (int k = 0; k < 3; ++k) {
@@ -195,26 +202,13 @@ std::array<Eigen::Vector3d, 2> orthonormalPair(const Eigen::Vector3d& a, const E
   return {{s * (u + w), s * (u - w)}};
 }
 
-namespace {
-// Normals exactly featureAngle apart count as a feature (|phi - 180| < featureAngle is smooth). A
-// mesher's points lie off their planes by rounding, which moves the dihedral of an exact CAD
-// chamfer at the bound by 1e-14 degrees either way, edge by edge: without this margin (in the
-// cosine; about 1e-7 degrees at 45) the chamfer line would break into pieces, each piece end
-// shedding curves.
-constexpr double kFeatureTie = 1e-9;
-
-// The frame an edge's two face normals fix (mf::boundaryConstraint's, in a Euclidean metric).
-Eigen::Matrix3d edgeFrame(const FeatureEdges& f, int edge)
+Eigen::Matrix3d orthonormalFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
-  const SurfaceEdge& e = f.edges[static_cast<std::size_t>(edge)];
-  const auto pair = orthonormalPair(f.faceNormals[static_cast<std::size_t>(e.faces[0])],
-                                    f.faceNormals[static_cast<std::size_t>(e.faces[1])]);
+  const auto pair = orthonormalPair(a, b);
   Eigen::Matrix3d R;
   R << pair[0], pair[1], pair[0].cross(pair[1]);
   return R;
 }
-
-} // namespace
 
 FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 3>>& triangles,
                                   const FeatureEdgeOptions& options,
@@ -326,12 +320,17 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
     // matchings, and shed curves there. So the edge whose frame is nearest to all the others' (the
     // largest worst trace); among equals (every edge at a corner of right angles) the one whose
     // dihedral is nearest to 90 or 270, then the lowest id.
-    auto worstTrace = [&](int f) {
-      const Eigen::Matrix3d R = edgeFrame(out, f);
+    std::vector<Eigen::Matrix3d> frames;
+    for (int f : incident[v]) {
+      const SurfaceEdge& e = out.edges[static_cast<std::size_t>(f)];
+      frames.push_back(orthonormalFrame(out.faceNormals[static_cast<std::size_t>(e.faces[0])],
+                                        out.faceNormals[static_cast<std::size_t>(e.faces[1])]));
+    }
+    auto worstTrace = [&](std::size_t i) {
       double worst = 3;
-      for (int g : incident[v]) {
+      for (const Eigen::Matrix3d& other : frames) {
         double trace = 3;
-        nearestOctahedral(R.transpose() * edgeFrame(out, g), &trace);
+        nearestOctahedral(frames[i].transpose() * other, &trace);
         worst = std::min(worst, trace);
       }
       return worst;
@@ -341,9 +340,10 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
       return std::min(std::abs(d - 90), std::abs(d - 270));
     };
     int best = incident[v][0];
-    double bestTrace = worstTrace(best);
-    for (int f : incident[v]) {
-      const double trace = worstTrace(f);
+    double bestTrace = worstTrace(0);
+    for (std::size_t i = 0; i < incident[v].size(); ++i) {
+      const int f = incident[v][i];
+      const double trace = worstTrace(i);
       if (trace > bestTrace + 1e-12 ||
           (std::abs(trace - bestTrace) <= 1e-12 && offRight(f) < offRight(best))) {
         best = f;

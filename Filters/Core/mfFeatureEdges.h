@@ -95,6 +95,10 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
 /// Symmetric orthonormalisation of two non-parallel unit vectors: the orthonormal pair nearest to
 /// (a, b), symmetric about their bisector (equal to (a, b) when they are orthogonal).
 std::array<Eigen::Vector3d, 2> orthonormalPair(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+/// The frame two non-parallel unit normals fix: the rotation whose columns are orthonormalPair(a,
+/// b) and their cross product (a feature edge's frame; mf::boundaryConstraint's in a metric).
+Eigen::Matrix3d orthonormalFrame(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 } // namespace mf
 
 #endif

@@ -18,14 +18,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // m2 orthonormalised symmetrically (neither face is preferred when they are not orthogonal).
 Eigen::Quaterniond fixedFrame(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2)
 {
-  Eigen::Matrix3d R;
-  const auto pair = orthonormalPair(m1.normalized(), m2.normalized());
-  const Eigen::Vector3d& e1 = pair[0];
-  const Eigen::Vector3d& e2 = pair[1];
-  R.col(0) = e1;
-  R.col(1) = e2;
-  R.col(2) = e1.cross(e2);
-  return canonicalQuaternion(quaternionFromMatrix(R));
+  return canonicalQuaternion(
+    quaternionFromMatrix(orthonormalFrame(m1.normalized(), m2.normalized())));
 }
 } // namespace
 

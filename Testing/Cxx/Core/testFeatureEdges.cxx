@@ -354,6 +354,12 @@ TEST(FeatureEdges, OrthonormalPairIsSymmetric)
   const double off = (kPi / 2 - 1.0) / 2;
   EXPECT_NEAR(std::acos(p[0].dot(a)), off, 1e-12);
   EXPECT_NEAR(std::acos(p[1].dot(b)), off, 1e-12);
+  // The frame they fix: a rotation whose first columns are the pair.
+  const Eigen::Matrix3d R = mf::orthonormalFrame(a, b);
+  EXPECT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0, 1e-15);
+  EXPECT_NEAR(R.determinant(), 1, 1e-15);
+  EXPECT_EQ(Vector3d(R.col(0)), p[0]);
+  EXPECT_EQ(Vector3d(R.col(1)), p[1]);
   const auto q = mf::orthonormalPair(Vector3d::UnitY(), Vector3d::UnitZ());
   EXPECT_NEAR((q[0] - Vector3d::UnitY()).norm(), 0, 1e-15);
   EXPECT_NEAR((q[1] - Vector3d::UnitZ()).norm(), 0, 1e-15);
