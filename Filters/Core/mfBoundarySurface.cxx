@@ -176,9 +176,6 @@ BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> tri
     return;
   }
   d->features = classifyFeatureEdges(d->triangles, featureOptions, insidePoints);
-  d->cornerOf.assign(d->features.points.size(), -1);
-  for (std::size_t k = 0; k < d->features.corners.size(); ++k)
-    d->cornerOf[static_cast<std::size_t>(d->features.corners[k])] = static_cast<int>(k);
   meanEdge /= 3.0 * static_cast<double>(d->triangles.size());
   // Cells about two mean edges wide, at most 64 per axis.
   const Eigen::Vector3d ext = box.sizes();
@@ -273,7 +270,7 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
     }
     for (int k = 0; k < 3; ++k) {
       const int v = f.triangles[static_cast<std::size_t>(t)][k];
-      const int c = d.cornerOf[static_cast<std::size_t>(v)];
+      const int c = f.cornerIndex(v);
       if (c >= 0 && box.contains(f.points[static_cast<std::size_t>(v)]) &&
           (corner < 0 || v < f.corners[corner]))
         corner = c;

@@ -73,7 +73,6 @@ private:
     std::vector<std::array<Eigen::Vector3d, 3>> triangles;
     std::vector<Eigen::Vector3d> normals;
     FeatureEdges features;
-    std::vector<int> cornerOf; // per welded point: its index in features.corners, or -1
     // Uniform bucket grid over the triangles' bounding boxes.
     Eigen::Vector3d lower = Eigen::Vector3d::Zero();
     double cell = 1;
