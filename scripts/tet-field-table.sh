@@ -16,7 +16,8 @@
 # edges that hug the boundary (touch it, or their midpoint is closer to it than their length);
 # boundary ends of the curves, and per unit of singular edge length; wall time of `run`; boundary
 # alignment of the exported field (area-weighted mean and 90th percentile of the angle between a
-# boundary face's normal and its tet's nearest frame vector, scripts/singular-curve-places.py alignment).
+# boundary face and the nearest plane of two of its tet's frame vectors, scripts/singular-curve-places.py
+# alignment).
 set -euo pipefail
 BUILD=build
 DEPTHS="4 5"
@@ -32,7 +33,7 @@ while [ $# -gt 0 ]; do
     --out) OUT=$2; shift 2 ;;
     --run-args) RUNARGS=$2; shift 2 ;;
     --export-args) EXPORTARGS=$2; shift 2 ;;
-    -h|--help) sed -n "2,19p" "$0"; exit 0 ;;
+    -h|--help) sed -n "2,20p" "$0"; exit 0 ;;
     -*) echo "unknown option $1" >&2; exit 2 ;;
     *) break ;;
   esac
