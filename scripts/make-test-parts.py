@@ -5,6 +5,7 @@
     /usr/bin/python3 scripts/make-test-parts.py bracket OUT.off
     /usr/bin/python3 scripts/make-test-parts.py holed-plate OUT.off [thickness]
     /usr/bin/python3 scripts/make-test-parts.py rotated-holed-plate OUT.off [thickness]
+    /usr/bin/python3 scripts/make-test-parts.py rounded-box OUT.off [radius] [segments]
 
 gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
 a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
@@ -17,6 +18,10 @@ holed-plate: a genus-3 plate, 7 x 3 cells of side 1/7 with three square through-
 (1,1), (3,1), (5,1)), 0.1 thick by default: a thin part whose every edge is convex at 90 or
 concave at 270, so a polycube hex mesh of it exists and its right frame field has no singular
 curve (as the box's); rotated-holed-plate: the same turned as rotated-box is.
+rounded-box: the unit cube with its edges and corners rounded to radius r (0.1 by default; the
+points within distance r of the cube [r, 1 - r]^3), each rounding split into `segments` (8) bands:
+no sharp feature, so each rounded edge forces a singular curve along it (docs/sharp-features.md,
+"Where the bunny's ends come from").
 Then: metricfields mesh OUT.off [--max-volume V] -o OUT.mesh
 """
 import math
@@ -53,6 +58,45 @@ if kind == "rotated-box":
     write(verts, [t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))])
     sys.exit(0)
 
+
+if kind == "rounded-box":
+    r = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
+    bands = int(sys.argv[4]) if len(sys.argv) > 4 else 8
+    if not 0 < r < 0.5 or bands < 1:
+        sys.exit("make-test-parts.py: rounded-box needs 0 < radius < 0.5 and segments >= 1")
+    # Grid lines per axis: the flat middle in steps of about r / bands' size, the two roundings
+    # in `bands` steps each; a grid point q of the cube's surface goes to c + r (q - c) / |q - c|,
+    # c its nearest point of the inner cube (the identity on the flat parts).
+    middle = max(1, round((1 - 2 * r) / (r / bands)))
+    ticks = ([r * i / bands for i in range(bands)] + [r + (1 - 2 * r) * i / middle for i in range(middle)]
+             + [1 - r + r * i / bands for i in range(bands + 1)])
+    index, verts, faces = {}, [], []
+
+    def vertex(q):
+        key = tuple(round(c * 1e9) for c in q)
+        if key not in index:
+            c = [min(max(x, r), 1 - r) for x in q]
+            d = [x - y for x, y in zip(q, c)]
+            n = math.sqrt(sum(x * x for x in d))
+            index[key] = len(verts)
+            verts.append([y + r * x / n for x, y in zip(d, c)])
+        return index[key]
+
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        for side in (0.0, 1.0):
+            for i in range(len(ticks) - 1):
+                for j in range(len(ticks) - 1):
+                    quad = []
+                    for a, b in ((i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)):
+                        q = [0.0, 0.0, 0.0]
+                        q[axis], q[u], q[v] = side, ticks[a], ticks[b]
+                        quad.append(vertex(q))
+                    if side == 0.0:  # outward: (u, v, axis) is right-handed
+                        quad.reverse()
+                    faces += [(quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])]
+    write(verts, faces)
+    sys.exit(0)
 
 
 def extrude(profile, height, centre=(0.0, 0.0)):
