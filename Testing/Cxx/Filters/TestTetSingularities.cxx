@@ -11,6 +11,7 @@
 #include "mfFilterTesting.h"
 #include "mfLatticeGrid.h"
 
+#include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -294,6 +295,57 @@ TEST(TetSingularities, ChamferedBracketHasOnlyItsForcedCurve)
                              dir + "/bracket",
                              "1 singular curves (0 valence 3, 1 valence 5, 0 half turn, 0 other), "
                              "0 junctions, 2 boundary ends, 0 interior ends");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
+{
+  // Testing/Data/rounded-cube.off (scripts/make-test-parts.py rounded-box OUT 0.25 4): the unit
+  // cube with edges and corners rounded to r = 0.25, in facets of 22.5 degrees, so no feature.
+  // Following the normal across a fillet turns the aligned frames a quarter turn about its axis;
+  // the two faces then share their frame, and a loop round the fillet carries the quarter turn: a
+  // valence-3 curve runs inside every fillet (a sharp cube, whose edges are features, has none:
+  // ConstantMetricOnABoxAndARotatedBoxHasNoCurve). 12 edge curves, 8 junctions near the corners, 8
+  // short curves to the corners' sphere octants, on the voxels and on the tets
+  // (docs/sharp-features.md, "Where the bunny's ends come from").
+  const std::string dir = mftest::workDir("mf-tet-rounded-cube");
+  mftest::expectCli("mesh " + kDataDir + "/rounded-cube.off --max-volume 2e-4 -o " + dir +
+                      "/rounded.vtu",
+                    0,
+                    "mesh:");
+  expectGraphOnVoxelsAndTets(dir + "/rounded.vtu",
+                             4,
+                             dir + "/rounded",
+                             "20 singular curves (20 valence 3, 0 valence 5, 0 half turn, 0 "
+                             "other), 8 junctions, 8 boundary ends, 0 interior ends");
+  // Each edge curve lies inside its fillet: the middle half of every curve longer than 0.3 at
+  // 0.2 r to 0.35 r under the rounded surface (measured 0.287 r to 0.294 r at depth 4; 0.25 r at
+  // depths 5 and 6 for r = 0.05, 0.1, 0.2).
+  const double r = 0.25;
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir + "/rounded/singularities.vtp").c_str());
+  reader->Update();
+  vtkPolyData* graph = reader->GetOutput();
+  vtkDataArray* length = graph->GetCellData()->GetArray("Length");
+  ASSERT_NE(length, nullptr);
+  int edgeCurves = 0;
+  for (vtkIdType c = 0; c < graph->GetNumberOfCells(); ++c) {
+    vtkCell* cell = graph->GetCell(c);
+    if (cell->GetNumberOfPoints() < 2 || length->GetTuple1(c) < 0.3)
+      continue;
+    ++edgeCurves;
+    const vtkIdType n = cell->GetNumberOfPoints();
+    for (vtkIdType i = n / 4; i < 3 * n / 4; ++i) {
+      double p[3];
+      graph->GetPoint(cell->GetPointId(i), p);
+      const Eigen::Vector3d x(p[0], p[1], p[2]);
+      const Eigen::Vector3d inner = x.cwiseMax(r).cwiseMin(1 - r);
+      const double depth = r - (x - inner).norm();
+      EXPECT_GT(depth, 0.2 * r) << x.transpose();
+      EXPECT_LT(depth, 0.35 * r) << x.transpose();
+    }
+  }
+  EXPECT_EQ(edgeCurves, 12);
   std::filesystem::remove_all(dir);
 }
 
