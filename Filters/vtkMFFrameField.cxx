@@ -245,7 +245,8 @@ mf::FrameFieldInput decodeCoefficients(vtkImageData* image)
 
 // Boundary triangles of a tet mesh (its outer surface; triangles only), each with the vertex of
 // its tet off the face (orients it outward exactly, mf::classifyFeatureEdges).
-mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh, double featureAngle)
+mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh,
+                                    const mf::FeatureEdgeOptions& features)
 {
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputData(mesh);
@@ -294,8 +295,6 @@ mf::BoundarySurface boundarySurface(vtkUnstructuredGrid* mesh, double featureAng
   }
   if (inside.size() != triangles.size())
     inside.clear(); // not a plain tet mesh: orient by propagation instead
-  mf::FeatureEdgeOptions features;
-  features.featureAngle = featureAngle;
   return mf::BoundarySurface(std::move(triangles), features, inside);
 }
 
@@ -395,7 +394,9 @@ void fillPointData(vtkImageData* output,
 }
 
 // The feature edges (lines) and corners (vertices) of the boundary surface.
-void fillFeatureEdges(vtkPolyData* out, const mf::FeatureEdges& f, double featureAngle)
+void fillFeatureEdges(vtkPolyData* out,
+                      const mf::FeatureEdges& f,
+                      const mf::FeatureEdgeOptions& options)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -436,7 +437,8 @@ void fillFeatureEdges(vtkPolyData* out, const mf::FeatureEdges& f, double featur
   mfvtk::addFieldValue(
     fd, vtkNew<vtkIntArray>(), "ConcaveEdges", f.count(mf::FeatureKind::Concave));
   mfvtk::addFieldValue(fd, vtkNew<vtkIntArray>(), "Corners", static_cast<int>(f.corners.size()));
-  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "FeatureAngle", featureAngle);
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "FeatureAngle", options.featureAngle);
+  mfvtk::addFieldValue(fd, vtkNew<vtkDoubleArray>(), "RoundingWidth", options.roundingWidth);
 }
 
 // The optimisation report, after the input image's field data.
@@ -514,6 +516,7 @@ vtkMFFrameField::vtkMFFrameField()
   this->InitialField = static_cast<int>(defaults.initialField);
   this->Seed = static_cast<int>(defaults.seed);
   this->FeatureAngle = mf::FeatureEdgeOptions().featureAngle;
+  this->RoundingWidth = mf::FeatureEdgeOptions().roundingWidth;
   this->MaximumNormalBlend = mf::BoundaryVoxelOptions().maxBlend;
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -639,7 +642,8 @@ int vtkMFFrameField::RequestData(vtkInformation*,
   const double limit = this->MaximumMemory > 0 ? this->MaximumMemory : availableMemoryMiB();
   const double progressCoefficients = mesh ? 0.4 : 0.0;
   try {
-    mf::FeatureEdgeOptions{this->FeatureAngle}.validate();
+    const mf::FeatureEdgeOptions featureOptions{this->FeatureAngle, this->RoundingWidth};
+    featureOptions.validate();
     mf::BoundaryVoxelOptions boundary;
     boundary.layer = this->BoundaryVoxels == BOUNDARY_NEIGHBOUR
                        ? mf::BoundaryVoxelOptions::Layer::MaskedNeighbour
@@ -656,8 +660,8 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     checkOptimizationMemory(coefficients, limit, this->SinglePrecision);
     mf::FrameFieldInput in = decodeCoefficients(coefficients);
     if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) {
-      in.surface = boundarySurface(boundaryMesh, this->FeatureAngle);
-      fillFeatureEdges(features, in.surface.features(), this->FeatureAngle);
+      in.surface = boundarySurface(boundaryMesh, featureOptions);
+      fillFeatureEdges(features, in.surface.features(), featureOptions);
       in.boundary = boundary;
     }
     mf::FrameFieldResult result =
@@ -665,9 +669,12 @@ int vtkMFFrameField::RequestData(vtkInformation*,
     fillPointData(
       output, coefficients, in, result, this->PassCoefficientArrays, this->SinglePrecision);
     fillFieldData(output->GetFieldData(), coefficients->GetFieldData(), result);
-    if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) // export classifies the same features
+    if (boundaryMesh && boundaryMesh->GetNumberOfCells() > 0) { // export classifies the same
       mfvtk::addFieldValue(
         output->GetFieldData(), vtkNew<vtkDoubleArray>(), "FeatureAngle", this->FeatureAngle);
+      mfvtk::addFieldValue(
+        output->GetFieldData(), vtkNew<vtkDoubleArray>(), "RoundingWidth", this->RoundingWidth);
+    }
   } catch (const mf::InputError& e) {
     vtkErrorMacro(<< e.what());
     return 0;
@@ -683,6 +690,7 @@ void vtkMFFrameField::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "VoxelSize: " << this->VoxelSize << "\n"
      << indent << "StretchedVoxels: " << this->StretchedVoxels << "\n"
      << indent << "FeatureAngle: " << this->FeatureAngle << "\n"
+     << indent << "RoundingWidth: " << this->RoundingWidth << "\n"
      << indent << "BoundaryVoxels: " << this->BoundaryVoxels << "\n"
      << indent << "MaximumNormalBlend: " << this->MaximumNormalBlend << "\n"
      << indent << "CoefficientScheme: " << this->CoefficientScheme << "\n"

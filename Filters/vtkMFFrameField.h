@@ -36,7 +36,8 @@
  * (mf::classifyFeatureEdges, docs/sharp-features.md): one line per feature edge of the surface
  * and one vertex per feature corner, cell data `FeatureKind` (unsigned char: 1 convex edge,
  * 2 concave edge, 5 corner) and `Dihedral` (interior dihedral angle in degrees; 0 for corners);
- * field data `ConvexEdges`, `ConcaveEdges`, `Corners`, `FeatureAngle`. Empty without a mesh.
+ * field data `ConvexEdges`, `ConcaveEdges`, `Corners`, `FeatureAngle`, `RoundingWidth`. Empty
+ * without a mesh.
  *
  * Field data: `Iterations` (total over all levels), `EnergyHistory` (energy after every iteration,
  * coarse levels first), `FinalEnergy`, `LevelDimensions` (3 per level), `LevelIterations`,
@@ -45,8 +46,9 @@
  * `LevelHeatCPUSeconds`, `LevelProjectionCPUSeconds` (the process's CPU seconds there, all
  * threads), `LevelSettledProjections` (interior voxel projections whose start already met the warm
  * projection's acceptance test, mf::FrameOptimizerOptions::projectionSkip),
- * `LevelColdProjections` (warm starts that fell back to the seeded projection), `Aborted`, plus
- * the input image's field data.
+ * `LevelColdProjections` (warm starts that fell back to the seeded projection), `Aborted`, with a
+ * mesh `FeatureAngle` and `RoundingWidth` (what `metricfields export` classifies the tets' features
+ * with), plus the input image's field data.
  *
  * Multi-threaded through vtkMFThreads.h (UseAllCores, ThreadNumber), reports
  * progress, abortable (the output is then the field reached so far, `Aborted` = 1).
@@ -154,6 +156,18 @@ public:
   /// (the dihedral rounded to the nearest multiple of 90). Values outside [1, 89] are refused.
   vtkSetMacro(FeatureAngle, double);
   vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// Roundings narrower than this (world units, mf::FeatureEdgeOptions::roundingWidth) count as
+  /// sharp: a boundary voxel whose surface within the box of this side about its centre turns by
+  /// FeatureAngle or more, with no sharp feature in its own box, gets the frame best aligned with
+  /// all of that surface's normals, so a fillet narrower than this is meshed as the edge it rounds
+  /// and forces no singular curve along it (docs/sharp-features.md, "Roundings taken as sharp").
+  /// Default 0 (off: every rounding is resolved, and a rounded convex edge carries a curve).
+  /// Negative or non-finite values are refused.
+  vtkSetMacro(RoundingWidth, double);
+  vtkGetMacro(RoundingWidth, double);
   ///@}
 
   ///@{
@@ -298,6 +312,7 @@ protected:
   double VoxelSize = 0.0;
   bool StretchedVoxels = false;
   double FeatureAngle;
+  double RoundingWidth;
   int BoundaryVoxels = BOUNDARY_CROSSING;
   double MaximumNormalBlend;
   // The constructor sets these from the kernel's defaults.

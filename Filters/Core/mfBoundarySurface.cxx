@@ -1,6 +1,7 @@
 #include "mfBoundarySurface.h"
 
 #include "mfError.h"
+#include "mfSphericalHarmonics.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -175,6 +176,8 @@ BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> tri
     this->D = std::move(d);
     return;
   }
+  featureOptions.validate();
+  d->featureOptions = featureOptions;
   d->features = classifyFeatureEdges(d->triangles, featureOptions, insidePoints);
   meanEdge /= 3.0 * static_cast<double>(d->triangles.size());
   // Cells about two mean edges wide, at most 64 per axis.
@@ -219,14 +222,13 @@ const FeatureEdges& BoundarySurface::features() const
   return this->D ? this->D->features : none;
 }
 
-BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) const
+std::vector<std::pair<int, double>> BoundarySurface::pieces(const Eigen::AlignedBox3d& box) const
 {
-  BoundaryNormals out;
+  std::vector<std::pair<int, double>> out;
+  std::vector<int> candidates;
   if (this->empty())
     return out;
   const Data& d = *this->D;
-  // Candidate triangles: those listed in the cells the box overlaps (a triangle in several cells
-  // once).
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
     const double l = std::floor((box.min()[a] - d.lower[a]) / d.cell);
@@ -236,7 +238,6 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
     lo[a] = static_cast<int>(std::max(0.0, l));
     hi[a] = static_cast<int>(std::min<double>(d.cells[a] - 1, h));
   }
-  std::vector<int> candidates;
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j)
       for (int i = lo[0]; i <= hi[0]; ++i) {
@@ -247,6 +248,80 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
       }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  for (int t : candidates) {
+    const auto& T = d.triangles[static_cast<std::size_t>(t)];
+    Eigen::AlignedBox3d tb;
+    for (const auto& p : T)
+      tb.extend(p);
+    if (tb.intersects(box))
+      out.emplace_back(t, clippedArea(T, box));
+  }
+  return out;
+}
+
+const FeatureEdgeOptions& BoundarySurface::featureOptions() const
+{
+  static const FeatureEdgeOptions defaults;
+  return this->D ? this->D->featureOptions : defaults;
+}
+
+BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) const
+{
+  BoundaryNormals out;
+  if (this->empty() || !(this->D->featureOptions.roundingWidth > 0))
+    return out;
+  const Data& d = *this->D;
+  const double half = 0.5 * d.featureOptions.roundingWidth;
+  const Eigen::AlignedBox3d box(centre.array() - half, centre.array() + half);
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  SH9 target = SH9::Zero();
+  std::vector<std::pair<int, double>> pieces;
+  for (const auto& [t, area] : this->pieces(box)) {
+    if (!(area > 0))
+      continue;
+    const Eigen::Vector3d& n = d.normals[static_cast<std::size_t>(t)];
+    tensor += area * n * n.transpose();
+    target += area * shBasis(n);
+    pieces.emplace_back(t, area);
+  }
+  if (pieces.empty())
+    return out;
+  // The turn: the largest angle between two of the lines, from the one farthest from their mean
+  // line (the diameter of an arc of normals, as a feature edge's two faces' angle).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
+  const Eigen::Vector3d mean = eig.eigenvectors().col(2).normalized();
+  auto farthestFrom = [&](const Eigen::Vector3d& n, double* cosine) {
+    int far = pieces.front().first;
+    *cosine = 1;
+    for (const auto& p : pieces) {
+      const double c = std::abs(n.dot(d.normals[static_cast<std::size_t>(p.first)]));
+      if (c < *cosine) {
+        *cosine = c;
+        far = p.first;
+      }
+    }
+    return d.normals[static_cast<std::size_t>(far)];
+  };
+  double turn = 1;
+  farthestFrom(farthestFrom(mean, &turn), &turn);
+  const double minCos = std::cos(d.featureOptions.featureAngle * 3.14159265358979323846 / 180);
+  if (turn > minCos + 1e-9) // the feature edges' margin (mfFeatureEdges.cxx, kFeatureTie)
+    return out;             // one smooth normal
+  // Three seeds: the sum of a few lines' harmonics is far from the variety (SH-FACTS s4).
+  const Eigen::Matrix3d R = projectOctahedral(target, 3).rotation.toRotationMatrix();
+  out.count = 2;
+  out.n[0] = R.col(0);
+  out.n[1] = R.col(1);
+  out.n[2] = R.col(2);
+  return out;
+}
+
+BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) const
+{
+  BoundaryNormals out;
+  if (this->empty())
+    return out;
+  const Data& d = *this->D;
   const FeatureEdges& f = d.features;
   Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
   int corner = -1, edge = -1;
@@ -254,14 +329,7 @@ BoundaryNormals BoundarySurface::boxNormals(const Eigen::AlignedBox3d& box) cons
   // Whether every piece inside has the same normal (a planar face: then it is the normal, exactly).
   bool planar = true;
   int first = -1;
-  for (int t : candidates) {
-    const auto& T = d.triangles[static_cast<std::size_t>(t)];
-    Eigen::AlignedBox3d tb;
-    for (const auto& p : T)
-      tb.extend(p);
-    if (!tb.intersects(box))
-      continue;
-    const double area = clippedArea(T, box);
+  for (const auto& [t, area] : this->pieces(box)) {
     const Eigen::Vector3d& n = d.normals[static_cast<std::size_t>(t)];
     tensor += area * n * n.transpose();
     if (area > 0) {
@@ -441,6 +509,11 @@ BoundaryNormals blendedBoundaryNormals(const BoundarySurface& surface,
                                        double tieTolerance)
 {
   BoundaryNormals bn = surface.boxNormals(box);
+  if (bn.count == 1) {
+    const BoundaryNormals rounded = surface.roundedNormals(centre);
+    if (rounded.count == 2)
+      return rounded;
+  }
   const bool crossed = bn.count > 0;
   if (bn.count >= 2 || (!crossed && !nearestWhenMissed) || (crossed && maxBlend >= 90))
     return bn; // a feature, no boundary, or the mean whatever it blends

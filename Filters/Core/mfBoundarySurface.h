@@ -15,6 +15,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mf {
@@ -24,7 +25,7 @@ namespace mf {
 struct BoundaryNormals
 {
   int count = 0;
-  Eigen::Vector3d n[3];
+  Eigen::Vector3d n[3]{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
 /// Normals from the mask alone: the axis directions in which the voxel's neighbour is missing
@@ -59,6 +60,19 @@ public:
   /// touches it with zero area and no feature).
   BoundaryNormals boxNormals(const Eigen::AlignedBox3d& box) const;
 
+  /// The options the features were classified with.
+  const FeatureEdgeOptions& featureOptions() const;
+
+  /// A rounding taken as sharp (FeatureEdgeOptions::roundingWidth): when the pieces of the surface
+  /// inside the box of side roundingWidth about centre turn by featureAngle degrees or more (two
+  /// of their normals that far apart, as a feature edge's two faces), the frame best aligned with
+  /// all of them, the rotation R
+  /// maximising sum_t area_t sum_i (R_i . n_t)^4 (mf::projectOctahedral of sum_t area_t Y(n_t);
+  /// a fillet between two faces gives the frame of the edge it rounds, a rounded corner that of
+  /// the corner), as count 2 with its axes in n[0], n[1], n[2]. Count 0 otherwise, and always
+  /// when roundingWidth is 0.
+  BoundaryNormals roundedNormals(const Eigen::Vector3d& centre) const;
+
   /// Unit normals of the triangles nearest to x: every triangle within `tieTolerance` of the
   /// smallest distance counts, normals closer than 30 degrees to an earlier one are merged, and
   /// the result (at most 3, nearest first, ties in lexicographic normal order) is independent of
@@ -68,10 +82,14 @@ public:
                                  double* distance = nullptr) const;
 
 private:
+  /// The triangles whose bounding boxes meet the box, ascending, each with the area of its part
+  /// inside (0 for one that only touches it).
+  std::vector<std::pair<int, double>> pieces(const Eigen::AlignedBox3d& box) const;
   struct Data
   {
     std::vector<std::array<Eigen::Vector3d, 3>> triangles;
     std::vector<Eigen::Vector3d> normals;
+    FeatureEdgeOptions featureOptions;
     FeatureEdges features;
     // Uniform bucket grid over the triangles' bounding boxes.
     Eigen::Vector3d lower = Eigen::Vector3d::Zero();
@@ -119,7 +137,8 @@ struct BoundaryVoxelOptions
 
 /// The normals of one boundary voxel or octree leaf (box: its closed box, centre: its centre), the
 /// one rule of the uniform and the adaptive solve: a feature edge or corner inside the box fixes
-/// the frame (boxNormals()); off the features the area-weighted mean of the surface inside the box
+/// the frame (boxNormals()); else a rounding taken as sharp about the centre
+/// (BoundarySurface::roundedNormals()); else the area-weighted mean of the surface inside the box
 /// where it is at most maxBlend degrees from the normal of the triangle nearest to the centre
 /// (BoundaryVoxelOptions::maxBlend), else that triangle's normal. Where the surface misses the box:
 /// the nearest triangle's normal when nearestWhenMissed, else count 0. tieTolerance: see

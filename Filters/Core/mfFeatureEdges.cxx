@@ -159,6 +159,11 @@ void FeatureEdgeOptions::validate() const
     msg << "feature angle must be in [1, 89] degrees; got " << this->featureAngle;
     throw InputError(msg.str());
   }
+  if (!(std::isfinite(this->roundingWidth) && this->roundingWidth >= 0)) {
+    std::ostringstream msg;
+    msg << "rounding width must be a finite length >= 0; got " << this->roundingWidth;
+    throw InputError(msg.str());
+  }
 }
 
 int FeatureEdges::count(FeatureKind kind) const

@@ -51,7 +51,15 @@ struct FeatureEdgeOptions
   /// not pieces split by rounding) and its dihedral does not round to 0 or 360 (in [1, 89]; 45:
   /// rounding to the nearest multiple of 90, an exact 135 or 225 a feature).
   double featureAngle = 45;
-  /// Throws mf::InputError unless featureAngle is in [1, 89].
+  /// Roundings narrower than this (world units) count as sharp: a boundary voxel, or a boundary
+  /// tet on export, whose surface within the box of this side about its centre turns by
+  /// featureAngle or more (its normals that far from their mean line) and holds no sharp feature
+  /// takes the frame best aligned with all of that surface's normals
+  /// (BoundarySurface::roundedNormals): a fillet narrower than this meets the solver as the sharp
+  /// edge it rounds, and forces no curve along it (docs/sharp-features.md, "Roundings taken as
+  /// sharp"). 0: off.
+  double roundingWidth = 0;
+  /// Throws mf::InputError unless featureAngle is in [1, 89] and roundingWidth is finite and >= 0.
   void validate() const;
 };
 

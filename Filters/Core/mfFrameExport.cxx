@@ -67,7 +67,7 @@ Eigen::Quaterniond sampleFrameRotation(const SHGrid& grid, const Eigen::Vector3d
 
 void TetBoundaryOptions::validate() const
 {
-  FeatureEdgeOptions{this->featureAngle}.validate();
+  FeatureEdgeOptions{this->featureAngle, this->roundingWidth}.validate();
 }
 
 namespace {
@@ -81,11 +81,11 @@ namespace {
 class TetBoundaryNormals
 {
 public:
-  TetBoundaryNormals(const TetMesh& mesh, double featureAngle) : Mesh(mesh)
+  TetBoundaryNormals(const TetMesh& mesh, const FeatureEdgeOptions& features) : Mesh(mesh)
   {
     if (mesh.boundaryFaces.empty())
       return;
-    this->Surface = meshBoundarySurface(mesh, FeatureEdgeOptions{featureAngle});
+    this->Surface = meshBoundarySurface(mesh, features);
     const FeatureEdges& f = this->Surface.features();
     this->VertexFeature.assign(f.points.size(), -1);
     for (int e : f.featureEdges) // ascending
@@ -139,6 +139,21 @@ public:
       bn.n[1] = f.faceNormals[static_cast<std::size_t>(e.faces[1])];
       return bn;
     }
+    // A rounding taken as sharp, about the centroid of the tet's boundary faces.
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    int boundaryFaces = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (this->Mesh.neighbors[t][k] >= 0)
+        continue;
+      for (int v : TetMesh::faceVertices[k])
+        centroid += this->Mesh.vertex(t, v) / 3;
+      ++boundaryFaces;
+    }
+    if (boundaryFaces > 0) {
+      const BoundaryNormals rounded = this->Surface.roundedNormals(centroid / boundaryFaces);
+      if (rounded.count == 2)
+        return rounded;
+    }
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int k = 0; k < 4; ++k) {
       if (this->Mesh.neighbors[t][k] >= 0)
@@ -182,7 +197,8 @@ TetFrameField resampleOntoTets(const TetMesh& mesh,
   boundary.validate();
   std::unique_ptr<TetBoundaryNormals> boundaryNormals;
   if (boundary.align)
-    boundaryNormals = std::make_unique<TetBoundaryNormals>(mesh, boundary.featureAngle);
+    boundaryNormals = std::make_unique<TetBoundaryNormals>(
+      mesh, FeatureEdgeOptions{boundary.featureAngle, boundary.roundingWidth});
   TetFrameField result;
   const int n = mesh.numberOfTets();
   result.rotations.resize(n);

@@ -58,7 +58,10 @@ struct TetBoundaryOptions
   bool align = true;
   /// mf::FeatureEdgeOptions::featureAngle (the same default as the solver's).
   double featureAngle = FeatureEdgeOptions().featureAngle;
-  /// Throws mf::InputError unless featureAngle is in [1, 89].
+  /// mf::FeatureEdgeOptions::roundingWidth: a tet off the sharp features whose boundary faces'
+  /// centroid has a rounding taken as sharp about it gets that frame, as the voxels there do.
+  double roundingWidth = FeatureEdgeOptions().roundingWidth;
+  /// Throws mf::InputError unless featureAngle is in [1, 89] and roundingWidth >= 0.
   void validate() const;
 };
 

@@ -216,6 +216,24 @@ mf_cli_test(export.bad-feature-angle CODE 2
 mf_cli_test(export.feature-angle-with-sampled-boundary CODE 2
   STDERR "--sampled-boundary snaps none" ABSENT x.fra
   ARGS export no-such-frames.vti no-such-mesh.vtu --feature-angle 30 --sampled-boundary -o x.fra)
+# --rounding-width: the frames record it and export classifies the tets' roundings with it.
+mf_cli_test(frames.rounding-width CODE 0 EXISTS frames-rw.vti
+  DEPENDS run.box ARGS frames run-l2d/coefficients.vti --mesh run-l2d/mesh.vtu --rounding-width 0.2
+    --steps 5 -o frames-rw.vti)
+mf_cli_test(export.rounding-width-of-the-frames CODE 0
+  STDOUT ". boundary snapped, feature angle 45, rounding width 0.2\\)"
+  DEPENDS frames.rounding-width ARGS export frames-rw.vti run-l2d/mesh.vtu -o rw.fra)
+mf_cli_test(frames.bad-rounding-width CODE 2
+  STDERR "--rounding-width must be a finite length >= 0, got -1" ABSENT x.vti
+  ARGS frames no-such-coefficients.vti --rounding-width -1 -o x.vti)
+mf_cli_test(export.rounding-width-with-sampled-boundary CODE 2
+  STDERR "--rounding-width classifies the features the boundary tets are snapped to. --sampled-boundary snaps none"
+  ABSENT x.fra
+  ARGS export no-such-frames.vti no-such-mesh.vtu --rounding-width 0.1 --sampled-boundary -o x.fra)
+mf_cli_test(run.adaptive-rounding-width CODE 2
+  STDERR "--rounding-width applies to the uniform grid only. --adaptive does not use it"
+  ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --rounding-width 0.1
+    -o x)
 mf_cli_test(export.wrong-extension CODE 2 STDERR "the output must be a .fra file"
   DEPENDS run.box ARGS export run-l2d/frames.vti run-l2d/mesh.vtu -o x.txt)
 # -o naming a directory is refused before the work, by every command writing a file (main());

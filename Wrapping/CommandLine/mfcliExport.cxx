@@ -95,22 +95,30 @@ std::string runExport(const mfcli::Arguments& args)
   mf::TetBoundaryOptions boundary;
   boundary.align = !args.has("--sampled-boundary");
   const bool angleGiven = args.has("--feature-angle");
-  if (!boundary.align && angleGiven) {
-    throw mfcli::UsageError("--feature-angle classifies the features the boundary tets are snapped "
-                            "to; --sampled-boundary snaps none");
+  const bool widthGiven = args.has("--rounding-width");
+  if (!boundary.align && (angleGiven || widthGiven)) {
+    throw mfcli::UsageError(std::string(angleGiven ? "--feature-angle" : "--rounding-width") +
+                            " classifies the features the boundary tets are snapped to; "
+                            "--sampled-boundary snaps none");
   }
   boundary.featureAngle = mfcli::featureAngle(args, boundary.featureAngle);
+  boundary.roundingWidth = mfcli::roundingWidth(args, boundary.roundingWidth);
   const vtkSmartPointer<vtkImageData> image = mfcli::readImage(args.positional[0]);
-  // The features the solver used: the frames image's FeatureAngle (vtkMFFrameField), unless given.
-  vtkDataArray* solverAngle = image->GetFieldData()->GetArray("FeatureAngle");
-  if (!angleGiven && solverAngle && solverAngle->GetNumberOfTuples() > 0) {
-    boundary.featureAngle = solverAngle->GetComponent(0, 0);
+  // The features the solver used: the frames image's FeatureAngle and RoundingWidth
+  // (vtkMFFrameField), unless given.
+  auto solverValue = [&](const char* name, bool given, double& value) {
+    vtkDataArray* a = image->GetFieldData()->GetArray(name);
+    if (given || !a || a->GetNumberOfTuples() < 1)
+      return;
+    value = a->GetComponent(0, 0);
     try {
       boundary.validate();
     } catch (const mf::InputError& e) {
-      throw mfcli::Failure("the frames image's FeatureAngle: " + std::string(e.what()));
+      throw mfcli::Failure("the frames image's " + std::string(name) + ": " + e.what());
     }
-  }
+  };
+  solverValue("FeatureAngle", angleGiven, boundary.featureAngle);
+  solverValue("RoundingWidth", widthGiven, boundary.roundingWidth);
   auto grid = mfcli::readMesh(args.positional[1]);
   mfcli::requireSameMesh(image, args.positional[0], grid, args.positional[1]);
   // All three names are checked before anything is written: a refusal of OUT.mesh after OUT.fra
@@ -205,7 +213,10 @@ std::string runExport(const mfcli::Arguments& args)
         summary << "; " << field.invalidTransports << " faces left unmatched";
     }
     summary << "; boundary "
-            << (boundary.align ? "snapped, feature angle " + mfcli::number(boundary.featureAngle)
+            << (boundary.align ? "snapped, feature angle " + mfcli::number(boundary.featureAngle) +
+                                   (boundary.roundingWidth > 0
+                                      ? ", rounding width " + mfcli::number(boundary.roundingWidth)
+                                      : std::string())
                                : std::string("as sampled"));
     if (removedPerm)
       summary << "; removed the earlier export's " << stalePerm << ", which would not match";
@@ -219,8 +230,8 @@ std::string runExport(const mfcli::Arguments& args)
 mfcli::Registrar registrar(
   {"export",
    "frame field on the tets of a mesh: .fra (+ .mesh, optional .perm) for CubeCover-style tools",
-   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] [--feature-angle DEG | "
-   "--sampled-boundary] -o OUT.fra",
+   "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] [--feature-angle DEG] "
+   "[--rounding-width W] [--sampled-boundary] -o OUT.fra",
    {
      {"--perm",
       0,
@@ -234,6 +245,12 @@ mfcli::Registrar registrar(
       "one gets the frame its two faces fix (default: the FeatureAngle the frames were computed "
       "with, else " +
         mfcli::number(mf::FeatureEdgeOptions().featureAngle) + ")"},
+     {"--rounding-width",
+      1,
+      "W",
+      "roundings narrower than W count as sharp: a boundary tet there gets the frame aligned "
+      "with all their normals (default: the RoundingWidth the frames were computed with, else 0, "
+      "off)"},
      {"--sampled-boundary",
       0,
       "",

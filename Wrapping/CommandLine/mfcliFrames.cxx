@@ -35,6 +35,11 @@ std::vector<Option> frameOptions()
                 "DEG",
                 "sharp feature edges (fully fixed frames): faces' normals at least DEG apart",
                 d->GetFeatureAngle()),
+    withDefault("--rounding-width",
+                "W",
+                "roundings narrower than W (length) count as sharp: frames aligned with all their "
+                "normals (0: off)",
+                d->GetRoundingWidth()),
     {"--boundary-voxels",
      1,
      "crossing|neighbour",
@@ -86,6 +91,7 @@ void configureFrames(const Arguments& args, vtkMFFrameField* filter)
   }
   filter->SetRelativeTolerance(tol);
   filter->SetFeatureAngle(featureAngle(args, filter->GetFeatureAngle()));
+  filter->SetRoundingWidth(roundingWidth(args, filter->GetRoundingWidth()));
   // A misspelt choice is a usage error that names the option and the accepted values.
   auto choice = [&](const char* name, auto parse) {
     try {

@@ -185,6 +185,14 @@ double featureAngle(const Arguments& args, double fallback)
   return angle;
 }
 
+double roundingWidth(const Arguments& args, double fallback)
+{
+  const double width = args.real("--rounding-width", fallback);
+  if (!(width >= 0) || !std::isfinite(width))
+    throw UsageError("--rounding-width must be a finite length >= 0, got " + number(width));
+  return width;
+}
+
 double maximumMemory(const Arguments& args)
 {
   const double memory = args.real("--max-memory", 0.0);

@@ -81,6 +81,10 @@ double maxNormalBlend(const Arguments& args);
 /// degrees.
 double featureAngle(const Arguments& args, double fallback);
 
+/// The --rounding-width value of `frames`, `run` and `export` (fallback as for featureAngle);
+/// UsageError unless finite and >= 0.
+double roundingWidth(const Arguments& args, double fallback);
+
 /// The --max-memory value in MiB (0 without one: 3/4 of the physical memory); UsageError
 /// outside [0, 1e12].
 double maximumMemory(const Arguments& args);

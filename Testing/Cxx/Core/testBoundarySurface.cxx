@@ -5,9 +5,11 @@
 // a rotated cube and a coarse cylinder; the boundary voxels of a grid are those the surface crosses
 // (or, as an option, those with a masked neighbour: both counted independently on an octahedron),
 // and their normal off the features is the area-weighted mean unless it is more than maxBlend from
-// the nearest face's (closed forms at a smooth crease).
+// the nearest face's (closed forms at a smooth crease); a fillet narrower than the rounding width
+// gets the frame of the corner it rounds.
 #include "mfBoundarySurface.h"
 #include "mfError.h"
+#include "mfSingularities.h"
 #include "mfTestMeshes.h"
 
 #include <Eigen/Geometry>
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace {
@@ -334,6 +337,76 @@ TEST(BoundarySurface, ATetMeshsBoundaryIsItsSurfaceOrientedByItsTets)
   }
 }
 
+// An L profile whose corner is rounded: the face y = 0 for x in [0, 1 - r], a quarter cylinder of
+// radius r about (1 - r, r, z) in `facets` flat pieces, the face x = 1 for y in [r, 1], extruded
+// over z in [0, 1]; an open patch (its normals are lines, orientation does not matter).
+std::vector<std::array<Vector3d, 3>> roundedL(double r, int facets)
+{
+  std::vector<Vector3d> profile{{0, 0, 0}};
+  const double kPi = 3.14159265358979323846;
+  for (int k = 0; k <= facets; ++k) {
+    const double a = -kPi / 2 + (kPi / 2) * k / facets;
+    profile.emplace_back(1 - r + r * std::cos(a), r + r * std::sin(a), 0);
+  }
+  profile.emplace_back(1, 1, 0);
+  std::vector<std::array<Vector3d, 3>> tris;
+  const Vector3d up(0, 0, 1);
+  for (std::size_t i = 0; i + 1 < profile.size(); ++i) {
+    tris.push_back({{profile[i], profile[i + 1], profile[i + 1] + up}});
+    tris.push_back({{profile[i], profile[i + 1] + up, profile[i] + up}});
+  }
+  return tris;
+}
+
+TEST(BoundarySurface, RoundingsNarrowerThanTheWidthGetTheFrameOfTheirEdge)
+{
+  // A fillet of radius 0.1 in 8 facets of 11.25 degrees: no sharp feature, so a voxel box on it
+  // has one normal. With roundingWidth 0.3 (more than the fillet's 0.14 chord each side of its
+  // middle) a box about any point of the fillet holds both faces and the whole turn: the frame
+  // best aligned with its normals is the axes' frame, the one the sharp corner would fix. Away
+  // from the fillet (the box holds one face) and with the width 0, nothing.
+  const double r = 0.1;
+  const auto tris = roundedL(r, 8);
+  for (double width : {0.0, 0.3}) {
+    mf::FeatureEdgeOptions options;
+    options.roundingWidth = width;
+    const mf::BoundarySurface s(tris, options);
+    EXPECT_TRUE(s.features().featureEdges.empty());
+    EXPECT_EQ(s.featureOptions().roundingWidth, width);
+    for (double a : {0.05, 0.3, 0.5, 0.7, 0.95}) { // along the quarter turn
+      const double t = -3.14159265358979323846 / 2 * (1 - a);
+      const Vector3d onFillet(1 - r + r * std::cos(t), r + r * std::sin(t), 0.5);
+      const mf::BoundaryNormals bn = s.roundedNormals(onFillet);
+      if (width == 0) {
+        EXPECT_EQ(bn.count, 0);
+        continue;
+      }
+      ASSERT_EQ(bn.count, 2) << a;
+      Eigen::Matrix3d R;
+      R << bn.n[0], bn.n[1], bn.n[2];
+      double trace = 0;
+      mf::nearestOctahedral(R, &trace); // tr(G^T R) = 3 exactly when R is an axis permutation
+      EXPECT_NEAR(trace, 3, 1e-9) << a << "\n" << R;
+      EXPECT_NEAR(std::abs(R.determinant()), 1, 1e-12);
+    }
+    // On the flat faces, farther than the width from the fillet: one face, no rounding.
+    EXPECT_EQ(s.roundedNormals(Vector3d(0.3, 0, 0.5)).count, 0);
+    EXPECT_EQ(s.roundedNormals(Vector3d(1, 0.7, 0.5)).count, 0);
+  }
+  // A width that holds only part of the turn: the box of side 0.12 about the fillet's middle holds
+  // its middle 6 facets (normals 56 degrees apart: a rounding), the box of 0.04 its middle 2 (11
+  // degrees: none).
+  for (double width : {0.04, 0.12}) {
+    mf::FeatureEdgeOptions options;
+    options.roundingWidth = width;
+    const mf::BoundarySurface s(tris, options);
+    const double t = -3.14159265358979323846 / 4;
+    EXPECT_EQ(s.roundedNormals(Vector3d(1 - r + r * std::cos(t), r + r * std::sin(t), 0.5)).count,
+              width > 0.1 ? 2 : 0)
+      << width;
+  }
+}
+
 TEST(BoundarySurface, BoundaryOptionNamesAndLimits)
 {
   using O = mf::BoundaryVoxelOptions;
@@ -345,6 +418,12 @@ TEST(BoundarySurface, BoundaryOptionNamesAndLimits)
     O o;
     o.maxBlend = bad;
     EXPECT_THROW(o.validate(), mf::InputError) << bad;
+  }
+  for (double bad : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    mf::FeatureEdgeOptions f;
+    f.roundingWidth = bad;
+    EXPECT_THROW(f.validate(), mf::InputError) << bad;
+    EXPECT_THROW(mf::BoundarySurface(unitCube(), f), mf::InputError) << bad;
   }
 }
 } // namespace

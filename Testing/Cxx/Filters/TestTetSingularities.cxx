@@ -192,10 +192,11 @@ std::vector<Eigen::Vector3d> junctions(const std::string& path)
 void expectGraphOnVoxelsAndTets(const std::string& mesh,
                                 int depth,
                                 const std::string& out,
-                                const std::string& graph)
+                                const std::string& graph,
+                                const std::string& runOptions = "")
 {
   mftest::expectCli("run " + mesh + " --preset constant --depth " + std::to_string(depth) +
-                      " --no-intermediates -o " + out,
+                      runOptions + " --no-intermediates -o " + out,
                     0,
                     ", " + graph);
   mftest::expectCli(
@@ -346,6 +347,11 @@ TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
     }
   }
   EXPECT_EQ(edgeCurves, 12);
+  // With roundings narrower than 0.6 taken as sharp (more than the fillets' full width, 2 r) the
+  // frames there are those of the cube's edges and corners, and the part meshes as a cube: no
+  // curve on the voxels, and none on the tets, whose export reads the width from frames.vti.
+  expectGraphOnVoxelsAndTets(
+    dir + "/rounded.vtu", 4, dir + "/sharpened", kNoCurve, " --rounding-width 0.6");
   std::filesystem::remove_all(dir);
 }
 

@@ -103,6 +103,19 @@
           output shows the classified edges (FeatureKind 1 convex, 2 concave, 5 corner).
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RoundingWidth"
+                            command="SetRoundingWidth"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Roundings narrower than this (in the mesh's length unit) count as sharp: a boundary
+          voxel whose surface within a box of this side turns by FeatureAngle or more gets the
+          frame best aligned with all of that surface's normals, so a small fillet is meshed as
+          the edge it rounds and forces no singular curve along it. 0 (default): off, every
+          rounding is resolved.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryVoxels"
                          command="SetBoundaryVoxels"
                          number_of_elements="1"
@@ -355,6 +368,7 @@
       </PropertyGroup>
       <PropertyGroup label="Boundary">
         <Property name="FeatureAngle" />
+        <Property name="RoundingWidth" />
         <Property name="BoundaryVoxels" />
         <Property name="MaximumNormalBlend" />
       </PropertyGroup>
