@@ -5,7 +5,7 @@
     /usr/bin/python3 scripts/make-test-parts.py bracket OUT.off
     /usr/bin/python3 scripts/make-test-parts.py holed-plate OUT.off [thickness]
     /usr/bin/python3 scripts/make-test-parts.py rotated-holed-plate OUT.off [thickness]
-    /usr/bin/python3 scripts/make-test-parts.py rounded-box OUT.off [radius] [segments]
+    /usr/bin/python3 scripts/make-test-parts.py rounded-box OUT.off [radius] [bands]
 
 gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
 a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
@@ -19,9 +19,10 @@ holed-plate: a genus-3 plate, 7 x 3 cells of side 1/7 with three square through-
 concave at 270, so a polycube hex mesh of it exists and its right frame field has no singular
 curve (as the box's); rotated-holed-plate: the same turned as rotated-box is.
 rounded-box: the unit cube with its edges and corners rounded to radius r (0.1 by default; the
-points within distance r of the cube [r, 1 - r]^3), each rounding split into `segments` (8) bands:
-no sharp feature, so each rounded edge forces a singular curve along it (docs/sharp-features.md,
-"Where the bunny's ends come from").
+points at distance r from the cube [r, 1 - r]^3). Each face's half of a rounding is cut into
+`bands` steps (8 by default): a 90-degree rounding has 2 x bands unequal facets (3.8 to 7.1
+degrees for 8 bands, 8.1 to 14.0 for 4), no sharp feature, so each rounded edge forces a singular
+curve along it (docs/sharp-features.md, "Where the bunny's ends come from").
 Then: metricfields mesh OUT.off [--max-volume V] -o OUT.mesh
 """
 import math
@@ -63,7 +64,7 @@ if kind == "rounded-box":
     r = float(sys.argv[3]) if len(sys.argv) > 3 else 0.1
     bands = int(sys.argv[4]) if len(sys.argv) > 4 else 8
     if not 0 < r < 0.5 or bands < 1:
-        sys.exit("make-test-parts.py: rounded-box needs 0 < radius < 0.5 and segments >= 1")
+        sys.exit("make-test-parts.py: rounded-box needs 0 < radius < 0.5 and bands >= 1")
     # Grid lines per axis: the flat middle in steps of about r / bands' size, the two roundings
     # in `bands` steps each; a grid point q of the cube's surface goes to c + r (q - c) / |q - c|,
     # c its nearest point of the inner cube (the identity on the flat parts).

@@ -29,6 +29,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -302,7 +303,7 @@ TEST(TetSingularities, ChamferedBracketHasOnlyItsForcedCurve)
 TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
 {
   // Testing/Data/rounded-cube.off (scripts/make-test-parts.py rounded-box OUT 0.25 4): the unit
-  // cube with edges and corners rounded to r = 0.25, in facets of 22.5 degrees, so no feature.
+  // cube with edges and corners rounded to r = 0.25, in facets of 8 to 14 degrees, so no feature.
   // Following the normal across a fillet turns the aligned frames a quarter turn about its axis;
   // the two faces then share their frame, and a loop round the fillet carries the quarter turn: a
   // valence-3 curve runs inside every fillet (a sharp cube, whose edges are features, has none:
@@ -320,8 +321,8 @@ TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
                              "20 singular curves (20 valence 3, 0 valence 5, 0 half turn, 0 "
                              "other), 8 junctions, 8 boundary ends, 0 interior ends");
   // Each edge curve lies inside its fillet: the middle half of every curve longer than 0.3 at
-  // 0.2 r to 0.35 r under the rounded surface (measured 0.287 r to 0.294 r at depth 4; 0.25 r at
-  // depths 5 and 6 for r = 0.05, 0.1, 0.2).
+  // 0.2 r to 0.35 r under the rounded surface (measured 0.287 r to 0.294 r here; 0.25 r at
+  // depths 5 and 6 for r = 0.1 and 0.2, at depth 6 for r = 0.05).
   const double r = 0.25;
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName((dir + "/rounded/singularities.vtp").c_str());
@@ -344,6 +345,13 @@ TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
       const double depth = r - (x - inner).norm();
       EXPECT_GT(depth, 0.2 * r) << x.transpose();
       EXPECT_LT(depth, 0.35 * r) << x.transpose();
+      // ... and in the fillet, not under a face: about the middle of its quarter turn (the two
+      // offsets from the edge's axis within a factor 2 of each other, the third zero).
+      std::array<double, 3> offset{
+        {std::abs(x[0] - inner[0]), std::abs(x[1] - inner[1]), std::abs(x[2] - inner[2])}};
+      std::sort(offset.begin(), offset.end());
+      EXPECT_EQ(offset[0], 0) << x.transpose();
+      EXPECT_LT(offset[2], 2 * offset[1]) << x.transpose();
     }
   }
   EXPECT_EQ(edgeCurves, 12);
