@@ -1,6 +1,7 @@
 """Renders a singular graph (the output of `metricfields singularities` / `run`): curves as tubes
 coloured by valence (3 red, 5 blue, half turn green, other yellow), junctions as black spheres,
-boundary ends white, interior ends (defects) magenta, and the domain's boundary translucent.
+boundary ends white, interior ends (defects) magenta, and the domain's boundary translucent; tubes
+and spheres in proportion to the part.
 
     pvbatch scripts/plot-singular-graph.py SING.vtp OUT.png [--mesh MESH.vtu] [--title TEXT] [--top]
 
@@ -26,9 +27,15 @@ view.Background = [1, 1, 1]
 view.OrientationAxesVisibility = 0
 
 graph = OpenDataFile(args.curves)
+mesh = OpenDataFile(args.mesh) if args.mesh else None
+# Tubes and spheres in proportion to the part (the mesh's bounding box, else the graph's): 0.012
+# and 0.05 on the unit ball, whose diagonal is 2 sqrt(3).
+(mesh or graph).UpdatePipeline()
+b = (mesh or graph).GetDataInformation().GetBounds()
+diagonal = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5 or 1.0
 lines = Threshold(Input=graph, Scalars=["CELLS", "NodeType"])
 lines.LowerThreshold, lines.UpperThreshold = -1, -1
-tubes = Tube(Input=ExtractSurface(Input=lines), Radius=0.012, NumberofSides=12)
+tubes = Tube(Input=ExtractSurface(Input=lines), Radius=0.0035 * diagonal, NumberofSides=12)
 display = Show(tubes, view)
 ColorBy(display, ("CELLS", "Type"))
 lut = GetColorTransferFunction("Type")
@@ -39,7 +46,7 @@ lut.IndexedColors = [0.85, 0.15, 0.15, 0.15, 0.3, 0.85, 0.1, 0.6, 0.2, 0.95, 0.8
 nodes = Threshold(Input=graph, Scalars=["CELLS", "NodeType"])
 nodes.LowerThreshold, nodes.UpperThreshold = 0, 2
 spheres = Glyph(Input=CellDatatoPointData(Input=nodes), GlyphType="Sphere", ScaleArray=["POINTS", "No scale array"],
-                ScaleFactor=0.05, GlyphMode="All Points")
+                ScaleFactor=0.0145 * diagonal, GlyphMode="All Points")
 nodeDisplay = Show(spheres, view)
 ColorBy(nodeDisplay, ("POINTS", "NodeType"))
 nodeLut = GetColorTransferFunction("NodeType")
@@ -48,7 +55,7 @@ nodeLut.Annotations = ["0", "junction", "1", "boundary end", "2", "interior end"
 nodeLut.IndexedColors = [0.1, 0.1, 0.1, 0.75, 0.75, 0.75, 0.9, 0.1, 0.9]
 
 if args.mesh:
-    surface = Show(ExtractSurface(Input=OpenDataFile(args.mesh)), view)
+    surface = Show(ExtractSurface(Input=mesh), view)
     surface.Opacity = 0.12
     surface.DiffuseColor = [0.5, 0.6, 0.7]
     surface.AmbientColor = [0.5, 0.6, 0.7]
