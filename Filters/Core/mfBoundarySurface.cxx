@@ -275,6 +275,7 @@ BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) c
   const Eigen::AlignedBox3d box(centre.array() - half, centre.array() + half);
   Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
   SH9 target = SH9::Zero();
+  double totalArea = 0;
   std::vector<std::pair<int, double>> pieces;
   for (const auto& [t, area] : this->pieces(box)) {
     if (!(area > 0))
@@ -282,9 +283,16 @@ BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) c
     const Eigen::Vector3d& n = d.normals[static_cast<std::size_t>(t)];
     tensor += area * n * n.transpose();
     target += area * shBasis(n);
+    totalArea += area;
     pieces.emplace_back(t, area);
   }
   if (pieces.empty())
+    return out;
+  // Normals that nearly cancel in band 4 (a small ball inside the box) fix no frame: their sum is
+  // a small fraction of what one line's harmonics would give (|Y(n)| = sqrt(9 / (4 pi)) for every
+  // n; a fillet between two faces keeps about half of it, a ball almost none).
+  constexpr double kMinimumAlignment = 0.3;
+  if (target.norm() < kMinimumAlignment * totalArea * std::sqrt(9 / (4 * 3.14159265358979323846)))
     return out;
   // The turn: the largest angle between two of the lines, from the one farthest from their mean
   // line (the diameter of an arc of normals, as a feature edge's two faces' angle).
@@ -305,8 +313,8 @@ BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) c
   double turn = 1;
   farthestFrom(farthestFrom(mean, &turn), &turn);
   const double minCos = std::cos(d.featureOptions.featureAngle * 3.14159265358979323846 / 180);
-  if (turn > minCos + 1e-9) // the feature edges' margin (mfFeatureEdges.cxx, kFeatureTie)
-    return out;             // one smooth normal
+  if (turn > minCos + kFeatureCosineTie)
+    return out; // one smooth normal
   // Three seeds: the sum of a few lines' harmonics is far from the variety (SH-FACTS s4).
   const Eigen::Matrix3d R = projectOctahedral(target, 3).rotation.toRotationMatrix();
   out.count = 2;

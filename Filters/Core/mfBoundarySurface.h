@@ -63,14 +63,17 @@ public:
   /// The options the features were classified with.
   const FeatureEdgeOptions& featureOptions() const;
 
-  /// A rounding taken as sharp (FeatureEdgeOptions::roundingWidth): when the pieces of the surface
-  /// inside the box of side roundingWidth about centre turn by featureAngle degrees or more (two
-  /// of their normals that far apart, as a feature edge's two faces), the frame best aligned with
-  /// all of them, the rotation R
-  /// maximising sum_t area_t sum_i (R_i . n_t)^4 (mf::projectOctahedral of sum_t area_t Y(n_t);
-  /// a fillet between two faces gives the frame of the edge it rounds, a rounded corner that of
-  /// the corner), as count 2 with its axes in n[0], n[1], n[2]. Count 0 otherwise, and always
-  /// when roundingWidth is 0.
+  /// A rounding taken as sharp (FeatureEdgeOptions::roundingWidth). Take the pieces of the surface
+  /// inside the box of side roundingWidth about centre. When they turn by featureAngle degrees or
+  /// more (two of their normals that far apart, as a feature edge's two faces) and do not nearly
+  /// cancel (a small ball), the result is the frame best aligned with all of them, as count 2 with
+  /// its axes in n[0], n[1], n[2]. That frame is the rotation R maximising sum_t area_t sum_i
+  /// (R_i . n_t)^4 (mf::projectOctahedral of sum_t area_t Y(n_t)): a fillet between two faces
+  /// gives the frame of the edge it rounds, a rounded corner that of the corner. Beside a sharp
+  /// edge (in the box, not in the voxel's own, which the feature rule fixes) it is the frame of the
+  /// face that dominates the box, with the edge along an axis: what an aligned voxel there settles
+  /// to, now fixed. The fit is Euclidean; the solver maps its axes by the metric as it does a
+  /// feature's normals. Count 0 otherwise, and always when roundingWidth is 0.
   BoundaryNormals roundedNormals(const Eigen::Vector3d& centre) const;
 
   /// Unit normals of the triangles nearest to x: every triangle within `tieTolerance` of the

@@ -16,13 +16,6 @@ namespace mf {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// Normals exactly featureAngle apart count as a feature (|phi - 180| < featureAngle is smooth). A
-// mesher's points lie off their planes by rounding, which moves the dihedral of an exact CAD
-// chamfer at the bound by 1e-14 degrees either way, edge by edge: without this margin (in the
-// cosine; about 1e-7 degrees at 45) the chamfer line would break into pieces, each piece end
-// shedding curves.
-constexpr double kFeatureTie = 1e-9;
-
 bool lexLess(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   for (int k = 0; k < 3; ++k) {
@@ -297,7 +290,7 @@ FeatureEdges classifyFeatureEdges(const std::vector<std::array<Eigen::Vector3d, 
                               : 0;
       if (side == 0)
         e.kind = c > 0 ? FeatureKind::Smooth : FeatureKind::Knife;
-      else if (c > cosFeature + kFeatureTie)
+      else if (c > cosFeature + kFeatureCosineTie)
         e.kind = FeatureKind::Smooth;
       else if (c < cosKnife)
         e.kind = FeatureKind::Knife;

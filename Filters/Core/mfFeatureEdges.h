@@ -44,6 +44,13 @@ struct SurfaceEdge
   bool isFeature() const { return kind == FeatureKind::Convex || kind == FeatureKind::Concave; }
 };
 
+/// Normals exactly featureAngle apart count as a feature (|phi - 180| < featureAngle is smooth),
+/// to this margin in the cosine (about 1e-7 degrees at 45). A mesher's points lie off their planes
+/// by rounding, which moves the dihedral of an exact CAD chamfer at the bound by 1e-14 degrees
+/// either way, edge by edge: without the margin the chamfer line would break into pieces, each
+/// piece end shedding curves.
+constexpr double kFeatureCosineTie = 1e-9;
+
 struct FeatureEdgeOptions
 {
   /// An edge is a feature when its faces' normals are at least this many degrees apart (to 1e-9
@@ -51,13 +58,14 @@ struct FeatureEdgeOptions
   /// not pieces split by rounding) and its dihedral does not round to 0 or 360 (in [1, 89]; 45:
   /// rounding to the nearest multiple of 90, an exact 135 or 225 a feature).
   double featureAngle = 45;
-  /// Roundings narrower than this (world units) count as sharp: a boundary voxel, or a boundary
-  /// tet on export, whose surface within the box of this side about its centre turns by
-  /// featureAngle or more (its normals that far from their mean line) and holds no sharp feature
-  /// takes the frame best aligned with all of that surface's normals
-  /// (BoundarySurface::roundedNormals): a fillet narrower than this meets the solver as the sharp
-  /// edge it rounds, and forces no curve along it (docs/sharp-features.md, "Roundings taken as
-  /// sharp"). 0: off.
+  /// Roundings narrower than this (world units) count as sharp. A boundary voxel, or a boundary
+  /// tet on export, whose own box holds no sharp feature (the feature rule fixes those) looks at
+  /// the surface within the box of this side about its centre. When that surface turns by
+  /// featureAngle or more (two of its normals that far apart), it takes the frame best aligned
+  /// with all of its normals (BoundarySurface::roundedNormals): a fillet narrower than this meets
+  /// the solver as the sharp edge it rounds, and forces no curve along it (docs/sharp-features.md,
+  /// "Roundings taken as sharp"). The width must hold the whole rounding (about twice a fillet's
+  /// radius) and a few voxels; the cost grows with the triangles inside the box. 0: off.
   double roundingWidth = 0;
   /// Throws mf::InputError unless featureAngle is in [1, 89] and roundingWidth is finite and >= 0.
   void validate() const;

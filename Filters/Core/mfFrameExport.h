@@ -61,7 +61,7 @@ struct TetBoundaryOptions
   /// mf::FeatureEdgeOptions::roundingWidth: a tet off the sharp features whose boundary faces'
   /// centroid has a rounding taken as sharp about it gets that frame, as the voxels there do.
   double roundingWidth = FeatureEdgeOptions().roundingWidth;
-  /// Throws mf::InputError unless featureAngle is in [1, 89] and roundingWidth >= 0.
+  /// Throws mf::InputError unless featureAngle is in [1, 89] and roundingWidth is finite and >= 0.
   void validate() const;
 };
 

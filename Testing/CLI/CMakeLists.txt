@@ -223,6 +223,9 @@ mf_cli_test(frames.rounding-width CODE 0 EXISTS frames-rw.vti
 mf_cli_test(export.rounding-width-of-the-frames CODE 0
   STDOUT ". boundary snapped, feature angle 45, rounding width 0.2\\)"
   DEPENDS frames.rounding-width ARGS export frames-rw.vti run-l2d/mesh.vtu -o rw.fra)
+mf_cli_test(export.rounding-width-given CODE 0 STDOUT ". boundary snapped, feature angle 45\\)"
+  DEPENDS frames.rounding-width ARGS export frames-rw.vti run-l2d/mesh.vtu --rounding-width 0
+    -o rw0.fra)
 mf_cli_test(frames.bad-rounding-width CODE 2
   STDERR "--rounding-width must be a finite length >= 0, got -1" ABSENT x.vti
   ARGS frames no-such-coefficients.vti --rounding-width -1 -o x.vti)

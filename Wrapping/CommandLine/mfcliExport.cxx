@@ -231,7 +231,8 @@ mfcli::Registrar registrar(
   {"export",
    "frame field on the tets of a mesh: .fra (+ .mesh, optional .perm) for CubeCover-style tools",
    "  metricfields export FRAMES.vti MESH.(vtu|vtk|mesh) [--perm] [--feature-angle DEG] "
-   "[--rounding-width W] [--sampled-boundary] -o OUT.fra",
+   "[--rounding-width W | --sampled-boundary] -o OUT.fra\n"
+   "  (--sampled-boundary snaps no boundary tet: it excludes both feature options)",
    {
      {"--perm",
       0,

@@ -6,7 +6,7 @@
 // (or, as an option, those with a masked neighbour: both counted independently on an octahedron),
 // and their normal off the features is the area-weighted mean unless it is more than maxBlend from
 // the nearest face's (closed forms at a smooth crease); a fillet narrower than the rounding width
-// gets the frame of the corner it rounds.
+// gets the frame of the edge it rounds, a chamfer (a sharp feature) and a small ball none.
 #include "mfBoundarySurface.h"
 #include "mfError.h"
 #include "mfSingularities.h"
@@ -405,6 +405,44 @@ TEST(BoundarySurface, RoundingsNarrowerThanTheWidthGetTheFrameOfTheirEdge)
               width > 0.1 ? 2 : 0)
       << width;
   }
+}
+
+TEST(BoundarySurface, RoundingsBesideAChamferAndOnASmallBall)
+{
+  // roundedL(0.1, 1): one 45-degree chamfer facet from (0.9, 0) to (1, 0.1), its two edges
+  // 135-degree features. The box of side 0.3 about (0.8, 0, 0.5) holds the face y = 0 (0.075 of
+  // area) and a corner of the chamfer (0.021): 45 degrees of turn, and the fit is the face's
+  // frame with the edge along an axis, the axes' frame (the chamfer's own frame is 22.5 degrees
+  // from it, as the feature rule fixes the voxels on the edge).
+  mf::FeatureEdgeOptions options;
+  options.roundingWidth = 0.3;
+  const mf::BoundarySurface chamfer(roundedL(0.1, 1), options);
+  ASSERT_EQ(chamfer.features().featureEdges.size(), 2u);
+  const mf::BoundaryNormals beside = chamfer.roundedNormals(Vector3d(0.8, 0, 0.5));
+  ASSERT_EQ(beside.count, 2);
+  Eigen::Matrix3d R;
+  R << beside.n[0], beside.n[1], beside.n[2];
+  double trace = 0;
+  mf::nearestOctahedral(R, &trace);
+  EXPECT_NEAR(trace, 3, 1e-9) << R;
+  // A small ball (an octahedron subdivided three times onto radius 0.05) inside the box: its
+  // normals turn by far more than the feature angle but cancel in band 4, so they fix no frame.
+  std::vector<std::array<Vector3d, 3>> ball = octahedron(0.05);
+  for (int level = 0; level < 3; ++level) {
+    std::vector<std::array<Vector3d, 3>> finer;
+    for (const auto& T : ball) {
+      const Vector3d m[3] = {(0.05 * (T[0] + T[1]).normalized()),
+                             (0.05 * (T[1] + T[2]).normalized()),
+                             (0.05 * (T[2] + T[0]).normalized())};
+      finer.push_back({{T[0], m[0], m[2]}});
+      finer.push_back({{m[0], T[1], m[1]}});
+      finer.push_back({{m[2], m[1], T[2]}});
+      finer.push_back({{m[0], m[1], m[2]}});
+    }
+    ball = finer;
+  }
+  const mf::BoundarySurface small(ball, options);
+  EXPECT_EQ(small.roundedNormals(Vector3d(0.05, 0, 0)).count, 0);
 }
 
 TEST(BoundarySurface, BoundaryOptionNamesAndLimits)
