@@ -64,8 +64,9 @@ struct FeatureEdgeOptions
   /// featureAngle or more (two of its normals that far apart), it takes the frame best aligned
   /// with all of its normals (BoundarySurface::roundedNormals): a fillet narrower than this meets
   /// the solver as the sharp edge it rounds, and forces no curve along it (docs/sharp-features.md,
-  /// "Roundings taken as sharp"). The width must hold the whole rounding (about twice a fillet's
-  /// radius) and a few voxels; the cost grows with the triangles inside the box. 0: off.
+  /// "Roundings taken as sharp"). The width must hold the whole rounding, corners included (more
+  /// than twice a fillet's radius: 2.4 r on the rounded cube) and a few voxels; the cost grows
+  /// with the triangles inside the box. 0: off.
   double roundingWidth = 0;
   /// Throws mf::InputError unless featureAngle is in [1, 89] and roundingWidth is finite and >= 0.
   void validate() const;

@@ -355,9 +355,10 @@ TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
     }
   }
   EXPECT_EQ(edgeCurves, 12);
-  // With roundings narrower than 0.6 taken as sharp (more than the fillets' full width, 2 r) the
-  // frames there are those of the cube's edges and corners, and the part meshes as a cube: no
-  // curve on the voxels, and none on the tets, whose export reads the width from frames.vti.
+  // With roundings narrower than 0.6 taken as sharp (2.4 r, so that the corners' boxes hold their
+  // whole turn; 0.5 leaves 32 stubs there: docs/sharp-features.md) the frames are those of the
+  // cube's edges and corners, and the part meshes as a cube: no curve on the voxels, and none on
+  // the tets, whose export reads the width from frames.vti.
   expectGraphOnVoxelsAndTets(
     dir + "/rounded.vtu", 4, dir + "/sharpened", kNoCurve, " --rounding-width 0.6");
   std::filesystem::remove_all(dir);
