@@ -666,6 +666,15 @@ TEST(FrameField, BadInputIsRefusedWithAClearMessage)
     frames->SetVoxelSize(1e300);
     EXPECT_TRUE(mftest::update(frames).mentions("is larger than half the longest side"));
   }
+  {
+    // Feature parameters are checked before the coefficients are computed.
+    vtkNew<vtkMFFrameField> frames;
+    frames->SetInputData(mesh);
+    frames->SetRoundingWidth(-0.1);
+    const mftest::UpdateResult r = mftest::update(frames);
+    EXPECT_FALSE(r.succeeded);
+    EXPECT_TRUE(r.mentions("rounding width must be a finite length >= 0; got -0.1")) << r.all();
+  }
   // A mesh without MetricSqrt: the coefficients' own message.
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
