@@ -176,8 +176,7 @@ BoundarySurface::BoundarySurface(std::vector<std::array<Eigen::Vector3d, 3>> tri
     this->D = std::move(d);
     return;
   }
-  featureOptions.validate();
-  d->featureOptions = featureOptions;
+  d->featureOptions = featureOptions; // classifyFeatureEdges validates it
   d->features = classifyFeatureEdges(d->triangles, featureOptions, insidePoints);
   meanEdge /= 3.0 * static_cast<double>(d->triangles.size());
   // Cells about two mean edges wide, at most 64 per axis.
@@ -276,7 +275,7 @@ BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) c
   Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
   SH9 target = SH9::Zero();
   double totalArea = 0;
-  std::vector<std::pair<int, double>> pieces;
+  std::vector<int> inside; // the triangles with area in the box
   for (const auto& [t, area] : this->pieces(box)) {
     if (!(area > 0))
       continue;
@@ -284,9 +283,9 @@ BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) c
     tensor += area * n * n.transpose();
     target += area * shBasis(n);
     totalArea += area;
-    pieces.emplace_back(t, area);
+    inside.push_back(t);
   }
-  if (pieces.empty())
+  if (inside.empty())
     return out;
   // Normals that nearly cancel in band 4 (a small ball inside the box) fix no frame: their sum is
   // a small fraction of what one line's harmonics would give (|Y(n)| = sqrt(9 / (4 pi)) for every
@@ -299,13 +298,13 @@ BoundaryNormals BoundarySurface::roundedNormals(const Eigen::Vector3d& centre) c
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
   const Eigen::Vector3d mean = eig.eigenvectors().col(2).normalized();
   auto farthestFrom = [&](const Eigen::Vector3d& n, double* cosine) {
-    int far = pieces.front().first;
+    int far = inside.front();
     *cosine = 1;
-    for (const auto& p : pieces) {
-      const double c = std::abs(n.dot(d.normals[static_cast<std::size_t>(p.first)]));
+    for (int t : inside) {
+      const double c = std::abs(n.dot(d.normals[static_cast<std::size_t>(t)]));
       if (c < *cosine) {
         *cosine = c;
-        far = p.first;
+        far = t;
       }
     }
     return d.normals[static_cast<std::size_t>(far)];

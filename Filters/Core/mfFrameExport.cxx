@@ -139,22 +139,10 @@ public:
       bn.n[1] = f.faceNormals[static_cast<std::size_t>(e.faces[1])];
       return bn;
     }
-    // A rounding taken as sharp, about the centroid of the tet's boundary faces.
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    // The boundary faces' mean normal line and centroid (a rounding taken as sharp is looked for
+    // about the centroid).
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
     int boundaryFaces = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (this->Mesh.neighbors[t][k] >= 0)
-        continue;
-      for (int v : TetMesh::faceVertices[k])
-        centroid += this->Mesh.vertex(t, v) / 3;
-      ++boundaryFaces;
-    }
-    if (boundaryFaces > 0) {
-      const BoundaryNormals rounded = this->Surface.roundedNormals(centroid / boundaryFaces);
-      if (rounded.count == 2)
-        return rounded;
-    }
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (int k = 0; k < 4; ++k) {
       if (this->Mesh.neighbors[t][k] >= 0)
         continue;
@@ -162,6 +150,14 @@ public:
       const Eigen::Vector3d c = (this->Mesh.vertex(t, v[1]) - this->Mesh.vertex(t, v[0]))
                                   .cross(this->Mesh.vertex(t, v[2]) - this->Mesh.vertex(t, v[0]));
       sum += (sum.dot(c) < 0 ? -1.0 : 1.0) * c; // |c| = twice the area; lines, not directions
+      for (int w : v)
+        centroid += this->Mesh.vertex(t, w) / 3;
+      ++boundaryFaces;
+    }
+    if (boundaryFaces > 0) {
+      const BoundaryNormals rounded = this->Surface.roundedNormals(centroid / boundaryFaces);
+      if (rounded.count == 2)
+        return rounded;
     }
     if (sum.norm() > 0) {
       bn.count = 1;
