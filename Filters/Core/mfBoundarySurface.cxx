@@ -406,17 +406,12 @@ Eigen::AlignedBox3d voxelBox(const VoxelGrid& g, long long v)
   return Eigen::AlignedBox3d(c - half, c + half);
 }
 
-BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
-                                                double tieTolerance,
-                                                double* distance) const
+template<class Visit, class Limit>
+void BoundarySurface::searchShells(const Eigen::Vector3d& x, Visit visit, Limit limit) const
 {
-  BoundaryNormals out;
-  if (this->empty())
-    return out;
   const Data& d = *this->D;
-  // Search shells of cells around x's (clamped) cell. After shell k, every unvisited triangle
-  // lies entirely in cells at Chebyshev index > k, hence farther than k * Cell - (distance from x
-  // to its cell, which is 0 inside the grid or measured by `outside`).
+  // After shell k every unvisited triangle lies entirely in cells at Chebyshev index > k, hence
+  // farther than k * cell - (distance from x to its cell: 0 inside the grid, else `outside`).
   int home[3];
   double outside = 0;
   for (int a = 0; a < 3; ++a) {
@@ -428,6 +423,56 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
     if (u > d.cells[a])
       outside = std::max(outside, (u - d.cells[a]) * d.cell);
   }
+  auto cell = [&](int i, int j, int l) {
+    const long long c = i + d.cells[0] * (j + static_cast<long long>(d.cells[1]) * l);
+    if (d.cellStart[c] == d.cellStart[c + 1])
+      return;
+    // A cell whose box is farther than the limit holds no triangle within it.
+    const int ijl[3] = {i, j, l};
+    double gap2 = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double lo = d.lower[a] + ijl[a] * d.cell;
+      const double gap = std::max({0.0, lo - x[a], x[a] - lo - d.cell});
+      gap2 += gap * gap;
+    }
+    const double bound = limit();
+    if (bound < 0 || gap2 > bound * bound)
+      return;
+    for (int s = d.cellStart[c]; s < d.cellStart[c + 1]; ++s)
+      visit(d.cellItems[s]);
+  };
+  const int maxShell = std::max({d.cells[0], d.cells[1], d.cells[2]});
+  for (int k = 0; k <= maxShell; ++k) {
+    // The shell's cells inside the grid, O(k^2) of them: a row off the shell's j and l faces
+    // has only its two end cells on it.
+    const int l0 = std::max(0, home[2] - k), l1 = std::min(d.cells[2] - 1, home[2] + k);
+    const int j0 = std::max(0, home[1] - k), j1 = std::min(d.cells[1] - 1, home[1] + k);
+    const int i0 = std::max(0, home[0] - k), i1 = std::min(d.cells[0] - 1, home[0] + k);
+    for (int l = l0; l <= l1; ++l)
+      for (int j = j0; j <= j1; ++j) {
+        if (std::abs(l - home[2]) == k || std::abs(j - home[1]) == k) {
+          for (int i = i0; i <= i1; ++i)
+            cell(i, j, l);
+        } else {
+          if (home[0] - k >= 0)
+            cell(home[0] - k, j, l);
+          if (home[0] + k < d.cells[0])
+            cell(home[0] + k, j, l);
+        }
+      }
+    if (limit() < k * d.cell - outside)
+      return;
+  }
+}
+
+BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
+                                                double tieTolerance,
+                                                double* distance) const
+{
+  BoundaryNormals out;
+  if (this->empty())
+    return out;
+  const Data& d = *this->D;
   struct Hit
   {
     double d;
@@ -435,30 +480,17 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
   };
   std::vector<Hit> hits;
   double best = std::numeric_limits<double>::infinity();
-  const int maxShell = std::max({d.cells[0], d.cells[1], d.cells[2]});
-  for (int k = 0; k <= maxShell; ++k) {
-    for (int dk = -k; dk <= k; ++dk)
-      for (int dj = -k; dj <= k; ++dj)
-        for (int di = -k; di <= k; ++di) {
-          if (std::max({std::abs(di), std::abs(dj), std::abs(dk)}) != k)
-            continue;
-          const int i = home[0] + di, j = home[1] + dj, l = home[2] + dk;
-          if (i < 0 || j < 0 || l < 0 || i >= d.cells[0] || j >= d.cells[1] || l >= d.cells[2])
-            continue;
-          const long long c = i + d.cells[0] * (j + static_cast<long long>(d.cells[1]) * l);
-          for (int s = d.cellStart[c]; s < d.cellStart[c + 1]; ++s) {
-            const int t = d.cellItems[s];
-            const auto& T = d.triangles[t];
-            const double d = (closestOnTriangle(x, T[0], T[1], T[2]) - x).norm();
-            if (d <= best + tieTolerance) {
-              hits.push_back({d, t});
-              best = std::min(best, d);
-            }
-          }
-        }
-    if (best + tieTolerance < k * d.cell - outside)
-      break;
-  }
+  searchShells(
+    x,
+    [&](int t) {
+      const auto& T = d.triangles[t];
+      const double e = (closestOnTriangle(x, T[0], T[1], T[2]) - x).norm();
+      if (e <= best + tieTolerance) {
+        hits.push_back({e, t});
+        best = std::min(best, e);
+      }
+    },
+    [&] { return best + tieTolerance; });
   // Keep ties, order them independently of the triangle order, merge near-parallel normals.
   std::vector<Hit> ties;
   for (const Hit& h : hits) {
@@ -482,6 +514,24 @@ BoundaryNormals BoundarySurface::nearestNormals(const Eigen::Vector3d& x,
   if (distance)
     *distance = best;
   return out;
+}
+
+bool BoundarySurface::within(const Eigen::Vector3d& x, double r) const
+{
+  if (this->empty())
+    return false;
+  const Data& d = *this->D;
+  bool found = false;
+  searchShells(
+    x,
+    [&](int t) {
+      if (!found) {
+        const auto& T = d.triangles[t];
+        found = (closestOnTriangle(x, T[0], T[1], T[2]) - x).norm() <= r;
+      }
+    },
+    [&] { return found ? -std::numeric_limits<double>::infinity() : r; });
+  return found;
 }
 
 const char* layerName(BoundaryVoxelOptions::Layer layer)

@@ -84,7 +84,17 @@ public:
                                  double tieTolerance,
                                  double* distance = nullptr) const;
 
+  /// Whether some triangle lies within distance r of x (closed): the yes-or-no test of the
+  /// octree's boundary criterion and of the tet graph's hugging edges, which stops at the first
+  /// such triangle instead of searching out to the nearest one.
+  bool within(const Eigen::Vector3d& x, double r) const;
+
 private:
+  /// Calls visit(t) for the triangles t of the cells around x whose box lies within limit() of x,
+  /// shell by shell (the cells of Chebyshev index k = 0, 1, ... from x's clamped cell), until
+  /// every unvisited cell is farther than limit() (which visit may lower).
+  template<class Visit, class Limit>
+  void searchShells(const Eigen::Vector3d& x, Visit visit, Limit limit) const;
   /// The triangles whose bounding boxes meet the box, ascending, each with the area of its part
   /// inside (0 for one that only touches it).
   std::vector<std::pair<int, double>> pieces(const Eigen::AlignedBox3d& box) const;

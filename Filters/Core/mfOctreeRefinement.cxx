@@ -204,9 +204,8 @@ unsigned OctreeCriteria::firing(int n, bool all) const
   const Eigen::Vector3d h = this->Tree.cellSize(l);
   const double halfDiagonal = 0.5 * h.norm();
   if (l < o.boundaryLevel) {
-    double d = 0;
-    this->Input.surface->nearestNormals(this->Tree.centre(n), 0, &d);
-    if (d <= halfDiagonal + o.boundaryBand * h.maxCoeff()) {
+    if (this->Input.surface->within(this->Tree.centre(n),
+                                    halfDiagonal + o.boundaryBand * h.maxCoeff())) {
       out |= Boundary;
       if (!all)
         return out;

@@ -94,9 +94,7 @@ void markHuggingEdges(const TetMesh& mesh, TetSingularities& out)
         surface = std::make_unique<BoundarySurface>(meshBoundarySurface(mesh));
       const Eigen::Vector3d mid = 0.5 * (mesh.points[static_cast<std::size_t>(e.points[0])] +
                                          mesh.points[static_cast<std::size_t>(e.points[1])]);
-      double distance = 0;
-      surface->nearestNormals(mid, 0.0, &distance);
-      e.hugsBoundary = distance < e.length;
+      e.hugsBoundary = surface->within(mid, e.length);
     }
     out.huggingEdges += e.hugsBoundary ? 1 : 0;
   }

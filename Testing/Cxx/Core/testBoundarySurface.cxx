@@ -6,9 +6,11 @@
 // (or, as an option, those with a masked neighbour: both counted independently on an octahedron),
 // and their normal off the features is the area-weighted mean unless it is more than maxBlend from
 // the nearest face's (closed forms at a smooth crease); a fillet narrower than the rounding width
-// gets the frame of the edge it rounds, a chamfer (a sharp feature) and a small ball none.
+// gets the frame of the edge it rounds, a chamfer (a sharp feature) and a small ball none; the
+// yes-or-no distance test within() agrees with the nearest distance, near and far outside.
 #include "mfBoundarySurface.h"
 #include "mfError.h"
+#include "mfRandom.h"
 #include "mfSingularities.h"
 #include "mfTestMeshes.h"
 
@@ -204,6 +206,58 @@ std::vector<std::array<Vector3d, 3>> octahedron(double r)
       for (int sz = -1; sz <= 1; sz += 2)
         tris.push_back({{Vector3d(sx * r, 0, 0), Vector3d(0, sy * r, 0), Vector3d(0, 0, sz * r)}});
   return tris;
+}
+
+// The octahedron's faces cut four times (a bucket grid of many cells) and pushed onto the sphere
+// of radius r, outward.
+std::vector<std::array<Vector3d, 3>> roundOctahedron(double r, int cuts)
+{
+  std::vector<std::array<Vector3d, 3>> tris = octahedron(1);
+  for (int c = 0; c < cuts; ++c) {
+    std::vector<std::array<Vector3d, 3>> finer;
+    for (const auto& t : tris) {
+      const Vector3d a = (t[0] + t[1]).normalized(), b = (t[1] + t[2]).normalized(),
+                     m = (t[2] + t[0]).normalized();
+      for (const std::array<Vector3d, 3>& u : {std::array<Vector3d, 3>{{t[0], a, m}},
+                                               std::array<Vector3d, 3>{{a, t[1], b}},
+                                               std::array<Vector3d, 3>{{m, b, t[2]}},
+                                               std::array<Vector3d, 3>{{a, b, m}}})
+        finer.push_back(u);
+    }
+    tris = finer;
+  }
+  for (auto& t : tris)
+    for (Vector3d& p : t)
+      p = r * p.normalized();
+  return tris;
+}
+
+TEST(BoundarySurface, DistanceTestAgreesWithTheNearestDistance)
+{
+  // The octahedron |x| + |y| + |z| = 1 seen from (a, a, a): the distance (3 a - 1) / sqrt(3).
+  const mf::BoundarySurface diamond(octahedron(1));
+  for (double a : {0.5, 1.0, 4.0}) {
+    const double d = (3 * a - 1) / std::sqrt(3.0);
+    EXPECT_TRUE(diamond.within(Vector3d(a, a, a), d * (1 + 1e-12)));
+    EXPECT_FALSE(diamond.within(Vector3d(a, a, a), d * (1 - 1e-12)));
+  }
+  // A surface of 2048 triangles against points in and far around it (the search leaves the
+  // bucket grid): within(x, r) holds exactly for r >= the nearest distance.
+  const mf::BoundarySurface ball(roundOctahedron(1, 4));
+  mf::SplitMix random(17);
+  for (int i = 0; i < 400; ++i) {
+    Vector3d x;
+    for (int a = 0; a < 3; ++a)
+      x[a] = (i % 2 ? 8 : 2.4) * (random.uniform() - 0.5);
+    double d = -1;
+    ball.nearestNormals(x, 0, &d);
+    ASSERT_GT(d, 0);
+    EXPECT_TRUE(ball.within(x, d * (1 + 1e-9))) << x.transpose();
+    EXPECT_FALSE(ball.within(x, d * (1 - 1e-9))) << x.transpose();
+    EXPECT_NEAR(d, std::abs(x.norm() - 1), 0.01) << x.transpose(); // the sphere within its facets
+  }
+  EXPECT_FALSE(
+    mf::BoundarySurface(std::vector<std::array<Vector3d, 3>>()).within(Vector3d::Zero(), 1));
 }
 
 TEST(BoundarySurface, BoundaryLayersOfAnOctahedron)
