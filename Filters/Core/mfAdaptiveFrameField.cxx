@@ -2,6 +2,7 @@
 
 #include "mfError.h"
 #include "mfRotationCoefficients.h"
+#include "mfVoxelLayout.h"
 
 #include <algorithm>
 #include <chrono>
@@ -104,6 +105,14 @@ ParallelFor parallelForOf(const AdaptiveFrameFieldOptions& options)
                                     : threadParallelFor(options.frames.threads);
 }
 
+// The octree's root: the cube around the mesh, so that every leaf is a cube (the uniform grid's
+// cubic voxels; a root over the bounding box stretched the leaves of a flat part, 4.3 : 1 on the
+// torus of docs/real-parts.md, and its field with them).
+std::array<double, 6> rootBox(const TetMesh& mesh)
+{
+  return cubeAroundBox(meshBounds(mesh));
+}
+
 double resampledVoxels(const AdaptiveFrameFieldOptions& options)
 {
   return options.resampleLevel < 0 ? 0.0 : std::pow(8.0, options.resampleLevel);
@@ -121,7 +130,7 @@ void runPass(const TetMesh& mesh,
   AdaptivePass pass;
   pass.finestLevel = finestLevel;
   auto t0 = std::chrono::steady_clock::now();
-  out.tree.reset(new Octree(meshBounds(mesh), finestLevel));
+  out.tree.reset(new Octree(rootBox(mesh), finestLevel));
   const ParallelFor pf = parallelForOf(options);
   refineOctree(*out.tree, refinement, refinementInput(mesh, connection, surface, options), pf);
   pass.refineSeconds = secondsSince(t0);
@@ -194,12 +203,11 @@ AdaptiveSizeEstimate estimateAdaptiveFrameField(const TetMesh& mesh,
   AdaptiveSizeEstimate e;
   if (plan.twoPasses)
     e.passes.push_back(estimateOctreeLeaves(
-      meshBounds(mesh), plan.first, plan.firstRefinement, in, kEstimateNodes, pf));
+      rootBox(mesh), plan.first, plan.firstRefinement, in, kEstimateNodes, pf));
   OctreeRefinementOptions r = plan.refinement;
   r.singularPoints = options.refinement.singularPoints;
   e.singularBandMissing = plan.twoPasses && r.singularPoints.empty();
-  e.passes.push_back(
-    estimateOctreeLeaves(meshBounds(mesh), plan.finest, r, in, kEstimateNodes, pf));
+  e.passes.push_back(estimateOctreeLeaves(rootBox(mesh), plan.finest, r, in, kEstimateNodes, pf));
   e.resampledVoxels = resampledVoxels(options);
   for (const OctreeLeafEstimate& p : e.passes)
     e.bytes = std::max(
@@ -242,7 +250,7 @@ AdaptiveFrameField adaptiveFrameField(const TetMesh& mesh,
   runPass(mesh, connection, surface, options, plan.first, plan.firstRefinement, out);
   OctreeRefinementOptions r = plan.refinement;
   r.singularPoints = singularCurvePoints(
-    out.graph, Octree(meshBounds(mesh), plan.finest).cellSize(plan.finest).minCoeff());
+    out.graph, Octree(rootBox(mesh), plan.finest).cellSize(plan.finest).minCoeff());
   // Only the curves of the first pass are needed from here; its solve would double the peak.
   out.solve = OctreeSolve();
   out.network = SingularNetwork();

@@ -139,6 +139,19 @@ double voxelSizeForDepth(const std::array<double, 6>& box, int depth)
   return longest / std::ldexp(1.0, depth + 1);
 }
 
+std::array<double, 6> cubeAroundBox(const std::array<double, 6>& box)
+{
+  const double side = 2 * voxelSizeForDepth(box, 0);
+  std::array<double, 6> cube;
+  for (int a = 0; a < 3; ++a) {
+    const double centre = 0.5 * (box[2 * a] + box[2 * a + 1]);
+    // min / max: round-off of the centre must not shave the box (the longest axis is the box's).
+    cube[2 * a] = std::min(box[2 * a], centre - 0.5 * side);
+    cube[2 * a + 1] = std::max(box[2 * a + 1], centre + 0.5 * side);
+  }
+  return cube;
+}
+
 VoxelGrid layVoxelGrid(const std::array<double, 6>& box, const VoxelLayout& layout)
 {
   layout.validate();

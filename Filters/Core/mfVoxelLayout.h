@@ -64,6 +64,11 @@ std::array<int, 3> cubicVoxelCounts(const std::array<double, 6>& box,
 /// The voxel size of depth d over box: its longest side / 2^(d+1).
 double voxelSizeForDepth(const std::array<double, 6>& box, int depth);
 
+/// The cube of side the longest extent of box, centred on it (the padding split evenly on both
+/// sides of the short axes, as the cubic layout does): the root of the adaptive octree, so that its
+/// leaves are cubes at every level. Throws mf::InputError as voxelSizeForDepth().
+std::array<double, 6> cubeAroundBox(const std::array<double, 6>& box);
+
 /// The grid `layout` lays over `box`. Throws mf::InputError for an invalid layout, a box that is
 /// not finite with min <= max, a box of zero extent along an axis whose voxels are stretched to
 /// it (or along every axis), or too many voxels along an axis.

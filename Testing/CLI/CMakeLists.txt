@@ -385,7 +385,7 @@ mf_cli_test(run.adaptive-dry-run CODE 0
   STDOUT "run --adaptive --dry-run: depth 3: an estimated 4096 leaves, 4096 resampled voxels, estimated peak memory [0-9]+ MiB"
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 3 --dry-run -o x)
 mf_cli_test(run.adaptive-dry-run-ball CODE 0
-  STDOUT "depth 5: an estimated 52767 leaves, 262144 resampled voxels"
+  STDOUT "depth 5: an estimated 52781 leaves, 262144 resampled voxels"
   ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 5 --dry-run)
 mf_cli_test(run.adaptive-dry-run-two-passes CODE 0
   STDOUT "leaves without the singular criterion's band \\(known after the first pass. checked again then\\), [0-9]+ in the first pass"
@@ -396,7 +396,7 @@ mf_cli_test(run.adaptive-too-large CODE 1
   ABSENT x ARGS run --box 0 0 0 1 1 1 --preset constant --adaptive --depth 12
     --interior-depth 12 -o x)
 mf_cli_test(run.adaptive-max-memory CODE 1
-  STDERR "the octree of --adaptive --depth 5 has an estimated 52767 leaves and needs about [0-9]+ MiB, more than --max-memory 10 MiB"
+  STDERR "the octree of --adaptive --depth 5 has an estimated 52781 leaves and needs about [0-9]+ MiB, more than --max-memory 10 MiB"
   ABSENT x ARGS run ${MF_DATA}/sphere_r0.17.mesh --preset constant --adaptive --depth 5
     --max-memory 10 -o x)
 mf_cli_test(run.adaptive-bad-max-memory CODE 2 STDERR "--max-memory must be in \\[0, 1e12\\]"

@@ -112,6 +112,18 @@ TEST(VoxelLayout, VoxelSizeGivenDirectly)
   EXPECT_DOUBLE_EQ(mf::voxelSizeForDepth({{0, 3, 0, 6, 0, 1}}, 1), 1.5);
 }
 
+TEST(VoxelLayout, TheOctreesRootIsTheCubeAroundTheBox)
+{
+  // The longest axis is the box's own, the others padded evenly about the box's centre.
+  const Box cube = mf::cubeAroundBox({{0, 1, 0, 0.5, 0, 0.25}});
+  EXPECT_EQ(cube, (Box{{0, 1, -0.25, 0.75, -0.375, 0.625}}));
+  const Box tall = mf::cubeAroundBox({{-1, 1, 2, 6, 0.5, 1.5}});
+  EXPECT_EQ(tall, (Box{{-2, 2, 2, 6, -1, 3}}));
+  const Box same{{-1, 1, -1, 1, -1, 1}};
+  EXPECT_EQ(mf::cubeAroundBox(same), same);
+  mftest::expectInputError([] { mf::cubeAroundBox({{0, 1, 0, std::nan(""), 0, 1}}); }, {"box"});
+}
+
 TEST(VoxelLayout, BadLayoutsAreRefusedWithTheirName)
 {
   const Box unit{{0, 1, 0, 1, 0, 1}};
