@@ -423,6 +423,15 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
     OctreeCoefficients coeffs =
       computeOctreeCoefficients(mesh, connection, tree, leaves, coefficientOptions);
     const double coefficientSeconds = secondsSince(t0);
+    // A thin part can lie between the centres of a coarse cut's cubes (the root is the cube
+    // around the mesh): the solve starts at the first cut with a leaf inside. Its inside leaves
+    // are all of its level (a coarser one would have been inside an earlier cut), as Palmer's
+    // schedule needs.
+    if (coarseRot.empty() && cut < tree.maxLevel() &&
+        std::find(coeffs.mask.begin(), coeffs.mask.end(), 1) == coeffs.mask.end()) {
+      doneLeaves += cutLeaves[static_cast<std::size_t>(cut)];
+      continue;
+    }
     // The start: each leaf from the frame of the coarse leaf containing it (prolongateOctreeCut);
     // coarse leaves outside the domain first take one of an inside face neighbour (repeated
     // sweeps).
@@ -460,7 +469,7 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
       };
     }
     OctreeLevelReport rep;
-    OctreeFrameField field = optimizeOctreeLevel(in, cutOptions, start, cut == startCut, &rep);
+    OctreeFrameField field = optimizeOctreeLevel(in, cutOptions, start, coarseRot.empty(), &rep);
     rep.coefficientSeconds = coefficientSeconds;
     solve.levels.push_back(rep);
     for (double e : field.energyHistory)

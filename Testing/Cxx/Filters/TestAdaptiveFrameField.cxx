@@ -1,7 +1,7 @@
 // vtkMFAdaptiveFrameField: the leaves tile the inside of the domain with rotations and frames
 // F = A^-1 R, the resampled image carries vtkMFFrameField's arrays from the leaf at every voxel
-// centre, the singular graph of the ball is the uniform runs' one, a flat box gets cubic leaves and
-// no singular curve, and bad input is refused.
+// centre, the singular graph of the ball is the uniform runs' one, flat boxes get cubic leaves and
+// no singular curve (one thinner than the coarsest cut's cubes too), and bad input is refused.
 #include "mfFilterTesting.h"
 
 #include "vtkMFAdaptiveFrameField.h"
@@ -107,57 +107,61 @@ TEST(AdaptiveFrameField, BallLeavesImageAndGraph)
   EXPECT_GT(field(graph, "Iterations"), 0);
 }
 
-TEST(AdaptiveFrameField, AFlatBoxGetsCubicLeavesAndNoCurve)
+TEST(AdaptiveFrameField, FlatBoxesGetCubicLeavesAndNoCurve)
 {
   // cubeS's tets scaled to 1 x 0.5 x 0.25: the root is the cube around the box, so every leaf
   // is a cube of side 2^-(depth + 1) (a root over the box made them 1 x 0.5 x 0.25 too), the image
-  // has equal spacings, and the constant metric gives the box's axes everywhere: no curve.
+  // has equal spacings, and the constant metric gives the box's axes everywhere: no curve. And
+  // 1 x 0.5 x 0.05, thinner than the coarsest cut's cubes: no centre of theirs lies inside it, so
+  // the solve starts at the first cut that has one (it used to stop on "the domain is empty").
   vtkNew<vtkMFMeditReader> reader;
   reader->SetFileName((kDataDir + "/cubeS.mesh").c_str());
   reader->Update();
-  vtkNew<vtkUnstructuredGrid> flat;
-  flat->DeepCopy(reader->GetOutput());
-  for (vtkIdType i = 0; i < flat->GetNumberOfPoints(); ++i) {
-    double p[3];
-    flat->GetPoint(i, p);
-    const double q[3] = {p[0], 0.5 * p[1], 0.25 * p[2]};
-    flat->GetPoints()->SetPoint(i, q);
-  }
-  double bounds[6];
-  flat->GetBounds(bounds);
-  ASSERT_NEAR(bounds[1] - bounds[0], 1, 1e-12);
-  vtkNew<vtkMFMetricField> metric;
-  metric->SetInputData(flat);
-  metric->SetSourceToPreset();
-  metric->SetPreset(vtkMFMetricField::PRESET_CONSTANT);
-  vtkNew<vtkMFAdaptiveFrameField> adaptive;
-  adaptive->SetInputConnection(metric->GetOutputPort());
-  adaptive->SetDepth(4);
-  adaptive->SetInteriorDepth(2);
-  adaptive->SetResampleDepth(3);
-  ASSERT_TRUE(mftest::update(adaptive).succeeded);
+  for (double thickness : {0.25, 0.05}) {
+    vtkNew<vtkUnstructuredGrid> flat;
+    flat->DeepCopy(reader->GetOutput());
+    for (vtkIdType i = 0; i < flat->GetNumberOfPoints(); ++i) {
+      double p[3];
+      flat->GetPoint(i, p);
+      const double q[3] = {p[0], 0.5 * p[1], thickness * p[2]};
+      flat->GetPoints()->SetPoint(i, q);
+    }
+    double bounds[6];
+    flat->GetBounds(bounds);
+    ASSERT_NEAR(bounds[1] - bounds[0], 1, 1e-12);
+    vtkNew<vtkMFMetricField> metric;
+    metric->SetInputData(flat);
+    metric->SetSourceToPreset();
+    metric->SetPreset(vtkMFMetricField::PRESET_CONSTANT);
+    vtkNew<vtkMFAdaptiveFrameField> adaptive;
+    adaptive->SetInputConnection(metric->GetOutputPort());
+    adaptive->SetDepth(4);
+    adaptive->SetInteriorDepth(2);
+    adaptive->SetResampleDepth(3);
+    ASSERT_TRUE(mftest::update(adaptive).succeeded) << thickness;
 
-  vtkUnstructuredGrid* leaves = adaptive->GetOutput();
-  vtkDataArray* depth = leaves->GetCellData()->GetArray("Depth");
-  ASSERT_TRUE(depth && leaves->GetNumberOfCells() > 0);
-  int finest = 0;
-  for (vtkIdType c = 0; c < leaves->GetNumberOfCells(); ++c) {
-    double b[6];
-    leaves->GetCell(c)->GetBounds(b);
-    const int d = static_cast<int>(depth->GetTuple1(c));
-    const double side = std::ldexp(1.0, -(d + 1));
-    for (int a = 0; a < 3; ++a)
-      ASSERT_NEAR(b[2 * a + 1] - b[2 * a], side, 1e-12) << "leaf " << c << " axis " << a;
-    finest = std::max(finest, d);
+    vtkUnstructuredGrid* leaves = adaptive->GetOutput();
+    vtkDataArray* depth = leaves->GetCellData()->GetArray("Depth");
+    ASSERT_TRUE(depth && leaves->GetNumberOfCells() > 0);
+    int finest = 0;
+    for (vtkIdType c = 0; c < leaves->GetNumberOfCells(); ++c) {
+      double b[6];
+      leaves->GetCell(c)->GetBounds(b);
+      const int d = static_cast<int>(depth->GetTuple1(c));
+      const double side = std::ldexp(1.0, -(d + 1));
+      for (int a = 0; a < 3; ++a)
+        ASSERT_NEAR(b[2 * a + 1] - b[2 * a], side, 1e-12) << "leaf " << c << " axis " << a;
+      finest = std::max(finest, d);
+    }
+    EXPECT_EQ(finest, 4);
+    double spacing[3];
+    adaptive->GetResampledOutput()->GetSpacing(spacing);
+    for (double h : spacing)
+      EXPECT_NEAR(h, 1.0 / 16, 1e-12);
+    vtkPolyData* graph = adaptive->GetSingularGraphOutput();
+    EXPECT_EQ(field(graph, "NumberOfCurves"), 0) << thickness;
+    EXPECT_EQ(field(graph, "BoundaryEnds"), 0) << thickness;
   }
-  EXPECT_EQ(finest, 4);
-  double spacing[3];
-  adaptive->GetResampledOutput()->GetSpacing(spacing);
-  for (double h : spacing)
-    EXPECT_NEAR(h, 1.0 / 16, 1e-12);
-  vtkPolyData* graph = adaptive->GetSingularGraphOutput();
-  EXPECT_EQ(field(graph, "NumberOfCurves"), 0);
-  EXPECT_EQ(field(graph, "BoundaryEnds"), 0);
 }
 
 TEST(AdaptiveFrameField, EverySchemeIsTaken)
