@@ -6,6 +6,7 @@
     /usr/bin/python3 scripts/make-test-parts.py holed-plate OUT.off [thickness]
     /usr/bin/python3 scripts/make-test-parts.py rotated-holed-plate OUT.off [thickness]
     /usr/bin/python3 scripts/make-test-parts.py rounded-box OUT.off [radius] [bands]
+    /usr/bin/python3 scripts/make-test-parts.py torus|pretzel|hand OUT.off [tube_radius]
 
 gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
 a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
@@ -23,6 +24,13 @@ points at distance r from the cube [r, 1 - r]^3). Each face's half of a rounding
 `bands` steps (8 by default): a 90-degree rounding has 2 x bands unequal facets (3.8 to 7.1
 degrees for 8 bands, 8.1 to 14.0 for 4), no sharp feature, so each rounded edge forces a singular
 curve along it (docs/sharp-features.md, "Where the bunny's ends come from").
+torus, pretzel, hand: smooth thin parts, the level set of an implicit function (VTK's flying
+edges on a grid of 1/200 of the part, decimated to about 1 % of the tube radius' curvature):
+torus, a solid torus (centre-line radius 0.5, tube radius 0.12 by default); pretzel, three such
+tori in a row, smoothly joined (genus 3); hand, a palm (a flattened ellipsoid) with five capsule
+fingers of radius 0.07 by default. A thin tube forces singular curves along it (a loop round
+its cross-section turns the aligned frames a full turn); a finger's round tip ends them, as a
+ball's surface ends its eight (docs/real-parts.md, "Thin smooth parts").
 Then: metricfields mesh OUT.off [--max-volume V] -o OUT.mesh
 """
 import math
@@ -97,6 +105,86 @@ if kind == "rounded-box":
                         quad.reverse()
                     faces += [(quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])]
     write(verts, faces)
+    sys.exit(0)
+
+
+def implicit_part(distance, lower, upper):
+    """The surface distance(x, y, z) = 0 (negative inside) over the box [lower, upper]."""
+    import numpy as np
+    import vtk
+    from vtk.util import numpy_support
+    step = max(u - l for l, u in zip(lower, upper)) / 200
+    axes = [np.arange(l - 2 * step, u + 2 * step, step) for l, u in zip(lower, upper)]
+    z, y, x = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")
+    image = vtk.vtkImageData()
+    image.SetDimensions(len(axes[0]), len(axes[1]), len(axes[2]))
+    image.SetOrigin(axes[0][0], axes[1][0], axes[2][0])
+    image.SetSpacing(step, step, step)
+    values = numpy_support.numpy_to_vtk(distance(x, y, z).ravel().astype(np.float64), deep=1)
+    image.GetPointData().SetScalars(values)
+    contour = vtk.vtkFlyingEdges3D()
+    contour.SetInputData(image)
+    contour.SetValue(0, 0.0)
+    # Decimation keeps the surface within a small fraction of a voxel of the implicit one; the
+    # tetrahedral mesher then needs far fewer triangles than flying edges writes.
+    decimate = vtk.vtkQuadricDecimation()
+    decimate.SetInputConnection(contour.GetOutputPort())
+    decimate.SetTargetReduction(0.9)
+    clean = vtk.vtkCleanPolyData()
+    clean.SetInputConnection(decimate.GetOutputPort())
+    clean.Update()
+    surface = clean.GetOutput()
+    verts = [surface.GetPoint(i) for i in range(surface.GetNumberOfPoints())]
+    cells = surface.GetPolys()
+    ids = numpy_support.vtk_to_numpy(cells.GetConnectivityArray()).reshape(-1, 3)
+    # Flying edges orients the triangles towards increasing values: outward here.
+    write(verts, [tuple(int(i) for i in t) for t in ids])
+
+
+def smooth_union(a, b, k):
+    """A union of two distance-like functions with its crease rounded over about k."""
+    import numpy as np
+    h = np.clip(0.5 + 0.5 * (b - a) / k, 0.0, 1.0)
+    return b * (1 - h) + a * h - k * h * (1 - h)
+
+
+if kind in ("torus", "pretzel", "hand"):
+    import numpy as np
+    default = 0.07 if kind == "hand" else 0.12
+    try:
+        tube = float(sys.argv[3]) if len(sys.argv) > 3 else default
+    except ValueError:
+        tube = -1
+    if not 0 < tube < 0.25:
+        sys.exit("make-test-parts.py: %s needs 0 < tube_radius < 0.25" % kind)
+
+    def torus(x, y, z, cx):
+        return np.sqrt((np.sqrt((x - cx) ** 2 + y ** 2) - 0.5) ** 2 + z ** 2) - tube
+
+    def capsule(x, y, z, a, b, radius):
+        p, d = np.stack([x - a[0], y - a[1], z - a[2]]), np.array(b) - np.array(a)
+        t = np.clip(np.tensordot(d, p, axes=1) / d.dot(d), 0.0, 1.0)
+        q = p - d[:, None, None, None] * t
+        return np.sqrt((q ** 2).sum(axis=0)) - radius
+
+    if kind == "torus":
+        implicit_part(lambda x, y, z: torus(x, y, z, 0.0), (-0.65, -0.65, -0.15), (0.65, 0.65, 0.15))
+    elif kind == "pretzel":
+        def pretzel(x, y, z):
+            d = torus(x, y, z, -0.9)
+            for cx in (0.0, 0.9):
+                d = smooth_union(d, torus(x, y, z, cx), 0.05)
+            return d
+        implicit_part(pretzel, (-1.55, -0.65, -0.15), (1.55, 0.65, 0.15))
+    else:
+        def hand(x, y, z):
+            d = np.sqrt((x / 0.4) ** 2 + (y / 0.45) ** 2 + (z / 0.12) ** 2) * 0.12 - 0.12
+            tips = ((-0.3, 0.75), (-0.1, 0.95), (0.1, 1.0), (0.3, 0.85), (-0.55, 0.2))
+            bases = ((-0.27, 0.3), (-0.09, 0.35), (0.09, 0.35), (0.27, 0.3), (-0.3, -0.05))
+            for (tx, ty), (bx, by) in zip(tips, bases):
+                d = smooth_union(d, capsule(x, y, z, (bx, by, 0.0), (tx, ty, 0.0), tube), 0.04)
+            return d
+        implicit_part(hand, (-0.7, -0.5, -0.15), (0.45, 1.1, 0.15))
     sys.exit(0)
 
 

@@ -1,9 +1,10 @@
 #ifndef mfOctree_h
 #define mfOctree_h
-// The adaptive grid of the method: an octree over the domain's bounding box, each cube divided
-// into eight where resolution is needed, 2:1 balanced between face neighbours (docs/adaptive.md).
+// The adaptive grid of the method: an octree over a box, each cube divided into eight where
+// resolution is needed, 2:1 balanced between face neighbours (docs/adaptive.md). run --adaptive
+// lays it over the cube around the mesh (mf::cubeAroundBox), so that its leaves are cubes.
 //
-// Level l has 2^l cubes per axis (the project's depth d, 2^(d+1) voxels per axis, is level d + 1);
+// Level l has 2^l cells per axis (the project's depth d, 2^(d+1) voxels per axis, is level d + 1);
 // node (l, i, j, k) covers cells [i 2^(m-l), (i+1) 2^(m-l)) of the finest grid (level m =
 // maxLevel) along x, and so on. Its geometry is that of voxel (i, j, k) of levelGrid(l), the
 // VoxelGrid of a uniform depth-(l - 1) run, so a uniform tree reproduces the uniform grid exactly.
