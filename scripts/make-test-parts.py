@@ -24,8 +24,8 @@ points at distance r from the cube [r, 1 - r]^3). Each face's half of a rounding
 `bands` steps (8 by default): a 90-degree rounding has 2 x bands unequal facets (3.8 to 7.1
 degrees for 8 bands, 8.1 to 14.0 for 4), no sharp feature, so each rounded edge forces a singular
 curve along it (docs/sharp-features.md, "Where the bunny's ends come from").
-torus, pretzel, hand: smooth thin parts, the level set of an implicit function (VTK's flying
-edges on a grid of 1/200 of the part, decimated to about 1 % of the tube radius' curvature):
+torus, pretzel, hand: smooth thin parts, the zero set of an implicit function (VTK's flying
+edges on a grid of 1/200 of the part's longest side, then 90 % of its triangles decimated away):
 torus, a solid torus (centre-line radius 0.5, tube radius 0.12 by default); pretzel, three such
 tori in a row, smoothly joined (genus 3); hand, a palm (a flattened ellipsoid) with five capsule
 fingers of radius 0.07 by default. A thin tube forces singular curves along it (a loop round
