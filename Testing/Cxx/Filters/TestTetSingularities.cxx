@@ -4,7 +4,8 @@
 // the recomputed ones; bad input fails with a message. Through the CLI: the constant metric on a
 // box, on a rotated box, on a 1 x 0.5 x 0.25 box (cubic voxels) and on a thin genus-3 plate,
 // straight and turned, gives no singular curve, neither on the voxels nor exported to the tets,
-// and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves.
+// and the exported ball has the voxel graph's 8 junctions and 20 valence-3 curves; a rounded cube
+// has a curve along each rounded edge, and a solid torus four closed loops under its surface.
 #include "vtkMFMeditReader.h"
 #include "vtkMFSingularities.h"
 
@@ -361,6 +362,65 @@ TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
   // the tets, whose export reads the width from frames.vti.
   expectGraphOnVoxelsAndTets(
     dir + "/rounded.vtu", 4, dir + "/sharpened", kNoCurve, " --rounding-width 0.6");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TetSingularities, SolidTorusHasFourLoopsUnderItsSurface)
+{
+  // A solid torus (centre-line radius 0.5, tube radius R = 0.25, 96 x 48 facets): a loop round the
+  // tube turns the aligned frames a full turn about it, carried by four valence-3 curves along the
+  // tube, closed loops with no junction and no end, as the thin parts of docs/real-parts.md ("Thin
+  // smooth parts") converge to. They lie under the surface, not on it: 0.63 R to 0.87 R from the
+  // centre-line measured here (0.2 R under it on the thinner torus there), on the voxels and on
+  // the tets alike.
+  const std::string dir = mftest::workDir("mf-tet-torus");
+  const double ring = 0.5, R = 0.25;
+  const int nu = 96, nv = 48;
+  {
+    std::ofstream off(dir + "/torus.off");
+    off.precision(17);
+    off << "OFF\n" << nu * nv << " " << 2 * nu * nv << " 0\n";
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+        off << (ring + R * std::cos(v)) * std::cos(u) << " "
+            << (ring + R * std::cos(v)) * std::sin(u) << " " << R * std::sin(v) << "\n";
+      }
+    auto id = [&](int i, int j) { return (i % nu) * nv + j % nv; };
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) // outward: (d/du) x (d/dv) points away from the centre-line
+        off << "3 " << id(i, j) << " " << id(i + 1, j) << " " << id(i + 1, j + 1) << "\n3 "
+            << id(i, j) << " " << id(i + 1, j + 1) << " " << id(i, j + 1) << "\n";
+  }
+  mftest::expectCli(
+    "mesh " + dir + "/torus.off --max-volume 1e-3 -o " + dir + "/torus.vtu", 0, "mesh:");
+  const std::string loops = "4 singular curves (4 valence 3, 0 valence 5, 0 half turn, 0 other), "
+                            "0 junctions, 0 boundary ends, 0 interior ends";
+  expectGraphOnVoxelsAndTets(dir + "/torus.vtu", 4, dir + "/torus", loops);
+  for (const std::string& graphFile : {dir + "/torus/singularities.vtp", dir + "/torus-tets.vtp"}) {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(graphFile.c_str());
+    reader->Update();
+    vtkPolyData* graph = reader->GetOutput();
+    vtkDataArray* closed = graph->GetCellData()->GetArray("Closed");
+    ASSERT_NE(closed, nullptr);
+    int curves = 0;
+    for (vtkIdType c = 0; c < graph->GetNumberOfCells(); ++c) {
+      vtkCell* cell = graph->GetCell(c);
+      if (cell->GetNumberOfPoints() < 2)
+        continue;
+      ++curves;
+      EXPECT_EQ(closed->GetTuple1(c), 1) << graphFile << " curve " << c;
+      for (vtkIdType i = 0; i < cell->GetNumberOfPoints(); ++i) {
+        double p[3];
+        graph->GetPoint(cell->GetPointId(i), p);
+        const double fromCentreLine = std::hypot(std::hypot(p[0], p[1]) - ring, p[2]);
+        EXPECT_GT(fromCentreLine, 0.55 * R) << graphFile;
+        EXPECT_LT(fromCentreLine, 0.92 * R) << graphFile;
+      }
+    }
+    EXPECT_EQ(curves, 4) << graphFile;
+  }
   std::filesystem::remove_all(dir);
 }
 
