@@ -5,20 +5,21 @@
  * Input: a vtkUnstructuredGrid of VTK_TETRA cells with the point array `MetricSqrt` (as written
  * by vtkMFMetricField; another 9-component point array with SetInputArrayToProcess(0, ...)).
  *
- * The octree covers the mesh's bounding box; Depth d is its finest level (2^(d+1) cells per axis,
- * as the uniform Depth). Leaves are refined (and 2:1 balanced) by the criteria chosen below,
- * combined: every leaf to InteriorDepth; leaves meeting the boundary to BoundaryDepth; leaves
- * where |grad A| h / |A| > MetricThreshold to MetricDepth; leaves where the loop holonomy around
- * a face turns by more than HolonomyThreshold radians to HolonomyDepth; leaves near the singular
- * curves of a first, coarser solve to SingularDepth (then the field is solved twice). A depth of -1
- * turns a criterion off. Coefficients and MBO run coarse to fine over the tree's levels
- * (docs/adaptive.md).
+ * The octree covers the cube around the mesh's bounding box, so that its leaves are cubes; Depth d
+ * is its finest level (2^(d+1) cells along the longest side, as the uniform Depth). Leaves are
+ * refined (and 2:1 balanced) by the criteria chosen below, combined: every leaf to InteriorDepth;
+ * leaves meeting the boundary to BoundaryDepth; leaves where |grad A| h / |A| > MetricThreshold to
+ * MetricDepth; leaves where the loop holonomy around a face turns by more than HolonomyThreshold
+ * radians to HolonomyDepth; leaves near the singular curves of a first, coarser solve to
+ * SingularDepth (then the field is solved twice). A depth of -1 turns a criterion off. Coefficients
+ * and MBO run coarse to fine over the tree's levels (docs/adaptive.md).
  *
  * Output 0: the leaves inside the domain as a vtkUnstructuredGrid of VTK_VOXEL cells, cell arrays
  * `Frame` (F = A^-1 R, 9, row-major), `Rotation` (R, 9), `SH` (9), `Energy`, `Constraint` (0..3 as
  * vtkMFFrameField), `Depth` (the leaf's depth, level - 1).
- * Output 1: the field resampled to the uniform grid of ResampleDepth (-1: min(Depth, 6)), a
- * vtkImageData whose points are the voxel centres with the point arrays of vtkMFFrameField
+ * Output 1: the field resampled to the uniform grid of ResampleDepth (-1: min(Depth, 6)) over the
+ * octree's cube (`Mask` marks the voxels inside the domain), a vtkImageData whose points are the
+ * voxel centres with the point arrays of vtkMFFrameField
  * (`Frame`, `Rotation`, `SH`, `Energy`, `Mask`, `Constraint`) and `Depth`: each voxel takes the
  * leaf containing its centre, so glyphs, streamlines and the .fra export work on it.
  * Output 2: the singular graph (vtkPolyData as vtkMFSingularities) of the loops around the

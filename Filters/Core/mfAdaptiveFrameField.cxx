@@ -105,9 +105,8 @@ ParallelFor parallelForOf(const AdaptiveFrameFieldOptions& options)
                                     : threadParallelFor(options.frames.threads);
 }
 
-// The octree's root: the cube around the mesh, so that every leaf is a cube (the uniform grid's
-// cubic voxels; a root over the bounding box stretched the leaves of a flat part, 4.3 : 1 on the
-// torus of docs/real-parts.md, and its field with them).
+// The octree's root: the cube around the mesh, so that every leaf is a cube, as the uniform grid's
+// voxels are (docs/adaptive.md, "Cubic leaves").
 std::array<double, 6> rootBox(const TetMesh& mesh)
 {
   return cubeAroundBox(meshBounds(mesh));

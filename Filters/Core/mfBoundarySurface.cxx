@@ -410,8 +410,11 @@ template<class Visit, class Limit>
 void BoundarySurface::searchShells(const Eigen::Vector3d& x, Visit visit, Limit limit) const
 {
   const Data& d = *this->D;
-  // After shell k every unvisited triangle lies entirely in cells at Chebyshev index > k, hence
-  // farther than k * cell - (distance from x to its cell: 0 inside the grid, else `outside`).
+  // Every unvisited triangle lies in cells at Chebyshev index > k after shell k, hence farther
+  // than k * cell - (distance from x to its cell: 0 inside the grid, else `outside`). The
+  // triangles were bucketed by truncating (p - lower) / cell, which can put a vertex an ulp
+  // outside its cell's box: the bounds are loosened by `slack` so that a tie is never pruned.
+  const double slack = 1e-9 * d.cell;
   int home[3];
   double outside = 0;
   for (int a = 0; a < 3; ++a) {
@@ -423,9 +426,12 @@ void BoundarySurface::searchShells(const Eigen::Vector3d& x, Visit visit, Limit 
     if (u > d.cells[a])
       outside = std::max(outside, (u - d.cells[a]) * d.cell);
   }
-  auto cell = [&](int i, int j, int l) {
+  auto visitCell = [&](int i, int j, int l) {
     const long long c = i + d.cells[0] * (j + static_cast<long long>(d.cells[1]) * l);
     if (d.cellStart[c] == d.cellStart[c + 1])
+      return;
+    const double bound = limit();
+    if (bound < 0)
       return;
     // A cell whose box is farther than the limit holds no triangle within it.
     const int ijl[3] = {i, j, l};
@@ -435,8 +441,7 @@ void BoundarySurface::searchShells(const Eigen::Vector3d& x, Visit visit, Limit 
       const double gap = std::max({0.0, lo - x[a], x[a] - lo - d.cell});
       gap2 += gap * gap;
     }
-    const double bound = limit();
-    if (bound < 0 || gap2 > bound * bound)
+    if (std::sqrt(gap2) > bound + slack)
       return;
     for (int s = d.cellStart[c]; s < d.cellStart[c + 1]; ++s)
       visit(d.cellItems[s]);
@@ -452,15 +457,15 @@ void BoundarySurface::searchShells(const Eigen::Vector3d& x, Visit visit, Limit 
       for (int j = j0; j <= j1; ++j) {
         if (std::abs(l - home[2]) == k || std::abs(j - home[1]) == k) {
           for (int i = i0; i <= i1; ++i)
-            cell(i, j, l);
+            visitCell(i, j, l);
         } else {
           if (home[0] - k >= 0)
-            cell(home[0] - k, j, l);
+            visitCell(home[0] - k, j, l);
           if (home[0] + k < d.cells[0])
-            cell(home[0] + k, j, l);
+            visitCell(home[0] + k, j, l);
         }
       }
-    if (limit() < k * d.cell - outside)
+    if (limit() + slack < k * d.cell - outside)
       return;
   }
 }
@@ -530,7 +535,7 @@ bool BoundarySurface::within(const Eigen::Vector3d& x, double r) const
         found = (closestOnTriangle(x, T[0], T[1], T[2]) - x).norm() <= r;
       }
     },
-    [&] { return found ? -std::numeric_limits<double>::infinity() : r; });
+    [&] { return found ? -1.0 : r; }); // a negative limit: found, nothing more to visit
   return found;
 }
 

@@ -92,7 +92,7 @@ public:
 private:
   /// Calls visit(t) for the triangles t of the cells around x whose box lies within limit() of x,
   /// shell by shell (the cells of Chebyshev index k = 0, 1, ... from x's clamped cell), until
-  /// every unvisited cell is farther than limit() (which visit may lower).
+  /// every unvisited cell is farther than limit() (which visit may lower; negative: stop).
   template<class Visit, class Limit>
   void searchShells(const Eigen::Vector3d& x, Visit visit, Limit limit) const;
   /// The triangles whose bounding boxes meet the box, ascending, each with the area of its part

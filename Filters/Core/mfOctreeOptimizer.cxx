@@ -83,6 +83,11 @@ struct OctreeSystem
   }
 };
 
+bool hasInsideLeaf(const OctreeCoefficients& c)
+{
+  return std::find(c.mask.begin(), c.mask.end(), 1) != c.mask.end();
+}
+
 void checkInput(const OctreeLevelInput& in)
 {
   if (!in.tree || !in.leaves || !in.coefficients)
@@ -100,7 +105,7 @@ void checkInput(const OctreeLevelInput& in)
         << " faces) do not match the cut's " << n << " leaves";
     throw InputError(msg.str());
   }
-  if (std::find(c.mask.begin(), c.mask.end(), 1) == c.mask.end())
+  if (!hasInsideLeaf(c))
     throw InputError("octree optimiser: the domain is empty (no leaf centre inside)");
 }
 
@@ -204,28 +209,41 @@ void buildSystem(OctreeSystem& S, const OctreeLevelInput& in, const FrameOptimiz
   S.insideCount = S.n;
 }
 
-// lambda_1 of the uniform cut's scalar Laplacian in grid units (mfLaplacianSpectrum.h).
+// lambda_1 of the first cut's scalar Laplacian in grid units (mfLaplacianSpectrum.h), on the
+// voxels of the box its unknowns span: a thin part's first cut with a leaf inside can be a fine
+// level, whose whole grid would not fit the memory estimate.
 double uniformLambda1(const OctreeSystem& S)
 {
   const OctreeLevelInput& in = *S.in;
   const Octree& tree = *in.tree;
   const OctreeLeaves& leaves = *in.leaves;
   const int level = leaves.finestLevel;
-  const VoxelGrid g = tree.levelGrid(level);
+  auto nodeOf = [&](long long v) -> const OctreeNode& {
+    const OctreeNode& d = tree.node(leaves.nodes[static_cast<std::size_t>(S.leaf[v])]);
+    if (d.level != level)
+      throw InputError("octree optimiser: Palmer's schedule needs a uniform cut");
+    return d;
+  };
+  std::array<int, 3> lo{{1 << 30, 1 << 30, 1 << 30}}, hi{{-1, -1, -1}};
+  for (long long v = 0; v < S.n; ++v) {
+    const OctreeNode& d = nodeOf(v);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], d.ijk[a]);
+      hi[a] = std::max(hi[a], d.ijk[a]);
+    }
+  }
+  VoxelGrid g = tree.levelGrid(level);
+  for (int a = 0; a < 3; ++a)
+    g.dims[a] = S.n > 0 ? hi[a] - lo[a] + 1 : 1;
   std::vector<unsigned char> mask(static_cast<std::size_t>(g.voxelCount()), 0);
   std::vector<std::uint8_t> links(mask.size(), 0);
   std::vector<double> degree(mask.size(), 0.0);
   std::array<double, 3> weight;
   for (int a = 0; a < 3; ++a)
     weight[a] = std::pow(g.spacing.minCoeff() / g.spacing[a], 2);
-  auto voxelOf = [&](long long v) {
-    const OctreeNode& d = tree.node(leaves.nodes[static_cast<std::size_t>(S.leaf[v])]);
-    if (d.level != level)
-      throw InputError("octree optimiser: Palmer's schedule needs a uniform cut");
-    return voxelIndex(g, d.ijk[0], d.ijk[1], d.ijk[2]);
-  };
   for (long long v = 0; v < S.n; ++v) {
-    const long long gv = voxelOf(v);
+    const OctreeNode& d = nodeOf(v);
+    const long long gv = voxelIndex(g, d.ijk[0] - lo[0], d.ijk[1] - lo[1], d.ijk[2] - lo[2]);
     mask[gv] = 1;
     for (long long k = S.offset[v]; k < S.offset[v + 1]; ++k) {
       const Link& l = S.link[static_cast<std::size_t>(k)];
@@ -427,9 +445,8 @@ OctreeSolve solveOctreeFrameField(const TetMesh& mesh,
     // around the mesh): the solve starts at the first cut with a leaf inside. Its inside leaves
     // are all of its level (a coarser one would have been inside an earlier cut), as Palmer's
     // schedule needs.
-    if (coarseRot.empty() && cut < tree.maxLevel() &&
-        std::find(coeffs.mask.begin(), coeffs.mask.end(), 1) == coeffs.mask.end()) {
-      doneLeaves += cutLeaves[static_cast<std::size_t>(cut)];
+    if (coarseRot.empty() && cut < tree.maxLevel() && !hasInsideLeaf(coeffs)) {
+      totalLeaves -= cutLeaves[static_cast<std::size_t>(cut)]; // before any progress report
       continue;
     }
     // The start: each leaf from the frame of the coarse leaf containing it (prolongateOctreeCut);

@@ -19,12 +19,14 @@
 //    normal; that normal where the surface misses the cube) or, without a surface, from the
 //    uncovered face directions; the constraint is the voxel grid's (boundaryConstraint,
 //    mfFrameLevels.h).
-//  * Coarse to fine over the cuts of the tree: the coarsest cut is uniform and runs Palmer's
-//    schedule tau_s = tauMult / (lambda_1 s^tauExp) (lambda_1 of its scalar grid Laplacian,
-//    mfLaplacianSpectrum.h); every finer cut starts from the coarser field (each leaf takes the
-//    frame of the coarse leaf that contains it, or of a coarse inside neighbour where that one is
-//    outside the domain) and runs refineTau / s^tauExp. Each cut has its own coefficients
-//    (mfOctreeCoefficients.h: the exact walk between its own centres).
+//  * Coarse to fine over the cuts of the tree: the first cut with a leaf inside the domain (from
+//    the coarsest uniform one; a thin part can lie between a coarse cut's centres) is uniform on
+//    its inside leaves and runs Palmer's schedule tau_s = tauMult / (lambda_1 s^tauExp)
+//    (lambda_1 of its scalar grid Laplacian, mfLaplacianSpectrum.h); every finer cut starts from
+//    the coarser field (each leaf takes the frame of the coarse leaf that contains it, or of a
+//    coarse inside neighbour where that one is outside the domain) and runs refineTau / s^tauExp.
+//    Each cut has its own coefficients (mfOctreeCoefficients.h: the exact walk between its own
+//    centres).
 #include "mfBoundarySurface.h"
 #include "mfConnection.h"
 #include "mfFrameOptimizer.h"
@@ -48,7 +50,8 @@ struct OctreeLevelInput
   double maxNormalBlend = BoundaryVoxelOptions().maxBlend;
 };
 
-/// One cut's MBO (MBOLevelReport: lambda1 on the coarsest cut only, seconds = the cut's solve).
+/// One cut's MBO (MBOLevelReport: lambda1 on the first solved cut only, seconds = the cut's
+/// solve).
 struct OctreeLevelReport : MBOLevelReport
 {
   int cutLevel = 0;
@@ -99,7 +102,8 @@ std::vector<Eigen::Quaterniond> prolongateOctreeCut(
 
 /// The whole adaptive solve: the cuts coarsestLevel .. tree.maxLevel(), coefficients and MBO on
 /// each, coarse to fine (coarsestLevel is lowered to the tree's coarsest leaf level, so that the
-/// first cut is uniform). maxNormalBlend: OctreeLevelInput::maxNormalBlend.
+/// first cut is uniform; cuts without a leaf inside are skipped until the first that has one,
+/// and levels lists the solved ones). maxNormalBlend: OctreeLevelInput::maxNormalBlend.
 struct OctreeSolve
 {
   OctreeLeaves leaves;                   ///< the finest cut (the tree's leaves)

@@ -94,7 +94,8 @@ void markHuggingEdges(const TetMesh& mesh, TetSingularities& out)
         surface = std::make_unique<BoundarySurface>(meshBoundarySurface(mesh));
       const Eigen::Vector3d mid = 0.5 * (mesh.points[static_cast<std::size_t>(e.points[0])] +
                                          mesh.points[static_cast<std::size_t>(e.points[1])]);
-      e.hugsBoundary = surface->within(mid, e.length);
+      // Strictly closer than its length (within() is closed).
+      e.hugsBoundary = surface->within(mid, std::nextafter(e.length, 0.0));
     }
     out.huggingEdges += e.hugsBoundary ? 1 : 0;
   }

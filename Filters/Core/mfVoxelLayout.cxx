@@ -141,7 +141,7 @@ double voxelSizeForDepth(const std::array<double, 6>& box, int depth)
 
 std::array<double, 6> cubeAroundBox(const std::array<double, 6>& box)
 {
-  const double side = 2 * voxelSizeForDepth(box, 0);
+  const double side = 2 * voxelSizeForDepth(box, 0); // the longest side (validates the box)
   std::array<double, 6> cube;
   for (int a = 0; a < 3; ++a) {
     const double centre = 0.5 * (box[2 * a] + box[2 * a + 1]);

@@ -208,8 +208,7 @@ std::vector<std::array<Vector3d, 3>> octahedron(double r)
   return tris;
 }
 
-// The octahedron's faces cut four times (a bucket grid of many cells) and pushed onto the sphere
-// of radius r, outward.
+// The octahedron's faces each cut into four `cuts` times and pushed onto the sphere of radius r.
 std::vector<std::array<Vector3d, 3>> roundOctahedron(double r, int cuts)
 {
   std::vector<std::array<Vector3d, 3>> tris = octahedron(1);
@@ -232,6 +231,26 @@ std::vector<std::array<Vector3d, 3>> roundOctahedron(double r, int cuts)
   return tris;
 }
 
+// Distance from x to triangle t, by its own route: to the plane where x projects inside the
+// triangle, else to the nearest of its three edges.
+double triangleDistance(const Vector3d& x, const std::array<Vector3d, 3>& t)
+{
+  const Vector3d n = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
+  const Vector3d p = x - n.dot(x - t[0]) * n;
+  bool inside = true;
+  for (int k = 0; k < 3; ++k)
+    inside = inside && n.dot((t[(k + 1) % 3] - t[k]).cross(p - t[k])) >= 0;
+  if (inside)
+    return std::abs(n.dot(x - t[0]));
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const Vector3d a = t[k], ab = t[(k + 1) % 3] - t[k];
+    const double s = std::clamp(ab.dot(x - a) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + s * ab - x).norm());
+  }
+  return best;
+}
+
 TEST(BoundarySurface, DistanceTestAgreesWithTheNearestDistance)
 {
   // The octahedron |x| + |y| + |z| = 1 seen from (a, a, a): the distance (3 a - 1) / sqrt(3).
@@ -241,20 +260,42 @@ TEST(BoundarySurface, DistanceTestAgreesWithTheNearestDistance)
     EXPECT_TRUE(diamond.within(Vector3d(a, a, a), d * (1 + 1e-12)));
     EXPECT_FALSE(diamond.within(Vector3d(a, a, a), d * (1 - 1e-12)));
   }
-  // A surface of 2048 triangles against points in and far around it (the search leaves the
-  // bucket grid): within(x, r) holds exactly for r >= the nearest distance.
-  const mf::BoundarySurface ball(roundOctahedron(1, 4));
+  // A surface of 2048 triangles (a bucket grid of many cells) against points in and far around
+  // it (the search leaves the grid): the nearest distance is the minimum over all triangles
+  // (measured independently), and within(x, r) holds exactly for r >= it.
+  const std::vector<std::array<Vector3d, 3>> tris = roundOctahedron(1, 4);
+  const mf::BoundarySurface ball(tris);
   mf::SplitMix random(17);
   for (int i = 0; i < 400; ++i) {
     Vector3d x;
     for (int a = 0; a < 3; ++a)
       x[a] = (i % 2 ? 8 : 2.4) * (random.uniform() - 0.5);
+    double brute = std::numeric_limits<double>::infinity();
+    for (const auto& t : tris)
+      brute = std::min(brute, triangleDistance(x, t));
     double d = -1;
     ball.nearestNormals(x, 0, &d);
-    ASSERT_GT(d, 0);
+    EXPECT_NEAR(d, brute, 1e-12) << x.transpose();
     EXPECT_TRUE(ball.within(x, d * (1 + 1e-9))) << x.transpose();
     EXPECT_FALSE(ball.within(x, d * (1 - 1e-9))) << x.transpose();
-    EXPECT_NEAR(d, std::abs(x.norm() - 1), 0.01) << x.transpose(); // the sphere within its facets
+  }
+  // Exact ties: lattice points around a Kuhn cube, whose nearest points often lie on the faces of
+  // the bucket cells (the grid's lower faces lie on the surface): within is closed, to the last
+  // bit (the per-cell bound once pruned about 3 % of these).
+  for (int n : {3, 8}) {
+    const mf::BoundarySurface cube = mf::meshBoundarySurface(mftest::kuhnCube(n));
+    mf::SplitMix lattice(n);
+    for (int i = 0; i < 3000; ++i) {
+      Vector3d x;
+      for (int a = 0; a < 3; ++a)
+        x[a] = std::round((lattice.uniform() * 3 - 1) * 4 * n) / (4.0 * n);
+      double d = -1;
+      cube.nearestNormals(x, 0, &d);
+      ASSERT_TRUE(cube.within(x, d)) << n << ": " << x.transpose() << " at " << d;
+      if (d > 0) {
+        ASSERT_FALSE(cube.within(x, std::nextafter(d, 0.0))) << n << ": " << x.transpose();
+      }
+    }
   }
   EXPECT_FALSE(
     mf::BoundarySurface(std::vector<std::array<Vector3d, 3>>()).within(Vector3d::Zero(), 1));

@@ -10,6 +10,7 @@
 #include "mfMetric.h"
 #include "mfOctreeRefinement.h"
 #include "mfTestMeshes.h"
+#include "mfVoxelLayout.h"
 
 #include <gtest/gtest.h>
 
@@ -127,6 +128,53 @@ TEST(OctreeOptimizer, FinerCutsStartFromTheTransportedCoarseField)
   EXPECT_EQ(children, 4 * 8 * 8);
   EXPECT_EQ(kept, 2 * 4 * 4);
   EXPECT_LT(worst, 1e-6);
+}
+
+TEST(OctreeOptimizer, AThinPartStartsAtItsFirstCutWithALeafInside)
+{
+  // A Kuhn cube flattened to 1 x 1 x 0.05 in the cube around it (z from -0.475 to 0.525), refined
+  // at its boundary to level 6: no centre of a cube of levels 2 to 4 lies in the plate, so the
+  // solve starts at cut 5 (with Palmer's schedule, lambda_1 of that cut's inside leaves) and
+  // ends at 6; progress still runs from near 0 to 1 without a jump.
+  mf::TetMesh flat = mftest::kuhnCube(4);
+  for (Eigen::Vector3d& p : flat.points)
+    p.z() *= 0.05;
+  const mf::TetMesh mesh = mf::TetMesh::create(flat.points, flat.tets);
+  const mf::Connection conn(
+    mesh,
+    std::vector<Eigen::Matrix3d>(mesh.points.size(), Eigen::Matrix3d::Identity()),
+    mf::ConnectionScheme::Thesis);
+  const mf::BoundarySurface surface = mf::meshBoundarySurface(mesh);
+  mf::Octree t(mf::cubeAroundBox(mf::meshBounds(mesh)), 6);
+  mf::OctreeRefinementOptions ro;
+  ro.minimumLevel = 2;
+  ro.boundaryLevel = 6;
+  mf::OctreeRefinementInput ri;
+  ri.surface = &surface;
+  mf::refineOctree(t, ro, ri);
+  mf::FrameOptimizerOptions opt;
+  std::vector<double> progress;
+  opt.progress = [&](double p) {
+    progress.push_back(p);
+    return true;
+  };
+  const mf::OctreeSolve s =
+    mf::solveOctreeFrameField(mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt, 2);
+  ASSERT_EQ(s.levels.size(), 2u);
+  EXPECT_EQ(s.levels.front().cutLevel, 5);
+  EXPECT_GT(s.levels.front().lambda1, 0);
+  EXPECT_EQ(s.levels.back().cutLevel, 6);
+  // The constant field converges at once: one report per cut, the first at cut 5's share of the
+  // solved cuts' leaves (the skipped cuts count for nothing).
+  ASSERT_EQ(progress.size(), 2u);
+  const double l5 = static_cast<double>(s.levels[0].leaves),
+               l6 = static_cast<double>(s.levels[1].leaves);
+  EXPECT_NEAR(progress.front(), l5 / (l5 + l6), 1e-12);
+  EXPECT_EQ(progress.back(), 1.0);
+  for (std::size_t i = 1; i < progress.size(); ++i)
+    EXPECT_GE(progress[i], progress[i - 1]) << "event " << i;
+  // The plate's field is its axes' (constant metric, flat faces): the energy of a constant field.
+  EXPECT_LT(s.field.finalEnergy, 1e-6);
 }
 
 TEST(OctreeOptimizer, BoundaryRefinedBall)

@@ -6,12 +6,13 @@
       <Documentation
         long_help="Frame field on an octree refined where resolution is needed."
         short_help="Frame field, singular graph and leaves of an adaptive octree.">
-        The octree covers the mesh's bounding box; Depth is its finest depth. Leaves are refined
+        The octree covers the cube around the mesh's bounding box (its leaves are cubes); Depth
+        is its finest depth. Leaves are refined
         (and 2:1 balanced) by the chosen criteria: every leaf to Interior Depth, leaves meeting
         the boundary to Boundary Depth, leaves where the metric varies to Metric Depth, leaves near
         the singular curves of a first, coarser solve to Singular Depth (-1: off). Output 0: the
         leaves (voxels) with Frame, Rotation, SH, Energy, Constraint, Depth; output 1: the field
-        resampled to a uniform grid (for Frame Glyphs, Frame Streamlines and the .fra export);
+        resampled to a uniform grid over that cube, Mask marking the inside (for Frame Glyphs, Frame Streamlines and the .fra export);
         output 2: the singular graph. See docs/adaptive.md.
       </Documentation>
       <OutputPort name="Leaves" index="0" />
