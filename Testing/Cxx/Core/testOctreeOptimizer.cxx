@@ -130,6 +130,31 @@ TEST(OctreeOptimizer, FinerCutsStartFromTheTransportedCoarseField)
   EXPECT_LT(worst, 1e-6);
 }
 
+// Refines t at the mesh's boundary to its finest level (every leaf at least minimumLevel) and
+// solves it from cut coarsestLevel, its progress reports appended to progress.
+mf::OctreeSolve boundaryRefinedSolve(const mf::TetMesh& mesh,
+                                     const mf::Connection& conn,
+                                     const mf::BoundarySurface& surface,
+                                     mf::Octree& t,
+                                     int minimumLevel,
+                                     int coarsestLevel,
+                                     std::vector<double>& progress)
+{
+  mf::OctreeRefinementOptions ro;
+  ro.minimumLevel = minimumLevel;
+  ro.boundaryLevel = t.maxLevel();
+  mf::OctreeRefinementInput ri;
+  ri.surface = &surface;
+  mf::refineOctree(t, ro, ri);
+  mf::FrameOptimizerOptions opt;
+  opt.progress = [&](double p) {
+    progress.push_back(p);
+    return true;
+  };
+  return mf::solveOctreeFrameField(
+    mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt, coarsestLevel);
+}
+
 TEST(OctreeOptimizer, AThinPartStartsAtItsFirstCutWithALeafInside)
 {
   // A Kuhn cube flattened to 1 x 1 x 0.05 in the cube around it (z from -0.475 to 0.525), refined
@@ -146,20 +171,8 @@ TEST(OctreeOptimizer, AThinPartStartsAtItsFirstCutWithALeafInside)
     mf::ConnectionScheme::Thesis);
   const mf::BoundarySurface surface = mf::meshBoundarySurface(mesh);
   mf::Octree t(mf::cubeAroundBox(mf::meshBounds(mesh)), 6);
-  mf::OctreeRefinementOptions ro;
-  ro.minimumLevel = 2;
-  ro.boundaryLevel = 6;
-  mf::OctreeRefinementInput ri;
-  ri.surface = &surface;
-  mf::refineOctree(t, ro, ri);
-  mf::FrameOptimizerOptions opt;
   std::vector<double> progress;
-  opt.progress = [&](double p) {
-    progress.push_back(p);
-    return true;
-  };
-  const mf::OctreeSolve s =
-    mf::solveOctreeFrameField(mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt, 2);
+  const mf::OctreeSolve s = boundaryRefinedSolve(mesh, conn, surface, t, 2, 2, progress);
   ASSERT_EQ(s.levels.size(), 2u);
   EXPECT_EQ(s.levels.front().cutLevel, 5);
   EXPECT_GT(s.levels.front().lambda1, 0);
@@ -188,21 +201,8 @@ TEST(OctreeOptimizer, BoundaryRefinedBall)
     mf::ConnectionScheme::Thesis);
   const mf::BoundarySurface surface = mf::meshBoundarySurface(mesh);
   mf::Octree t(mf::meshBounds(mesh), 5);
-  mf::OctreeRefinementOptions ro;
-  ro.minimumLevel = 3;
-  ro.boundaryLevel = 5;
-  mf::OctreeRefinementInput ri;
-  ri.surface = &surface;
-  mf::refineOctree(t, ro, ri);
-
-  mf::FrameOptimizerOptions opt;
   std::vector<double> progress;
-  opt.progress = [&](double p) {
-    progress.push_back(p);
-    return true;
-  };
-  const mf::OctreeSolve s =
-    mf::solveOctreeFrameField(mesh, conn, t, &surface, mf::RotationCoefficientOptions(), opt);
+  const mf::OctreeSolve s = boundaryRefinedSolve(mesh, conn, surface, t, 3, 3, progress);
   ASSERT_EQ(s.levels.size(), 3u); // cuts 3, 4, 5
   EXPECT_LT(s.leaves.size(), 32 * 32 * 32 / 2);
   double leaves = 0;
@@ -258,6 +258,7 @@ TEST(OctreeOptimizer, BoundaryRefinedBall)
     }
     return aligned;
   };
+  const mf::FrameOptimizerOptions opt;
   int apart = 0;
   EXPECT_GT(checkAligned(s, 10, &apart), 1000);
   EXPECT_GT(apart, 0);
