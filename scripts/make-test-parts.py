@@ -6,7 +6,7 @@
     /usr/bin/python3 scripts/make-test-parts.py holed-plate OUT.off [thickness]
     /usr/bin/python3 scripts/make-test-parts.py rotated-holed-plate OUT.off [thickness]
     /usr/bin/python3 scripts/make-test-parts.py rounded-box OUT.off [radius] [bands]
-    /usr/bin/python3 scripts/make-test-parts.py torus|pretzel|hand OUT.off [tube_radius]
+    /usr/bin/python3 scripts/make-test-parts.py torus|pretzel|hand OUT.off [tube_radius]  (hand: the fingers')
 
 gear: an extruded toothed profile; each tooth is a trapezoid whose flanks meet the root circle at
 a concave dihedral of about 245 degrees and the tip at a convex one of about 103 (12 teeth), far
@@ -108,8 +108,12 @@ if kind == "rounded-box":
     sys.exit(0)
 
 
-def implicit_part(distance, lower, upper):
-    """The surface distance(x, y, z) = 0 (negative inside) over the box [lower, upper]."""
+def implicit_part(distance, lower, upper, solid_lower, solid_upper):
+    """The surface distance(x, y, z) = 0 (negative inside) over the box [lower, upper], grown to
+    hold the solid's bounds [solid_lower, solid_upper] with a margin (a thicker tube than the
+    default's), so that the surface is never clipped open."""
+    lower = [min(l, s - 0.03) for l, s in zip(lower, solid_lower)]
+    upper = [max(u, s + 0.03) for u, s in zip(upper, solid_upper)]
     import numpy as np
     import vtk
     from vtk.util import numpy_support
@@ -168,14 +172,18 @@ if kind in ("torus", "pretzel", "hand"):
         return np.sqrt((q ** 2).sum(axis=0)) - radius
 
     if kind == "torus":
-        implicit_part(lambda x, y, z: torus(x, y, z, 0.0), (-0.65, -0.65, -0.15), (0.65, 0.65, 0.15))
+        r = 0.5 + tube
+        implicit_part(lambda x, y, z: torus(x, y, z, 0.0), (-0.65, -0.65, -0.15), (0.65, 0.65, 0.15),
+                      (-r, -r, -tube), (r, r, tube))
     elif kind == "pretzel":
         def pretzel(x, y, z):
             d = torus(x, y, z, -0.9)
             for cx in (0.0, 0.9):
                 d = smooth_union(d, torus(x, y, z, cx), 0.05)
             return d
-        implicit_part(pretzel, (-1.55, -0.65, -0.15), (1.55, 0.65, 0.15))
+        r = 0.5 + tube
+        implicit_part(pretzel, (-1.55, -0.65, -0.15), (1.55, 0.65, 0.15), (-0.9 - r, -r, -tube),
+                      (0.9 + r, r, tube))
     else:
         def hand(x, y, z):
             d = np.sqrt((x / 0.4) ** 2 + (y / 0.45) ** 2 + (z / 0.12) ** 2) * 0.12 - 0.12
@@ -184,7 +192,8 @@ if kind in ("torus", "pretzel", "hand"):
             for (tx, ty), (bx, by) in zip(tips, bases):
                 d = smooth_union(d, capsule(x, y, z, (bx, by, 0.0), (tx, ty, 0.0), tube), 0.04)
             return d
-        implicit_part(hand, (-0.7, -0.5, -0.15), (0.45, 1.1, 0.15))
+        implicit_part(hand, (-0.7, -0.5, -0.15), (0.45, 1.1, 0.15), (-0.55 - tube, -0.45, -max(0.12, tube)),
+                      (max(0.4, 0.3 + tube), 1.0 + tube, max(0.12, tube)))
     sys.exit(0)
 
 
