@@ -160,7 +160,7 @@ TEST(OctreeOptimizer, AThinPartStartsAtItsFirstCutWithALeafInside)
   // A Kuhn cube flattened to 1 x 1 x 0.05 in the cube around it (z from -0.475 to 0.525), refined
   // at its boundary to level 6: no centre of a cube of levels 2 to 4 lies in the plate, so the
   // solve starts at cut 5 (with Palmer's schedule, lambda_1 of that cut's inside leaves) and
-  // ends at 6; progress still runs from near 0 to 1 without a jump.
+  // ends at 6; progress counts the solved cuts only.
   mf::TetMesh flat = mftest::kuhnCube(4);
   for (Eigen::Vector3d& p : flat.points)
     p.z() *= 0.05;

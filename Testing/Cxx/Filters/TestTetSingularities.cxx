@@ -171,13 +171,19 @@ TEST(TetSingularities, BadInputFailsWithAMessage)
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
 }
 
-// The junction positions of a singular-graph file.
-std::vector<Eigen::Vector3d> junctions(const std::string& path)
+// A singular-graph file (singularities.vtp) as written by run or singularities.
+vtkSmartPointer<vtkPolyData> readGraph(const std::string& path)
 {
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
-  vtkPolyData* graph = reader->GetOutput();
+  return reader->GetOutput();
+}
+
+// The junction positions of a singular-graph file.
+std::vector<Eigen::Vector3d> junctions(const std::string& path)
+{
+  const vtkSmartPointer<vtkPolyData> graph = readGraph(path);
   vtkDataArray* type = graph->GetCellData()->GetArray("NodeType");
   std::vector<Eigen::Vector3d> out;
   for (vtkIdType c = 0; type && c < graph->GetNumberOfVerts(); ++c)
@@ -325,10 +331,7 @@ TEST(TetSingularities, RoundedCubeHasACurveAlongEveryRoundedEdge)
   // 0.2 r to 0.35 r under the rounded surface (measured 0.287 r to 0.294 r here; 0.25 r at
   // depths 5 and 6 for r = 0.1 and 0.2, at depth 6 for r = 0.05).
   const double r = 0.25;
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName((dir + "/rounded/singularities.vtp").c_str());
-  reader->Update();
-  vtkPolyData* graph = reader->GetOutput();
+  const vtkSmartPointer<vtkPolyData> graph = readGraph(dir + "/rounded/singularities.vtp");
   vtkDataArray* length = graph->GetCellData()->GetArray("Length");
   ASSERT_NE(length, nullptr);
   int edgeCurves = 0;
@@ -398,10 +401,7 @@ TEST(TetSingularities, SolidTorusHasFourLoopsUnderItsSurface)
                             "0 junctions, 0 boundary ends, 0 interior ends";
   expectGraphOnVoxelsAndTets(dir + "/torus.vtu", 4, dir + "/torus", loops);
   for (const std::string& graphFile : {dir + "/torus/singularities.vtp", dir + "/torus-tets.vtp"}) {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(graphFile.c_str());
-    reader->Update();
-    vtkPolyData* graph = reader->GetOutput();
+    const vtkSmartPointer<vtkPolyData> graph = readGraph(graphFile);
     vtkDataArray* closed = graph->GetCellData()->GetArray("Closed");
     ASSERT_NE(closed, nullptr);
     int curves = 0;
